@@ -1,0 +1,23 @@
+//! Shared set-up for the criterion benchmarks: the fixtures, loaded once.
+#![warn(missing_docs)]
+
+use cdpr_model::{Pose, Scene};
+use std::path::PathBuf;
+
+/// The repository's `fixtures/` folder.
+pub fn fixtures_dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../fixtures")
+}
+
+/// Loads `fixtures/NAME` or panics with the reason (benchmarks only).
+pub fn fixture(name: &str) -> Scene {
+    let file = fixtures_dir().join(name);
+    Scene::from_file(&file).unwrap_or_else(|e| panic!("{}: {e}", file.display()))
+}
+
+/// The S2 robot and [P2]'s analysis pose.
+pub fn s2() -> (Scene, Pose) {
+    let scene = fixture("s2_ipanema1.json");
+    let pose = scene.default_pose().expect("S2 names its analysis pose");
+    (scene, pose)
+}

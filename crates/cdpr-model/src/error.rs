@@ -1,0 +1,105 @@
+//! The one error type of this crate.
+
+use crate::pose::Pose;
+
+/// What can go wrong when a robot is built, validated or evaluated at a pose.
+///
+/// Every variant names the field (as a JSON path such as `robot.cables[3].t_min`) or the
+/// pose at fault, so that a message can be acted on without a debugger.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum ModelError {
+    /// A number that must be finite is NaN or infinite.
+    #[error("{path}: must be finite, got {value}")]
+    NonFinite {
+        /// JSON path of the field.
+        path: String,
+        /// The offending value.
+        value: f64,
+    },
+    /// A quantity that must be strictly positive is zero or negative.
+    #[error("{path}: must be > 0, got {value}")]
+    NonPositive {
+        /// JSON path of the field.
+        path: String,
+        /// The offending value.
+        value: f64,
+    },
+    /// A minimum tension below zero: cables can only pull.
+    #[error("{path}: a cable can only pull, t_min must be >= 0, got {value} N")]
+    NegativeMinTension {
+        /// JSON path of the field.
+        path: String,
+        /// The offending value in newtons.
+        value: f64,
+    },
+    /// `t_min >= t_max` for one cable.
+    #[error("{path}: t_min ({t_min} N) must be < t_max ({t_max} N)")]
+    TensionBounds {
+        /// JSON path of the cable.
+        path: String,
+        /// Lower bound in newtons.
+        t_min: f64,
+        /// Upper bound in newtons.
+        t_max: f64,
+    },
+    /// Fewer cables than the motion pattern has degrees of freedom.
+    #[error("robot.cables: {cables} cables cannot control {dof} degrees of freedom (need at least {dof})")]
+    TooFewCables {
+        /// Number of cables given.
+        cables: usize,
+        /// Degrees of freedom of the motion pattern.
+        dof: usize,
+    },
+    /// A box whose `min` exceeds its `max` on some axis.
+    #[error("{path}: min[{axis}] = {min} exceeds max[{axis}] = {max}")]
+    EmptyBox {
+        /// JSON path of the box.
+        path: String,
+        /// Axis index 0, 1, 2 (x, y, z).
+        axis: usize,
+        /// The lower corner's coordinate.
+        min: f64,
+        /// The upper corner's coordinate.
+        max: f64,
+    },
+    /// A list whose length does not match what it must match.
+    #[error("{path}: expected {expected} entries, got {found}")]
+    Length {
+        /// JSON path (or argument name) of the list.
+        path: String,
+        /// Required length.
+        expected: usize,
+        /// Length given.
+        found: usize,
+    },
+    /// Some other constraint on one field does not hold.
+    #[error("{path}: {reason}")]
+    Invalid {
+        /// JSON path of the field.
+        path: String,
+        /// What is wrong.
+        reason: String,
+    },
+    /// The anchor and the attachment point of a cable coincide at a pose: its direction,
+    /// and so the wrench matrix, is undefined.
+    #[error("cable {} (robot.cables[{cable}]) has zero length at pose {pose}", cable + 1)]
+    ZeroLengthCable {
+        /// Zero-based cable index.
+        cable: usize,
+        /// The pose at which it happens.
+        pose: Pose,
+    },
+    /// A pose with a NaN or infinite coordinate.
+    #[error("pose {pose}: coordinates must be finite")]
+    NonFinitePose {
+        /// The offending pose.
+        pose: Pose,
+    },
+    /// The stiffness matrix cannot be inverted at this pose, so `δS = K⁻¹·δw` is undefined.
+    #[error("stiffness matrix is singular at pose {pose}")]
+    SingularStiffness {
+        /// The pose.
+        pose: Pose,
+    },
+}

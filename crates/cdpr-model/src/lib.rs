@@ -1,0 +1,53 @@
+//! # cdpr-model
+//!
+//! The foundation of **cdpr**: the geometry and statics of a cable-driven parallel robot.
+//!
+//! - [`Robot`], [`Cable`], [`Platform`] and the three [`MotionPattern`]s;
+//! - [`Pose`] with Euler angles, `R = Rz(γ)·Ry(β)·Rx(α)`;
+//! - [`Kinematics`]: attachment points, cable lengths and unit vectors at a pose;
+//! - the wrench matrix [`WrenchMatrix`] `J` and the external wrench (gravity and load), with
+//!   equilibrium `J·t + w = 0`;
+//! - the stiffness [`Stiffness`] `K = K₁ + K₂` in twist and Euler coordinates, its scalar
+//!   [`StiffnessMeasure`]s and the pose change `δS = K⁻¹·δw`;
+//! - the [`Scene`] file (JSON, via serde) with errors that name the field at fault.
+//!
+//! Units are SI throughout: metres, newtons, radians (degrees only in scene fields ending
+//! in `_deg`).
+//!
+//! # Example
+//! ```
+//! use cdpr_model::{Load, Pose, Scene};
+//! let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+//! let robot = &scene.robot;
+//! let pose = Pose::from_position(nalgebra::Vector3::new(1.0, 0.75, 1.0));
+//! let j = robot.wrench_matrix(&pose).unwrap();
+//! let w = robot.external_wrench(&pose, &Load::default());
+//! // Centred below a symmetric frame, equal tensions hold the weight.
+//! let t = nalgebra::DVector::from_element(4, 1.0);
+//! let jt = j.apply(&t).unwrap();
+//! let scale = -w[2] / jt[2];
+//! let residual = j.apply(&(t * scale)).unwrap() + &w;
+//! assert!(residual.norm() < 1e-12);
+//! ```
+#![warn(missing_docs)]
+
+pub mod error;
+pub mod kinematics;
+pub mod motion;
+pub mod pose;
+pub mod robot;
+pub mod scene;
+pub mod stiffness;
+pub mod wrench;
+
+pub use error::ModelError;
+pub use kinematics::Kinematics;
+pub use motion::MotionPattern;
+pub use pose::Pose;
+pub use robot::{Aabb, Cable, Platform, Robot};
+pub use scene::{
+    NamedPose, Obstacle, PlannerAlgorithm, PlannerConfig, ReconfigConfig, Scene, SceneError,
+    Task, TensionPolicy,
+};
+pub use stiffness::{CableLength, Stiffness, StiffnessMeasure};
+pub use wrench::{Load, WrenchMatrix};

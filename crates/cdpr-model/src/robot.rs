@@ -1,0 +1,287 @@
+//! The robot: its cables, its platform and its motion pattern, with validation.
+
+use crate::error::ModelError;
+use crate::motion::MotionPattern;
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+
+/// One cable: where it leaves the frame, where it is tied to the platform, its tension
+/// limits and its axial stiffness.
+///
+/// In scene files: `{ "anchor": [x, y, z], "attachment": [x, y, z], "t_min": N, "t_max": N,
+/// "ea": N }`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Cable {
+    /// Anchor point `a_i` in the world frame, metres (the exit point of the pulley).
+    pub anchor: Vector3<f64>,
+    /// Attachment point `b_i` in the platform frame, metres.
+    pub attachment: Vector3<f64>,
+    /// Lowest admissible tension, newtons (≥ 0).
+    pub t_min: f64,
+    /// Highest admissible tension, newtons (> `t_min`).
+    pub t_max: f64,
+    /// Axial stiffness `E·A` (Young's modulus times cross-section), newtons. The cable's
+    /// spring constant is `k_i = E·A / l_i`.
+    pub ea: f64,
+}
+
+/// The moving platform: a rigid body with a mass, a centre of mass and, for collision
+/// checks, an optional box shape centred on the platform frame's origin.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Platform {
+    /// Mass, kilograms (> 0).
+    pub mass: f64,
+    /// Centre of mass in the platform frame, metres.
+    #[serde(default = "Vector3::zeros")]
+    pub com: Vector3<f64>,
+    /// Full side lengths of the platform's box along its X, Y, Z axes, metres; the box is
+    /// centred on the platform frame's origin.
+    #[serde(rename = "box", default, skip_serializing_if = "Option::is_none")]
+    pub box_size: Option<Vector3<f64>>,
+}
+
+/// An axis-aligned box `[min, max]` in the world frame, metres. A flat side
+/// (`min[k] == max[k]`) fixes that axis.
+///
+/// # Example
+/// ```
+/// use cdpr_model::Aabb;
+/// use nalgebra::Vector3;
+/// let b = Aabb::new(Vector3::new(0.0, 0.0, 0.0), Vector3::new(0.95, 0.7, 0.0));
+/// assert!(b.contains(&Vector3::new(0.5, 0.5, 0.0), 0.0));
+/// assert!(!b.contains(&Vector3::new(0.5, 0.8, 0.0), 1e-9));
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Aabb {
+    /// Lower corner, metres.
+    pub min: Vector3<f64>,
+    /// Upper corner, metres.
+    pub max: Vector3<f64>,
+}
+
+impl Aabb {
+    /// A box from its corners.
+    pub fn new(min: Vector3<f64>, max: Vector3<f64>) -> Self {
+        Self { min, max }
+    }
+
+    /// Whether `p` lies in the box grown by `tolerance` on every side.
+    pub fn contains(&self, p: &Vector3<f64>, tolerance: f64) -> bool {
+        (0..3).all(|k| p[k] >= self.min[k] - tolerance && p[k] <= self.max[k] + tolerance)
+    }
+
+    /// The point of the box nearest to `p` (componentwise clamp).
+    pub fn clamp(&self, p: &Vector3<f64>) -> Vector3<f64> {
+        Vector3::from_fn(|k, _| p[k].clamp(self.min[k], self.max[k]))
+    }
+
+    /// The box's centre.
+    pub fn center(&self) -> Vector3<f64> {
+        (self.min + self.max) * 0.5
+    }
+
+    /// Checks that the corners are finite and `min ≤ max` on every axis; `path` names the
+    /// box in errors.
+    pub fn validate(&self, path: &str) -> Result<(), ModelError> {
+        check_finite_vec(&format!("{path}.min"), &self.min)?;
+        check_finite_vec(&format!("{path}.max"), &self.max)?;
+        for axis in 0..3 {
+            if self.min[axis] > self.max[axis] {
+                return Err(ModelError::EmptyBox {
+                    path: path.to_owned(),
+                    axis,
+                    min: self.min[axis],
+                    max: self.max[axis],
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
+/// A cable robot: a platform held by `m` cables, moving in one [`MotionPattern`].
+///
+/// Build one from a scene file with [`Scene::from_json_str`](crate::Scene::from_json_str),
+/// or directly and then call [`Robot::validate`].
+///
+/// # Example
+/// ```
+/// use cdpr_model::{Cable, MotionPattern, Platform, Robot};
+/// use nalgebra::Vector3;
+/// let corner = |x: f64, y: f64| Cable {
+///     anchor: Vector3::new(x, y, 0.0),
+///     attachment: Vector3::zeros(),
+///     t_min: 1.0,
+///     t_max: 300.0,
+///     ea: 1.0e4,
+/// };
+/// let robot = Robot {
+///     name: "point robot".into(),
+///     motion: MotionPattern::Translational3,
+///     gravity: Vector3::new(0.0, 0.0, 9.81),
+///     platform: Platform { mass: 1.0, com: Vector3::zeros(), box_size: None },
+///     cables: vec![corner(0.0, 0.0), corner(2.0, 0.0), corner(2.0, 1.5), corner(0.0, 1.5)],
+///     reach: None,
+/// };
+/// robot.validate().unwrap();
+/// assert_eq!(robot.redundancy(), 1);
+/// ```
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Robot {
+    /// A human-readable name.
+    pub name: String,
+    /// The motion pattern.
+    pub motion: MotionPattern,
+    /// Gravitational acceleration in the world frame, m/s². Default `(0, 0, −9.81)` (z up).
+    #[serde(default = "default_gravity")]
+    pub gravity: Vector3<f64>,
+    /// The platform.
+    pub platform: Platform,
+    /// The cables, in order; cable `i` of the papers is `cables[i - 1]`.
+    pub cables: Vec<Cable>,
+    /// For a reconfigurable robot: the box each anchor may move in, one per cable.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reach: Option<Vec<Aabb>>,
+}
+
+fn default_gravity() -> Vector3<f64> {
+    Vector3::new(0.0, 0.0, -9.81)
+}
+
+impl Robot {
+    /// Number of cables `m`.
+    pub fn cable_count(&self) -> usize {
+        self.cables.len()
+    }
+
+    /// Degrees of freedom `n` of the motion pattern.
+    pub fn dof(&self) -> usize {
+        self.motion.dof()
+    }
+
+    /// Degree of redundancy `r = m − n` (0 when there are too few cables; validation
+    /// rejects that case).
+    pub fn redundancy(&self) -> usize {
+        self.cable_count().saturating_sub(self.dof())
+    }
+
+    /// Tension lower bounds `t_min` (N), one per cable.
+    pub fn t_min(&self) -> nalgebra::DVector<f64> {
+        nalgebra::DVector::from_iterator(self.cables.len(), self.cables.iter().map(|c| c.t_min))
+    }
+
+    /// Tension upper bounds `t_max` (N), one per cable.
+    pub fn t_max(&self) -> nalgebra::DVector<f64> {
+        nalgebra::DVector::from_iterator(self.cables.len(), self.cables.iter().map(|c| c.t_max))
+    }
+
+    /// A copy of this robot with the anchors moved to `anchors` (one per cable).
+    ///
+    /// # Errors
+    /// [`ModelError::Length`] when `anchors.len()` differs from the number of cables.
+    pub fn with_anchors(&self, anchors: &[Vector3<f64>]) -> Result<Robot, ModelError> {
+        if anchors.len() != self.cables.len() {
+            return Err(ModelError::Length {
+                path: "anchors".into(),
+                expected: self.cables.len(),
+                found: anchors.len(),
+            });
+        }
+        let mut robot = self.clone();
+        for (cable, anchor) in robot.cables.iter_mut().zip(anchors) {
+            cable.anchor = *anchor;
+        }
+        Ok(robot)
+    }
+
+    /// Checks every field: at least `n` cables; finite numbers; `0 ≤ t_min < t_max`;
+    /// `ea > 0`; `mass > 0`; positive box sides; one non-empty reach box per cable.
+    ///
+    /// # Errors
+    /// The first problem found, with the JSON path of the field (`robot.cables[3].t_min`).
+    pub fn validate(&self) -> Result<(), ModelError> {
+        check_finite_vec("robot.gravity", &self.gravity)?;
+        let p = &self.platform;
+        check_positive("robot.platform.mass", p.mass)?;
+        check_finite_vec("robot.platform.com", &p.com)?;
+        if let Some(size) = &p.box_size {
+            for k in 0..3 {
+                check_positive(&format!("robot.platform.box[{k}]"), size[k])?;
+            }
+        }
+        if self.cables.len() < self.dof() {
+            return Err(ModelError::TooFewCables {
+                cables: self.cables.len(),
+                dof: self.dof(),
+            });
+        }
+        for (i, c) in self.cables.iter().enumerate() {
+            let path = format!("robot.cables[{i}]");
+            check_finite_vec(&format!("{path}.anchor"), &c.anchor)?;
+            check_finite_vec(&format!("{path}.attachment"), &c.attachment)?;
+            check_finite(&format!("{path}.t_min"), c.t_min)?;
+            check_finite(&format!("{path}.t_max"), c.t_max)?;
+            if c.t_min < 0.0 {
+                return Err(ModelError::NegativeMinTension {
+                    path: format!("{path}.t_min"),
+                    value: c.t_min,
+                });
+            }
+            if c.t_min >= c.t_max {
+                return Err(ModelError::TensionBounds {
+                    path,
+                    t_min: c.t_min,
+                    t_max: c.t_max,
+                });
+            }
+            check_positive(&format!("{path}.ea"), c.ea)?;
+        }
+        if let Some(reach) = &self.reach {
+            if reach.len() != self.cables.len() {
+                return Err(ModelError::Length {
+                    path: "robot.reach".into(),
+                    expected: self.cables.len(),
+                    found: reach.len(),
+                });
+            }
+            for (i, b) in reach.iter().enumerate() {
+                b.validate(&format!("robot.reach[{i}]"))?;
+            }
+        }
+        Ok(())
+    }
+}
+
+pub(crate) fn check_finite(path: &str, value: f64) -> Result<(), ModelError> {
+    if value.is_finite() {
+        Ok(())
+    } else {
+        Err(ModelError::NonFinite {
+            path: path.to_owned(),
+            value,
+        })
+    }
+}
+
+pub(crate) fn check_finite_vec(path: &str, v: &Vector3<f64>) -> Result<(), ModelError> {
+    for k in 0..3 {
+        check_finite(&format!("{path}[{k}]"), v[k])?;
+    }
+    Ok(())
+}
+
+pub(crate) fn check_positive(path: &str, value: f64) -> Result<(), ModelError> {
+    check_finite(path, value)?;
+    if value > 0.0 {
+        Ok(())
+    } else {
+        Err(ModelError::NonPositive {
+            path: path.to_owned(),
+            value,
+        })
+    }
+}

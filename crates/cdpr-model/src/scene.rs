@@ -1,0 +1,558 @@
+//! The scene file: one JSON document with a robot and, optionally, its load, obstacles,
+//! workspace, task, named poses, and the planner's and reconfiguration's settings
+//! (SPEC §7; every field is described in `docs/scene-format.md`).
+//!
+//! Parsing rejects unknown fields by name and reports a missing or wrong field with its
+//! JSON path (`robot.cables[3].anchor`); [`Scene::validate`] then checks the values.
+//! The sections above the model (obstacles, planner, reconfig) are plain data here: the
+//! crates that use them interpret them.
+
+use crate::error::ModelError;
+use crate::pose::Pose;
+use crate::robot::{Aabb, Robot, check_finite, check_finite_vec, check_positive};
+use crate::stiffness::StiffnessMeasure;
+use crate::wrench::Load;
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+/// Why a scene file could not be read.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum SceneError {
+    /// The file could not be read.
+    #[error("cannot read {}: {source}", file.display())]
+    Io {
+        /// The file.
+        file: PathBuf,
+        /// The underlying error.
+        source: std::io::Error,
+    },
+    /// The JSON is malformed, has an unknown field, lacks a field or has a wrong type.
+    #[error("{path}: {message}")]
+    Parse {
+        /// JSON path of the field at fault (`robot.cables[3].anchor`).
+        path: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// The document parsed but a value is invalid.
+    #[error(transparent)]
+    Invalid(#[from] ModelError),
+}
+
+impl SceneError {
+    /// The JSON path of the field at fault, when there is one.
+    pub fn path(&self) -> Option<String> {
+        match self {
+            Self::Io { .. } => None,
+            Self::Parse { path, .. } => Some(path.clone()),
+            Self::Invalid(e) => match e {
+                ModelError::NonFinite { path, .. }
+                | ModelError::NonPositive { path, .. }
+                | ModelError::NegativeMinTension { path, .. }
+                | ModelError::TensionBounds { path, .. }
+                | ModelError::EmptyBox { path, .. }
+                | ModelError::Length { path, .. }
+                | ModelError::Invalid { path, .. } => Some(path.clone()),
+                ModelError::TooFewCables { .. } => Some("robot.cables".into()),
+                ModelError::ZeroLengthCable { cable, .. } => {
+                    Some(format!("robot.cables[{cable}]"))
+                }
+                _ => None,
+            },
+        }
+    }
+}
+
+/// An obstacle shape (SPEC §7). In JSON each is an object with one key naming the shape.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum Obstacle {
+    /// A solid cylinder from the end points of its axis and its radius.
+    Cylinder(CylinderSpec),
+    /// An oriented box.
+    #[serde(rename = "box")]
+    Cuboid(CuboidSpec),
+    /// A sphere.
+    Sphere(SphereSpec),
+    /// A capsule: the points within `radius` of the segment `a`–`b`.
+    Capsule(CapsuleSpec),
+    /// The convex hull of a set of points.
+    Convex(ConvexSpec),
+}
+
+/// `{ "a": [..], "b": [..], "radius": r }`: a solid cylinder, metres.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CylinderSpec {
+    /// One end of the axis.
+    pub a: Vector3<f64>,
+    /// The other end of the axis.
+    pub b: Vector3<f64>,
+    /// Radius (> 0).
+    pub radius: f64,
+}
+
+/// `{ "center": [..], "half_extents": [..], "euler_deg": [..] }`: an oriented box, metres;
+/// orientation `Rz(γ)·Ry(β)·Rx(α)` in degrees.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CuboidSpec {
+    /// Centre.
+    pub center: Vector3<f64>,
+    /// Half side lengths along the box's own axes (each > 0).
+    pub half_extents: Vector3<f64>,
+    /// Orientation `(α, β, γ)`, degrees. Default zero.
+    #[serde(default = "Vector3::zeros")]
+    pub euler_deg: Vector3<f64>,
+}
+
+/// `{ "center": [..], "radius": r }`, metres.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SphereSpec {
+    /// Centre.
+    pub center: Vector3<f64>,
+    /// Radius (> 0).
+    pub radius: f64,
+}
+
+/// `{ "a": [..], "b": [..], "radius": r }`, metres.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CapsuleSpec {
+    /// One end of the core segment.
+    pub a: Vector3<f64>,
+    /// The other end.
+    pub b: Vector3<f64>,
+    /// Radius (> 0).
+    pub radius: f64,
+}
+
+/// `{ "points": [[..], ..] }`: the convex hull of at least four non-coplanar points, metres.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ConvexSpec {
+    /// The points.
+    pub points: Vec<Vector3<f64>>,
+}
+
+impl Obstacle {
+    /// The shape's name as in scene files.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Self::Cylinder(_) => "cylinder",
+            Self::Cuboid(_) => "box",
+            Self::Sphere(_) => "sphere",
+            Self::Capsule(_) => "capsule",
+            Self::Convex(_) => "convex",
+        }
+    }
+
+    /// Checks finite coordinates, positive radii and sides, distinct axis end points and
+    /// at least four hull points; `path` names the obstacle (`obstacles[2]`). Whether the
+    /// hull points are coplanar is checked where the hull is built (`cdpr-collide`).
+    pub fn validate(&self, path: &str) -> Result<(), ModelError> {
+        let path = format!("{path}.{}", self.kind());
+        let axis = |a: &Vector3<f64>, b: &Vector3<f64>, radius: f64| {
+            check_finite_vec(&format!("{path}.a"), a)?;
+            check_finite_vec(&format!("{path}.b"), b)?;
+            check_positive(&format!("{path}.radius"), radius)?;
+            if (a - b).norm() == 0.0 {
+                return Err(ModelError::Invalid {
+                    path: format!("{path}.b"),
+                    reason: "the axis end points coincide".into(),
+                });
+            }
+            Ok(())
+        };
+        match self {
+            Self::Cylinder(c) => axis(&c.a, &c.b, c.radius),
+            Self::Capsule(c) => axis(&c.a, &c.b, c.radius),
+            Self::Sphere(s) => {
+                check_finite_vec(&format!("{path}.center"), &s.center)?;
+                check_positive(&format!("{path}.radius"), s.radius)
+            }
+            Self::Cuboid(b) => {
+                check_finite_vec(&format!("{path}.center"), &b.center)?;
+                check_finite_vec(&format!("{path}.euler_deg"), &b.euler_deg)?;
+                for k in 0..3 {
+                    check_positive(&format!("{path}.half_extents[{k}]"), b.half_extents[k])?;
+                }
+                Ok(())
+            }
+            Self::Convex(c) => {
+                for (i, p) in c.points.iter().enumerate() {
+                    check_finite_vec(&format!("{path}.points[{i}]"), p)?;
+                }
+                if c.points.len() < 4 {
+                    return Err(ModelError::Length {
+                        path: format!("{path}.points"),
+                        expected: 4,
+                        found: c.points.len(),
+                    });
+                }
+                Ok(())
+            }
+        }
+    }
+}
+
+/// A point-to-point task: start and goal positions (m) at one orientation (degrees).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Task {
+    /// Start position, metres.
+    pub start: Vector3<f64>,
+    /// Goal position, metres.
+    pub goal: Vector3<f64>,
+    /// Platform orientation `(α, β, γ)` held along the task, degrees. Default zero.
+    #[serde(default = "Vector3::zeros")]
+    pub euler_deg: Vector3<f64>,
+}
+
+impl Task {
+    /// The start pose.
+    pub fn start_pose(&self) -> Pose {
+        Pose::new(self.start, self.euler_deg.map(f64::to_radians))
+    }
+
+    /// The goal pose.
+    pub fn goal_pose(&self) -> Pose {
+        Pose::new(self.goal, self.euler_deg.map(f64::to_radians))
+    }
+}
+
+/// A named pose for analysis (e.g. [P2]'s pose for the tension polygon).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NamedPose {
+    /// What the pose is.
+    pub name: String,
+    /// Position, metres.
+    pub position: Vector3<f64>,
+    /// Orientation `(α, β, γ)`, degrees. Default zero.
+    #[serde(default = "Vector3::zeros")]
+    pub euler_deg: Vector3<f64>,
+}
+
+impl NamedPose {
+    /// The pose in SI units.
+    pub fn pose(&self) -> Pose {
+        Pose::new(self.position, self.euler_deg.map(f64::to_radians))
+    }
+}
+
+/// The path planner to run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PlannerAlgorithm {
+    /// RRT\* guided by an artificial potential field inside a safe-distance band ([P1]).
+    #[default]
+    RrtStarApf,
+    /// Plain RRT\* with uniform sampling: the baseline.
+    RrtStar,
+}
+
+/// The planner's settings (SPEC §4). Every field has a default (the values of SPEC §7's
+/// example); distances in metres.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PlannerConfig {
+    /// Which planner.
+    pub algorithm: PlannerAlgorithm,
+    /// RNG seed.
+    pub seed: u64,
+    /// Step length `v_step`, m.
+    pub step: f64,
+    /// Goal threshold `r_g`, m.
+    pub goal_radius: f64,
+    /// Radius `r_s` of the sampling ball around the goal, m.
+    pub sample_radius: f64,
+    /// Safe band `[x_lower, x_upper]` of platform–obstacle distance, m.
+    pub band: [f64; 2],
+    /// APF attraction gain η.
+    pub eta: f64,
+    /// APF repulsion gain k.
+    pub k: f64,
+    /// Largest RRT\* neighbourhood radius, m.
+    pub neighbour_radius: f64,
+    /// Iteration budget.
+    pub max_iterations: u64,
+}
+
+impl Default for PlannerConfig {
+    fn default() -> Self {
+        Self {
+            algorithm: PlannerAlgorithm::RrtStarApf,
+            seed: 1,
+            step: 0.015,
+            goal_radius: 0.02,
+            sample_radius: 1.0,
+            band: [0.01, 0.02],
+            eta: 1.0,
+            k: 1.0,
+            neighbour_radius: 0.05,
+            max_iterations: 20_000,
+        }
+    }
+}
+
+impl PlannerConfig {
+    /// Checks that lengths and gains are positive and the band is `0 ≤ x_lower < x_upper`.
+    pub fn validate(&self) -> Result<(), ModelError> {
+        check_positive("planner.step", self.step)?;
+        check_positive("planner.goal_radius", self.goal_radius)?;
+        check_positive("planner.sample_radius", self.sample_radius)?;
+        check_positive("planner.neighbour_radius", self.neighbour_radius)?;
+        check_finite("planner.eta", self.eta)?;
+        check_finite("planner.k", self.k)?;
+        check_finite("planner.band[0]", self.band[0])?;
+        check_finite("planner.band[1]", self.band[1])?;
+        if self.eta < 0.0 || self.k < 0.0 {
+            return Err(ModelError::Invalid {
+                path: if self.eta < 0.0 { "planner.eta" } else { "planner.k" }.into(),
+                reason: "APF gains must be >= 0".into(),
+            });
+        }
+        if !(0.0 <= self.band[0] && self.band[0] < self.band[1]) {
+            return Err(ModelError::Invalid {
+                path: "planner.band".into(),
+                reason: format!(
+                    "need 0 <= x_lower < x_upper, got [{}, {}]",
+                    self.band[0], self.band[1]
+                ),
+            });
+        }
+        if self.max_iterations == 0 {
+            return Err(ModelError::Invalid {
+                path: "planner.max_iterations".into(),
+                reason: "must be >= 1".into(),
+            });
+        }
+        Ok(())
+    }
+}
+
+/// How a tension distribution is chosen among the feasible ones (SPEC §2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TensionPolicy {
+    /// The centroid of the tension polygon (redundancy 2).
+    Centroid,
+    /// The feasible distribution of least 2-norm. The default.
+    #[default]
+    MinNorm,
+    /// The feasible distribution of least sum (an LP).
+    MinSum,
+    /// The midpoint of the feasible interval (redundancy 1).
+    IntervalMidpoint,
+}
+
+/// The reconfiguration's settings (SPEC §5). Every field has a default.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ReconfigConfig {
+    /// Least cable–obstacle distance `D_min`, m ([P1] gives none; default 0.02 m).
+    pub d_min: f64,
+    /// PSO swarm size.
+    pub particles: usize,
+    /// PSO iterations.
+    pub iterations: usize,
+    /// RNG seed.
+    pub seed: u64,
+    /// How tensions are chosen when the objective is evaluated.
+    pub tension_policy: TensionPolicy,
+    /// Which norm of `K` the objective `Σt / ‖K‖` divides by.
+    pub stiffness_measure: StiffnessMeasure,
+    /// Longest segment of the discretised path, m.
+    pub segment_length: f64,
+}
+
+impl Default for ReconfigConfig {
+    fn default() -> Self {
+        Self {
+            d_min: 0.02,
+            particles: 40,
+            iterations: 100,
+            seed: 1,
+            tension_policy: TensionPolicy::MinNorm,
+            stiffness_measure: StiffnessMeasure::Frobenius,
+            segment_length: 0.05,
+        }
+    }
+}
+
+impl ReconfigConfig {
+    /// Checks `d_min ≥ 0`, at least one particle and iteration, a positive segment length.
+    pub fn validate(&self) -> Result<(), ModelError> {
+        check_finite("reconfig.d_min", self.d_min)?;
+        if self.d_min < 0.0 {
+            return Err(ModelError::Invalid {
+                path: "reconfig.d_min".into(),
+                reason: format!("must be >= 0, got {}", self.d_min),
+            });
+        }
+        for (path, v) in [
+            ("reconfig.particles", self.particles),
+            ("reconfig.iterations", self.iterations),
+        ] {
+            if v == 0 {
+                return Err(ModelError::Invalid {
+                    path: path.into(),
+                    reason: "must be >= 1".into(),
+                });
+            }
+        }
+        check_positive("reconfig.segment_length", self.segment_length)
+    }
+}
+
+/// A whole scene file.
+///
+/// # Example
+/// ```
+/// use cdpr_model::Scene;
+/// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+/// assert_eq!(scene.robot.cable_count(), 4);
+/// assert_eq!(scene.obstacles.len(), 1);
+///
+/// // A typo is reported with its path.
+/// let err = Scene::from_json_str(r#"{"robot": {"nmae": "x"}}"#).unwrap_err();
+/// assert!(err.to_string().starts_with("robot.nmae: unknown field `nmae`"), "{err}");
+/// ```
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scene {
+    /// Where the data comes from and every departure from the source.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub notes: Vec<String>,
+    /// The robot.
+    pub robot: Robot,
+    /// The load on the platform besides gravity. Default none.
+    #[serde(default)]
+    pub load: Load,
+    /// The obstacles.
+    #[serde(default)]
+    pub obstacles: Vec<Obstacle>,
+    /// The box the platform's reference point must stay in, m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub workspace: Option<Aabb>,
+    /// A point-to-point task.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub task: Option<Task>,
+    /// Named poses for analysis.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub poses: Vec<NamedPose>,
+    /// The planner's settings.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub planner: Option<PlannerConfig>,
+    /// The reconfiguration's settings.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reconfig: Option<ReconfigConfig>,
+}
+
+impl Scene {
+    /// Parses and validates a scene from JSON text.
+    ///
+    /// # Errors
+    /// [`SceneError::Parse`] with the JSON path for malformed JSON, unknown or missing
+    /// fields and wrong types; [`SceneError::Invalid`] for values that fail
+    /// [`Scene::validate`].
+    pub fn from_json_str(text: &str) -> Result<Scene, SceneError> {
+        let de = &mut serde_json::Deserializer::from_str(text);
+        let scene: Scene = serde_path_to_error::deserialize(de).map_err(|e| {
+            let mut path = e.path().to_string();
+            let message = e.inner().to_string();
+            // serde reports a missing field at its parent; name the field itself.
+            if let Some(field) = message
+                .strip_prefix("missing field `")
+                .and_then(|rest| rest.split('`').next())
+            {
+                path = if path == "." {
+                    field.to_owned()
+                } else {
+                    format!("{path}.{field}")
+                };
+            }
+            SceneError::Parse { path, message }
+        })?;
+        scene.validate()?;
+        Ok(scene)
+    }
+
+    /// Reads, parses and validates a scene file.
+    ///
+    /// # Errors
+    /// [`SceneError::Io`] when the file cannot be read, otherwise as
+    /// [`Scene::from_json_str`].
+    pub fn from_file(file: &Path) -> Result<Scene, SceneError> {
+        let text = std::fs::read_to_string(file).map_err(|source| SceneError::Io {
+            file: file.to_owned(),
+            source,
+        })?;
+        Self::from_json_str(&text)
+    }
+
+    /// The scene as pretty-printed JSON (parses back to an equal scene).
+    pub fn to_json_string(&self) -> String {
+        serde_json::to_string_pretty(self).expect("a scene always serialises")
+    }
+
+    /// Checks every value: the robot ([`Robot::validate`]), the obstacles, the workspace,
+    /// the task and named poses (finite, no zero-length cable there), the planner's and
+    /// the reconfiguration's settings.
+    ///
+    /// # Errors
+    /// The first problem found, naming its field or pose.
+    pub fn validate(&self) -> Result<(), ModelError> {
+        self.robot.validate()?;
+        for (i, o) in self.obstacles.iter().enumerate() {
+            o.validate(&format!("obstacles[{i}]"))?;
+        }
+        if let Some(ws) = &self.workspace {
+            ws.validate("workspace")?;
+        }
+        check_finite_vec("load.force", &self.load.force)?;
+        check_finite_vec("load.moment", &self.load.moment)?;
+        if let Some(task) = &self.task {
+            check_finite_vec("task.start", &task.start)?;
+            check_finite_vec("task.goal", &task.goal)?;
+            check_finite_vec("task.euler_deg", &task.euler_deg)?;
+            self.robot.kinematics(&task.start_pose())?;
+            self.robot.kinematics(&task.goal_pose())?;
+        }
+        for (i, p) in self.poses.iter().enumerate() {
+            check_finite_vec(&format!("poses[{i}].position"), &p.position)?;
+            check_finite_vec(&format!("poses[{i}].euler_deg"), &p.euler_deg)?;
+            self.robot.kinematics(&p.pose())?;
+        }
+        if let Some(planner) = &self.planner {
+            planner.validate()?;
+        }
+        if let Some(reconfig) = &self.reconfig {
+            reconfig.validate()?;
+        }
+        Ok(())
+    }
+
+    /// The planner's settings, or the defaults when the file has none.
+    pub fn planner_config(&self) -> PlannerConfig {
+        self.planner.clone().unwrap_or_default()
+    }
+
+    /// The reconfiguration's settings, or the defaults when the file has none.
+    pub fn reconfig_config(&self) -> ReconfigConfig {
+        self.reconfig.clone().unwrap_or_default()
+    }
+
+    /// The pose to analyse when the user names none: the first named pose, else the
+    /// task's start.
+    pub fn default_pose(&self) -> Option<Pose> {
+        self.poses
+            .first()
+            .map(NamedPose::pose)
+            .or_else(|| self.task.as_ref().map(Task::start_pose))
+    }
+}

@@ -1,0 +1,275 @@
+//! Stiffness `K = −∂W/∂S = K₁ + K₂` of the platform ([P1] eqs. 4–7, [P2] eqs. 5–25), its
+//! conversion to Euler-angle coordinates, scalar measures, and the pose change under a
+//! load change.
+//!
+//! `W = J·t` is the wrench the cables apply and `S = (δp, δθ)` a small displacement twist
+//! (`δθ` a rotation vector in the world frame, so that `R ← exp([δθ]×)·R`). With
+//! `P_i = I − u_i u_iᵀ`, `f_i = t_i u_i` and `[v]×` the cross-product matrix:
+//!
+//! ```text
+//!              ⎡ (t_i/l_i)·P_i           −(t_i/l_i)·P_i·[r_i]×                     ⎤
+//! K₁ = Σ_i     ⎢                                                                   ⎥
+//!              ⎣ (t_i/l_i)·[r_i]×·P_i    −[f_i]×·[r_i]× − (t_i/l_i)·[r_i]×·P_i·[r_i]× ⎦
+//!
+//! K₂ = J·diag(k_i)·Jᵀ,   k_i = E_i·A_i / l_i
+//! ```
+//!
+//! `K₁` (the pose or "controllable" stiffness) changes with the tensions at a fixed pose;
+//! `K₂` (the cable or "inherent" stiffness) is symmetric positive semi-definite. The
+//! 3-DOF patterns keep the rows and columns of their components
+//! ([`MotionPattern::spatial_components`]).
+
+use crate::error::ModelError;
+use crate::kinematics::Kinematics;
+use crate::motion::MotionPattern;
+use crate::pose::{Pose, skew};
+use crate::robot::Robot;
+use nalgebra::{DMatrix, DVector, Matrix3, Matrix6};
+use serde::{Deserialize, Serialize};
+
+/// Which length the cable spring constant `k_i = E·A / ℓ` uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CableLength {
+    /// `ℓ = l_i`, the current (stretched) length ([P1] eq. 7). The default.
+    #[default]
+    Current,
+    /// `ℓ = l₀_i = l_i·EA / (EA + t_i)`, the unstretched length of a linear-elastic cable
+    /// carrying `t_i` ([P2] eq. 25), so `k_i = (EA + t_i) / l_i`.
+    Unstretched,
+}
+
+/// A scalar measure of a stiffness matrix, for optimisation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StiffnessMeasure {
+    /// Frobenius norm `‖K‖_F = (Σ K_ij²)^½` ([P1] eq. 17). The default.
+    #[default]
+    Frobenius,
+    /// Spectral norm: the largest singular value of `K`.
+    Spectral,
+    /// The smallest eigenvalue of the symmetric part `(K + Kᵀ)/2`: the stiffness in the
+    /// weakest direction.
+    MinEigenvalue,
+}
+
+/// The stiffness of the platform at one pose, split as `K = K₁ + K₂`, in twist
+/// coordinates (`n × n`, N/m, N/rad, N·m/m and N·m/rad blocks).
+///
+/// # Example
+/// ```
+/// use cdpr_model::{Pose, Scene};
+/// use nalgebra::DVector;
+/// let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
+/// let pose = Pose::from_array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0]);
+/// let k = scene.robot.stiffness(&pose, &DVector::from_element(8, 100.0)).unwrap();
+/// // The cable stiffness is symmetric.
+/// assert!((&k.k2 - k.k2.transpose()).norm() < 1e-9 * k.k2.norm());
+/// assert_eq!(k.total().nrows(), 6);
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct Stiffness {
+    /// The motion pattern the matrices are expressed in.
+    pub motion: MotionPattern,
+    /// The pose they were computed at.
+    pub pose: Pose,
+    /// `K₁ = −(∂J/∂S)·t`, the pose stiffness at fixed tensions.
+    pub k1: DMatrix<f64>,
+    /// `K₂ = J·diag(k)·Jᵀ`, the cable stiffness.
+    pub k2: DMatrix<f64>,
+}
+
+/// `K₁` and `K₂` of a spatial robot (6 × 6, twist coordinates) from its cable geometry,
+/// tensions `t` (N) and spring constants `k` (N/m). This is the allocation-free kernel the
+/// other functions use; it does not check lengths.
+///
+/// # Example
+/// ```
+/// use cdpr_model::{stiffness::spatial_stiffness, Pose, Scene};
+/// let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
+/// let kin = scene.robot.kinematics(&Pose::from_array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0])).unwrap();
+/// let t = [100.0; 8];
+/// let k = [1.0e5; 8];
+/// let (k1, k2) = spatial_stiffness(&kin, &t, &k);
+/// // K₁'s force block is Σ (t_i/l_i)·P_i, whose trace is Σ 2·t_i/l_i.
+/// let trace: f64 = (0..8).map(|i| 2.0 * 100.0 / kin.lengths[i]).sum();
+/// assert!((k1.fixed_view::<3, 3>(0, 0).trace() - trace).abs() < 1e-9);
+/// assert!(k2[(0, 0)] > 0.0);
+/// ```
+pub fn spatial_stiffness(kin: &Kinematics, t: &[f64], k: &[f64]) -> (Matrix6<f64>, Matrix6<f64>) {
+    let mut k1 = Matrix6::zeros();
+    let mut k2 = Matrix6::zeros();
+    for i in 0..kin.cable_count() {
+        let u = kin.unit_vector(i);
+        let r = kin.arm(i);
+        let ratio = t[i] / kin.lengths[i];
+        let p = Matrix3::identity() - u * u.transpose();
+        let rx = skew(&r);
+        let fx = skew(&(u * t[i]));
+        let tp = p * ratio; // (t/l)·P
+        let tp_rx = tp * rx; // (t/l)·P·[r]×
+        let rx_tp = rx * tp; // (t/l)·[r]×·P
+        let mut add = |row: usize, col: usize, block: &Matrix3<f64>| {
+            let mut view = k1.fixed_view_mut::<3, 3>(row, col);
+            view += block;
+        };
+        add(0, 0, &tp);
+        add(0, 3, &(-tp_rx));
+        add(3, 0, &rx_tp);
+        add(3, 3, &(-(fx * rx) - rx * tp_rx));
+        // K₂ += k_i·j_i·j_iᵀ with j_i = [u; r × u].
+        let ru = r.cross(&u);
+        let ji = nalgebra::Vector6::new(u.x, u.y, u.z, ru.x, ru.y, ru.z);
+        k2.ger(k[i], &ji, &ji, 1.0);
+    }
+    (k1, k2)
+}
+
+impl Robot {
+    /// The cable spring constants `k_i` (N/m) at `kin` for tensions `t`.
+    fn spring_constants(&self, kin: &Kinematics, t: &[f64], length: CableLength) -> Vec<f64> {
+        self.cables
+            .iter()
+            .enumerate()
+            .map(|(i, c)| match length {
+                CableLength::Current => c.ea / kin.lengths[i],
+                CableLength::Unstretched => (c.ea + t[i]) / kin.lengths[i],
+            })
+            .collect()
+    }
+
+    /// The stiffness at `pose` under tensions `t` (N, one per cable), with
+    /// `k_i = EA_i / l_i` ([`CableLength::Current`]).
+    ///
+    /// # Errors
+    /// As [`Robot::kinematics`]; [`ModelError::Length`] or [`ModelError::NonFinite`] for
+    /// bad tensions.
+    pub fn stiffness(&self, pose: &Pose, t: &DVector<f64>) -> Result<Stiffness, ModelError> {
+        self.stiffness_with(pose, t, CableLength::Current)
+    }
+
+    /// The stiffness at `pose` under tensions `t`, with the spring constants of `length`.
+    ///
+    /// # Errors
+    /// As [`Robot::stiffness`].
+    pub fn stiffness_with(
+        &self,
+        pose: &Pose,
+        t: &DVector<f64>,
+        length: CableLength,
+    ) -> Result<Stiffness, ModelError> {
+        if t.len() != self.cables.len() {
+            return Err(ModelError::Length {
+                path: "tensions".into(),
+                expected: self.cables.len(),
+                found: t.len(),
+            });
+        }
+        for (i, v) in t.iter().enumerate() {
+            crate::robot::check_finite(&format!("tensions[{i}]"), *v)?;
+        }
+        let kin = self.kinematics(pose)?;
+        let k = self.spring_constants(&kin, t.as_slice(), length);
+        let (k1, k2) = spatial_stiffness(&kin, t.as_slice(), &k);
+        let rows = self.motion.spatial_components();
+        let select = |m: &Matrix6<f64>| {
+            DMatrix::from_fn(rows.len(), rows.len(), |a, b| m[(rows[a], rows[b])])
+        };
+        Ok(Stiffness {
+            motion: self.motion,
+            pose: *pose,
+            k1: select(&k1),
+            k2: select(&k2),
+        })
+    }
+}
+
+impl Stiffness {
+    /// `K = K₁ + K₂`.
+    pub fn total(&self) -> DMatrix<f64> {
+        &self.k1 + &self.k2
+    }
+
+    /// The same stiffness in Euler-angle coordinates `(δp, δφ)`: `K_φ = K_S·diag(I, E(φ))`
+    /// with `ω = E(φ)·φ̇` ([`Pose::euler_rate_matrix`]). For the 3-DOF patterns the twist
+    /// and Euler coordinates coincide (planar: `ω_z = γ̇` when `α̇ = β̇ = 0`) and the matrices
+    /// are returned unchanged.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_model::{Pose, Scene};
+    /// use nalgebra::DVector;
+    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
+    /// let pose = Pose::from_array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0]);
+    /// let k = scene.robot.stiffness(&pose, &DVector::from_element(8, 100.0)).unwrap();
+    /// // At zero angles E = I: both coordinates agree.
+    /// assert_eq!(k.to_euler().k1, k.k1);
+    /// ```
+    pub fn to_euler(&self) -> Stiffness {
+        if self.motion != MotionPattern::Spatial6 {
+            return self.clone();
+        }
+        let mut d = DMatrix::identity(6, 6);
+        d.fixed_view_mut::<3, 3>(3, 3)
+            .copy_from(&self.pose.euler_rate_matrix());
+        Stiffness {
+            k1: &self.k1 * &d,
+            k2: &self.k2 * &d,
+            ..self.clone()
+        }
+    }
+
+    /// The scalar `measure` of `K = K₁ + K₂`.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_model::{Pose, Scene, StiffnessMeasure};
+    /// use nalgebra::DVector;
+    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
+    /// let pose = Pose::from_array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0]);
+    /// let k = scene.robot.stiffness(&pose, &DVector::from_element(8, 100.0)).unwrap();
+    /// let fro = k.measure(StiffnessMeasure::Frobenius);
+    /// let spec = k.measure(StiffnessMeasure::Spectral);
+    /// assert!(spec <= fro && fro <= spec * 6f64.sqrt());
+    /// ```
+    pub fn measure(&self, measure: StiffnessMeasure) -> f64 {
+        let k = self.total();
+        match measure {
+            StiffnessMeasure::Frobenius => k.norm(),
+            StiffnessMeasure::Spectral => k.singular_values().max(),
+            StiffnessMeasure::MinEigenvalue => {
+                let sym = (&k + k.transpose()) * 0.5;
+                sym.symmetric_eigenvalues().min()
+            }
+        }
+    }
+
+    /// The small pose change `δS = K⁻¹·δw` (twist coordinates: m and rad) caused by a
+    /// change `δw` of the external wrench ([P2] §V-A).
+    ///
+    /// # Errors
+    /// [`ModelError::Length`] when `δw` does not have `n` entries;
+    /// [`ModelError::SingularStiffness`] when `K` cannot be inverted.
+    pub fn pose_change(&self, delta_w: &DVector<f64>) -> Result<DVector<f64>, ModelError> {
+        let n = self.k1.nrows();
+        if delta_w.len() != n {
+            return Err(ModelError::Length {
+                path: "load change".into(),
+                expected: n,
+                found: delta_w.len(),
+            });
+        }
+        let k = self.total();
+        let singular = || ModelError::SingularStiffness { pose: self.pose };
+        let sv = k.singular_values();
+        if sv.min().is_nan() || sv.min() <= 1e-12 * sv.max() {
+            return Err(singular());
+        }
+        let x = k.lu().solve(delta_w).ok_or_else(singular)?;
+        if x.iter().all(|v| v.is_finite()) {
+            Ok(x)
+        } else {
+            Err(singular())
+        }
+    }
+}
