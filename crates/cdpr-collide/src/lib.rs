@@ -1,0 +1,4 @@
+//! # cdpr-collide
+//!
+//! Signed distances for cable-driven parallel robots (work in progress).
+#![warn(missing_docs)]
