@@ -1,0 +1,2 @@
+//! Tension distribution of cable-driven parallel robots (SPEC §2).
+#![warn(missing_docs)]
