@@ -1,1 +1,73 @@
-fn main() {}
+//! `cdpr`: the command-line face of the cdpr library.
+//!
+//! Every subcommand reads a scene file, prints a human summary, and with `--json` one JSON
+//! object on stdout instead. Exit status: 0 on success, 1 when the task has no solution
+//! (the reason on stderr and in the JSON `status`), 2 for bad input (the file, the JSON
+//! path or argument, and what is wrong).
+
+mod commands;
+
+use clap::{Parser, Subcommand};
+use commands::{Failure, Output};
+use std::process::ExitCode;
+
+/// Cable-driven parallel robots: model, tensions, collisions, planning, reconfiguration.
+#[derive(Debug, Parser)]
+#[command(name = "cdpr", version, about, long_about = None)]
+struct Cli {
+    /// Print one JSON object on stdout instead of a human summary.
+    #[arg(long, global = true)]
+    json: bool,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Validate a scene file and summarise the robot.
+    Check(commands::check::Args),
+    /// The wrench matrix J, cable lengths and unit vectors at a pose.
+    Wrench(commands::wrench::Args),
+    /// The stiffness K = K1 + K2 at a pose under given tensions.
+    Stiffness(commands::stiffness::Args),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Check(args) => commands::check::run(&args),
+        Command::Wrench(args) => commands::wrench::run(&args),
+        Command::Stiffness(args) => commands::stiffness::run(&args),
+    };
+    finish(result, cli.json)
+}
+
+/// Prints the outcome and maps it to the exit status 0, 1 or 2.
+fn finish(result: Result<Output, Failure>, json: bool) -> ExitCode {
+    match result {
+        Ok(output) => {
+            if json {
+                println!("{}", output.json);
+            } else {
+                print!("{}", output.human);
+            }
+            ExitCode::SUCCESS
+        }
+        Err(Failure::NoSolution { reason, json: body }) => {
+            eprintln!("no solution: {reason}");
+            if json {
+                println!("{body}");
+            }
+            ExitCode::from(1)
+        }
+        Err(Failure::BadInput(error)) => {
+            eprintln!("error: {error:#}");
+            if json {
+                let body =
+                    serde_json::json!({ "status": "bad_input", "error": format!("{error:#}") });
+                println!("{body}");
+            }
+            ExitCode::from(2)
+        }
+    }
+}

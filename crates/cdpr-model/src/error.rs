@@ -44,7 +44,9 @@ pub enum ModelError {
         t_max: f64,
     },
     /// Fewer cables than the motion pattern has degrees of freedom.
-    #[error("robot.cables: {cables} cables cannot control {dof} degrees of freedom (need at least {dof})")]
+    #[error(
+        "robot.cables: {cables} cables cannot control {dof} degrees of freedom (need at least {dof})"
+    )]
     TooFewCables {
         /// Number of cables given.
         cables: usize,

@@ -56,9 +56,7 @@ impl SceneError {
                 | ModelError::Length { path, .. }
                 | ModelError::Invalid { path, .. } => Some(path.clone()),
                 ModelError::TooFewCables { .. } => Some("robot.cables".into()),
-                ModelError::ZeroLengthCable { cable, .. } => {
-                    Some(format!("robot.cables[{cable}]"))
-                }
+                ModelError::ZeroLengthCable { cable, .. } => Some(format!("robot.cables[{cable}]")),
                 _ => None,
             },
         }
@@ -312,7 +310,12 @@ impl PlannerConfig {
         check_finite("planner.band[1]", self.band[1])?;
         if self.eta < 0.0 || self.k < 0.0 {
             return Err(ModelError::Invalid {
-                path: if self.eta < 0.0 { "planner.eta" } else { "planner.k" }.into(),
+                path: if self.eta < 0.0 {
+                    "planner.eta"
+                } else {
+                    "planner.k"
+                }
+                .into(),
                 reason: "APF gains must be >= 0".into(),
             });
         }

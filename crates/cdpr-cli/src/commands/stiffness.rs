@@ -1,0 +1,90 @@
+//! `cdpr stiffness SCENE --pose P --tensions t1,…,tm`: K₁, K₂ and K in twist coordinates.
+
+use super::{
+    Failure, Output, PoseArg, SceneArg, format_matrix, load_scene, parse_numbers, pose_json, rows,
+};
+use anyhow::{Context, bail};
+use cdpr_model::{CableLength, StiffnessMeasure};
+use nalgebra::DVector;
+use serde_json::json;
+
+/// Arguments of `cdpr stiffness`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    scene: SceneArg,
+    #[command(flatten)]
+    pose: PoseArg,
+    /// Cable tensions in newtons, one per cable: `t1,…,tm`.
+    #[arg(long, allow_hyphen_values = true, value_name = "T1,...,TM")]
+    tensions: String,
+    /// Length used in the cable spring constant k = EA / l.
+    #[arg(long, value_enum, default_value = "current")]
+    cable_length: CableLengthArg,
+}
+
+#[derive(Debug, Clone, Copy, clap::ValueEnum)]
+enum CableLengthArg {
+    /// The current length l.
+    Current,
+    /// The unstretched length l0 = l·EA/(EA + t).
+    Unstretched,
+}
+
+/// Runs `cdpr stiffness`.
+pub fn run(args: &Args) -> Result<Output, Failure> {
+    let scene = load_scene(&args.scene.scene)?;
+    let pose = args.pose.resolve(&scene)?;
+    let robot = &scene.robot;
+    let t = parse_tensions(&args.tensions, robot.cable_count())?;
+    let length = match args.cable_length {
+        CableLengthArg::Current => CableLength::Current,
+        CableLengthArg::Unstretched => CableLength::Unstretched,
+    };
+    let k = robot.stiffness_with(&pose, &t, length).context("--pose")?;
+    let total = k.total();
+    let euler = k.to_euler();
+    let measures = json!({
+        "frobenius": k.measure(StiffnessMeasure::Frobenius),
+        "spectral": k.measure(StiffnessMeasure::Spectral),
+        "min_eigenvalue": k.measure(StiffnessMeasure::MinEigenvalue),
+    });
+    let json = json!({
+        "status": "ok",
+        "pose": pose_json(&pose),
+        "coordinates": "twist (dp, dtheta); k_euler uses Euler-angle rates",
+        "k1": rows(&k.k1),
+        "k2": rows(&k.k2),
+        "k": rows(&total),
+        "k_euler": rows(&euler.total()),
+        "measures": measures,
+    });
+    let human = format!(
+        "stiffness at pose {pose} (twist coordinates):\nK1 (pose stiffness):\n{}K2 (cable stiffness):\n{}K = K1 + K2:\n{}‖K‖_F = {:.6e}, spectral = {:.6e}, min eig (sym) = {:.6e}\n",
+        format_matrix(&k.k1),
+        format_matrix(&k.k2),
+        format_matrix(&total),
+        k.measure(StiffnessMeasure::Frobenius),
+        k.measure(StiffnessMeasure::Spectral),
+        k.measure(StiffnessMeasure::MinEigenvalue),
+    );
+    Ok(Output { json, human })
+}
+
+/// Parses `--tensions`: `m` finite, non-negative numbers (N).
+pub fn parse_tensions(text: &str, m: usize) -> anyhow::Result<DVector<f64>> {
+    let t = parse_numbers(text, "tensions")?;
+    if t.len() != m {
+        bail!(
+            "--tensions: expected {m} values (one per cable), got {}",
+            t.len()
+        );
+    }
+    if let Some(i) = t.iter().position(|v| *v < 0.0) {
+        bail!(
+            "--tensions: entry {} is negative; cables can only pull",
+            i + 1
+        );
+    }
+    Ok(DVector::from_vec(t))
+}
