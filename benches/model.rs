@@ -18,7 +18,11 @@ fn model(c: &mut Criterion) {
         b.iter(|| robot.wrench_matrix(black_box(&pose)).unwrap())
     });
     group.bench_function("stiffness", |b| {
-        b.iter(|| robot.stiffness(black_box(&pose), black_box(&tensions)).unwrap())
+        b.iter(|| {
+            robot
+                .stiffness(black_box(&pose), black_box(&tensions))
+                .unwrap()
+        })
     });
     group.finish();
 }

@@ -31,6 +31,11 @@
 //! ```
 #![warn(missing_docs)]
 
+/// The README's Rust example, compiled and run as a doctest so it cannot go stale.
+#[cfg(doctest)]
+#[doc = include_str!("../../../README.md")]
+pub struct ReadmeDoctest;
+
 pub mod error;
 pub mod kinematics;
 pub mod motion;

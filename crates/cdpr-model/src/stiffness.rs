@@ -102,24 +102,32 @@ pub fn spatial_stiffness(kin: &Kinematics, t: &[f64], k: &[f64]) -> (Matrix6<f64
     for i in 0..kin.cable_count() {
         let u = kin.unit_vector(i);
         let r = kin.arm(i);
+        let c = r.cross(&u);
         let ratio = t[i] / kin.lengths[i];
-        let p = Matrix3::identity() - u * u.transpose();
+        // The closed form above, through identities that replace 3 × 3 products by outer
+        // products (with uᵀ[r]× = −cᵀ, c = r × u):
+        //   P·[r]×       = [r]× + u·cᵀ
+        //   [r]×·P       = [r]× − c·uᵀ
+        //   [r]×·P·[r]×  = r·rᵀ − (r·r)·I + c·cᵀ
+        //   [f]×·[r]×    = r·fᵀ − (f·r)·I,  f = t·u
         let rx = skew(&r);
-        let fx = skew(&(u * t[i]));
-        let tp = p * ratio; // (t/l)·P
-        let tp_rx = tp * rx; // (t/l)·P·[r]×
-        let rx_tp = rx * tp; // (t/l)·[r]×·P
+        let top_left = (Matrix3::identity() - u * u.transpose()) * ratio;
+        let top_right = -(rx + u * c.transpose()) * ratio;
+        let bottom_left = (rx - c * u.transpose()) * ratio;
+        let f = u * t[i];
+        let bottom_right = -(r * f.transpose()) + Matrix3::identity() * f.dot(&r)
+            - (r * r.transpose() - Matrix3::identity() * r.norm_squared() + c * c.transpose())
+                * ratio;
         let mut add = |row: usize, col: usize, block: &Matrix3<f64>| {
             let mut view = k1.fixed_view_mut::<3, 3>(row, col);
             view += block;
         };
-        add(0, 0, &tp);
-        add(0, 3, &(-tp_rx));
-        add(3, 0, &rx_tp);
-        add(3, 3, &(-(fx * rx) - rx * tp_rx));
+        add(0, 0, &top_left);
+        add(0, 3, &top_right);
+        add(3, 0, &bottom_left);
+        add(3, 3, &bottom_right);
         // K₂ += k_i·j_i·j_iᵀ with j_i = [u; r × u].
-        let ru = r.cross(&u);
-        let ji = nalgebra::Vector6::new(u.x, u.y, u.z, ru.x, ru.y, ru.z);
+        let ji = nalgebra::Vector6::new(u.x, u.y, u.z, c.x, c.y, c.z);
         k2.ger(k[i], &ji, &ji, 1.0);
     }
     (k1, k2)
@@ -165,8 +173,11 @@ impl Robot {
                 found: t.len(),
             });
         }
-        for (i, v) in t.iter().enumerate() {
-            crate::robot::check_finite(&format!("tensions[{i}]"), *v)?;
+        if let Some(i) = t.iter().position(|v| !v.is_finite()) {
+            return Err(ModelError::NonFinite {
+                path: format!("tensions[{i}]"),
+                value: t[i],
+            });
         }
         let kin = self.kinematics(pose)?;
         let k = self.spring_constants(&kin, t.as_slice(), length);
