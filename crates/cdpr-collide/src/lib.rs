@@ -1,4 +1,60 @@
 //! # cdpr-collide
 //!
-//! Signed distances for cable-driven parallel robots (work in progress).
+//! Signed distances between a cable robot and its obstacles (SPEC §3), on parry3d-f64:
+//!
+//! - [`ObstacleShape`]: cylinder (axis end points and radius), oriented box, sphere,
+//!   capsule and convex hull, built from the scene file's [`cdpr_model::Obstacle`]s with
+//!   errors naming the field (`obstacles[2].cylinder.radius`);
+//! - [`ObstacleSet`]: the obstacles under a BVH broad phase;
+//! - [`Body`]: what distances are measured from — a point, a cable segment, a triangle,
+//!   the platform box at a pose, a hull of points;
+//! - [`Separation`]: the signed distance (negative when overlapping), the closest points
+//!   and the unit direction away from the obstacle;
+//! - [`PlatformShape`] and [`SweptBody`]: the platform at a pose and swept between two
+//!   poses (exact for a translation, conservative with a documented margin for a rotation,
+//!   see [`swept`]);
+//! - [`cable`]: cable segments, their swept triangles, cable–cable distances and
+//!   cable–platform interference;
+//! - [`Collider`]: all of it for a scene.
+//!
+//! The API speaks nalgebra (`Vector3<f64>`, `Matrix3<f64>`, [`cdpr_model::Pose`]) in
+//! metres and radians; parry's glam types stay inside this crate.
+//!
+//! # Example
+//! ```
+//! use cdpr_collide::Collider;
+//! use cdpr_model::{Pose, Scene};
+//! let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+//! let collider = Collider::from_scene(&scene).unwrap();
+//! let start = scene.task.as_ref().unwrap().start_pose();
+//! let goal = scene.task.as_ref().unwrap().goal_pose();
+//! // SPEC §6: the straight start → goal motion stays ≥ 0.27 m from the cylinder.
+//! let swept = collider.platform_motion(&start, &goal).unwrap().unwrap();
+//! assert!(swept.distance() > 0.27);
+//! let at_start = collider.platform(&start).unwrap().unwrap();
+//! assert!(at_start.distance() >= swept.distance());
+//! ```
 #![warn(missing_docs)]
+
+pub mod body;
+pub mod cable;
+pub mod collider;
+mod convert;
+pub mod distance;
+pub mod error;
+pub mod obstacle;
+pub mod obstacle_set;
+pub mod platform;
+pub mod swept;
+
+pub use body::Body;
+pub use collider::Collider;
+pub use distance::{SegmentDistance, Separation, segment_distance};
+pub use error::CollideError;
+pub use obstacle::ObstacleShape;
+pub use obstacle_set::{Nearest, ObstacleSet};
+pub use platform::PlatformShape;
+pub use swept::{
+    Subdivision, SweepOptions, SweptBody, interpolate, interpolate_rotation, rotation_angle,
+    subdivision,
+};

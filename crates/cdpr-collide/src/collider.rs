@@ -1,0 +1,141 @@
+//! The robot among its obstacles: the clearance queries the planner, the reconfiguration
+//! and `cdpr clearance` ask, built once from a scene.
+
+use crate::cable;
+use crate::error::CollideError;
+use crate::obstacle_set::{Nearest, ObstacleSet};
+use crate::platform::PlatformShape;
+use crate::swept::SweepOptions;
+use cdpr_model::{Pose, Robot, Scene};
+use nalgebra::Vector3;
+
+/// The platform's shape, the obstacle set and the sweep options.
+///
+/// # Example
+/// ```
+/// use cdpr_collide::Collider;
+/// use cdpr_model::{Pose, Scene};
+/// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+/// let collider = Collider::from_scene(&scene).unwrap();
+/// // The platform box 0.2 m below the cylinder's axis plane: its top face is 0.2 m from
+/// // the cylinder's bottom (z = 0.75), 1.0 − 0.05 − 0.75.
+/// let near = collider.platform(&Pose::from_array([1.0, 0.75, 1.0, 0.0, 0.0, 0.0])).unwrap().unwrap();
+/// assert!((near.distance() - 0.2).abs() < 1e-12);
+/// ```
+#[derive(Debug, Clone)]
+pub struct Collider {
+    /// The platform's shape.
+    pub platform: PlatformShape,
+    /// The obstacles.
+    pub obstacles: ObstacleSet,
+    /// How rotating motions are subdivided.
+    pub options: SweepOptions,
+}
+
+impl Collider {
+    /// From a scene: its platform box (or point) and its obstacles.
+    ///
+    /// # Errors
+    /// The first bad obstacle (`obstacles[i]…`) or platform box.
+    pub fn from_scene(scene: &Scene) -> Result<Self, CollideError> {
+        Ok(Self {
+            platform: PlatformShape::from_robot(&scene.robot)?,
+            obstacles: ObstacleSet::from_specs(&scene.obstacles)?,
+            options: SweepOptions::default(),
+        })
+    }
+
+    /// The obstacle nearest to the platform at `pose` (`None` without obstacles).
+    ///
+    /// # Errors
+    /// [`CollideError::NonFinitePose`].
+    pub fn platform(&self, pose: &Pose) -> Result<Option<Nearest>, CollideError> {
+        Ok(self.obstacles.nearest(&self.platform.at(pose)?))
+    }
+
+    /// The obstacle nearest to the platform's swept body from `from` to `to`: a lower bound
+    /// on the distance along the whole motion, exact for a translation.
+    ///
+    /// # Errors
+    /// [`CollideError::NonFinitePose`].
+    pub fn platform_motion(&self, from: &Pose, to: &Pose) -> Result<Option<Nearest>, CollideError> {
+        let swept = self.platform.swept(from, to, &self.options)?;
+        Ok(self.obstacles.nearest_swept(&swept))
+    }
+
+    /// For every cable, the obstacle nearest to its segment at `pose`.
+    ///
+    /// # Errors
+    /// [`CollideError::NonFinitePose`].
+    pub fn cables(&self, robot: &Robot, pose: &Pose) -> Result<Vec<Option<Nearest>>, CollideError> {
+        (0..robot.cables.len())
+            .map(|i| Ok(self.obstacles.nearest(&cable::segment(robot, i, pose)?)))
+            .collect()
+    }
+
+    /// For every cable, the obstacle nearest to the surface it sweeps while the platform
+    /// moves from `from` to `to` (a lower bound along the motion, exact for a translation).
+    ///
+    /// # Errors
+    /// [`CollideError::NonFinitePose`].
+    pub fn cables_motion(
+        &self,
+        robot: &Robot,
+        from: &Pose,
+        to: &Pose,
+    ) -> Result<Vec<Option<Nearest>>, CollideError> {
+        (0..robot.cables.len())
+            .map(|i| {
+                let swept = cable::swept_by_platform(robot, i, from, to, &self.options)?;
+                Ok(self.obstacles.nearest_swept(&swept))
+            })
+            .collect()
+    }
+
+    /// For every cable, the obstacle nearest to the triangle it sweeps while its anchor
+    /// moves to `new_anchors[i]` with the platform still at `pose`.
+    ///
+    /// # Errors
+    /// [`CollideError::AnchorCount`] when `new_anchors` has not one entry per cable.
+    pub fn anchors_motion(
+        &self,
+        robot: &Robot,
+        pose: &Pose,
+        new_anchors: &[Vector3<f64>],
+    ) -> Result<Vec<Option<Nearest>>, CollideError> {
+        if new_anchors.len() != robot.cables.len() {
+            return Err(CollideError::AnchorCount {
+                expected: robot.cables.len(),
+                found: new_anchors.len(),
+            });
+        }
+        new_anchors
+            .iter()
+            .enumerate()
+            .map(|(i, a)| {
+                Ok(self
+                    .obstacles
+                    .nearest(&cable::swept_by_anchor(robot, i, pose, a)?))
+            })
+            .collect()
+    }
+
+    /// For every cable, the length of it inside the platform at `pose`, m
+    /// ([`cable::platform_interference`]); all zero when no cable crosses the platform.
+    ///
+    /// # Errors
+    /// [`CollideError::NonFinitePose`].
+    pub fn cable_platform_interference(
+        &self,
+        robot: &Robot,
+        pose: &Pose,
+    ) -> Result<Vec<f64>, CollideError> {
+        let b = cable::attachments(robot, pose)?;
+        robot
+            .cables
+            .iter()
+            .zip(&b)
+            .map(|(c, b)| cable::platform_interference(&self.platform, pose, &c.anchor, b))
+            .collect()
+    }
+}

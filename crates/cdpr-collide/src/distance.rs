@@ -1,0 +1,401 @@
+//! Signed distances between a [`Body`] and an [`ObstacleShape`], with the closest points
+//! and the unit direction away from the obstacle (the gradient the APF needs), and the
+//! exact segment–segment distance (cable–cable).
+//!
+//! Separated shapes: GJK (parry3d's `contact_support_map_support_map`) gives the distance
+//! and the witness points. Overlapping shapes: EPA gives the penetration depth `p`, reported
+//! as the distance `−p`. For a cylinder, whose curved side makes GJK stop within a relative
+//! `4.7e-8` of the distance, the result is then made exact where the closest points lie on
+//! the side (distance to the axis segment minus the radius) or on a cap (height above the
+//! cap plane); at the rim GJK converges to machine precision by itself.
+
+use crate::body::{Body, SegmentCore};
+use crate::convert::{na, vec};
+use crate::obstacle::{Kind, ObstacleShape};
+use nalgebra::Vector3;
+use parry3d_f64::math::{Pose as Iso, Vector};
+use parry3d_f64::query::PointQuery;
+use parry3d_f64::query::details::contact_support_map_support_map;
+use parry3d_f64::shape::{Cylinder, SupportMap};
+
+/// The result of a distance query between a body and an obstacle (metres).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Separation {
+    /// Signed distance: the gap when separated, minus the penetration depth when they
+    /// overlap, m.
+    pub distance: f64,
+    /// The point of the body nearest to the obstacle (deepest when overlapping), world, m.
+    pub body_point: Vector3<f64>,
+    /// The point of the obstacle nearest to the body, world, m.
+    pub obstacle_point: Vector3<f64>,
+    /// Unit vector pointing away from the obstacle: translating the body by `ε·normal`
+    /// changes the distance by `+ε` to first order (`∇ρ` of [P1]'s potential field).
+    pub normal: Vector3<f64>,
+}
+
+impl ObstacleShape {
+    /// The signed distance from `body` to this obstacle, with closest points and the
+    /// direction away from the obstacle.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_collide::{Body, ObstacleShape};
+    /// use nalgebra::{Matrix3, Vector3};
+    /// let cyl = ObstacleShape::cylinder(Vector3::new(0.5, 0.75, 0.5), Vector3::new(1.5, 0.75, 0.5), 0.25).unwrap();
+    /// // The S1 platform box, 0.2 × 0.2 × 0.1 m, 0.1 m below the cylinder.
+    /// let platform = Body::cuboid(&Vector3::new(1.0, 0.75, 0.9), &Vector3::new(0.1, 0.1, 0.05), &Matrix3::identity()).unwrap();
+    /// let s = cyl.signed_distance(&platform);
+    /// assert!((s.distance - 0.1).abs() < 1e-12);
+    /// assert!((s.normal - Vector3::z()).norm() < 1e-9);
+    /// // Pushed 0.03 m into it: −0.03.
+    /// let inside = Body::cuboid(&Vector3::new(1.0, 0.75, 0.77), &Vector3::new(0.1, 0.1, 0.05), &Matrix3::identity()).unwrap();
+    /// assert!((cyl.signed_distance(&inside).distance + 0.03).abs() < 1e-6);
+    /// ```
+    pub fn signed_distance(&self, body: &Body) -> Separation {
+        let (sm_body, pose_body) = body.support_map();
+        let (sm_obs, radius) = self.support_map();
+        let exact_point = body.single_point().and_then(|p| self.point_projection(p));
+        let mut sep = match exact_point.or_else(|| gjk_epa(sm_body, &pose_body, sm_obs, &self.pose))
+        {
+            Some(s) => s,
+            None => support_estimate(sm_body, &pose_body, sm_obs, &self.pose),
+        };
+        if let (Kind::Cylinder(cyl), None) = (&self.kind, exact_point) {
+            if sep.distance > 0.0 {
+                if let Some(better) = polish_cylinder(cyl, &self.pose, sm_body, &pose_body, &sep) {
+                    sep = better;
+                }
+            }
+        }
+        if radius > 0.0 {
+            sep.distance -= radius;
+            sep.obstacle_point += sep.normal * radius;
+        }
+        let grown = body.radius();
+        if grown > 0.0 {
+            sep.distance -= grown;
+            sep.body_point -= sep.normal * grown;
+        }
+        sep
+    }
+}
+
+impl ObstacleShape {
+    /// A point against a cylinder or a box: parry's exact point projection, inside too.
+    fn point_projection(&self, p: Vector) -> Option<Separation> {
+        let local = self.pose.inverse_transform_point(p);
+        let proj = match &self.kind {
+            Kind::Cylinder(c) => c.project_local_point(local, false),
+            Kind::Cuboid(c) => c.project_local_point(local, false),
+            _ => return None,
+        };
+        let on_surface = self.pose * proj.point;
+        let (dir, len) = (p - on_surface).normalize_and_length();
+        if len < 1e-15 {
+            return None;
+        }
+        let (distance, normal) = if proj.is_inside {
+            (-len, -dir)
+        } else {
+            (len, dir)
+        };
+        Some(Separation {
+            distance,
+            body_point: na(p),
+            obstacle_point: na(on_surface),
+            normal: na(normal),
+        })
+    }
+}
+
+/// GJK, falling back to EPA when the shapes overlap; `None` when EPA fails (flat overlap).
+fn gjk_epa(g1: &dyn SupportMap, pos1: &Iso, g2: &dyn SupportMap, pos2: &Iso) -> Option<Separation> {
+    let pos12 = pos1.inv_mul(pos2);
+    let c = contact_support_map_support_map(&pos12, g1, g2, f64::MAX)?;
+    let p1 = *pos1 * c.point1;
+    let p2 = *pos2 * c.point2;
+    let n1 = pos1.rotation * c.normal1;
+    let gap = p1 - p2;
+    let normal = if c.dist > 0.0 {
+        gap.try_normalize().unwrap_or(-n1)
+    } else {
+        -n1
+    };
+    let normal = normal.try_normalize()?;
+    if !c.dist.is_finite() {
+        return None;
+    }
+    Some(Separation {
+        distance: c.dist,
+        body_point: na(p1),
+        obstacle_point: na(p2),
+        normal: na(normal),
+    })
+}
+
+/// When EPA fails (the overlap is flat, e.g. a triangle through a sphere's centre): the
+/// smallest overlap of the support intervals along the axes and the centre-to-centre
+/// direction, `min_n h_obs(n) + h_body(−n)`, an upper bound on the penetration depth,
+/// reported negated.
+fn support_estimate(
+    g1: &dyn SupportMap,
+    pos1: &Iso,
+    g2: &dyn SupportMap,
+    pos2: &Iso,
+) -> Separation {
+    let c1 = g1.support_point(pos1, Vector::X) + g1.support_point(pos1, -Vector::X);
+    let c2 = g2.support_point(pos2, Vector::X) + g2.support_point(pos2, -Vector::X);
+    let mut dirs = vec![
+        Vector::X,
+        -Vector::X,
+        Vector::Y,
+        -Vector::Y,
+        Vector::Z,
+        -Vector::Z,
+    ];
+    if let Some(d) = (c1 - c2).try_normalize() {
+        dirs.push(d);
+    }
+    let mut best: Option<(f64, Vector)> = None;
+    for n in dirs {
+        let depth = g2.support_point(pos2, n).dot(n) - g1.support_point(pos1, -n).dot(n);
+        if best.is_none_or(|(d, _)| depth < d) {
+            best = Some((depth, n));
+        }
+    }
+    let (depth, n) = best.unwrap_or((0.0, Vector::Z));
+    Separation {
+        distance: -depth,
+        body_point: na(g1.support_point(pos1, -n)),
+        obstacle_point: na(g2.support_point(pos2, n)),
+        normal: na(n),
+    }
+}
+
+/// Exact distance to a cylinder where the closest points lie on its side or a cap.
+fn polish_cylinder(
+    cyl: &Cylinder,
+    pose: &Iso,
+    g1: &dyn SupportMap,
+    pos1: &Iso,
+    gjk: &Separation,
+) -> Option<Separation> {
+    let h = cyl.half_height;
+    let r = cyl.radius;
+    let tol = 1e-12 * (1.0 + gjk.distance);
+    // Side: the cylinder lies in the capsule of its axis, so dist(body, axis) − r is a lower
+    // bound; it is attained when the offset from the nearest axis point is normal to the
+    // axis (then the point at radius r along it belongs to the cylinder).
+    let axis = SegmentCore {
+        a: Vector::new(0.0, -h, 0.0),
+        b: Vector::new(0.0, h, 0.0),
+    };
+    if let Some(s) = gjk_epa(g1, pos1, &axis, pose) {
+        // The offset from the axis point must be normal to the axis (an interior axis
+        // point, or an end point with a radial offset: then the rim point is the answer).
+        let axial = (pose.rotation * Vector::Y).dot(vec(&s.normal));
+        let d = s.distance - r;
+        if s.distance > r && axial.abs() <= 1e-12 && d <= gjk.distance + tol {
+            return Some(Separation {
+                distance: d,
+                body_point: s.body_point,
+                obstacle_point: s.obstacle_point + s.normal * r,
+                normal: s.normal,
+            });
+        }
+    }
+    // Caps: the height above the cap plane is a lower bound, attained by a lowest body point
+    // whose projection falls on the cap.
+    for sign in [1.0, -1.0] {
+        let up = pose.rotation * Vector::new(0.0, sign, 0.0);
+        let low = g1.support_point(pos1, -up);
+        let d = (low - pose.translation).dot(up) - h;
+        if d <= 0.0 || d > gjk.distance + tol {
+            continue;
+        }
+        for candidate in [vec(&gjk.body_point), low] {
+            let local = pose.inverse_transform_point(candidate);
+            let radial = (local.x * local.x + local.z * local.z).sqrt();
+            if radial <= r && (local.y * sign - h - d).abs() <= tol {
+                let on_cap = Vector::new(local.x, sign * h, local.z);
+                return Some(Separation {
+                    distance: d,
+                    body_point: na(candidate),
+                    obstacle_point: na(*pose * on_cap),
+                    normal: na(up),
+                });
+            }
+        }
+    }
+    polish_rim(cyl, pose, g1, pos1, gjk)
+}
+
+/// Rim: minimise `f(φ) = dist(body, c(φ))` over the rim circle `c(φ) = (r cos φ, ±h, r sin φ)`
+/// by the secant method on `f'(φ) = u·c'(φ)` (`u` the unit offset from the body), started
+/// at GJK's witness. Every `f(φ)` is the length of a body–cylinder pair, so the result
+/// never undercuts the true distance; it is kept only if it improves on GJK's.
+fn polish_rim(
+    cyl: &Cylinder,
+    pose: &Iso,
+    g1: &dyn SupportMap,
+    pos1: &Iso,
+    gjk: &Separation,
+) -> Option<Separation> {
+    let (h, r) = (cyl.half_height, cyl.radius);
+    let w = pose.inverse_transform_point(vec(&gjk.obstacle_point));
+    let radial = (w.x * w.x + w.z * w.z).sqrt();
+    // GJK's witness is a convex combination of rim points: slightly inside the rim.
+    if radial < r * (1.0 - 1e-3) || w.y.abs() < h - 1e-3 * r {
+        return None;
+    }
+    let y = h.copysign(w.y);
+    let rim = |phi: f64| Vector::new(r * phi.cos(), y, r * phi.sin());
+    // (f, f', separation) at φ.
+    let eval = |phi: f64| -> Option<(f64, f64, Separation)> {
+        let c = *pose * rim(phi);
+        let point = SegmentCore { a: c, b: c };
+        let s = gjk_epa(g1, pos1, &point, &Iso::IDENTITY)?;
+        if s.distance <= 0.0 {
+            return None;
+        }
+        let tangent = pose.rotation * Vector::new(-r * phi.sin(), 0.0, r * phi.cos());
+        // `s.normal` points from the rim point towards the body; u = −normal.
+        Some((s.distance, -vec(&s.normal).dot(tangent), s))
+    };
+    let mut phi0 = w.z.atan2(w.x);
+    let (mut f0, mut g0, mut best) = eval(phi0)?;
+    let mut phi1 = phi0 + 1e-4;
+    for _ in 0..16 {
+        let (f1, g1v, s1) = eval(phi1)?;
+        if f1 < best.distance {
+            best = s1;
+        }
+        let _ = f0;
+        if (g1v - g0).abs() < f64::MIN_POSITIVE {
+            break;
+        }
+        let phi2 = phi1 - g1v * (phi1 - phi0) / (g1v - g0);
+        if !phi2.is_finite() || (phi2 - phi1).abs() < 1e-14 {
+            break;
+        }
+        (phi0, f0, g0, phi1) = (phi1, f1, g1v, phi2);
+    }
+    let tol = 1e-12 * (1.0 + gjk.distance);
+    (best.distance <= gjk.distance + tol).then(|| Separation {
+        distance: best.distance,
+        body_point: best.body_point,
+        obstacle_point: best.obstacle_point,
+        normal: best.normal,
+    })
+}
+
+/// The closest points of the segments `[p0, p1]` and `[q0, q1]` (metres).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SegmentDistance {
+    /// Their distance `‖p − q‖`, m.
+    pub distance: f64,
+    /// Parameter of `p = p0 + s·(p1 − p0)`, `s ∈ [0, 1]`.
+    pub s: f64,
+    /// Parameter of `q = q0 + t·(q1 − q0)`, `t ∈ [0, 1]`.
+    pub t: f64,
+    /// The closest point of the first segment, m.
+    pub p: Vector3<f64>,
+    /// The closest point of the second segment, m.
+    pub q: Vector3<f64>,
+}
+
+/// The distance between the segments `[p0, p1]` and `[q0, q1]`: the minimum of
+/// `‖p0 + s·d1 − q0 − t·d2‖` over `s, t ∈ [0, 1]` (Ericson, *Real-Time Collision
+/// Detection*, §5.1.9: the unconstrained minimiser clamped, then re-solved on the edge).
+/// Degenerate (zero-length) segments are points.
+///
+/// # Example
+/// ```
+/// use cdpr_collide::segment_distance;
+/// use nalgebra::Vector3;
+/// // Two skew cables: along X at z = 0 and along Y at z = 1.
+/// let d = segment_distance(&Vector3::new(-1.0, 0.0, 0.0), &Vector3::new(1.0, 0.0, 0.0),
+///                          &Vector3::new(0.5, -1.0, 1.0), &Vector3::new(0.5, 1.0, 1.0));
+/// assert!((d.distance - 1.0).abs() < 1e-15);
+/// assert!((d.s - 0.75).abs() < 1e-15 && (d.t - 0.5).abs() < 1e-15);
+/// ```
+pub fn segment_distance(
+    p0: &Vector3<f64>,
+    p1: &Vector3<f64>,
+    q0: &Vector3<f64>,
+    q1: &Vector3<f64>,
+) -> SegmentDistance {
+    let d1 = p1 - p0;
+    let d2 = q1 - q0;
+    let r = p0 - q0;
+    let a = d1.dot(&d1);
+    let e = d2.dot(&d2);
+    let f = d2.dot(&r);
+    let tiny = f64::EPSILON * f64::EPSILON;
+    let (s, t) = if a <= tiny && e <= tiny {
+        (0.0, 0.0)
+    } else if a <= tiny {
+        (0.0, (f / e).clamp(0.0, 1.0))
+    } else {
+        let c = d1.dot(&r);
+        if e <= tiny {
+            ((-c / a).clamp(0.0, 1.0), 0.0)
+        } else {
+            let b = d1.dot(&d2);
+            let denom = a * e - b * b;
+            let mut s = if denom > tiny * a * e {
+                ((b * f - c * e) / denom).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            let mut t = (b * s + f) / e;
+            if t < 0.0 {
+                t = 0.0;
+                s = (-c / a).clamp(0.0, 1.0);
+            } else if t > 1.0 {
+                t = 1.0;
+                s = ((b - c) / a).clamp(0.0, 1.0);
+            }
+            (s, t)
+        }
+    };
+    let p = p0 + d1 * s;
+    let q = q0 + d2 * t;
+    SegmentDistance {
+        distance: (p - q).norm(),
+        s,
+        t,
+        p,
+        q,
+    }
+}
+
+#[cfg(test)]
+mod test {
+    use super::*;
+
+    #[test]
+    fn parallel_segments_report_their_gap() {
+        let d = segment_distance(
+            &Vector3::zeros(),
+            &Vector3::x(),
+            &Vector3::new(0.5, 0.0, 2.0),
+            &Vector3::new(3.0, 0.0, 2.0),
+        );
+        assert!((d.distance - 2.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn flat_overlap_falls_back_to_a_negative_estimate() {
+        // A triangle through the centre of a sphere: EPA may fail on the flat overlap, but
+        // the answer must be clearly negative either way.
+        let s = ObstacleShape::sphere(Vector3::zeros(), 0.5).unwrap();
+        let t = Body::triangle(
+            &Vector3::new(-1.0, -1.0, 0.0),
+            &Vector3::new(1.0, -1.0, 0.0),
+            &Vector3::new(0.0, 1.0, 0.0),
+        )
+        .unwrap();
+        assert!(s.signed_distance(&t).distance <= -0.5 + 1e-9);
+    }
+}

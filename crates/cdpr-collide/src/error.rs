@@ -1,0 +1,149 @@
+//! The crate's one error type: every failure names the field or the input at fault.
+
+use cdpr_model::{ModelError, Pose};
+
+/// Why a shape or a query could not be built.
+///
+/// Paths name the obstacle and field as in scene files (`obstacles[2].cylinder.radius`).
+///
+/// # Example
+/// ```
+/// use cdpr_collide::{CollideError, ObstacleShape};
+/// use nalgebra::Vector3;
+/// let err = ObstacleShape::sphere(Vector3::zeros(), 0.0).unwrap_err();
+/// assert!(matches!(err, CollideError::NonPositive { ref path, value } if path == "sphere.radius" && value == 0.0));
+/// ```
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum CollideError {
+    /// A coordinate or size is NaN or infinite.
+    #[error("{path}: must be finite, got {value}")]
+    NonFinite {
+        /// The field at fault (`obstacles[0].cylinder.a[2]`).
+        path: String,
+        /// The value found.
+        value: f64,
+    },
+    /// A radius or side length is zero or negative.
+    #[error("{path}: must be > 0, got {value}")]
+    NonPositive {
+        /// The field at fault (`obstacles[0].cylinder.radius`).
+        path: String,
+        /// The value found.
+        value: f64,
+    },
+    /// A cylinder's or capsule's axis end points coincide.
+    #[error("{path}: the axis end points coincide")]
+    CoincidentAxis {
+        /// The field at fault (`obstacles[0].cylinder.b`).
+        path: String,
+    },
+    /// A convex hull was given fewer than four points.
+    #[error("{path}: a convex hull needs at least 4 points, got {found}")]
+    TooFewPoints {
+        /// The field at fault (`obstacles[4].convex.points`).
+        path: String,
+        /// The number of points given.
+        found: usize,
+    },
+    /// A convex hull's points are (nearly) coplanar, collinear or coincident: the hull has
+    /// no volume.
+    #[error("{path}: the points are coplanar (largest height above the best plane {height} m)")]
+    DegenerateHull {
+        /// The field at fault (`obstacles[4].convex.points`).
+        path: String,
+        /// The largest distance of a point from the plane through three extreme points, m.
+        height: f64,
+    },
+    /// A pose has a NaN or infinite coordinate.
+    #[error("the pose {pose} is not finite")]
+    NonFinitePose {
+        /// The pose.
+        pose: Pose,
+    },
+    /// A value handed in is not finite (e.g. a cable anchor or a point of a query).
+    #[error("{what}: not finite")]
+    NonFiniteInput {
+        /// What it is (`anchor of cable 2`).
+        what: String,
+    },
+    /// The number of anchors differs from the number of cables.
+    #[error("expected {expected} anchors (one per cable), got {found}")]
+    AnchorCount {
+        /// The number of cables.
+        expected: usize,
+        /// The number given.
+        found: usize,
+    },
+    /// The model layer rejected the input (e.g. a zero-length cable).
+    #[error(transparent)]
+    Model(#[from] ModelError),
+}
+
+impl CollideError {
+    /// The path of the field at fault, when the error names one.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_collide::ObstacleShape;
+    /// use nalgebra::Vector3;
+    /// let err = ObstacleShape::cylinder(Vector3::zeros(), Vector3::x(), -1.0).unwrap_err();
+    /// assert_eq!(err.path(), Some("cylinder.radius"));
+    /// ```
+    pub fn path(&self) -> Option<&str> {
+        match self {
+            Self::NonFinite { path, .. }
+            | Self::NonPositive { path, .. }
+            | Self::CoincidentAxis { path }
+            | Self::TooFewPoints { path, .. }
+            | Self::DegenerateHull { path, .. } => Some(path),
+            _ => None,
+        }
+    }
+}
+
+pub(crate) fn check_finite(path: &str, value: f64) -> Result<(), CollideError> {
+    if value.is_finite() {
+        Ok(())
+    } else {
+        Err(CollideError::NonFinite {
+            path: path.to_owned(),
+            value,
+        })
+    }
+}
+
+pub(crate) fn check_finite_vec(path: &str, v: &nalgebra::Vector3<f64>) -> Result<(), CollideError> {
+    for k in 0..3 {
+        check_finite(&format!("{path}[{k}]"), v[k])?;
+    }
+    Ok(())
+}
+
+pub(crate) fn check_positive(path: &str, value: f64) -> Result<(), CollideError> {
+    check_finite(path, value)?;
+    if value > 0.0 {
+        Ok(())
+    } else {
+        Err(CollideError::NonPositive {
+            path: path.to_owned(),
+            value,
+        })
+    }
+}
+
+pub(crate) fn check_pose(pose: &Pose) -> Result<(), CollideError> {
+    if pose.is_finite() {
+        Ok(())
+    } else {
+        Err(CollideError::NonFinitePose { pose: *pose })
+    }
+}
+
+pub(crate) fn check_point(what: &str, v: &nalgebra::Vector3<f64>) -> Result<(), CollideError> {
+    if v.iter().all(|x| x.is_finite()) {
+        Ok(())
+    } else {
+        Err(CollideError::NonFiniteInput { what: what.into() })
+    }
+}
