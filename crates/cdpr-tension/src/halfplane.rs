@@ -1,0 +1,157 @@
+//! The bound system in λ-space for `r = 2`: `t_min − t_p ≤ N·λ ≤ t_max − t_p`, as `2m`
+//! half-planes `a·λ ≤ b` with unit normals ([P2] eq. 29).
+
+use crate::error::TensionError;
+use crate::nullspace::NullSpace;
+use serde::Serialize;
+
+/// Relative tolerance (times [`HalfPlanes::scale`]) within which a point counts as inside
+/// a half-plane.
+pub const INSIDE_TOLERANCE: f64 = 1e-12;
+
+/// Relative distance (times [`HalfPlanes::scale`]) below which two vertices are one, and a
+/// vertex that close to the line through its neighbours is dropped.
+pub const MERGE_TOLERANCE: f64 = 1e-10;
+
+/// Which bound of a cable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Bound {
+    /// `t_i = t_min,i`.
+    Min,
+    /// `t_i = t_max,i`.
+    Max,
+}
+
+/// One bound of one cable, as a half-plane `normal·λ ≤ offset` in λ-space with
+/// `‖normal‖ = 1` (so `normal·λ − offset` is a signed distance, N).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HalfPlane {
+    /// Unit outward normal.
+    pub normal: [f64; 2],
+    /// Offset, N.
+    pub offset: f64,
+    /// Zero-based cable index.
+    pub cable: usize,
+    /// Which of the cable's bounds.
+    pub bound: Bound,
+}
+
+impl HalfPlane {
+    /// Signed distance `normal·λ − offset` (N): ≤ 0 inside.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_tension::halfplane::{Bound, HalfPlane};
+    /// let h = HalfPlane { normal: [1.0, 0.0], offset: 2.0, cable: 0, bound: Bound::Max };
+    /// assert_eq!(h.distance([3.5, 7.0]), 1.5);
+    /// ```
+    pub fn distance(&self, p: [f64; 2]) -> f64 {
+        self.normal[0] * p[0] + self.normal[1] * p[1] - self.offset
+    }
+}
+
+/// The `2m` half-planes of a redundancy-2 robot, with a radius that bounds the feasible
+/// set and the scale that tolerances are relative to.
+///
+/// Built from a [`NullSpace`] ([`HalfPlanes::from_null_space`]) or by hand
+/// ([`HalfPlanes::new`]) for tests of the geometry.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HalfPlanes {
+    /// The half-planes (cable rows with a zero normal are left out when their bound holds).
+    pub planes: Vec<HalfPlane>,
+    /// Every feasible λ has `‖λ‖ ≤ radius`, N.
+    pub radius: f64,
+    /// Scale of the problem, N (tolerances are relative to it).
+    pub scale: f64,
+    /// A bound with a zero normal that is violated: the set is empty whatever λ.
+    pub violated_constant: Option<(usize, Bound)>,
+}
+
+impl HalfPlanes {
+    /// Half-planes given directly; the feasible set must lie within `radius` of the
+    /// origin. The scale is `max(1, radius)`.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_tension::halfplane::{Bound, HalfPlane, HalfPlanes};
+    /// let h = |nx: f64, ny: f64, b: f64| HalfPlane { normal: [nx, ny], offset: b, cable: 0, bound: Bound::Max };
+    /// let square = HalfPlanes::new(vec![h(1.0, 0.0, 1.0), h(-1.0, 0.0, 0.0), h(0.0, 1.0, 1.0), h(0.0, -1.0, 0.0)], 2.0);
+    /// assert!(square.contains([0.5, 0.5]));
+    /// assert!(!square.contains([1.5, 0.5]));
+    /// ```
+    pub fn new(planes: Vec<HalfPlane>, radius: f64) -> Self {
+        Self {
+            planes,
+            radius,
+            scale: radius.max(1.0),
+            violated_constant: None,
+        }
+    }
+
+    /// The half-planes `−N_i·λ ≤ −(t_min,i − t_p,i)` and `N_i·λ ≤ t_max,i − t_p,i`, each
+    /// divided by `‖N_i‖`; `radius = sqrt(Σ_i max(lo_i², hi_i²))` because `‖λ‖ = ‖N·λ‖`.
+    ///
+    /// # Errors
+    /// [`TensionError::Redundancy`] unless `r = 2`.
+    pub fn from_null_space(ns: &NullSpace) -> Result<Self, TensionError> {
+        if ns.redundancy() != 2 {
+            return Err(TensionError::Redundancy {
+                what: "the tension polygon",
+                needed: "r = 2",
+                found: ns.redundancy(),
+            });
+        }
+        let m = ns.cable_count();
+        let scale = ns.scale();
+        let mut planes = Vec::with_capacity(2 * m);
+        let mut radius2 = 0.0;
+        let mut violated_constant = None;
+        for i in 0..m {
+            let (lo, hi) = ns.row_bounds(i);
+            radius2 += lo.abs().max(hi.abs()).powi(2);
+            let (nx, ny) = (ns.basis[(i, 0)], ns.basis[(i, 1)]);
+            let norm = nx.hypot(ny);
+            if norm <= 1e-12 {
+                // t_i = t_p,i whatever λ.
+                let tol = INSIDE_TOLERANCE * scale;
+                if lo > tol {
+                    violated_constant.get_or_insert((i, Bound::Min));
+                } else if hi < -tol {
+                    violated_constant.get_or_insert((i, Bound::Max));
+                }
+                continue;
+            }
+            let (ux, uy) = (nx / norm, ny / norm);
+            planes.push(HalfPlane {
+                normal: [-ux, -uy],
+                offset: -lo / norm,
+                cable: i,
+                bound: Bound::Min,
+            });
+            planes.push(HalfPlane {
+                normal: [ux, uy],
+                offset: hi / norm,
+                cable: i,
+                bound: Bound::Max,
+            });
+        }
+        Ok(Self {
+            planes,
+            radius: radius2.sqrt(),
+            scale,
+            violated_constant,
+        })
+    }
+
+    /// Tolerance for "inside", N: `INSIDE_TOLERANCE · scale`.
+    pub fn tolerance(&self) -> f64 {
+        INSIDE_TOLERANCE * self.scale
+    }
+
+    /// Whether `λ` satisfies every half-plane within [`HalfPlanes::tolerance`].
+    pub fn contains(&self, p: [f64; 2]) -> bool {
+        let tol = self.tolerance();
+        self.violated_constant.is_none() && self.planes.iter().all(|h| h.distance(p) <= tol)
+    }
+}

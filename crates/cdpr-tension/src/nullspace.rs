@@ -1,0 +1,436 @@
+//! The particular solution `t_p = J⁺·(−w)` and an orthonormal null-space basis `N` of `J`,
+//! both from one Householder QR of `Jᵀ` with column pivoting ([P2] eq. 26).
+//!
+//! With `Jᵀ·P = Q·R` (`Q` orthogonal `m × m`, `R` upper triangular `n × n`, `P` a
+//! permutation of the wrench components) and `Q = [Q₁ Q₂]`:
+//!
+//! - `t_p = Q₁·R⁻ᵀ·(−Pᵀ·w)`: the least-norm tensions that balance `w`, equal to
+//!   `Jᵀ(JJᵀ)⁻¹·(−w)`;
+//! - `N = Q₂` (`m × r`, `r = m − n`): `J·N = 0`, `NᵀN = I`, and `Nᵀ·t_p = 0`.
+//!
+//! Every tension vector that balances the wrench is `t = t_p + N·λ`, `λ ∈ Rʳ`; the
+//! bounds become `t_min − t_p ≤ N·λ ≤ t_max − t_p` ([P2] eq. 29).
+//!
+//! A pivot `|R_kk| ≤ RANK_TOLERANCE·|R_00|` means `J` has lost rank: the result is
+//! [`TensionError::RankDeficient`] naming the pose, never a NaN.
+
+use crate::error::TensionError;
+use cdpr_model::{Load, Pose, Robot, WrenchMatrix};
+use nalgebra::{Const, DMatrix, DVector, Dyn, OMatrix};
+
+/// Relative pivot threshold below which `J` counts as rank deficient.
+pub const RANK_TOLERANCE: f64 = 1e-10;
+
+/// The affine parametrisation `t = t_p + N·λ` of all tensions that balance a wrench, with
+/// the tension bounds it must respect.
+///
+/// # Example
+/// ```
+/// use cdpr_model::{Load, Pose, Robot, WrenchMatrix};
+/// use cdpr_tension::NullSpace;
+/// use nalgebra::Matrix3xX;
+/// // A point mass held by four cables: along +x, −x, +y and +z.
+/// let j = WrenchMatrix::Three(Matrix3xX::from_column_slice(&[
+///     1.0, 0.0, 0.0, //
+///     -1.0, 0.0, 0.0, //
+///     0.0, 1.0, 0.0, //
+///     0.0, 0.0, 1.0,
+/// ]));
+/// let w = [0.0, -5.0, -9.81];
+/// let ns = NullSpace::new(&j, &w, &[1.0; 4], &[100.0; 4], Pose::from_array([0.0; 6])).unwrap();
+/// assert_eq!(ns.redundancy(), 1);
+/// // Cables 1 and 2 oppose each other: the null space is (1, 1, 0, 0)/√2.
+/// let n = ns.basis.column(0);
+/// assert!((n[0].abs() - 0.5f64.sqrt()).abs() < 1e-15 && n[2].abs() < 1e-15);
+/// assert!((ns.t_particular[2] - 5.0).abs() < 1e-12);
+/// assert!((ns.t_particular[3] - 9.81).abs() < 1e-12);
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct NullSpace {
+    /// `t_p = J⁺·(−w)`, N (`m` entries).
+    pub t_particular: DVector<f64>,
+    /// `N`, an orthonormal basis of `null(J)` (`m × r`).
+    pub basis: DMatrix<f64>,
+    /// Lower bounds `t_min`, N.
+    pub t_min: DVector<f64>,
+    /// Upper bounds `t_max`, N.
+    pub t_max: DVector<f64>,
+    /// The wrench matrix `J` (`n × m`).
+    pub wrench_matrix: WrenchMatrix,
+    /// The wrench `w` that `t` balances (`J·t + w = 0`), N and N·m.
+    pub wrench: DVector<f64>,
+    /// The pose (for error messages).
+    pub pose: Pose,
+}
+
+impl NullSpace {
+    /// Factorises `Jᵀ` once and returns `t_p` and `N` (see the module docs).
+    ///
+    /// # Arguments
+    /// - `j`: the wrench matrix (`n × m`);
+    /// - `w`: the external wrench (`n` entries, N and N·m), equilibrium `J·t + w = 0`;
+    /// - `t_min`, `t_max`: tension bounds, N (`m` entries each);
+    /// - `pose`: named in errors.
+    ///
+    /// # Errors
+    /// [`TensionError::Dimension`], [`TensionError::NonFinite`], [`TensionError::Bounds`]
+    /// for bad input, [`TensionError::TooFewCables`] when `m < n`,
+    /// [`TensionError::RankDeficient`] when `J` has rank `< n`.
+    pub fn new(
+        j: &WrenchMatrix,
+        w: &[f64],
+        t_min: &[f64],
+        t_max: &[f64],
+        pose: Pose,
+    ) -> Result<Self, TensionError> {
+        Self::from_matrix(j.clone(), w, t_min, t_max, pose)
+    }
+
+    /// [`NullSpace::new`] taking ownership of `J` (saves a copy).
+    ///
+    /// # Errors
+    /// As [`NullSpace::new`].
+    pub fn from_matrix(
+        j: WrenchMatrix,
+        w: &[f64],
+        t_min: &[f64],
+        t_max: &[f64],
+        pose: Pose,
+    ) -> Result<Self, TensionError> {
+        let m = j.cable_count();
+        check_len("w", w, j.dof())?;
+        check_len("t_min", t_min, m)?;
+        check_len("t_max", t_max, m)?;
+        for (c, (&lo, &hi)) in t_min.iter().zip(t_max).enumerate() {
+            if lo > hi {
+                return Err(TensionError::Bounds {
+                    cable: c,
+                    t_min: lo,
+                    t_max: hi,
+                });
+            }
+        }
+        let (t_p, basis) = match &j {
+            WrenchMatrix::Three(j) => factor_matrix::<3>(j, w, &pose)?,
+            WrenchMatrix::Six(j) => factor_matrix::<6>(j, w, &pose)?,
+        };
+        Ok(Self {
+            t_particular: t_p,
+            basis,
+            wrench_matrix: j,
+            t_min: DVector::from_column_slice(t_min),
+            t_max: DVector::from_column_slice(t_max),
+            wrench: DVector::from_column_slice(w),
+            pose,
+        })
+    }
+
+    /// [`NullSpace::new`] for `robot` at `pose` under gravity and `load`:
+    /// `J = robot.wrench_matrix(pose)`, `w = robot.external_wrench(pose, load)` and the
+    /// cables' bounds.
+    ///
+    /// # Errors
+    /// [`TensionError::Model`] when the robot cannot be evaluated at the pose, otherwise
+    /// as [`NullSpace::new`].
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_model::Scene;
+    /// use cdpr_tension::NullSpace;
+    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
+    /// let pose = scene.default_pose().unwrap();
+    /// let ns = NullSpace::at_pose(&scene.robot, &pose, &scene.load).unwrap();
+    /// assert_eq!((ns.cable_count(), ns.redundancy()), (8, 2));
+    /// // NᵀN = I.
+    /// let g = ns.basis.tr_mul(&ns.basis);
+    /// assert!((g - nalgebra::DMatrix::<f64>::identity(2, 2)).norm() < 1e-14);
+    /// ```
+    pub fn at_pose(robot: &Robot, pose: &Pose, load: &Load) -> Result<Self, TensionError> {
+        let j = robot.wrench_matrix(pose)?;
+        let w = robot.external_wrench(pose, load);
+        let t_min: Vec<f64> = robot.cables.iter().map(|c| c.t_min).collect();
+        let t_max: Vec<f64> = robot.cables.iter().map(|c| c.t_max).collect();
+        Self::from_matrix(j, w.as_slice(), &t_min, &t_max, *pose)
+    }
+
+    /// [`NullSpace::new`] with the bounds of `robot`'s cables.
+    ///
+    /// # Errors
+    /// As [`NullSpace::new`].
+    pub fn with_robot_bounds(
+        robot: &Robot,
+        j: &WrenchMatrix,
+        w: &[f64],
+        pose: &Pose,
+    ) -> Result<Self, TensionError> {
+        let t_min: Vec<f64> = robot.cables.iter().map(|c| c.t_min).collect();
+        let t_max: Vec<f64> = robot.cables.iter().map(|c| c.t_max).collect();
+        Self::new(j, w, &t_min, &t_max, *pose)
+    }
+
+    /// Number of cables `m`.
+    pub fn cable_count(&self) -> usize {
+        self.t_particular.len()
+    }
+
+    /// Degree of redundancy `r = m − n` (columns of `N`).
+    pub fn redundancy(&self) -> usize {
+        self.basis.ncols()
+    }
+
+    /// The tensions `t = t_p + N·λ`, N.
+    ///
+    /// # Errors
+    /// [`TensionError::Dimension`] when `λ` does not have `r` entries.
+    pub fn tensions(&self, lambda: &[f64]) -> Result<DVector<f64>, TensionError> {
+        check_len("lambda", lambda, self.redundancy())?;
+        Ok(self.tensions_unchecked(lambda))
+    }
+
+    pub(crate) fn tensions_unchecked(&self, lambda: &[f64]) -> DVector<f64> {
+        let mut t = self.t_particular.clone();
+        for (k, &l) in lambda.iter().enumerate() {
+            t.axpy(l, &self.basis.column(k), 1.0);
+        }
+        t
+    }
+
+    /// `λ = Nᵀ·t`: the null-space coordinates of a tension vector (exact for any `t` that
+    /// balances the wrench).
+    ///
+    /// # Errors
+    /// [`TensionError::Dimension`] when `t` does not have `m` entries.
+    pub fn coordinates(&self, t: &[f64]) -> Result<DVector<f64>, TensionError> {
+        check_len("t", t, self.cable_count())?;
+        Ok(self.basis.tr_mul(&DVector::from_column_slice(t)))
+    }
+
+    /// Row `i` of the bound system: `lo_i ≤ N_i·λ ≤ hi_i` with `lo_i = t_min,i − t_p,i`,
+    /// `hi_i = t_max,i − t_p,i`.
+    pub(crate) fn row_bounds(&self, i: usize) -> (f64, f64) {
+        let tp = self.t_particular[i];
+        (self.t_min[i] - tp, self.t_max[i] - tp)
+    }
+
+    /// The scale of the problem in newtons, `max(1, max_i |lo_i|, |hi_i|)`: tolerances in
+    /// λ-space are relative to it.
+    pub fn scale(&self) -> f64 {
+        (0..self.cable_count()).fold(1.0f64, |s, i| {
+            let (lo, hi) = self.row_bounds(i);
+            s.max(lo.abs()).max(hi.abs())
+        })
+    }
+}
+
+pub(crate) fn check_len(
+    what: &'static str,
+    v: &[f64],
+    expected: usize,
+) -> Result<(), TensionError> {
+    if v.len() != expected {
+        return Err(TensionError::Dimension {
+            what,
+            expected,
+            found: v.len(),
+        });
+    }
+    if let Some((index, &value)) = v.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+        return Err(TensionError::NonFinite { what, index, value });
+    }
+    Ok(())
+}
+
+fn factor_matrix<const N: usize>(
+    j: &OMatrix<f64, Const<N>, Dyn>,
+    w: &[f64],
+    pose: &Pose,
+) -> Result<(DVector<f64>, DMatrix<f64>), TensionError> {
+    let m = j.ncols();
+    if m < N {
+        return Err(TensionError::TooFewCables { cables: m, dof: N });
+    }
+    if let Some((index, &value)) = j.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+        return Err(TensionError::NonFinite {
+            what: "J",
+            index,
+            value,
+        });
+    }
+    // Jᵀ column-major (m × N): column k of Jᵀ is row k of J.
+    let mut a = vec![0.0; m * N];
+    for i in 0..m {
+        for k in 0..N {
+            a[k * m + i] = j[(k, i)];
+        }
+    }
+    let mut wn = [0.0; N];
+    wn.copy_from_slice(w);
+    let r = m - N;
+    let mut t_p = DVector::zeros(m);
+    let mut basis = DMatrix::zeros(m, r);
+    factor::<N>(
+        &mut a,
+        m,
+        &wn,
+        pose,
+        t_p.as_mut_slice(),
+        basis.as_mut_slice(),
+    )?;
+    Ok((t_p, basis))
+}
+
+/// Householder QR with column pivoting of `a` (`Jᵀ`, `m × N` column-major, overwritten),
+/// then `t_p` and `N` (column-major `m × (m − N)`) written to the output slices.
+pub(crate) fn factor<const N: usize>(
+    a: &mut [f64],
+    m: usize,
+    w: &[f64; N],
+    pose: &Pose,
+    t_p: &mut [f64],
+    basis: &mut [f64],
+) -> Result<(), TensionError> {
+    let mut perm = [0usize; N];
+    for (k, p) in perm.iter_mut().enumerate() {
+        *p = k;
+    }
+    let mut diag = [0.0f64; N];
+    let mut beta = [0.0f64; N];
+    let mut r00 = 0.0f64;
+    for k in 0..N {
+        // Pivot: the remaining column with the largest norm below row k.
+        let mut best = k;
+        let mut best_norm = -1.0;
+        for c in k..N {
+            let s: f64 = a[c * m + k..(c + 1) * m].iter().map(|x| x * x).sum();
+            if s > best_norm {
+                best_norm = s;
+                best = c;
+            }
+        }
+        if best != k {
+            for i in 0..m {
+                a.swap(k * m + i, best * m + i);
+            }
+            perm.swap(k, best);
+        }
+        let norm = best_norm.sqrt();
+        if k == 0 {
+            r00 = norm;
+        }
+        if norm.is_nan() || norm <= RANK_TOLERANCE * r00 || r00 == 0.0 {
+            return Err(TensionError::RankDeficient {
+                rank: k,
+                dof: N,
+                pose: *pose,
+                pivot: if r00 > 0.0 { norm / r00 } else { 0.0 },
+            });
+        }
+        let (head, tail) = a.split_at_mut((k + 1) * m);
+        let v = &mut head[k * m + k..];
+        let alpha = if v[0] > 0.0 { -norm } else { norm };
+        v[0] -= alpha;
+        let vtv: f64 = v.iter().map(|x| x * x).sum();
+        let b = 2.0 / vtv;
+        beta[k] = b;
+        diag[k] = alpha;
+        for c in 0..N - k - 1 {
+            let col = &mut tail[c * m + k..(c + 1) * m];
+            let d: f64 = v.iter().zip(col.iter()).map(|(x, y)| x * y).sum::<f64>() * b;
+            for (y, x) in col.iter_mut().zip(v.iter()) {
+                *y -= d * x;
+            }
+        }
+    }
+    // Rᵀ·y = −Pᵀ·w (forward substitution); R_kc (k < c) is a[c*m + k].
+    let mut y = [0.0f64; N];
+    for c in 0..N {
+        let mut s = -w[perm[c]];
+        for (k, yk) in y.iter().enumerate().take(c) {
+            s -= a[c * m + k] * yk;
+        }
+        y[c] = s / diag[c];
+    }
+    let apply_q = |x: &mut [f64]| {
+        for k in (0..N).rev() {
+            let v = &a[k * m + k..(k + 1) * m];
+            let xs = &mut x[k..];
+            let d: f64 = v.iter().zip(xs.iter()).map(|(p, q)| p * q).sum::<f64>() * beta[k];
+            for (q, p) in xs.iter_mut().zip(v.iter()) {
+                *q -= d * p;
+            }
+        }
+    };
+    t_p.fill(0.0);
+    t_p[..N].copy_from_slice(&y);
+    apply_q(t_p);
+    for (c, col) in basis.chunks_exact_mut(m).enumerate() {
+        col.fill(0.0);
+        col[N + c] = 1.0;
+        apply_q(col);
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod test {
+    use super::*;
+    use nalgebra::Matrix3xX;
+
+    #[test]
+    fn rank_deficient_planar_cables_name_the_pose() {
+        // Four cables all in the plane z = 0: the z row of J is zero.
+        let j = WrenchMatrix::Three(Matrix3xX::from_column_slice(&[
+            1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.0,
+        ]));
+        let pose = Pose::from_array([0.5, 0.0, 0.0, 0.0, 0.0, 0.0]);
+        let e = NullSpace::new(&j, &[0.0; 3], &[0.0; 4], &[1.0; 4], pose).unwrap_err();
+        match e {
+            TensionError::RankDeficient {
+                rank, dof, pose: p, ..
+            } => {
+                assert_eq!((rank, dof), (2, 3));
+                assert_eq!(p, pose);
+            }
+            other => panic!("unexpected {other:?}"),
+        }
+    }
+
+    #[test]
+    fn square_matrix_has_empty_basis_and_exact_solution() {
+        let j = WrenchMatrix::Three(Matrix3xX::from_column_slice(&[
+            1.0, 0.0, 0.0, 0.0, 2.0, 0.0, 0.0, 0.0, 4.0,
+        ]));
+        let ns = NullSpace::new(
+            &j,
+            &[-1.0, -2.0, -4.0],
+            &[0.0; 3],
+            &[9.0; 3],
+            Pose::from_array([0.0; 6]),
+        )
+        .unwrap();
+        assert_eq!(ns.redundancy(), 0);
+        for v in ns.t_particular.iter() {
+            assert!((v - 1.0).abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn nan_in_wrench_is_an_error_not_a_nan() {
+        let j = WrenchMatrix::Three(Matrix3xX::identity(3));
+        let e = NullSpace::new(
+            &j,
+            &[f64::NAN, 0.0, 0.0],
+            &[0.0; 3],
+            &[1.0; 3],
+            Pose::from_array([0.0; 6]),
+        );
+        assert!(matches!(
+            e,
+            Err(TensionError::NonFinite {
+                what: "w",
+                index: 0,
+                ..
+            })
+        ));
+    }
+}

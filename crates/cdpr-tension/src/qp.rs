@@ -1,0 +1,472 @@
+//! The tension QP for any redundancy: `min ‖t − t_ref‖²` s.t. `J·t = −w`,
+//! `t_min ≤ t ≤ t_max`, solved exactly in λ-space by the dual active-set method of
+//! Goldfarb and Idnani (1983) — the algorithm of quadprog — specialised to an identity
+//! Hessian.
+//!
+//! With `t = t_p + N·λ`, `NᵀN = I` and `Nᵀ·t_p = 0`,
+//! `‖t − t_ref‖² = const + ‖λ − Nᵀ·t_ref‖²`: the QP is the projection of
+//! `λ_ref = Nᵀ·t_ref` onto the polytope `lo ≤ N·λ ≤ hi` (`lo = t_min − t_p`,
+//! `hi = t_max − t_p`). The dual method starts at the unconstrained minimum `λ_ref` and
+//! adds the most violated bound until none is violated, or proves that none can be met
+//! (no phase 1 is needed; infeasibility is detected, not assumed).
+//!
+//! Also here: the closed-form method `t = t_m + J⁺·(−w − J·t_m)`, `t_m = (t_min + t_max)/2`
+//! (which is the unconstrained QP with `t_ref = t_m`), and the improved closed-form method
+//! of Pott, Bruckmann and Mikelsons (2009), which fixes the worst cable at its bound and
+//! repeats with one cable fewer; both report when they fail.
+
+use crate::error::TensionError;
+use crate::halfplane::{Bound, INSIDE_TOLERANCE};
+use crate::nullspace::{NullSpace, check_len, factor};
+use cdpr_model::{Pose, WrenchMatrix};
+use nalgebra::{Const, DVector, Dyn, OMatrix};
+
+/// The `2m` bounds as inequalities `c_k·λ ≥ d_k` with unit rows `c_k`.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Inequalities {
+    pub r: usize,
+    /// Row-major `k × r`.
+    pub rows: Vec<f64>,
+    pub d: Vec<f64>,
+    pub tag: Vec<(usize, Bound)>,
+    pub violated_constant: bool,
+    pub tol: f64,
+}
+
+impl Inequalities {
+    pub fn from_null_space(ns: &NullSpace) -> Self {
+        let r = ns.redundancy();
+        let m = ns.cable_count();
+        let tol = INSIDE_TOLERANCE * ns.scale();
+        let mut out = Self {
+            r,
+            rows: Vec::with_capacity(2 * m * r),
+            d: Vec::with_capacity(2 * m),
+            tag: Vec::with_capacity(2 * m),
+            violated_constant: false,
+            tol,
+        };
+        for i in 0..m {
+            let (lo, hi) = ns.row_bounds(i);
+            let norm = (0..r).map(|k| ns.basis[(i, k)].powi(2)).sum::<f64>().sqrt();
+            if norm <= 1e-12 {
+                if lo > tol || hi < -tol {
+                    out.violated_constant = true;
+                }
+                continue;
+            }
+            for k in 0..r {
+                out.rows.push(ns.basis[(i, k)] / norm);
+            }
+            out.d.push(lo / norm);
+            out.tag.push((i, Bound::Min));
+            for k in 0..r {
+                out.rows.push(-ns.basis[(i, k)] / norm);
+            }
+            out.d.push(-hi / norm);
+            out.tag.push((i, Bound::Max));
+        }
+        out
+    }
+
+    fn row(&self, k: usize) -> &[f64] {
+        &self.rows[k * self.r..(k + 1) * self.r]
+    }
+
+    fn slack(&self, k: usize, x: &[f64]) -> f64 {
+        dot(self.row(k), x) - self.d[k]
+    }
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+/// The QP's answer in λ-space.
+#[derive(Debug, Clone, PartialEq)]
+pub struct QpSolution {
+    /// The minimiser λ*, N.
+    pub lambda: DVector<f64>,
+    /// The bounds active at λ*, as (cable, bound).
+    pub active: Vec<(usize, Bound)>,
+    /// Their Lagrange multipliers (≥ 0), same order.
+    pub multipliers: Vec<f64>,
+    /// Iterations of the dual method.
+    pub iterations: usize,
+}
+
+/// `min ½‖λ − λ_ref‖²` s.t. `lo ≤ N·λ ≤ hi`: `Ok(None)` when the bounds cannot be met.
+pub(crate) fn project(ineq: &Inequalities, lambda_ref: &[f64]) -> Option<QpSolution> {
+    if ineq.violated_constant {
+        return None;
+    }
+    let r = ineq.r;
+    let nc = ineq.d.len();
+    let mut x = lambda_ref.to_vec();
+    if r == 0 {
+        return (0..nc)
+            .all(|k| ineq.slack(k, &x) >= -ineq.tol)
+            .then(|| QpSolution {
+                lambda: DVector::zeros(0),
+                active: vec![],
+                multipliers: vec![],
+                iterations: 0,
+            });
+    }
+    // J (r × r, column-major) starts as the identity, R (upper triangular) empty.
+    let mut jm = vec![0.0; r * r];
+    for k in 0..r {
+        jm[k * r + k] = 1.0;
+    }
+    let mut rm = vec![0.0; r * r];
+    let mut active: Vec<usize> = Vec::with_capacity(r);
+    let mut u: Vec<f64> = Vec::with_capacity(r + 1);
+    let mut d = vec![0.0; r];
+    let mut z = vec![0.0; r];
+    let mut rv = vec![0.0; r];
+    let max_iter = 10 * (nc + r) + 50;
+    let mut iterations = 0;
+    loop {
+        // Step 1: the most violated constraint.
+        let mut p = usize::MAX;
+        let mut worst = -ineq.tol;
+        for k in 0..nc {
+            let s = ineq.slack(k, &x);
+            if s < worst && !active.contains(&k) {
+                worst = s;
+                p = k;
+            }
+        }
+        if p == usize::MAX {
+            return Some(QpSolution {
+                lambda: DVector::from_vec(x),
+                active: active.iter().map(|&k| ineq.tag[k]).collect(),
+                multipliers: u,
+                iterations,
+            });
+        }
+        let mut u_p = 0.0;
+        loop {
+            iterations += 1;
+            if iterations > max_iter {
+                return None;
+            }
+            let np = ineq.row(p);
+            let q = active.len();
+            // d = Jᵀ·n_p; z = J₂·d₂; r = R⁻¹·d₁.
+            for (c, dc) in d.iter_mut().enumerate() {
+                *dc = dot(&jm[c * r..(c + 1) * r], np);
+            }
+            z.fill(0.0);
+            for c in q..r {
+                for (zi, ji) in z.iter_mut().zip(&jm[c * r..(c + 1) * r]) {
+                    *zi += d[c] * ji;
+                }
+            }
+            for i in (0..q).rev() {
+                let mut s = d[i];
+                for c in i + 1..q {
+                    s -= rm[c * r + i] * rv[c];
+                }
+                rv[i] = s / rm[i * r + i];
+            }
+            // Partial (dual) step length.
+            let mut t1 = f64::INFINITY;
+            let mut l = usize::MAX;
+            for i in 0..q {
+                if rv[i] > 1e-14 {
+                    let ratio = u[i] / rv[i];
+                    if ratio < t1 {
+                        t1 = ratio;
+                        l = i;
+                    }
+                }
+            }
+            // Full (primal) step length.
+            let zz = dot(&z, np);
+            let s_p = ineq.slack(p, &x);
+            let t2 = if zz > 1e-13 { -s_p / zz } else { f64::INFINITY };
+            if t1.is_infinite() && t2.is_infinite() {
+                return None; // no step can satisfy constraint p: infeasible
+            }
+            if t2.is_infinite() {
+                for i in 0..q {
+                    u[i] -= t1 * rv[i];
+                }
+                u_p += t1;
+                drop_constraint(&mut jm, &mut rm, r, &mut active, &mut u, l);
+                continue;
+            }
+            let t = t1.min(t2);
+            for (xi, zi) in x.iter_mut().zip(&z) {
+                *xi += t * zi;
+            }
+            for i in 0..q {
+                u[i] -= t * rv[i];
+            }
+            u_p += t;
+            if t2 <= t1 {
+                // Full step: p joins the active set.
+                add_constraint(&mut jm, &mut rm, r, q, &mut d);
+                active.push(p);
+                u.push(u_p);
+                break;
+            }
+            drop_constraint(&mut jm, &mut rm, r, &mut active, &mut u, l);
+        }
+    }
+}
+
+/// Adds the constraint with `d = Jᵀ·n_p` as the `(q+1)`-th active one: Givens rotations
+/// zero `d[q+1..]` (rotating the columns of J alike), then `d[..=q]` becomes R's new
+/// column.
+fn add_constraint(jm: &mut [f64], rm: &mut [f64], r: usize, q: usize, d: &mut [f64]) {
+    for j in (q + 1..r).rev() {
+        let (a, b) = (d[j - 1], d[j]);
+        let h = a.hypot(b);
+        if h == 0.0 {
+            continue;
+        }
+        let (c, s) = (a / h, b / h);
+        d[j - 1] = h;
+        d[j] = 0.0;
+        for k in 0..r {
+            let (x, y) = (jm[(j - 1) * r + k], jm[j * r + k]);
+            jm[(j - 1) * r + k] = c * x + s * y;
+            jm[j * r + k] = -s * x + c * y;
+        }
+    }
+    for i in 0..=q {
+        rm[q * r + i] = d[i];
+    }
+}
+
+/// Removes active constraint `l`: delete its column of R, restore the triangle with
+/// Givens rotations (rotating the columns of J alike).
+fn drop_constraint(
+    jm: &mut [f64],
+    rm: &mut [f64],
+    r: usize,
+    active: &mut Vec<usize>,
+    u: &mut Vec<f64>,
+    l: usize,
+) {
+    let q = active.len();
+    active.remove(l);
+    u.remove(l);
+    for c in l..q - 1 {
+        for i in 0..r {
+            rm[c * r + i] = rm[(c + 1) * r + i];
+        }
+    }
+    for i in 0..r {
+        rm[(q - 1) * r + i] = 0.0;
+    }
+    for j in l..q - 1 {
+        let (a, b) = (rm[j * r + j], rm[j * r + j + 1]);
+        let h = a.hypot(b);
+        if h == 0.0 {
+            continue;
+        }
+        let (c, s) = (a / h, b / h);
+        for col in j..q - 1 {
+            let (x, y) = (rm[col * r + j], rm[col * r + j + 1]);
+            rm[col * r + j] = c * x + s * y;
+            rm[col * r + j + 1] = -s * x + c * y;
+        }
+        rm[j * r + j + 1] = 0.0;
+        for k in 0..r {
+            let (x, y) = (jm[j * r + k], jm[(j + 1) * r + k]);
+            jm[j * r + k] = c * x + s * y;
+            jm[(j + 1) * r + k] = -s * x + c * y;
+        }
+    }
+}
+
+impl NullSpace {
+    /// Solves `min ‖t − t_ref‖²` s.t. `J·t + w = 0`, `t_min ≤ t ≤ t_max` exactly (dual
+    /// active set, see the module docs). `Ok(None)` when no tensions meet the bounds.
+    ///
+    /// # Errors
+    /// [`TensionError::Dimension`] when `t_ref` does not have `m` entries.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_model::{Pose, WrenchMatrix};
+    /// use cdpr_tension::NullSpace;
+    /// use nalgebra::Matrix3xX;
+    /// // Opposed cables along x, one along y, one along z.
+    /// let j = WrenchMatrix::Three(Matrix3xX::from_column_slice(&[
+    ///     1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0,
+    /// ]));
+    /// let ns = NullSpace::new(&j, &[0.0, -5.0, -9.81], &[2.0; 4], &[100.0; 4], Pose::from_array([0.0; 6])).unwrap();
+    /// // Minimum-norm tensions: the opposed pair sits at its lower bound.
+    /// let (t, _) = ns.qp(&[0.0; 4]).unwrap().unwrap();
+    /// assert!((t[0] - 2.0).abs() < 1e-12 && (t[1] - 2.0).abs() < 1e-12);
+    /// assert!((t[2] - 5.0).abs() < 1e-12 && (t[3] - 9.81).abs() < 1e-12);
+    /// ```
+    pub fn qp(&self, t_ref: &[f64]) -> Result<Option<(DVector<f64>, QpSolution)>, TensionError> {
+        check_len("t_ref", t_ref, self.cable_count())?;
+        let lambda_ref = self.basis.tr_mul(&DVector::from_column_slice(t_ref));
+        let ineq = Inequalities::from_null_space(self);
+        Ok(project(&ineq, lambda_ref.as_slice()).map(|sol| {
+            let t = self.tensions_unchecked(sol.lambda.as_slice());
+            (t, sol)
+        }))
+    }
+
+    /// The closed-form tensions `t = t_p + N·Nᵀ·t_m`, `t_m = (t_min + t_max)/2` (equal to
+    /// `t_m + J⁺·(−w − J·t_m)`).
+    ///
+    /// # Errors
+    /// [`TensionError::ClosedFormFailed`] naming the cable furthest outside its bounds.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_model::{Pose, WrenchMatrix};
+    /// use cdpr_tension::NullSpace;
+    /// use nalgebra::Matrix3xX;
+    /// let j = WrenchMatrix::Three(Matrix3xX::from_column_slice(&[
+    ///     1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0,
+    /// ]));
+    /// let ns = NullSpace::new(&j, &[0.0, -5.0, -9.81], &[1.0; 4], &[100.0; 4], Pose::from_array([0.0; 6])).unwrap();
+    /// let t = ns.closed_form().unwrap();
+    /// assert!((t[0] - 50.5).abs() < 1e-12 && (t[3] - 9.81).abs() < 1e-12);
+    /// ```
+    pub fn closed_form(&self) -> Result<DVector<f64>, TensionError> {
+        let t_m = (&self.t_min + &self.t_max) * 0.5;
+        let lambda = self.basis.tr_mul(&t_m);
+        let t = self.tensions_unchecked(lambda.as_slice());
+        check_bounds(&t, &self.t_min, &self.t_max, self.scale(), "closed-form")?;
+        Ok(t)
+    }
+}
+
+fn check_bounds(
+    t: &DVector<f64>,
+    t_min: &DVector<f64>,
+    t_max: &DVector<f64>,
+    scale: f64,
+    method: &'static str,
+) -> Result<(), TensionError> {
+    let tol = INSIDE_TOLERANCE * scale;
+    let worst = (0..t.len())
+        .map(|i| (i, (t_min[i] - t[i]).max(t[i] - t_max[i])))
+        .max_by(|a, b| a.1.total_cmp(&b.1));
+    match worst {
+        Some((i, v)) if v > tol => Err(TensionError::ClosedFormFailed {
+            method,
+            cable: i,
+            value: t[i],
+            t_min: t_min[i],
+            t_max: t_max[i],
+        }),
+        _ => Ok(()),
+    }
+}
+
+/// The improved closed-form method (Pott, Bruckmann, Mikelsons 2009): compute the
+/// closed-form tensions; while a cable is out of bounds, fix the one furthest from its
+/// `t_m` at the bound it violates, move its pull `J_i·t_i` into the wrench and repeat with
+/// the remaining cables, as long as at least `n` remain.
+///
+/// # Errors
+/// Input errors as [`NullSpace::new`]; [`TensionError::ClosedFormFailed`] when the cables
+/// run out (the feasible set may still be non-empty: the QP decides).
+///
+/// # Example
+/// ```
+/// use cdpr_model::{Pose, WrenchMatrix};
+/// use cdpr_tension::qp::improved_closed_form;
+/// use nalgebra::Matrix3xX;
+/// let j = WrenchMatrix::Three(Matrix3xX::from_column_slice(&[
+///     1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0,
+/// ]));
+/// // Where the plain closed form succeeds, the improved one returns the same tensions.
+/// let t = improved_closed_form(&j, &[0.0, -5.0, -9.81], &[1.0; 4], &[10.0; 4], Pose::from_array([0.0; 6])).unwrap();
+/// assert!((t[3] - 9.81).abs() < 1e-12 && (t[0] - 5.5).abs() < 1e-12);
+/// ```
+pub fn improved_closed_form(
+    j: &WrenchMatrix,
+    w: &[f64],
+    t_min: &[f64],
+    t_max: &[f64],
+    pose: Pose,
+) -> Result<DVector<f64>, TensionError> {
+    let ns = NullSpace::new(j, w, t_min, t_max, pose)?;
+    if let Ok(t) = ns.closed_form() {
+        return Ok(t);
+    }
+    match j {
+        WrenchMatrix::Three(j) => icf::<3>(j, w, &ns),
+        WrenchMatrix::Six(j) => icf::<6>(j, w, &ns),
+    }
+}
+
+fn icf<const N: usize>(
+    j: &OMatrix<f64, Const<N>, Dyn>,
+    w: &[f64],
+    ns: &NullSpace,
+) -> Result<DVector<f64>, TensionError> {
+    let m = j.ncols();
+    let scale = ns.scale();
+    let tol = INSIDE_TOLERANCE * scale;
+    let t_mid: Vec<f64> = (0..m).map(|i| 0.5 * (ns.t_min[i] + ns.t_max[i])).collect();
+    let mut t = DVector::from_column_slice(&t_mid);
+    let mut free: Vec<usize> = (0..m).collect();
+    let mut wr = [0.0; N];
+    wr.copy_from_slice(w);
+    loop {
+        let k = free.len();
+        // Closed form over the free cables with the reduced wrench.
+        let mut a = vec![0.0; k * N];
+        for (ci, &c) in free.iter().enumerate() {
+            for row in 0..N {
+                a[row * k + ci] = j[(row, c)];
+            }
+        }
+        let mut t_p = vec![0.0; k];
+        let mut basis = vec![0.0; k * (k - N)];
+        factor::<N>(&mut a, k, &wr, &ns.pose, &mut t_p, &mut basis)?;
+        for (ci, &c) in free.iter().enumerate() {
+            let mut v = t_p[ci];
+            for col in 0..k - N {
+                let nb = &basis[col * k..(col + 1) * k];
+                let proj: f64 = nb.iter().zip(&free).map(|(x, &f)| x * t_mid[f]).sum();
+                v += nb[ci] * proj;
+            }
+            t[c] = v;
+        }
+        // The free cable furthest outside its bounds.
+        let worst = free
+            .iter()
+            .enumerate()
+            .map(|(ci, &c)| (ci, c, (ns.t_min[c] - t[c]).max(t[c] - ns.t_max[c])))
+            .max_by(|a, b| a.2.total_cmp(&b.2));
+        let Some((ci, c, viol)) = worst else {
+            return Ok(t);
+        };
+        if viol <= tol {
+            return Ok(t);
+        }
+        if k == N {
+            return Err(TensionError::ClosedFormFailed {
+                method: "improved closed-form",
+                cable: c,
+                value: t[c],
+                t_min: ns.t_min[c],
+                t_max: ns.t_max[c],
+            });
+        }
+        let fixed = if t[c] < ns.t_min[c] {
+            ns.t_min[c]
+        } else {
+            ns.t_max[c]
+        };
+        t[c] = fixed;
+        for (row, wv) in wr.iter_mut().enumerate() {
+            *wv += j[(row, c)] * fixed;
+        }
+        free.remove(ci);
+    }
+}

@@ -1,0 +1,245 @@
+//! Property tests on random robots with redundancy r = 1, 2, 3 (6-DOF with 7/8/9 cables,
+//! translational 3-DOF with 4/5/6 cables): every identity of SPEC §2 that could fail.
+
+mod common;
+
+use cdpr_model::MotionPattern;
+use cdpr_tension::halfplane::HalfPlanes;
+use cdpr_tension::interval::feasible_interval;
+use cdpr_tension::polygon::{clip, cui};
+use cdpr_tension::{Bound, Method, Policy, Polygon, distribute};
+use common::{Case, case};
+use nalgebra::DVector;
+use proptest::prelude::*;
+
+const SPATIAL: MotionPattern = MotionPattern::Spatial6;
+const TRANS: MotionPattern = MotionPattern::Translational3;
+
+fn config() -> ProptestConfig {
+    ProptestConfig {
+        cases: 256,
+        failure_persistence: None,
+        ..ProptestConfig::default()
+    }
+}
+
+/// The robot shapes with redundancy `r`.
+fn shapes(r: usize) -> [(MotionPattern, usize); 2] {
+    [(SPATIAL, 6 + r), (TRANS, 3 + r)]
+}
+
+fn polygons(c: &Case) -> (Polygon, Polygon, HalfPlanes) {
+    let hp = HalfPlanes::from_null_space(&c.ns).unwrap();
+    (cui(&hp), clip(&hp), hp)
+}
+
+fn tensions(c: &Case, l: &[f64]) -> DVector<f64> {
+    c.ns.tensions(l).unwrap()
+}
+
+/// Area-weighted centroid of the triangle fan from vertex 0.
+fn fan_centroid(p: &Polygon) -> [f64; 2] {
+    let v = &p.vertices;
+    let (mut a, mut x, mut y) = (0.0, 0.0, 0.0);
+    for k in 1..v.len() - 1 {
+        let (p0, p1, p2) = (v[0], v[k], v[k + 1]);
+        let ak = 0.5 * ((p1[0] - p0[0]) * (p2[1] - p0[1]) - (p2[0] - p0[0]) * (p1[1] - p0[1]));
+        a += ak;
+        x += ak * (p0[0] + p1[0] + p2[0]) / 3.0;
+        y += ak * (p0[1] + p1[1] + p2[1]) / 3.0;
+    }
+    [x / a, y / a]
+}
+
+proptest! {
+    #![proptest_config(config())]
+
+    #[test]
+    fn null_space_is_orthonormal_and_t_p_balances(seed in any::<u64>(), r in 1usize..=3, s in 0usize..2) {
+        let (motion, m) = shapes(r)[s];
+        let Some(c) = case(seed, motion, m) else { return Ok(()) };
+        let n = &c.ns.basis;
+        prop_assert!((n.tr_mul(n) - nalgebra::DMatrix::<f64>::identity(r, r)).norm() < 1e-12);
+        let jn = c.j.to_dmatrix() * n;
+        prop_assert!(jn.norm() < 1e-12, "J·N = {jn}");
+        prop_assert!(n.tr_mul(&c.ns.t_particular).norm() <= 1e-12 * (1.0 + c.ns.t_particular.norm()));
+        c.residual_ok(&c.ns.t_particular).map_err(TestCaseError::fail)?;
+    }
+
+    #[test]
+    fn polygon_vertices_balance_the_wrench_within_bounds(seed in any::<u64>(), s in 0usize..2) {
+        let (motion, m) = shapes(2)[s];
+        let Some(c) = case(seed, motion, m) else { return Ok(()) };
+        let (a, b, _) = polygons(&c);
+        for v in a.vertices.iter().chain(&b.vertices) {
+            let t = tensions(&c, v);
+            c.residual_ok(&t).map_err(TestCaseError::fail)?;
+            c.bounds_ok(&t).map_err(TestCaseError::fail)?;
+        }
+    }
+
+    #[test]
+    fn cui_and_clip_give_the_same_vertices(seed in any::<u64>(), s in 0usize..2) {
+        let (motion, m) = shapes(2)[s];
+        let Some(c) = case(seed, motion, m) else { return Ok(()) };
+        let (a, b, hp) = polygons(&c);
+        let tol = 1e-9 * hp.scale;
+        prop_assert_eq!(a.vertices.len(), b.vertices.len(), "cui {:?}\nclip {:?}", a, b);
+        for (p, q) in a.vertices.iter().zip(&b.vertices) {
+            prop_assert!((p[0] - q[0]).hypot(p[1] - q[1]) <= tol, "cui {:?}\nclip {:?}", a, b);
+        }
+    }
+
+    #[test]
+    fn feasibility_query_agrees_with_the_polygon(seed in any::<u64>(), s in 0usize..2) {
+        let (motion, m) = shapes(2)[s];
+        let Some(c) = case(seed, motion, m) else { return Ok(()) };
+        let (_, b, _) = polygons(&c);
+        prop_assert_eq!(c.ns.is_feasible(), !b.is_empty());
+        prop_assert_eq!(c.ns.qp(&vec![0.0; m]).unwrap().is_some(), !b.is_empty());
+    }
+
+    #[test]
+    fn centroid_is_inside_and_equals_the_triangle_fan_centroid(seed in any::<u64>(), s in 0usize..2) {
+        let (motion, m) = shapes(2)[s];
+        let Some(c) = case(seed, motion, m) else { return Ok(()) };
+        let (_, p, hp) = polygons(&c);
+        let Some(g) = p.centroid() else { return Ok(()) };
+        prop_assert!(g.iter().all(|x| x.is_finite()));
+        prop_assert!(p.contains(g, 1e-9 * hp.scale));
+        if p.vertices.len() >= 3 && p.area() > 1e-6 * hp.scale * hp.scale {
+            let f = fan_centroid(&p);
+            prop_assert!((f[0] - g[0]).hypot(f[1] - g[1]) <= 1e-9 * hp.scale, "{:?} vs {:?}", f, g);
+        }
+        let t = tensions(&c, &g);
+        c.residual_ok(&t).map_err(TestCaseError::fail)?;
+        c.bounds_ok(&t).map_err(TestCaseError::fail)?;
+    }
+
+    #[test]
+    fn centroid_line_chords_end_on_the_boundary(seed in any::<u64>(), alpha in -1.6f64..1.6) {
+        let Some(c) = case(seed, SPATIAL, 8) else { return Ok(()) };
+        let (_, p, hp) = polygons(&c);
+        let Some(g) = p.centroid() else { return Ok(()) };
+        let chord = p.chord(g, alpha).expect("a line through the centroid meets the polygon");
+        for end in [chord.start, chord.end] {
+            let t = tensions(&c, &end);
+            c.bounds_ok(&t).map_err(TestCaseError::fail)?;
+            if p.vertices.len() >= 3 && chord.length() > 1e-6 * hp.scale {
+                // An end of the chord is on the boundary: some bound is active there.
+                let worst = hp.planes.iter().map(|h| h.distance(end)).fold(f64::NEG_INFINITY, f64::max);
+                prop_assert!(worst.abs() <= 1e-9 * hp.scale, "end {:?} at {:e}", end, worst);
+            }
+        }
+    }
+
+    #[test]
+    fn polygon_min_norm_point_equals_the_qp(seed in any::<u64>(), s in 0usize..2) {
+        let (motion, m) = shapes(2)[s];
+        let Some(c) = case(seed, motion, m) else { return Ok(()) };
+        let (_, p, _) = polygons(&c);
+        let qp = c.ns.qp(&vec![0.0; m]).unwrap();
+        match (p.nearest_point([0.0, 0.0]), qp) {
+            (None, None) => {}
+            (Some(l), Some((t, _))) => {
+                let tp = tensions(&c, &l);
+                prop_assert!((&tp - &t).norm() <= 1e-7, "polygon {tp} vs qp {t}");
+            }
+            (a, b) => prop_assert!(false, "polygon {:?} vs qp {:?}", a, b.map(|x| x.0)),
+        }
+    }
+
+    #[test]
+    fn interval_ends_have_exactly_one_active_bound(seed in any::<u64>(), s in 0usize..2) {
+        let (motion, m) = shapes(1)[s];
+        let Some(c) = case(seed, motion, m) else { return Ok(()) };
+        let iv = feasible_interval(&c.ns).unwrap();
+        prop_assert_eq!(iv.is_some(), c.ns.is_feasible());
+        let Some(iv) = iv else { return Ok(()) };
+        if iv.hi - iv.lo < 1e-6 * c.ns.scale() {
+            return Ok(()); // a point: both ends share the bounds
+        }
+        for (l, tag) in [(iv.lo, iv.lo_active), (iv.hi, iv.hi_active)] {
+            let t = tensions(&c, &[l]);
+            c.residual_ok(&t).map_err(TestCaseError::fail)?;
+            c.bounds_ok(&t).map_err(TestCaseError::fail)?;
+            let tol = 1e-9 * c.ns.scale();
+            let active: Vec<(usize, Bound)> = c.robot.cables.iter().enumerate().filter_map(|(i, cb)| {
+                if (t[i] - cb.t_min).abs() <= tol { Some((i, Bound::Min)) }
+                else if (t[i] - cb.t_max).abs() <= tol { Some((i, Bound::Max)) }
+                else { None }
+            }).collect();
+            prop_assert_eq!(active, vec![tag]);
+        }
+    }
+
+    #[test]
+    fn qp_meets_the_kkt_conditions_for_any_r(seed in any::<u64>(), r in 1usize..=3, s in 0usize..2, mid in any::<bool>()) {
+        let (motion, m) = shapes(r)[s];
+        let Some(c) = case(seed, motion, m) else { return Ok(()) };
+        let t_ref = if mid { (&c.ns.t_min + &c.ns.t_max) * 0.5 } else { DVector::zeros(m) };
+        let Some((t, sol)) = c.ns.qp(t_ref.as_slice()).unwrap() else {
+            prop_assert!(!c.ns.is_feasible());
+            return Ok(());
+        };
+        c.residual_ok(&t).map_err(TestCaseError::fail)?;
+        c.bounds_ok(&t).map_err(TestCaseError::fail)?;
+        // Stationarity: t − t_ref projected on null(J) = Σ u_k·(±e_i) projected.
+        let mut g = &t - &t_ref;
+        for (&(i, bound), &u) in sol.active.iter().zip(&sol.multipliers) {
+            prop_assert!(u >= -1e-9, "negative multiplier {}", u);
+            let norm = c.ns.basis.row(i).norm();
+            g[i] -= match bound { Bound::Min => u, Bound::Max => -u } / norm;
+        }
+        let stat = c.ns.basis.tr_mul(&g).norm();
+        prop_assert!(stat <= 1e-8 * c.ns.scale(), "stationarity {:e}", stat);
+    }
+
+    #[test]
+    fn min_sum_is_feasible_and_no_worse_than_the_qp(seed in any::<u64>(), r in 1usize..=3, s in 0usize..2) {
+        let (motion, m) = shapes(r)[s];
+        let Some(c) = case(seed, motion, m) else { return Ok(()) };
+        let lp = c.ns.min_sum().unwrap();
+        prop_assert_eq!(lp.is_some(), c.ns.is_feasible());
+        if let Some(sol) = lp {
+            let t = sol.tensions;
+            c.residual_ok(&t).map_err(TestCaseError::fail)?;
+            c.bounds_ok(&t).map_err(TestCaseError::fail)?;
+            let (tq, _) = c.ns.qp(&vec![0.0; m]).unwrap().unwrap();
+            prop_assert!(t.sum() <= tq.sum() + 1e-9 * c.ns.scale());
+        }
+    }
+
+    #[test]
+    fn closed_forms_are_feasible_when_they_succeed(seed in any::<u64>(), r in 1usize..=3, s in 0usize..2) {
+        let (motion, m) = shapes(r)[s];
+        let Some(c) = case(seed, motion, m) else { return Ok(()) };
+        let cf = c.ns.closed_form();
+        let icf = cdpr_tension::qp::improved_closed_form(
+            &c.j, c.w.as_slice(), c.ns.t_min.as_slice(), c.ns.t_max.as_slice(), c.pose);
+        if let Ok(t) = &cf {
+            prop_assert_eq!(Some(t), icf.as_ref().ok());
+        }
+        for t in [cf.ok(), icf.ok()].into_iter().flatten() {
+            c.residual_ok(&t).map_err(TestCaseError::fail)?;
+            c.bounds_ok(&t).map_err(TestCaseError::fail)?;
+        }
+    }
+
+    #[test]
+    fn every_policy_returns_balanced_tensions_within_bounds(seed in any::<u64>(), r in 1usize..=3, s in 0usize..2) {
+        let (motion, m) = shapes(r)[s];
+        let Some(c) = case(seed, motion, m) else { return Ok(()) };
+        let feasible = c.ns.is_feasible();
+        for method in [Method::Cui, Method::Clip, Method::Qp] {
+            for policy in [Policy::Centroid, Policy::MinNorm, Policy::MinSum, Policy::IntervalMidpoint, Policy::NearestMid] {
+                let Ok(d) = distribute(c.ns.clone(), method, Some(policy)) else { continue };
+                prop_assert_eq!(d.feasible, feasible, "{:?} {:?}", method, policy);
+                if let Some(t) = &d.tensions {
+                    c.residual_ok(t).map_err(TestCaseError::fail)?;
+                    c.bounds_ok(t).map_err(TestCaseError::fail)?;
+                }
+            }
+        }
+    }
+}
