@@ -7,4 +7,4 @@
 
 pub mod pso;
 
-pub use pso::{Evaluation, Objective, ParticleSwarm, PsoError, PsoResult, StopReason};
+pub use pso::{Evaluation, Objective, Parallelism, ParticleSwarm, PsoError, PsoResult, StopReason};

@@ -18,7 +18,7 @@
 //! **Determinism**: every random number is drawn on the calling thread in a fixed order
 //! from a ChaCha8 stream seeded by [`ParticleSwarm::with_seed`]; only the objective
 //! evaluations run in parallel (rayon), and they are pure. So the result is the same,
-//! bit for bit, on any number of threads.
+//! bit for bit, on any number of threads and in any [`Parallelism`] mode.
 
 use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::{RngCore, SeedableRng};
@@ -114,6 +114,19 @@ where
     }
 }
 
+/// Whether the swarm's objective evaluations run on rayon's thread pool.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Parallelism {
+    /// Time the first sweep (run on the calling thread); go parallel only when one
+    /// evaluation costs more than 5 µs, below which splitting costs more than it saves.
+    #[default]
+    Auto,
+    /// Always evaluate in parallel.
+    Always,
+    /// Always evaluate on the calling thread.
+    Never,
+}
+
 /// Why the swarm stopped.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum StopReason {
@@ -205,6 +218,7 @@ pub struct ParticleSwarm {
     stagnation: Option<(usize, f64)>,
     seed: u64,
     initial: Vec<Vec<f64>>,
+    parallelism: Parallelism,
 }
 
 struct Particle {
@@ -212,6 +226,12 @@ struct Particle {
     v: Vec<f64>,
     best_x: Vec<f64>,
     best: Evaluation,
+}
+
+/// One evaluation, normalised by [`Evaluation::new`].
+fn evaluate<O: Objective + ?Sized>(objective: &O, x: &[f64]) -> Evaluation {
+    let e = objective.evaluate(x);
+    Evaluation::new(e.objective, e.violation)
 }
 
 /// A uniform number in `[0, 1)` with 53 random bits.
@@ -235,6 +255,7 @@ impl ParticleSwarm {
             stagnation: None,
             seed: 0,
             initial: Vec::new(),
+            parallelism: Parallelism::Auto,
         }
     }
 
@@ -285,6 +306,13 @@ impl ParticleSwarm {
     /// current configuration; the others start at random.
     pub fn with_initial_positions(mut self, positions: Vec<Vec<f64>>) -> Self {
         self.initial = positions;
+        self
+    }
+
+    /// Where evaluations run (default [`Parallelism::Auto`]); the result is the same in
+    /// every mode.
+    pub fn with_parallelism(mut self, parallelism: Parallelism) -> Self {
+        self.parallelism = parallelism;
         self
     }
 
@@ -376,14 +404,29 @@ impl ParticleSwarm {
             })
             .collect();
 
-        let evaluate_all = |swarm: &mut Vec<Particle>| {
-            let values: Vec<Evaluation> = swarm
-                .par_iter()
-                .map(|p| {
-                    let e = objective.evaluate(&p.x);
-                    Evaluation::new(e.objective, e.violation)
-                })
-                .collect();
+        // The first sweep runs on this thread and is timed: when one evaluation costs less
+        // than a few microseconds, splitting the swarm across threads costs more than it
+        // saves, and the later sweeps stay sequential too. Either way each evaluation is
+        // the same pure call, so the choice changes the speed, never the result.
+        let start = std::time::Instant::now();
+        let first: Vec<Evaluation> = swarm.iter().map(|p| evaluate(objective, &p.x)).collect();
+        let per_evaluation = start.elapsed().as_secs_f64() / self.particles as f64;
+        let parallel = match self.parallelism {
+            Parallelism::Auto => per_evaluation > 5e-6 && rayon::current_num_threads() > 1,
+            Parallelism::Always => true,
+            Parallelism::Never => false,
+        };
+        let evaluate_all = |swarm: &mut Vec<Particle>, values: Option<Vec<Evaluation>>| {
+            let values: Vec<Evaluation> = values.unwrap_or_else(|| {
+                if parallel {
+                    swarm
+                        .par_iter()
+                        .map(|p| evaluate(objective, &p.x))
+                        .collect()
+                } else {
+                    swarm.iter().map(|p| evaluate(objective, &p.x)).collect()
+                }
+            });
             for (p, e) in swarm.iter_mut().zip(values) {
                 if e.better_than(&p.best) {
                     p.best = e;
@@ -392,7 +435,7 @@ impl ParticleSwarm {
             }
         };
 
-        evaluate_all(&mut swarm);
+        evaluate_all(&mut swarm, Some(first));
         let mut evaluations = self.particles;
         let (mut g_x, mut g_best) = (swarm[0].best_x.clone(), swarm[0].best);
         for p in &swarm[1..] {
@@ -426,7 +469,7 @@ impl ParticleSwarm {
                     }
                 }
             }
-            evaluate_all(&mut swarm);
+            evaluate_all(&mut swarm, None);
             evaluations += self.particles;
             let previous = g_best;
             for p in &swarm {

@@ -1,7 +1,7 @@
 //! The particle swarm on standard test functions with known optima, its constraint
 //! handling, its determinism across thread counts, and its errors.
 
-use cdpr_reconfig::{Evaluation, ParticleSwarm, PsoError, StopReason};
+use cdpr_reconfig::{Evaluation, Parallelism, ParticleSwarm, PsoError, StopReason};
 use proptest::prelude::*;
 
 fn sphere(x: &[f64]) -> Evaluation {
@@ -64,10 +64,15 @@ fn finds_the_8d_rosenbrock_minimum() {
 fn same_result_on_one_and_two_threads() {
     let swarm = ParticleSwarm::new(vec![(-2.048, 2.048); 8], 40)
         .with_max_iterations(100)
-        .with_seed(42);
+        .with_seed(42)
+        .with_parallelism(Parallelism::Always);
     let one = on_threads(1, || swarm.minimize(&rosenbrock).unwrap());
     let two = on_threads(2, || swarm.minimize(&rosenbrock).unwrap());
     assert_eq!(one, two);
+    let sequential = swarm.clone().with_parallelism(Parallelism::Never);
+    assert_eq!(sequential.minimize(&rosenbrock).unwrap(), two);
+    let auto = swarm.clone().with_parallelism(Parallelism::Auto);
+    assert_eq!(on_threads(2, || auto.minimize(&rosenbrock).unwrap()), two);
     let other_seed = swarm.clone().with_seed(43).minimize(&rosenbrock).unwrap();
     assert_ne!(one.position, other_seed.position, "the seed matters");
 }
