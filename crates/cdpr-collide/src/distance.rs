@@ -55,10 +55,16 @@ impl ObstacleShape {
         let (sm_body, pose_body) = body.support_map();
         let (sm_obs, radius) = self.support_map();
         let exact_point = body.single_point().and_then(|p| self.point_projection(p));
-        let mut sep = match exact_point.or_else(|| gjk_epa(sm_body, &pose_body, sm_obs, &self.pose))
-        {
+        let measured = exact_point.or_else(|| gjk_epa(sm_body, &pose_body, sm_obs, &self.pose));
+        let mut sep = match measured {
+            // GJK/EPA sometimes report a deep overlap as a touch (distance 0, e.g. a cable
+            // through a cylinder): search the penetration depth directly then.
+            Some(s) if s.distance.abs() <= AMBIGUOUS => {
+                let e = support_estimate(sm_body, &pose_body, sm_obs, &self.pose, Some(s.normal));
+                if e.distance < -AMBIGUOUS { e } else { s }
+            }
             Some(s) => s,
-            None => support_estimate(sm_body, &pose_body, sm_obs, &self.pose),
+            None => support_estimate(sm_body, &pose_body, sm_obs, &self.pose, None),
         };
         if let (Kind::Cylinder(cyl), None) = (&self.kind, exact_point) {
             if sep.distance > 0.0 {
@@ -133,37 +139,63 @@ fn gjk_epa(g1: &dyn SupportMap, pos1: &Iso, g2: &dyn SupportMap, pos2: &Iso) -> 
     })
 }
 
-/// When EPA fails (the overlap is flat, e.g. a triangle through a sphere's centre): the
-/// smallest overlap of the support intervals along the axes and the centre-to-centre
-/// direction, `min_n h_obs(n) + h_body(−n)`, an upper bound on the penetration depth,
-/// reported negated.
+/// GJK/EPA distances within this of zero (m) are checked for a hidden overlap.
+const AMBIGUOUS: f64 = 1e-9;
+
+/// The penetration depth searched directly, for when EPA fails or reports a touch: the
+/// depth along `n`, `o(n) = h_obs(n) + h_body(−n)`, is the translation along `n` that
+/// separates the shapes, and the depth is `min_{‖n‖=1} o(n)`. Seeds (the axes, the
+/// diagonals, the centre-to-centre direction, the hint) are refined by a pattern search on
+/// the sphere. The result is the negated depth found (never less deep than the truth).
 fn support_estimate(
     g1: &dyn SupportMap,
     pos1: &Iso,
     g2: &dyn SupportMap,
     pos2: &Iso,
+    hint: Option<Vector3<f64>>,
 ) -> Separation {
+    let overlap = |n: Vector| g2.support_point(pos2, n).dot(n) - g1.support_point(pos1, -n).dot(n);
     let c1 = g1.support_point(pos1, Vector::X) + g1.support_point(pos1, -Vector::X);
     let c2 = g2.support_point(pos2, Vector::X) + g2.support_point(pos2, -Vector::X);
-    let mut dirs = vec![
-        Vector::X,
-        -Vector::X,
-        Vector::Y,
-        -Vector::Y,
-        Vector::Z,
-        -Vector::Z,
-    ];
-    if let Some(d) = (c1 - c2).try_normalize() {
-        dirs.push(d);
-    }
-    let mut best: Option<(f64, Vector)> = None;
-    for n in dirs {
-        let depth = g2.support_point(pos2, n).dot(n) - g1.support_point(pos1, -n).dot(n);
-        if best.is_none_or(|(d, _)| depth < d) {
-            best = Some((depth, n));
+    let mut seeds = Vec::with_capacity(30);
+    for x in [-1.0, 0.0, 1.0] {
+        for y in [-1.0, 0.0, 1.0] {
+            for z in [-1.0, 0.0, 1.0] {
+                if let Some(n) = Vector::new(x, y, z).try_normalize() {
+                    seeds.push(n);
+                }
+            }
         }
     }
-    let (depth, n) = best.unwrap_or((0.0, Vector::Z));
+    seeds.extend((c1 - c2).try_normalize());
+    if let Some(h) = hint {
+        seeds.push(vec(&h));
+        seeds.push(-vec(&h));
+    }
+    let (mut depth, mut n) = seeds
+        .iter()
+        .map(|&n| (overlap(n), n))
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+        .unwrap_or((0.0, Vector::Z));
+    let mut step = 0.3;
+    for _ in 0..60 {
+        let (t1, t2) = n.any_orthonormal_pair();
+        let mut improved = false;
+        for t in [t1, -t1, t2, -t2] {
+            if let Some(m) = (n + t * step).try_normalize() {
+                let o = overlap(m);
+                if o < depth {
+                    (depth, n, improved) = (o, m, true);
+                }
+            }
+        }
+        if !improved {
+            step *= 0.5;
+            if step < 1e-10 {
+                break;
+            }
+        }
+    }
     Separation {
         distance: -depth,
         body_point: na(g1.support_point(pos1, -n)),
@@ -263,14 +295,13 @@ fn polish_rim(
         Some((s.distance, -vec(&s.normal).dot(tangent), s))
     };
     let mut phi0 = w.z.atan2(w.x);
-    let (mut f0, mut g0, mut best) = eval(phi0)?;
+    let (_, mut g0, mut best) = eval(phi0)?;
     let mut phi1 = phi0 + 1e-4;
     for _ in 0..16 {
         let (f1, g1v, s1) = eval(phi1)?;
         if f1 < best.distance {
             best = s1;
         }
-        let _ = f0;
         if (g1v - g0).abs() < f64::MIN_POSITIVE {
             break;
         }
@@ -278,15 +309,10 @@ fn polish_rim(
         if !phi2.is_finite() || (phi2 - phi1).abs() < 1e-14 {
             break;
         }
-        (phi0, f0, g0, phi1) = (phi1, f1, g1v, phi2);
+        (phi0, g0, phi1) = (phi1, g1v, phi2);
     }
     let tol = 1e-12 * (1.0 + gjk.distance);
-    (best.distance <= gjk.distance + tol).then(|| Separation {
-        distance: best.distance,
-        body_point: best.body_point,
-        obstacle_point: best.obstacle_point,
-        normal: best.normal,
-    })
+    (best.distance <= gjk.distance + tol).then_some(best)
 }
 
 /// The closest points of the segments `[p0, p1]` and `[q0, q1]` (metres).

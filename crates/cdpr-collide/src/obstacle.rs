@@ -308,6 +308,24 @@ impl ObstacleShape {
         cdpr_model::Aabb::new(na(self.aabb.mins), na(self.aabb.maxs))
     }
 
+    /// The support point `argmax_{x ∈ obstacle} n·x`, world frame, m.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_collide::ObstacleShape;
+    /// use nalgebra::Vector3;
+    /// let s = ObstacleShape::sphere(Vector3::new(1.0, 0.0, 0.0), 0.5).unwrap();
+    /// assert!((s.support(&Vector3::y()) - Vector3::new(1.0, 0.5, 0.0)).norm() < 1e-15);
+    /// ```
+    pub fn support(&self, n: &Vector3<f64>) -> Vector3<f64> {
+        let (shape, radius) = self.support_map();
+        let p = na(shape.support_point(&self.pose, vec(n)));
+        match n.try_normalize(0.0) {
+            Some(u) => p + u * radius,
+            None => p,
+        }
+    }
+
     pub(crate) fn parry_aabb(&self) -> &Aabb {
         &self.aabb
     }
