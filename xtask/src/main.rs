@@ -1,16 +1,28 @@
 //! `cargo xtask TASK`: the repository's own tasks, wired by `.cargo/config.toml`.
 //!
-//! - `tidy`: the repository checks of [`tidy`] (also run as tests by `cargo test`).
+//! - `tidy`: the repository checks of [`tidy`] (also run as tests by `cargo test`);
+//! - `reproduce [--quick] [--out DIR]`: the papers' figures and claims ([`reproduce`]).
 
+mod claims;
+mod figure;
+mod reproduce;
+mod s2;
 mod tidy;
 
 use std::process::ExitCode;
 
+const USAGE: &str = "usage: cargo xtask <task>
+
+tasks:
+  tidy                          check the architecture doc, crate docs and lints
+  reproduce [--quick] [--out D] regenerate the papers' figures and check their claims";
+
 fn main() -> ExitCode {
-    let task = std::env::args().nth(1);
-    match task.as_deref() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let root = tidy::repo_root();
+    match args.first().map(String::as_str) {
         Some("tidy") => {
-            let problems = tidy::check_all(&tidy::repo_root());
+            let problems = tidy::check_all(&root);
             for p in &problems {
                 eprintln!("tidy: {p}");
             }
@@ -21,10 +33,40 @@ fn main() -> ExitCode {
                 ExitCode::FAILURE
             }
         }
+        Some("reproduce") => {
+            let run = reproduce::Options::parse(&args[1..], &root)
+                .and_then(|opts| reproduce::run(&root, &opts).map(|c| (c, opts)));
+            match run {
+                Ok((claims, opts)) => {
+                    for c in &claims {
+                        println!(
+                            "{:<5} {:<34} {}",
+                            if c.fails() { "FAIL" } else { "ok" },
+                            c.id,
+                            c.ours
+                        );
+                    }
+                    let failed = claims.iter().filter(|c| c.fails()).count();
+                    println!(
+                        "{} claims, {} failed; report in {}",
+                        claims.len(),
+                        failed,
+                        opts.out.join("report.md").display()
+                    );
+                    if failed == 0 {
+                        ExitCode::SUCCESS
+                    } else {
+                        ExitCode::FAILURE
+                    }
+                }
+                Err(e) => {
+                    eprintln!("reproduce: {e:#}");
+                    ExitCode::from(2)
+                }
+            }
+        }
         _ => {
-            eprintln!(
-                "usage: cargo xtask <task>\n\ntasks:\n  tidy   check the architecture doc, crate docs and lints"
-            );
+            eprintln!("{USAGE}");
             ExitCode::from(2)
         }
     }

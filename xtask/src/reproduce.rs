@@ -1,0 +1,73 @@
+//! `cargo xtask reproduce [--quick] [--out DIR]`: runs the papers' scenarios end to end
+//! (SPEC §6), writes the figures, `report.md` and `report.json` into `target/reproduce/`
+//! (or `DIR`), and fails when a claim that should hold does not.
+
+use crate::claims::{Claim, write_reports};
+use crate::s2;
+use anyhow::{Context, Result, bail};
+use indicatif::{ProgressBar, ProgressStyle};
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+
+/// Options of `reproduce`.
+#[derive(Debug)]
+pub struct Options {
+    /// Coarser grids and smaller budgets (CI).
+    pub quick: bool,
+    /// Output folder.
+    pub out: PathBuf,
+}
+
+impl Options {
+    /// Parses `--quick` and `--out DIR`.
+    pub fn parse(args: &[String], root: &Path) -> Result<Self> {
+        let mut opts = Options {
+            quick: false,
+            out: root.join("target/reproduce"),
+        };
+        let mut it = args.iter();
+        while let Some(a) = it.next() {
+            match a.as_str() {
+                "--quick" => opts.quick = true,
+                "--out" => opts.out = PathBuf::from(it.next().context("--out needs a folder")?),
+                other => {
+                    bail!("reproduce: unknown argument `{other}` (expected --quick, --out DIR)")
+                }
+            }
+        }
+        Ok(opts)
+    }
+}
+
+/// A progress bar on a terminal, nothing otherwise.
+fn progress(steps: u64) -> ProgressBar {
+    if std::io::stdout().is_terminal() {
+        let bar = ProgressBar::new(steps);
+        if let Ok(style) = ProgressStyle::with_template("{bar:30} {pos}/{len} {msg}") {
+            bar.set_style(style);
+        }
+        bar
+    } else {
+        ProgressBar::hidden()
+    }
+}
+
+/// Runs every scenario; returns the claims.
+pub fn run(root: &Path, opts: &Options) -> Result<Vec<Claim>> {
+    std::fs::create_dir_all(&opts.out).with_context(|| opts.out.display().to_string())?;
+    let fixtures = root.join("fixtures");
+    let bar = progress(3);
+    let tick = |msg: &str| {
+        bar.set_message(msg.to_string());
+        bar.inc(1);
+    };
+    let mut claims = Vec::new();
+    let mut figures = Vec::new();
+    let s2 = s2::run(&fixtures, &opts.out, opts.quick, &tick)?;
+    claims.extend(s2.claims);
+    figures.extend(s2.figures);
+    let tables = serde_json::json!({ "s2": s2.tables });
+    bar.finish_and_clear();
+    write_reports(&opts.out, &claims, &figures, tables)?;
+    Ok(claims)
+}

@@ -1,0 +1,483 @@
+//! S2 — [P2] §IV–V on the IPAnema 1 stand-in: the tension polygon (CTFR) with its
+//! centroid and twelve centroid lines (Figs. 9, 12), tensions along the α = π/4 chord
+//! (Fig. 10), each cable's tension over the CTFR (Fig. 13), pose changes under the load
+//! over the CTFR (Fig. 14) and their extremes (Table III).
+
+use crate::claims::{Claim, Verdict};
+use crate::figure::{Figure, HeatMap, Series, Style, write_heat_maps};
+use anyhow::{Context, Result, anyhow};
+use cdpr_model::{Scene, StiffnessMeasure};
+use cdpr_tension::centroid::paper_angles;
+use cdpr_tension::polygon::{clip, cui};
+use cdpr_tension::{HalfPlanes, NullSpace, Polygon};
+use nalgebra::DVector;
+use std::path::Path;
+
+const SCENARIO: &str = "S2 — [P2] IPAnema 1 stand-in";
+
+/// What the S2 reproduction produced.
+#[derive(Debug)]
+pub struct Output {
+    /// Claims rows.
+    pub claims: Vec<Claim>,
+    /// Figure file names (relative to the output folder).
+    pub figures: Vec<String>,
+    /// Table III and the polygon, for `report.json`.
+    pub tables: serde_json::Value,
+}
+
+/// Flips null-space columns so that each sums to ≥ 0: then increasing λ_k raises the
+/// cables' tensions on the whole, the convention under which [P2] reads its Fig. 13.
+fn orient(mut ns: NullSpace) -> NullSpace {
+    for k in 0..ns.basis.ncols() {
+        if ns.basis.column(k).sum() < 0.0 {
+            let mut c = ns.basis.column_mut(k);
+            c.neg_mut();
+        }
+    }
+    ns
+}
+
+/// The largest distance between corresponding vertices, or ∞ if the counts differ.
+fn vertex_gap(a: &Polygon, b: &Polygon) -> f64 {
+    if a.vertices.len() != b.vertices.len() {
+        return f64::INFINITY;
+    }
+    a.vertices
+        .iter()
+        .zip(&b.vertices)
+        .map(|(p, q)| (p[0] - q[0]).hypot(p[1] - q[1]))
+        .fold(0.0, f64::max)
+}
+
+/// Grid cells over the polygon's bounding box whose centres lie inside it.
+fn grid(poly: &Polygon, n: usize) -> (Vec<[f64; 2]>, (f64, f64)) {
+    let (mut x0, mut x1, mut y0, mut y1) = (
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    );
+    for v in &poly.vertices {
+        x0 = x0.min(v[0]);
+        x1 = x1.max(v[0]);
+        y0 = y0.min(v[1]);
+        y1 = y1.max(v[1]);
+    }
+    let (dx, dy) = ((x1 - x0) / n as f64, (y1 - y0) / n as f64);
+    let mut cells = Vec::new();
+    for i in 0..n {
+        for j in 0..n {
+            let p = [x0 + (i as f64 + 0.5) * dx, y0 + (j as f64 + 0.5) * dy];
+            if poly.contains(p, 0.0) {
+                cells.push(p);
+            }
+        }
+    }
+    (cells, (dx, dy))
+}
+
+/// Runs S2 and writes its figures into `out`.
+pub fn run(fixtures: &Path, out: &Path, quick: bool, tick: &dyn Fn(&str)) -> Result<Output> {
+    let scene = Scene::from_file(&fixtures.join("s2_ipanema1.json"))?;
+    let robot = &scene.robot;
+    let pose = scene
+        .default_pose()
+        .ok_or_else(|| anyhow!("s2_ipanema1.json names no analysis pose"))?;
+    let ns = orient(NullSpace::at_pose(robot, &pose, &scene.load)?);
+    let planes = HalfPlanes::from_null_space(&ns)?;
+    let poly = clip(&planes);
+    let poly_cui = cui(&planes);
+    let mut claims = Vec::new();
+    let mut figures = Vec::new();
+    tick("S2: tension polygon");
+
+    let area = poly.area();
+    claims.push(Claim::new(
+        SCENARIO,
+        "s2_ctfr_nonempty",
+        "Under [P2]'s pose and load the CTFR is a non-empty convex polygon (Fig. 12)",
+        "a polygon (Fig. 12; TCPR-8 geometry)",
+        format!(
+            "{} vertices, area {:.4e} N² (stand-in geometry)",
+            poly.vertices.len(),
+            area
+        ),
+        Verdict::from_bool(poly.vertices.len() >= 3 && area > 0.0),
+    ));
+    let scale = poly
+        .vertices
+        .iter()
+        .fold(1.0f64, |m, v| m.max(v[0].abs()).max(v[1].abs()));
+    let gap = vertex_gap(&poly, &poly_cui);
+    claims.push(Claim::new(
+        SCENARIO,
+        "s2_cui_equals_clip",
+        "[P2]'s method (pairwise intersections + Graham scan) gives the same polygon as half-plane clipping",
+        "(method of §IV-A)",
+        format!("largest vertex gap {gap:.2e} N over {} vertices", poly.vertices.len()),
+        Verdict::from_bool(gap <= 1e-9 * scale),
+    ));
+    let centroid = poly
+        .centroid()
+        .ok_or_else(|| anyhow!("the S2 polygon has no centroid"))?;
+    claims.push(Claim::new(
+        SCENARIO,
+        "s2_centroid_inside",
+        "The centroid (eqs. 30–31) lies inside the CTFR",
+        "inside (Fig. 9)",
+        format!("λc = ({:.3}, {:.3}) N", centroid[0], centroid[1]),
+        Verdict::from_bool(poly.contains(centroid, 1e-9 * scale)),
+    ));
+
+    // Figs. 9 and 12: the polygon, its centroid and the twelve centroid lines.
+    let outline: Vec<(f64, f64)> = poly.vertices.iter().map(|v| (v[0], v[1])).collect();
+    let mut fig = Figure::new(
+        "S2: tension polygon (CTFR), centroid and centroid lines ([P2] Figs. 9, 12)",
+        "λ₁ (N)",
+        "λ₂ (N)",
+    )
+    .with(Series::new("CTFR", outline.clone(), Style::Closed, 0))
+    .with(Series::new("vertices", outline.clone(), Style::Points, 0));
+    let chords: Vec<_> = paper_angles()
+        .iter()
+        .filter_map(|&a| poly.chord(centroid, a))
+        .collect();
+    for (k, c) in chords.iter().enumerate() {
+        let label = if k == 0 {
+            "centroid lines α = −5π/12 … π/2".to_string()
+        } else {
+            String::new()
+        };
+        fig = fig.with(Series::new(
+            label,
+            vec![(c.start[0], c.start[1]), (c.end[0], c.end[1])],
+            Style::Line,
+            1,
+        ));
+    }
+    if let Some(c) = poly.chord(centroid, std::f64::consts::FRAC_PI_4) {
+        let pts = vec![(c.start[0], c.start[1]), (c.end[0], c.end[1])];
+        fig = fig.with(Series::new("α = π/4 (Fig. 10)", pts, Style::Dashed, 2));
+    }
+    fig = fig.with(Series::new(
+        "centroid",
+        vec![(centroid[0], centroid[1])],
+        Style::Points,
+        3,
+    ));
+    fig.equal_aspect = true;
+    fig.legend = crate::figure::Legend::LowerLeft;
+    fig.write_svg(&out.join("p2_fig9_ctfr_centroid_lines.svg"))?;
+    figures.push("p2_fig9_ctfr_centroid_lines.svg".to_string());
+    claims.push(Claim::new(
+        SCENARIO,
+        "s2_twelve_chords",
+        "Each of the twelve centroid lines α = −5π/12 + kπ/12 crosses the CTFR in a chord (eq. 32)",
+        "12 lines (Fig. 9)",
+        format!("{} chords", chords.len()),
+        Verdict::from_bool(chords.len() == 12 && chords.iter().all(|c| c.length() > 0.0)),
+    ));
+
+    // Fig. 10: tensions along the α = π/4 chord.
+    let chord = poly
+        .chord(centroid, std::f64::consts::FRAC_PI_4)
+        .ok_or_else(|| anyhow!("no α = π/4 chord"))?;
+    let samples = if quick { 41 } else { 201 };
+    let mut along: Vec<Vec<(f64, f64)>> = vec![Vec::new(); robot.cable_count()];
+    for s in 0..samples {
+        let lambda = chord.point(s as f64 / (samples - 1) as f64);
+        let t = ns.tensions(&lambda)?;
+        for (i, series) in along.iter_mut().enumerate() {
+            series.push((lambda[0], t[i]));
+        }
+    }
+    let rising = along
+        .iter()
+        .filter(|s| s.last().map(|l| l.1).unwrap_or(0.0) > s[0].1)
+        .count();
+    let mut fig = Figure::new(
+        "S2: cable tensions along the α = π/4 centroid line ([P2] Fig. 10)",
+        "λ₁ along the chord (N)",
+        "tension (N)",
+    );
+    for (i, s) in along.into_iter().enumerate() {
+        fig = fig.with(Series::new(format!("t{}", i + 1), s, Style::Line, i));
+    }
+    let t_min = robot.cables[0].t_min;
+    let t_max = robot.cables[0].t_max;
+    fig = fig.with_hline(t_min, "t_min").with_hline(t_max, "t_max");
+    fig.write_svg(&out.join("p2_fig10_tensions_along_chord.svg"))?;
+    figures.push("p2_fig10_tensions_along_chord.svg".to_string());
+    claims.push(
+        Claim::new(
+            SCENARIO,
+            "s2_tensions_rise_along_chord",
+            "Along the α = π/4 centroid line every cable's tension rises with λ (Fig. 10, §V-B)",
+            "all rise",
+            format!("{rising} of {} rise", robot.cable_count()),
+            Verdict::from_bool(rising == robot.cable_count()),
+        )
+        .informational()
+        .note("depends on the geometry (stand-in) and on the signs of N's columns (ours: each column sums to ≥ 0)"),
+    );
+    tick("S2: tension surfaces");
+
+    // Figs. 13 and 14: tensions and pose changes over the CTFR.
+    let n = if quick { 24 } else { 60 };
+    let (cells, cell) = grid(&poly, n);
+    let delta_w = DVector::from_column_slice(&[
+        scene.load.force.x,
+        scene.load.force.y,
+        scene.load.force.z,
+        scene.load.moment.x,
+        scene.load.moment.y,
+        scene.load.moment.z,
+    ]);
+    struct Sample {
+        lambda: [f64; 2],
+        t: DVector<f64>,
+        ds: DVector<f64>,
+        k1: f64,
+        k2: f64,
+    }
+    let mut grid_samples = Vec::with_capacity(cells.len());
+    for lambda in &cells {
+        let t = ns.tensions(lambda)?;
+        let k = robot.stiffness(&pose, &t)?;
+        let ds = k.pose_change(&delta_w)?;
+        let k1 = k.k1.norm();
+        let k2 = k.k2.norm();
+        grid_samples.push(Sample {
+            lambda: *lambda,
+            t,
+            ds,
+            k1,
+            k2,
+        });
+    }
+    if grid_samples.is_empty() {
+        return Err(anyhow!("no grid cell inside the S2 polygon"));
+    }
+    let tension_maps: Vec<HeatMap> = (0..robot.cable_count())
+        .map(|i| HeatMap {
+            title: format!("cable {} tension", i + 1),
+            cells: grid_samples
+                .iter()
+                .map(|s| (s.lambda[0], s.lambda[1], s.t[i]))
+                .collect(),
+            cell,
+            outline: outline.clone(),
+        })
+        .collect();
+    write_heat_maps(
+        &out.join("p2_fig13_tension_surfaces.svg"),
+        "S2: each cable's tension over the CTFR, outlined in black ([P2] Fig. 13)",
+        &tension_maps,
+        4,
+        "λ₁ (N)",
+        "λ₂ (N)",
+        "tension (N)",
+    )?;
+    figures.push("p2_fig13_tension_surfaces.svg".to_string());
+    tick("S2: pose-change surfaces");
+
+    let names = ["δx", "δy", "δz", "δθx", "δθy", "δθz"];
+    let units = ["mm", "mm", "mm", "mrad", "mrad", "mrad"];
+    let pose_maps: Vec<HeatMap> = (0..6)
+        .map(|c| HeatMap {
+            title: format!("{} under the load ({})", names[c], units[c]),
+            cells: grid_samples
+                .iter()
+                .map(|s| (s.lambda[0], s.lambda[1], s.ds[c] * 1e3))
+                .collect(),
+            cell,
+            outline: outline.clone(),
+        })
+        .collect();
+    write_heat_maps(
+        &out.join("p2_fig14_pose_change_surfaces.svg"),
+        "S2: pose change δS = K⁻¹·δw under [P2]'s load over the CTFR, outlined in black ([P2] Fig. 14)",
+        &pose_maps,
+        3,
+        "λ₁ (N)",
+        "λ₂ (N)",
+        "mm or mrad",
+    )?;
+    figures.push("p2_fig14_pose_change_surfaces.svg".to_string());
+
+    // Table III: extremes of each pose component over the CTFR.
+    let mut table = Vec::new();
+    let mut varies = true;
+    for c in 0..6 {
+        let (mut lo, mut hi) = (&grid_samples[0], &grid_samples[0]);
+        for s in &grid_samples {
+            if s.ds[c] < lo.ds[c] {
+                lo = s;
+            }
+            if s.ds[c] > hi.ds[c] {
+                hi = s;
+            }
+        }
+        varies &= (hi.ds[c] - lo.ds[c]).abs() > 1e-6 * hi.ds[c].abs().max(lo.ds[c].abs());
+        table.push(serde_json::json!({
+            "component": names[c],
+            "unit": units[c],
+            "min": lo.ds[c] * 1e3,
+            "min_at_lambda": lo.lambda,
+            "max": hi.ds[c] * 1e3,
+            "max_at_lambda": hi.lambda,
+        }));
+    }
+    let fmt_row = |r: &serde_json::Value| {
+        format!(
+            "{} {:.4}…{:.4} {}",
+            r["component"].as_str().unwrap_or(""),
+            r["min"].as_f64().unwrap_or(f64::NAN),
+            r["max"].as_f64().unwrap_or(f64::NAN),
+            r["unit"].as_str().unwrap_or("")
+        )
+    };
+    claims.push(
+        Claim::new(
+            SCENARIO,
+            "s2_table3_pose_change_extremes",
+            "Table III: the minimum and maximum pose changes across the CTFR",
+            "TCPR-8 values (Table III)",
+            table.iter().map(fmt_row).collect::<Vec<_>>().join("; "),
+            Verdict::NotReproducible,
+        )
+        .informational()
+        .note("TCPR-8's dimensions (Table I) and cable properties (Table II) are not in the text; ours are the IPAnema 1 stand-in with EA = 1e5 N and δw = [P2]'s load"),
+    );
+    claims.push(Claim::new(
+        SCENARIO,
+        "s2_pose_change_varies",
+        "The pose change under a fixed load varies across the CTFR: tensions control stiffness (Fig. 14)",
+        "varies (Fig. 14)",
+        format!("every component varies: {varies}"),
+        Verdict::from_bool(varies),
+    ));
+    let (k1_lo, k1_hi) = grid_samples
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), s| {
+            (a.min(s.k1), b.max(s.k1))
+        });
+    let (k2_lo, k2_hi) = grid_samples
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), s| {
+            (a.min(s.k2), b.max(s.k2))
+        });
+    claims.push(Claim::new(
+        SCENARIO,
+        "s2_k1_controllable",
+        "K₁ changes with the tensions across the CTFR while K₂ (k_i = EA/l_i) does not (§III)",
+        "K₁ controllable, K₂ inherent",
+        format!(
+            "‖K₁‖_F {k1_lo:.2}…{k1_hi:.2}; ‖K₂‖_F {k2_lo:.6e}…{k2_hi:.6e} ({} samples)",
+            grid_samples.len()
+        ),
+        Verdict::from_bool(k1_hi - k1_lo > 1e-3 * k1_hi && k2_hi - k2_lo <= 1e-9 * k2_hi),
+    ));
+    // Larger tensions, smaller deflection: compare the extremes of ‖δp‖.
+    let deflection = |s: &Sample| s.ds.fixed_rows::<3>(0).norm();
+    let stiffest = grid_samples
+        .iter()
+        .min_by(|a, b| deflection(a).total_cmp(&deflection(b)))
+        .context("samples")?;
+    let softest = grid_samples
+        .iter()
+        .max_by(|a, b| deflection(a).total_cmp(&deflection(b)))
+        .context("samples")?;
+    claims.push(
+        Claim::new(
+            SCENARIO,
+            "s2_tension_stiffens",
+            "Raising the tensions stiffens the platform: the smallest deflection comes with more total tension than the largest",
+            "stiffness grows with tension (§V-B)",
+            format!(
+                "‖δp‖ {:.4} mm at Σt = {:.0} N; {:.4} mm at Σt = {:.0} N",
+                deflection(stiffest) * 1e3,
+                stiffest.t.sum(),
+                deflection(softest) * 1e3,
+                softest.t.sum()
+            ),
+            Verdict::from_bool(stiffest.t.sum() > softest.t.sum()),
+        )
+        .informational(),
+    );
+    let k_measure = robot
+        .stiffness(&pose, &ns.tensions(&centroid)?)?
+        .measure(StiffnessMeasure::Frobenius);
+    let tables = serde_json::json!({
+        "polygon": poly.vertices,
+        "centroid": centroid,
+        "area": area,
+        "table_iii": table,
+        "k_frobenius_at_centroid": k_measure,
+    });
+    Ok(Output {
+        claims,
+        figures,
+        tables,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scratch(name: &str) -> std::path::PathBuf {
+        let dir = std::env::temp_dir().join(format!("cdpr-s2-{name}-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        dir
+    }
+
+    fn ours(claims: &[Claim], id: &str) -> String {
+        claims.iter().find(|c| c.id == id).unwrap().ours.clone()
+    }
+
+    #[test]
+    fn claims_are_computed_from_the_fixture() {
+        let root = crate::tidy::repo_root();
+        let out = scratch("out");
+        let base = run(&root.join("fixtures"), &out, true, &|_| {}).unwrap();
+        assert!(base.claims.iter().all(|c| !c.fails()), "{:#?}", base.claims);
+        // Every figure is a complete SVG with its axis labels.
+        for f in &base.figures {
+            let svg = std::fs::read_to_string(out.join(f)).unwrap();
+            assert!(
+                svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"),
+                "{f}"
+            );
+            assert!(
+                svg.contains("λ₁") && svg.contains("(N)"),
+                "{f} lacks its axis labels"
+            );
+        }
+        // A lighter load changes the polygon, and so the rows.
+        let fixtures = scratch("fixtures");
+        let text = std::fs::read_to_string(root.join("fixtures/s2_ipanema1.json")).unwrap();
+        let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
+        v["load"]["force"] = serde_json::json!([100.0, 100.0, 100.0]);
+        std::fs::write(fixtures.join("s2_ipanema1.json"), v.to_string()).unwrap();
+        let lighter = run(&fixtures, &out, true, &|_| {}).unwrap();
+        for id in [
+            "s2_ctfr_nonempty",
+            "s2_centroid_inside",
+            "s2_table3_pose_change_extremes",
+        ] {
+            assert_ne!(
+                ours(&base.claims, id),
+                ours(&lighter.claims, id),
+                "{id} did not change"
+            );
+        }
+        // Ten times the load: no polygon, and the run says so instead of drawing one.
+        v["load"]["force"] = serde_json::json!([3000.0, 3000.0, 3000.0]);
+        std::fs::write(fixtures.join("s2_ipanema1.json"), v.to_string()).unwrap();
+        assert!(run(&fixtures, &out, true, &|_| {}).is_err());
+        std::fs::remove_dir_all(&out).ok();
+        std::fs::remove_dir_all(&fixtures).ok();
+    }
+}
