@@ -34,9 +34,10 @@ impl Polygon {
         }
         let o = v[0];
         let mut twice = 0.0;
-        for k in 0..v.len() {
-            let (a, b) = (v[k], v[(k + 1) % v.len()]);
+        let mut a = v[v.len() - 1];
+        for &b in v {
             twice += (a[0] - o[0]) * (b[1] - o[1]) - (b[0] - o[0]) * (a[1] - o[1]);
+            a = b;
         }
         0.5 * twice
     }
@@ -61,14 +62,15 @@ impl Polygon {
         let o = v[0];
         let (mut twice, mut cx, mut cy) = (0.0, 0.0, 0.0);
         let mut extent = 0.0f64;
-        for k in 0..v.len() {
-            let (a, b) = (v[k], v[(k + 1) % v.len()]);
+        let mut a = v[v.len() - 1];
+        for &b in v {
             let (ax, ay, bx, by) = (a[0] - o[0], a[1] - o[1], b[0] - o[0], b[1] - o[1]);
             let c = ax * by - bx * ay;
             twice += c;
             cx += (ax + bx) * c;
             cy += (ay + by) * c;
             extent = extent.max(ax.abs()).max(ay.abs());
+            a = b;
         }
         if twice.abs() > 1e-14 * extent * extent {
             let a6 = 3.0 * twice;

@@ -23,25 +23,33 @@ impl NullSpace {
     /// assert!(NullSpace::at_pose(&scene.robot, &pose, &scene.load).unwrap().is_feasible());
     /// ```
     pub fn is_feasible(&self) -> bool {
-        let ineq = Inequalities::from_null_space(self);
-        if ineq.violated_constant {
-            return false;
-        }
         let r = self.redundancy();
         let m = self.cable_count();
-        let mut lambda = vec![0.0; r];
+        let tol = crate::halfplane::INSIDE_TOLERANCE * self.scale();
+        let mut lambda = [0.0f64; 8];
+        let mut heap = Vec::new();
+        let lambda: &mut [f64] = if r <= lambda.len() {
+            &mut lambda[..r]
+        } else {
+            heap.resize(r, 0.0);
+            &mut heap
+        };
         for (k, l) in lambda.iter_mut().enumerate() {
+            let col = self.basis.column(k);
             *l = (0..m)
-                .map(|i| self.basis[(i, k)] * 0.5 * (self.t_min[i] + self.t_max[i]))
+                .map(|i| col[i] * 0.5 * (self.t_min[i] + self.t_max[i]))
                 .sum();
         }
-        let tol = ineq.tol;
         let inside = (0..m).all(|i| {
             let v: f64 = (0..r).map(|k| self.basis[(i, k)] * lambda[k]).sum();
             let (lo, hi) = self.row_bounds(i);
             v >= lo - tol && v <= hi + tol
         });
-        inside || project(&ineq, &lambda).is_some()
+        if inside {
+            return true;
+        }
+        let ineq = Inequalities::from_null_space(self);
+        !ineq.violated_constant && project(&ineq, lambda).is_some()
     }
 }
 

@@ -111,7 +111,7 @@ impl HalfPlanes {
             let (lo, hi) = ns.row_bounds(i);
             radius2 += lo.abs().max(hi.abs()).powi(2);
             let (nx, ny) = (ns.basis[(i, 0)], ns.basis[(i, 1)]);
-            let norm = nx.hypot(ny);
+            let norm = (nx * nx + ny * ny).sqrt();
             if norm <= 1e-12 {
                 // t_i = t_p,i whatever λ.
                 let tol = INSIDE_TOLERANCE * scale;

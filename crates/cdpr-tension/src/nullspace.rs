@@ -97,11 +97,27 @@ impl NullSpace {
         t_max: &[f64],
         pose: Pose,
     ) -> Result<Self, TensionError> {
+        Self::from_parts(
+            j,
+            DVector::from_column_slice(w),
+            DVector::from_column_slice(t_min),
+            DVector::from_column_slice(t_max),
+            pose,
+        )
+    }
+
+    fn from_parts(
+        j: WrenchMatrix,
+        w: DVector<f64>,
+        t_min: DVector<f64>,
+        t_max: DVector<f64>,
+        pose: Pose,
+    ) -> Result<Self, TensionError> {
         let m = j.cable_count();
-        check_len("w", w, j.dof())?;
-        check_len("t_min", t_min, m)?;
-        check_len("t_max", t_max, m)?;
-        for (c, (&lo, &hi)) in t_min.iter().zip(t_max).enumerate() {
+        check_len("w", w.as_slice(), j.dof())?;
+        check_len("t_min", t_min.as_slice(), m)?;
+        check_len("t_max", t_max.as_slice(), m)?;
+        for (c, (&lo, &hi)) in t_min.iter().zip(t_max.iter()).enumerate() {
             if lo > hi {
                 return Err(TensionError::Bounds {
                     cable: c,
@@ -111,16 +127,16 @@ impl NullSpace {
             }
         }
         let (t_p, basis) = match &j {
-            WrenchMatrix::Three(j) => factor_matrix::<3>(j, w, &pose)?,
-            WrenchMatrix::Six(j) => factor_matrix::<6>(j, w, &pose)?,
+            WrenchMatrix::Three(j) => factor_matrix::<3>(j, w.as_slice(), &pose)?,
+            WrenchMatrix::Six(j) => factor_matrix::<6>(j, w.as_slice(), &pose)?,
         };
         Ok(Self {
             t_particular: t_p,
             basis,
             wrench_matrix: j,
-            t_min: DVector::from_column_slice(t_min),
-            t_max: DVector::from_column_slice(t_max),
-            wrench: DVector::from_column_slice(w),
+            t_min,
+            t_max,
+            wrench: w,
             pose,
         })
     }
@@ -148,9 +164,7 @@ impl NullSpace {
     pub fn at_pose(robot: &Robot, pose: &Pose, load: &Load) -> Result<Self, TensionError> {
         let j = robot.wrench_matrix(pose)?;
         let w = robot.external_wrench(pose, load);
-        let t_min: Vec<f64> = robot.cables.iter().map(|c| c.t_min).collect();
-        let t_max: Vec<f64> = robot.cables.iter().map(|c| c.t_max).collect();
-        Self::from_matrix(j, w.as_slice(), &t_min, &t_max, *pose)
+        Self::from_parts(j, w, robot.t_min(), robot.t_max(), *pose)
     }
 
     /// [`NullSpace::new`] with the bounds of `robot`'s cables.
@@ -163,9 +177,13 @@ impl NullSpace {
         w: &[f64],
         pose: &Pose,
     ) -> Result<Self, TensionError> {
-        let t_min: Vec<f64> = robot.cables.iter().map(|c| c.t_min).collect();
-        let t_max: Vec<f64> = robot.cables.iter().map(|c| c.t_max).collect();
-        Self::new(j, w, &t_min, &t_max, *pose)
+        Self::from_parts(
+            j.clone(),
+            DVector::from_column_slice(w),
+            robot.t_min(),
+            robot.t_max(),
+            *pose,
+        )
     }
 
     /// Number of cables `m`.
@@ -256,8 +274,15 @@ fn factor_matrix<const N: usize>(
             value,
         });
     }
-    // Jᵀ column-major (m × N): column k of Jᵀ is row k of J.
-    let mut a = vec![0.0; m * N];
+    // Jᵀ column-major (m × N): column k of Jᵀ is row k of J; on the stack when small.
+    let mut stack = [0.0f64; 96];
+    let mut heap = Vec::new();
+    let a: &mut [f64] = if m * N <= stack.len() {
+        &mut stack[..m * N]
+    } else {
+        heap.resize(m * N, 0.0);
+        &mut heap
+    };
     for i in 0..m {
         for k in 0..N {
             a[k * m + i] = j[(k, i)];
@@ -268,14 +293,7 @@ fn factor_matrix<const N: usize>(
     let r = m - N;
     let mut t_p = DVector::zeros(m);
     let mut basis = DMatrix::zeros(m, r);
-    factor::<N>(
-        &mut a,
-        m,
-        &wn,
-        pose,
-        t_p.as_mut_slice(),
-        basis.as_mut_slice(),
-    )?;
+    factor::<N>(a, m, &wn, pose, t_p.as_mut_slice(), basis.as_mut_slice())?;
     Ok((t_p, basis))
 }
 

@@ -202,8 +202,8 @@ pub fn distribute(
         null_space: ns,
     };
     let ns = &d.null_space;
-    let t_mid = (&ns.t_min + &ns.t_max) * 0.5;
-    let lambda_mid = ns.basis.tr_mul(&t_mid);
+    let t_mid = || (&ns.t_min + &ns.t_max) * 0.5;
+    let lambda_mid = || ns.basis.tr_mul(&t_mid());
     let chosen: Option<Vec<f64>> = match method {
         Method::ClosedForm | Method::ImprovedClosedForm => {
             let t = if method == Method::ClosedForm {
@@ -232,7 +232,7 @@ pub fn distribute(
                         vec![match policy {
                             Policy::Centroid | Policy::IntervalMidpoint => iv.midpoint(),
                             Policy::MinNorm => iv.clamp(0.0),
-                            Policy::NearestMid => iv.clamp(lambda_mid[0]),
+                            Policy::NearestMid => iv.clamp(lambda_mid()[0]),
                             Policy::MinSum => {
                                 if ns.basis.column(0).sum() >= 0.0 {
                                     iv.lo
@@ -262,7 +262,10 @@ pub fn distribute(
                     let pick = match policy {
                         Policy::Centroid => d.centroid,
                         Policy::MinNorm => poly.nearest_point([0.0, 0.0]),
-                        Policy::NearestMid => poly.nearest_point([lambda_mid[0], lambda_mid[1]]),
+                        Policy::NearestMid => {
+                            let l = lambda_mid();
+                            poly.nearest_point([l[0], l[1]])
+                        }
                         Policy::MinSum => poly.vertices.iter().copied().min_by(|a, b| {
                             (c[0] * a[0] + c[1] * a[1]).total_cmp(&(c[0] * b[0] + c[1] * b[1]))
                         }),
@@ -272,7 +275,7 @@ pub fn distribute(
                     pick.map(|p| p.to_vec())
                 }
                 (_, _, Policy::MinNorm) => qp_lambda(ns, &vec![0.0; ns.cable_count()])?,
-                (_, _, Policy::NearestMid) => qp_lambda(ns, t_mid.as_slice())?,
+                (_, _, Policy::NearestMid) => qp_lambda(ns, t_mid().as_slice())?,
                 (_, _, Policy::MinSum) => ns.min_sum()?.map(|s| s.lambda.as_slice().to_vec()),
                 (_, true, Policy::Centroid) => {
                     return Err(TensionError::Redundancy {

@@ -57,7 +57,8 @@ fn cross(o: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
 }
 
 fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
-    (a[0] - b[0]).hypot(a[1] - b[1])
+    let (dx, dy) = (a[0] - b[0], a[1] - b[1]);
+    (dx * dx + dy * dy).sqrt()
 }
 
 /// [P2]'s method: every pairwise intersection of the `2m` lines `normal·λ = offset`, the
@@ -170,29 +171,35 @@ pub fn clip(planes: &HalfPlanes) -> Polygon {
     }
     let tol = planes.tolerance();
     let r = 1.5 * planes.radius + 1.0;
-    let mut poly: Vec<[f64; 2]> = vec![[-r, -r], [r, -r], [r, r], [-r, r]];
-    let mut next: Vec<[f64; 2]> = Vec::with_capacity(16);
-    let mut dists: Vec<f64> = Vec::with_capacity(16);
+    let cap = planes.planes.len() + 4;
+    let mut poly: Vec<[f64; 2]> = Vec::with_capacity(cap);
+    poly.extend([[-r, -r], [r, -r], [r, r], [-r, r]]);
+    let mut next: Vec<[f64; 2]> = Vec::with_capacity(cap);
     for h in &planes.planes {
-        dists.clear();
-        dists.extend(poly.iter().map(|&p| h.distance(p)));
-        if dists.iter().all(|&d| d <= tol) {
-            continue;
-        }
+        // Walk the edges (prev → cur) once, carrying the previous vertex's distance.
+        let mut prev = poly[poly.len() - 1];
+        let mut d_prev = h.distance(prev);
+        let mut all_in = true;
         next.clear();
-        let k = poly.len();
-        for i in 0..k {
-            let (p, q) = (poly[i], poly[(i + 1) % k]);
-            let (dp, dq) = (dists[i], dists[(i + 1) % k]);
-            let p_in = dp <= tol;
-            let q_in = dq <= tol;
-            if p_in {
-                next.push(p);
-            }
+        for &cur in &poly {
+            let d_cur = h.distance(cur);
+            let (p_in, q_in) = (d_prev <= tol, d_cur <= tol);
+            all_in &= q_in;
             if p_in != q_in {
-                let s = (dp / (dp - dq)).clamp(0.0, 1.0);
-                next.push([p[0] + s * (q[0] - p[0]), p[1] + s * (q[1] - p[1])]);
+                let s = (d_prev / (d_prev - d_cur)).clamp(0.0, 1.0);
+                next.push([
+                    prev[0] + s * (cur[0] - prev[0]),
+                    prev[1] + s * (cur[1] - prev[1]),
+                ]);
             }
+            if q_in {
+                next.push(cur);
+            }
+            prev = cur;
+            d_prev = d_cur;
+        }
+        if all_in {
+            continue;
         }
         std::mem::swap(&mut poly, &mut next);
         if poly.is_empty() {

@@ -25,7 +25,11 @@ fn s2_polygon_is_non_empty_and_both_methods_agree() {
     let (a, b) = (cui(&hp), clip(&hp));
     println!("S2 wrench w = {:?}", ns.wrench.as_slice());
     println!("S2 t_p = {:?}", ns.t_particular.as_slice());
-    println!("S2 polygon ({} vertices): {:?}", b.vertices.len(), b.vertices);
+    println!(
+        "S2 polygon ({} vertices): {:?}",
+        b.vertices.len(),
+        b.vertices
+    );
     println!("S2 area {} N², centroid {:?}", b.area(), b.centroid());
     assert!(b.vertices.len() >= 3, "{b:?}");
     assert!(b.area() > 0.0);
