@@ -30,6 +30,8 @@ enum Command {
     Wrench(commands::wrench::Args),
     /// The stiffness K = K1 + K2 at a pose under given tensions.
     Stiffness(commands::stiffness::Args),
+    /// The tension distribution: t_p, null-space basis, interval or polygon, chosen tensions.
+    Tension(commands::tension::Args),
 }
 
 fn main() -> ExitCode {
@@ -38,6 +40,7 @@ fn main() -> ExitCode {
         Command::Check(args) => commands::check::run(&args),
         Command::Wrench(args) => commands::wrench::run(&args),
         Command::Stiffness(args) => commands::stiffness::run(&args),
+        Command::Tension(args) => commands::tension::run(&args),
     };
     finish(result, cli.json)
 }

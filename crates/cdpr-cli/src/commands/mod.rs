@@ -3,6 +3,7 @@
 
 pub mod check;
 pub mod stiffness;
+pub mod tension;
 pub mod wrench;
 
 use anyhow::{Context, anyhow, bail};
