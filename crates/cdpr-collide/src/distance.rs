@@ -54,7 +54,13 @@ impl ObstacleShape {
     pub fn signed_distance(&self, body: &Body) -> Separation {
         let (sm_body, pose_body) = body.support_map();
         let (sm_obs, radius) = self.support_map();
-        let exact_point = body.single_point().and_then(|p| self.point_projection(p));
+        let exact_point = body
+            .single_point()
+            .and_then(|p| self.point_projection(p))
+            .or_else(|| match &self.kind {
+                Kind::Cylinder(c) => cylinder_side_or_cap(c, &self.pose, sm_body, &pose_body),
+                _ => None,
+            });
         let measured = exact_point.or_else(|| gjk_epa(sm_body, &pose_body, sm_obs, &self.pose));
         let mut sep = match measured {
             // GJK/EPA sometimes report a deep overlap as a touch (distance 0, e.g. a cable
@@ -204,17 +210,15 @@ fn support_estimate(
     }
 }
 
-/// Exact distance to a cylinder where the closest points lie on its side or a cap.
-fn polish_cylinder(
+/// The exact distance to a cylinder without its curved GJK, when the closest points lie
+/// on its side or (for the body's lowest point) on a cap; `None` otherwise.
+fn cylinder_side_or_cap(
     cyl: &Cylinder,
     pose: &Iso,
     g1: &dyn SupportMap,
     pos1: &Iso,
-    gjk: &Separation,
 ) -> Option<Separation> {
-    let h = cyl.half_height;
-    let r = cyl.radius;
-    let tol = 1e-12 * (1.0 + gjk.distance);
+    let (h, r) = (cyl.half_height, cyl.radius);
     // Side: the cylinder lies in the capsule of its axis, so dist(body, axis) − r is a lower
     // bound; it is attained when the offset from the nearest axis point is normal to the
     // axis (then the point at radius r along it belongs to the cylinder).
@@ -227,7 +231,7 @@ fn polish_cylinder(
         // point, or an end point with a radial offset: then the rim point is the answer).
         let axial = (pose.rotation * Vector::Y).dot(vec(&s.normal));
         let d = s.distance - r;
-        if s.distance > r && axial.abs() <= 1e-12 && d <= gjk.distance + tol {
+        if s.distance > r && axial.abs() <= 1e-12 {
             return Some(Separation {
                 distance: d,
                 body_point: s.body_point,
@@ -236,9 +240,63 @@ fn polish_cylinder(
             });
         }
     }
+    // Caps: the height above the cap plane is a lower bound (the cylinder lies below it),
+    // attained when the body's lowest point projects onto the cap's disk.
+    for sign in [1.0, -1.0] {
+        let up = pose.rotation * Vector::new(0.0, sign, 0.0);
+        let low = g1.support_point(pos1, -up);
+        let local = pose.inverse_transform_point(low);
+        let d = local.y * sign - h;
+        if d > 0.0 && local.x * local.x + local.z * local.z <= r * r {
+            return Some(Separation {
+                distance: d,
+                body_point: na(low),
+                obstacle_point: na(*pose * Vector::new(local.x, sign * h, local.z)),
+                normal: na(up),
+            });
+        }
+    }
+    None
+}
+
+/// GJK's result on a cylinder is kept when its certified bounds are this close (m); the
+/// lower bound is reported.
+const CERTIFIED_GAP: f64 = 1e-10;
+
+/// After GJK: exact where the closest points lie on a cap (a face parallel to it, judged
+/// from GJK's witness) or on the rim; `None` when GJK is already exact or no case applies.
+fn polish_cylinder(
+    cyl: &Cylinder,
+    pose: &Iso,
+    g1: &dyn SupportMap,
+    pos1: &Iso,
+    gjk: &Separation,
+) -> Option<Separation> {
+    let h = cyl.half_height;
+    let r = cyl.radius;
+    let tol = 1e-12 * (1.0 + gjk.distance);
+    // Already exact? The gap of the projections on u (from body to obstacle) is a certified
+    // lower bound; GJK's witness pair an upper one.
+    // Within 1e-10 m, report the lower bound: conservative, and exact enough for anyone.
+    let u = -vec(&gjk.normal);
+    let lower = cyl.support_point(pose, -u).dot(u) - g1.support_point(pos1, u).dot(u);
+    if gjk.distance - lower <= CERTIFIED_GAP {
+        return Some(Separation {
+            distance: lower.min(gjk.distance),
+            ..*gjk
+        });
+    }
+    // Which feature GJK's witness (a convex combination of surface points) lies near.
+    let w = pose.inverse_transform_point(vec(&gjk.obstacle_point));
+    let radial = (w.x * w.x + w.z * w.z).sqrt();
+    let near_side = radial >= r * (1.0 - 1e-3);
+    let near_cap = w.y.abs() >= h - 1e-3 * r;
     // Caps: the height above the cap plane is a lower bound, attained by a lowest body point
     // whose projection falls on the cap.
     for sign in [1.0, -1.0] {
+        if !near_cap || sign * w.y < 0.0 {
+            continue;
+        }
         let up = pose.rotation * Vector::new(0.0, sign, 0.0);
         let low = g1.support_point(pos1, -up);
         let d = (low - pose.translation).dot(up) - h;
@@ -259,7 +317,11 @@ fn polish_cylinder(
             }
         }
     }
-    polish_rim(cyl, pose, g1, pos1, gjk)
+    if near_side && near_cap {
+        polish_rim(cyl, pose, g1, pos1, gjk)
+    } else {
+        None
+    }
 }
 
 /// Rim: minimise `f(φ) = dist(body, c(φ))` over the rim circle `c(φ) = (r cos φ, ±h, r sin φ)`
@@ -282,6 +344,21 @@ fn polish_rim(
     }
     let y = h.copysign(w.y);
     let rim = |phi: f64| Vector::new(r * phi.cos(), y, r * phi.sin());
+    // A body vertex facing the rim: alternate "nearest rim point to the body point" (closed
+    // form) and "nearest body point to the rim point" (GJK, exact on polytopes) until the
+    // body point stops moving — two rounds for a vertex.
+    let mut p = vec(&gjk.body_point);
+    for _ in 0..3 {
+        let l = pose.inverse_transform_point(p);
+        let c = *pose * rim(l.z.atan2(l.x));
+        let s = gjk_epa(g1, pos1, &SegmentCore { a: c, b: c }, &Iso::IDENTITY)?;
+        let moved = (vec(&s.body_point) - p).length();
+        p = vec(&s.body_point);
+        if moved <= 1e-14 * (1.0 + r) {
+            let tol = 1e-12 * (1.0 + gjk.distance);
+            return (s.distance > 0.0 && s.distance <= gjk.distance + tol).then_some(s);
+        }
+    }
     // (f, f', separation) at φ.
     let eval = |phi: f64| -> Option<(f64, f64, Separation)> {
         let c = *pose * rim(phi);
