@@ -195,6 +195,27 @@ fn collide(c: &mut Criterion) {
         hull_json.join(", "),
         tri_json.join(", ")
     );
+    let s1_first: Vec<String> = motions[..3]
+        .iter()
+        .map(|(from, to)| {
+            format!(
+                "[{:.15}, {:.15}, {:.15}]",
+                cylinder
+                    .signed_distance(&platform.at(from).unwrap())
+                    .distance,
+                platform
+                    .swept(from, to, &options)
+                    .unwrap()
+                    .signed_distance(&cylinder)
+                    .distance,
+                cable::swept_by_platform(robot, 0, from, to, &options)
+                    .unwrap()
+                    .signed_distance(&cylinder)
+                    .distance
+            )
+        })
+        .collect();
+    let _ = writeln!(json, "\"s1_cdpr_first3\": [{}],", s1_first.join(", "));
     let mut group = c.benchmark_group("collide/s1");
     let mut k = 0;
     group.bench_function("platform_box", |b| {
