@@ -32,6 +32,8 @@ enum Command {
     Stiffness(commands::stiffness::Args),
     /// The tension distribution: t_p, null-space basis, interval or polygon, chosen tensions.
     Tension(commands::tension::Args),
+    /// Signed distances of the platform and each cable to the nearest obstacle (swept with --to).
+    Clearance(commands::clearance::Args),
 }
 
 fn main() -> ExitCode {
@@ -41,6 +43,7 @@ fn main() -> ExitCode {
         Command::Wrench(args) => commands::wrench::run(&args),
         Command::Stiffness(args) => commands::stiffness::run(&args),
         Command::Tension(args) => commands::tension::run(&args),
+        Command::Clearance(args) => commands::clearance::run(&args),
     };
     finish(result, cli.json)
 }

@@ -2,6 +2,7 @@
 //! number lists, and the outcome type.
 
 pub mod check;
+pub mod clearance;
 pub mod stiffness;
 pub mod tension;
 pub mod wrench;
