@@ -210,8 +210,9 @@ fn support_estimate(
     }
 }
 
-/// The exact distance to a cylinder without its curved GJK, when the closest points lie
-/// on its side or (for the body's lowest point) on a cap; `None` otherwise.
+/// The distance to a cylinder without its curved GJK: exact when the closest points lie on
+/// its side or (for the body's lowest point) on a cap, certified to `CERTIFIED_GAP` at a
+/// rim; `None` otherwise.
 fn cylinder_side_or_cap(
     cyl: &Cylinder,
     pose: &Iso,
@@ -226,7 +227,8 @@ fn cylinder_side_or_cap(
         a: Vector::new(0.0, -h, 0.0),
         b: Vector::new(0.0, h, 0.0),
     };
-    if let Some(s) = gjk_epa(g1, pos1, &axis, pose) {
+    let to_axis = gjk_epa(g1, pos1, &axis, pose);
+    if let Some(s) = to_axis {
         // The offset from the axis point must be normal to the axis (an interior axis
         // point, or an end point with a radial offset: then the rim point is the answer).
         let axial = (pose.rotation * Vector::Y).dot(vec(&s.normal));
@@ -253,6 +255,31 @@ fn cylinder_side_or_cap(
                 body_point: na(low),
                 obstacle_point: na(*pose * Vector::new(local.x, sign * h, local.z)),
                 normal: na(up),
+            });
+        }
+    }
+    // Rim: from the body point nearest to the axis, alternate the nearest rim point (closed
+    // form) and the nearest body point (polytope GJK); stop when the projections on the
+    // offset direction certify the pair (lower bound within CERTIFIED_GAP of its length).
+    let s = to_axis.filter(|s| s.distance > r)?;
+    let end = pose.inverse_transform_point(vec(&s.obstacle_point)).y;
+    let y = h.copysign(end);
+    let mut p = vec(&s.body_point);
+    for _ in 0..8 {
+        let l = pose.inverse_transform_point(p);
+        let phi = l.z.atan2(l.x);
+        let c = *pose * Vector::new(r * phi.cos(), y, r * phi.sin());
+        let pair = gjk_epa(g1, pos1, &SegmentCore { a: c, b: c }, &Iso::IDENTITY)?;
+        if pair.distance <= 0.0 {
+            return None;
+        }
+        p = vec(&pair.body_point);
+        let u = -vec(&pair.normal);
+        let lower = cyl.support_point(pose, -u).dot(u) - g1.support_point(pos1, u).dot(u);
+        if pair.distance - lower <= CERTIFIED_GAP {
+            return Some(Separation {
+                distance: lower.min(pair.distance),
+                ..pair
             });
         }
     }

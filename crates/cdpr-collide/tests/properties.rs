@@ -148,7 +148,9 @@ proptest! {
             .sum::<Vector3<f64>>()
             / 6.0;
         let inside = o.signed_distance(&Body::point(&c).unwrap());
-        prop_assert!(inside.distance < 0.0, "{:?}", inside);
+        prop_assert!(inside.distance <= 1e-12, "{:?}", inside);
+        // (For a sliver hull the six support points may share a face: c is then on it.)
+        prop_assume!(inside.distance < -1e-6);
         let bodies = [
             Body::cuboid(&c, &h, &r).unwrap(),
             Body::segment(&(c - d), &(c + d)).unwrap(),
