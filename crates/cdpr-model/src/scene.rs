@@ -278,6 +278,21 @@ pub struct PlannerConfig {
     pub neighbour_radius: f64,
     /// Iteration budget.
     pub max_iterations: u64,
+    /// RRT\*-APF only: the share of iterations (0…1) that sample uniformly in the
+    /// workspace and step toward the sample, as plain RRT\* does, instead of sampling in
+    /// the goal ball and following the potential field. Default 0: the algorithm as
+    /// printed in [P1] (`cdpr-plan` shows it is not complete on blocked scenes).
+    pub uniform_share: f64,
+    /// RRT\* baseline only: the probability (0…1) of sampling the goal itself. Default
+    /// 0.05 (OMPL's).
+    pub goal_bias: f64,
+    /// RRT\* baseline only: the longest edge, m; also the largest neighbourhood radius.
+    /// Default none: 0.2 × the workspace's diagonal (OMPL's `range`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub range: Option<f64>,
+    /// Keep improving the path until `max_iterations` instead of stopping at the first
+    /// solution ([P1] stops). Default false.
+    pub anytime: bool,
 }
 
 impl Default for PlannerConfig {
@@ -293,12 +308,17 @@ impl Default for PlannerConfig {
             k: 1.0,
             neighbour_radius: 0.05,
             max_iterations: 20_000,
+            uniform_share: 0.0,
+            goal_bias: 0.05,
+            range: None,
+            anytime: false,
         }
     }
 }
 
 impl PlannerConfig {
-    /// Checks that lengths and gains are positive and the band is `0 ≤ x_lower < x_upper`.
+    /// Checks that lengths and gains are positive, the band is `0 ≤ x_lower < x_upper` and
+    /// the shares `uniform_share`, `goal_bias` lie in `[0, 1]`.
     pub fn validate(&self) -> Result<(), ModelError> {
         check_positive("planner.step", self.step)?;
         check_positive("planner.goal_radius", self.goal_radius)?;
@@ -327,6 +347,21 @@ impl PlannerConfig {
                     self.band[0], self.band[1]
                 ),
             });
+        }
+        for (path, v) in [
+            ("planner.uniform_share", self.uniform_share),
+            ("planner.goal_bias", self.goal_bias),
+        ] {
+            check_finite(path, v)?;
+            if !(0.0..=1.0).contains(&v) {
+                return Err(ModelError::Invalid {
+                    path: path.into(),
+                    reason: format!("must be in [0, 1], got {v}"),
+                });
+            }
+        }
+        if let Some(range) = self.range {
+            check_positive("planner.range", range)?;
         }
         if self.max_iterations == 0 {
             return Err(ModelError::Invalid {
@@ -371,6 +406,9 @@ pub struct ReconfigConfig {
     pub stiffness_measure: StiffnessMeasure,
     /// Longest segment of the discretised path, m.
     pub segment_length: f64,
+    /// Least cable–cable distance, m; `None` (the default) means `d_min`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cable_clearance: Option<f64>,
 }
 
 impl Default for ReconfigConfig {
@@ -383,6 +421,7 @@ impl Default for ReconfigConfig {
             tension_policy: TensionPolicy::MinNorm,
             stiffness_measure: StiffnessMeasure::Frobenius,
             segment_length: 0.05,
+            cable_clearance: None,
         }
     }
 }
@@ -405,6 +444,15 @@ impl ReconfigConfig {
                 return Err(ModelError::Invalid {
                     path: path.into(),
                     reason: "must be >= 1".into(),
+                });
+            }
+        }
+        if let Some(c) = self.cable_clearance {
+            check_finite("reconfig.cable_clearance", c)?;
+            if c < 0.0 {
+                return Err(ModelError::Invalid {
+                    path: "reconfig.cable_clearance".into(),
+                    reason: format!("must be >= 0, got {c}"),
                 });
             }
         }

@@ -1,0 +1,150 @@
+//! The cable robot's validity checker, on `cdpr-collide`: the platform box at a pose must
+//! keep an exact signed distance `≥ x_lower` to the obstacle set and its reference point
+//! must be in the workspace; a motion is checked with the platform's swept body (the hull
+//! of the box at both ends: exact for the translations the planner makes).
+
+use crate::error::PlanError;
+use crate::space::StateSpace;
+use crate::validity::{CheckCounts, Clearance, MotionValidator, StateValidityChecker};
+use cdpr_collide::Collider;
+use cdpr_model::{Aabb, Scene};
+use nalgebra::Vector3;
+use std::cell::Cell;
+
+/// The exact-box clearance rule for a scene's platform among its obstacles.
+///
+/// # Example
+/// ```
+/// use cdpr_model::Scene;
+/// use cdpr_plan::{CdprChecker, MotionValidator, StateValidityChecker};
+/// use nalgebra::Vector3;
+/// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+/// let checker = CdprChecker::from_scene(&scene).unwrap();
+/// // The 0.2 × 0.2 × 0.1 m box 0.2 m below the cylinder (its top at z = 0.95, the
+/// // cylinder's bottom at z = 0.75).
+/// let c = checker.clearance(&Vector3::new(1.0, 0.75, 1.0));
+/// assert!((c.distance - 0.2).abs() < 1e-12);
+/// assert!((c.direction - Vector3::z()).norm() < 1e-9);
+/// // Straight up through the cylinder: invalid.
+/// assert!(!checker.check_motion(&Vector3::new(1.0, 0.75, 0.15), &Vector3::new(1.0, 0.75, 1.0)));
+/// ```
+#[derive(Debug, Clone)]
+pub struct CdprChecker {
+    collider: Collider,
+    space: StateSpace,
+    min_clearance: f64,
+    counts: Cell<CheckCounts>,
+}
+
+impl CdprChecker {
+    /// From a collider, the space (workspace and orientation) and `x_lower`, m.
+    pub fn new(collider: Collider, space: StateSpace, min_clearance: f64) -> Self {
+        Self {
+            collider,
+            space,
+            min_clearance,
+            counts: Cell::default(),
+        }
+    }
+
+    /// From a scene: its obstacles and platform box, its workspace (required), its
+    /// task's orientation (zero without a task) and its planner's `band[0]`.
+    ///
+    /// # Errors
+    /// [`PlanError::Collide`] for a bad obstacle or platform box,
+    /// [`PlanError::Missing`] without a workspace.
+    pub fn from_scene(scene: &Scene) -> Result<Self, PlanError> {
+        let collider = Collider::from_scene(scene)?;
+        let space = space_of(scene)?;
+        Ok(Self::new(collider, space, scene.planner_config().band[0]))
+    }
+
+    /// The space it checks in.
+    pub fn space(&self) -> &StateSpace {
+        &self.space
+    }
+
+    /// The collision layer it asks.
+    pub fn collider(&self) -> &Collider {
+        &self.collider
+    }
+
+    /// The queries answered so far.
+    pub fn counts(&self) -> CheckCounts {
+        self.counts.get()
+    }
+}
+
+/// The scene's state space: its workspace and its task's orientation (rad).
+///
+/// # Errors
+/// [`PlanError::Missing`] when the scene has no workspace.
+pub fn space_of(scene: &Scene) -> Result<StateSpace, PlanError> {
+    let bounds: Aabb = scene
+        .workspace
+        .ok_or(PlanError::Missing { field: "workspace" })?;
+    let orientation = scene
+        .task
+        .as_ref()
+        .map_or_else(Vector3::zeros, |t| t.euler_deg.map(f64::to_radians));
+    Ok(StateSpace::new(bounds, orientation))
+}
+
+impl StateValidityChecker for CdprChecker {
+    fn min_clearance(&self) -> f64 {
+        self.min_clearance
+    }
+
+    fn in_workspace(&self, p: &Vector3<f64>) -> bool {
+        self.space.contains(p)
+    }
+
+    fn clearance(&self, p: &Vector3<f64>) -> Clearance {
+        let mut n = self.counts.get();
+        n.clearance += 1;
+        self.counts.set(n);
+        let near = self.collider.platform(&self.space.pose(p));
+        match near {
+            Ok(Some(near)) => Clearance {
+                distance: near.distance(),
+                direction: near.separation.normal,
+            },
+            Ok(None) => Clearance {
+                distance: f64::INFINITY,
+                direction: Vector3::zeros(),
+            },
+            // A non-finite position: as far from valid as can be.
+            Err(_) => Clearance {
+                distance: f64::NEG_INFINITY,
+                direction: Vector3::zeros(),
+            },
+        }
+    }
+}
+
+impl MotionValidator for CdprChecker {
+    fn check_motion(&self, a: &Vector3<f64>, b: &Vector3<f64>) -> bool {
+        let mut n = self.counts.get();
+        n.motion += 1;
+        self.counts.set(n);
+        if !(self.space.contains(a) && self.space.contains(b)) {
+            return false;
+        }
+        let (pa, pb) = (self.space.pose(a), self.space.pose(b));
+        let Ok(swept) = self
+            .collider
+            .platform
+            .swept(&pa, &pb, &self.collider.options)
+        else {
+            return false;
+        };
+        // Only obstacles closer than the threshold (plus the sweep's margin) matter.
+        let limit = self.min_clearance + swept.margin();
+        swept.pieces().iter().all(|piece| {
+            self.collider
+                .obstacles
+                .nearest_below(piece, limit)
+                .is_none_or(|n| n.distance() - swept.margin() >= self.min_clearance)
+        })
+    }
+}

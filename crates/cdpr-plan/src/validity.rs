@@ -1,0 +1,167 @@
+//! Validity of states and motions (OMPL's `StateValidityChecker` and `MotionValidator`),
+//! and an analytic checker — a ball among spheres — so the planners can be tested without
+//! the collision layer.
+//!
+//! A state is **valid** when the platform's reference point is in the workspace and the
+//! platform's signed distance to every obstacle is at least the checker's
+//! `min_clearance` (the band's lower limit `x_lower`, SPEC §4 step 5). A motion is valid
+//! when the body the platform sweeps along it keeps that distance, and both ends are in
+//! the (convex) workspace.
+
+use nalgebra::Vector3;
+use std::cell::Cell;
+
+/// The platform's signed distance to the nearest obstacle and the direction away from it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Clearance {
+    /// Signed distance `ρ`, m: negative when the platform penetrates an obstacle;
+    /// `+∞` when there are no obstacles.
+    pub distance: f64,
+    /// Unit vector `∇ρ` pointing away from the nearest obstacle (zero when there is none).
+    pub direction: Vector3<f64>,
+}
+
+/// Whether single states are valid, and how far they are from the obstacles.
+pub trait StateValidityChecker {
+    /// The least clearance a valid state needs, m (`x_lower`).
+    fn min_clearance(&self) -> f64;
+    /// Whether `p` is inside the workspace.
+    fn in_workspace(&self, p: &Vector3<f64>) -> bool;
+    /// The platform's clearance at `p` (whether `p` is in the workspace or not).
+    fn clearance(&self, p: &Vector3<f64>) -> Clearance;
+    /// `in_workspace(p) && clearance(p).distance ≥ min_clearance()`.
+    fn is_valid(&self, p: &Vector3<f64>) -> bool {
+        self.in_workspace(p) && self.clearance(p).distance >= self.min_clearance()
+    }
+}
+
+/// Whether a straight motion is valid.
+pub trait MotionValidator {
+    /// Whether the platform moving in a straight line from `a` to `b` stays valid: its
+    /// swept body keeps `min_clearance` from every obstacle and both ends are in the
+    /// workspace.
+    fn check_motion(&self, a: &Vector3<f64>, b: &Vector3<f64>) -> bool;
+}
+
+/// How many queries a checker has answered.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct CheckCounts {
+    /// Calls to [`StateValidityChecker::clearance`].
+    pub clearance: u64,
+    /// Calls to [`MotionValidator::check_motion`].
+    pub motion: u64,
+}
+
+/// A ball of radius `body_radius` (the platform) among solid spheres in a box workspace:
+/// clearance `ρ(p) = min_i ‖p − c_i‖ − r_i − body_radius`, gradient `(p − c_i)/‖p − c_i‖`
+/// of the nearest sphere; a motion is checked exactly by the distance from each centre to
+/// the segment.
+///
+/// # Example
+/// ```
+/// use cdpr_model::Aabb;
+/// use cdpr_plan::{MotionValidator, SphereWorld, StateValidityChecker};
+/// use nalgebra::Vector3;
+/// let ws = Aabb::new(Vector3::repeat(-2.0), Vector3::repeat(2.0));
+/// let world = SphereWorld::new(ws, vec![(Vector3::zeros(), 0.5)], 0.1, 0.01);
+/// let c = world.clearance(&Vector3::new(1.0, 0.0, 0.0));
+/// assert!((c.distance - 0.4).abs() < 1e-15);
+/// assert_eq!(c.direction, Vector3::x());
+/// // The segment passes 0.3 from the centre: the ball penetrates by 0.3.
+/// assert!(!world.check_motion(&Vector3::new(-1.0, 0.3, 0.0), &Vector3::new(1.0, 0.3, 0.0)));
+/// assert!(world.check_motion(&Vector3::new(-1.0, 0.7, 0.0), &Vector3::new(1.0, 0.7, 0.0)));
+/// ```
+#[derive(Debug, Clone)]
+pub struct SphereWorld {
+    /// The workspace box.
+    pub workspace: cdpr_model::Aabb,
+    /// Obstacle spheres `(centre, radius)`, m.
+    pub spheres: Vec<(Vector3<f64>, f64)>,
+    /// The platform's radius, m.
+    pub body_radius: f64,
+    /// Least clearance of a valid state, m.
+    pub min_clearance: f64,
+    counts: Cell<CheckCounts>,
+}
+
+impl SphereWorld {
+    /// A world from its parts.
+    pub fn new(
+        workspace: cdpr_model::Aabb,
+        spheres: Vec<(Vector3<f64>, f64)>,
+        body_radius: f64,
+        min_clearance: f64,
+    ) -> Self {
+        Self {
+            workspace,
+            spheres,
+            body_radius,
+            min_clearance,
+            counts: Cell::default(),
+        }
+    }
+
+    /// The queries answered so far.
+    pub fn counts(&self) -> CheckCounts {
+        self.counts.get()
+    }
+
+    /// The least clearance of the ball along the segment `[a, b]`, m.
+    pub fn segment_clearance(&self, a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
+        let d = b - a;
+        let len2 = d.norm_squared();
+        self.spheres
+            .iter()
+            .map(|(c, r)| {
+                let s = if len2 > 0.0 {
+                    ((c - a).dot(&d) / len2).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                };
+                (a + d * s - c).norm() - r - self.body_radius
+            })
+            .fold(f64::INFINITY, f64::min)
+    }
+}
+
+impl StateValidityChecker for SphereWorld {
+    fn min_clearance(&self) -> f64 {
+        self.min_clearance
+    }
+
+    fn in_workspace(&self, p: &Vector3<f64>) -> bool {
+        self.workspace.contains(p, 0.0)
+    }
+
+    fn clearance(&self, p: &Vector3<f64>) -> Clearance {
+        let mut n = self.counts.get();
+        n.clearance += 1;
+        self.counts.set(n);
+        let mut best = Clearance {
+            distance: f64::INFINITY,
+            direction: Vector3::zeros(),
+        };
+        for (c, r) in &self.spheres {
+            let v = p - c;
+            let d = v.norm() - r - self.body_radius;
+            if d < best.distance {
+                best = Clearance {
+                    distance: d,
+                    direction: v.try_normalize(0.0).unwrap_or_else(Vector3::z),
+                };
+            }
+        }
+        best
+    }
+}
+
+impl MotionValidator for SphereWorld {
+    fn check_motion(&self, a: &Vector3<f64>, b: &Vector3<f64>) -> bool {
+        let mut n = self.counts.get();
+        n.motion += 1;
+        self.counts.set(n);
+        self.in_workspace(a)
+            && self.in_workspace(b)
+            && self.segment_clearance(a, b) >= self.min_clearance
+    }
+}

@@ -1,0 +1,361 @@
+//! Planning on the reproduction scenes, every path re-verified independently of the
+//! planner: the platform box is placed every millimetre along every segment and its exact
+//! static distance (cdpr-collide's `Collider::platform`, not the swept body the planner
+//! checked) must be ≥ x_lower − 1e-9, with the reference point inside the workspace.
+
+use cdpr_collide::Collider;
+use cdpr_model::scene::{CuboidSpec, Obstacle};
+use cdpr_model::{Aabb, PlannerAlgorithm, PlannerConfig, Pose, Scene};
+use cdpr_plan::*;
+use nalgebra::Vector3;
+use std::time::Duration;
+
+fn fixture(name: &str) -> Scene {
+    let file = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../fixtures")
+        .join(name);
+    Scene::from_file(&file).unwrap()
+}
+
+/// The independent check: every millimetre along every segment.
+fn verify(scene: &Scene, path: &Path) {
+    let collider = Collider::from_scene(scene).unwrap();
+    let ws = scene.workspace.unwrap();
+    let x_lower = scene.planner_config().band[0];
+    let task = scene.task.as_ref().unwrap();
+    let orientation = task.euler_deg.map(f64::to_radians);
+    assert_eq!(
+        path.waypoints.first(),
+        Some(&task.start),
+        "path starts at the start"
+    );
+    let mut worst = f64::INFINITY;
+    for w in path.waypoints.windows(2) {
+        let n = (((w[1] - w[0]).norm() / 1e-3).ceil() as usize).max(1);
+        for i in 0..=n {
+            let p = w[0] + (w[1] - w[0]) * (i as f64 / n as f64);
+            assert!(ws.contains(&p, 0.0), "{p:?} outside the workspace");
+            let d = collider
+                .platform(&Pose::new(p, orientation))
+                .unwrap()
+                .map_or(f64::INFINITY, |n| n.distance());
+            worst = worst.min(d);
+            assert!(
+                d >= x_lower - 1e-9,
+                "clearance {d} < x_lower {x_lower} at {p:?}"
+            );
+        }
+    }
+    assert!(worst.is_finite() || scene.obstacles.is_empty());
+}
+
+fn run(
+    scene: &Scene,
+    cfg: &PlannerConfig,
+    termination: &Termination,
+) -> (PlannerStatus, Option<Path>, PlannerStats) {
+    let mut planner = planner_for(scene, cfg).unwrap();
+    let status = planner.solve(termination);
+    (status, planner.solution(), planner.stats().clone())
+}
+
+fn first(cfg: &PlannerConfig) -> Termination {
+    termination_for(cfg)
+}
+
+#[test]
+fn s1_as_printed_reaches_the_goal_and_shortcuts_to_the_straight_line() {
+    let scene = fixture("s1_paper.json");
+    let report = plan_scene(&scene, None, None).unwrap();
+    assert_eq!(report.status, PlannerStatus::ExactSolution);
+    let raw = report.raw_path.unwrap();
+    let path = report.path.unwrap();
+    verify(&scene, &raw);
+    verify(&scene, &path);
+    let task = scene.task.as_ref().unwrap();
+    assert_eq!(path.waypoints, vec![task.start, task.goal]);
+    assert!(path.length() <= raw.length() + 1e-12);
+    assert!(report.min_clearance.unwrap() > 0.27);
+}
+
+#[test]
+fn s3_and_s4_are_solved_with_the_uniform_share_and_every_path_verified() {
+    for name in ["s3_blocked.json", "s4_clutter.json"] {
+        let scene = fixture(name);
+        for seed in [1, 2] {
+            for algorithm in [PlannerAlgorithm::RrtStarApf, PlannerAlgorithm::RrtStar] {
+                let report = plan_scene(&scene, Some(algorithm), Some(seed)).unwrap();
+                assert_eq!(
+                    report.status,
+                    PlannerStatus::ExactSolution,
+                    "{name} {algorithm:?} seed {seed}"
+                );
+                let raw = report.raw_path.unwrap();
+                let path = report.path.unwrap();
+                verify(&scene, &raw);
+                verify(&scene, &path);
+                assert_eq!(
+                    path.waypoints.last(),
+                    Some(&scene.task.as_ref().unwrap().goal)
+                );
+                assert!(path.length() <= raw.length() + 1e-12);
+                let straight =
+                    (scene.task.as_ref().unwrap().goal - scene.task.as_ref().unwrap().start).norm();
+                assert!(
+                    path.length() > straight,
+                    "{name}: the straight line is blocked"
+                );
+                assert!(report.min_clearance.unwrap() >= scene.planner_config().band[0] - 1e-9);
+            }
+        }
+    }
+}
+
+#[test]
+fn rrt_star_apf_as_printed_does_not_get_around_the_cylinder() {
+    // SPEC §4 verbatim (uniform_share 0): the free-field step follows the goal alone, so
+    // the tree heads straight into the cylinder.
+    let scene = fixture("s3_blocked.json");
+    let mut cfg = scene.planner_config();
+    cfg.uniform_share = 0.0;
+    cfg.max_iterations = 1500;
+    for seed in 0..3 {
+        cfg.seed = seed;
+        let (status, path, stats) = run(&scene, &cfg, &first(&cfg));
+        assert_eq!(
+            status,
+            PlannerStatus::Timeout { approximate: true },
+            "seed {seed}"
+        );
+        assert_eq!(stats.iterations, 1500);
+        // The approximate path is still valid.
+        let path = path.unwrap();
+        verify(&scene, &path);
+        // Head-on, the step (0.015 m) is longer than the band is wide (0.01 m): from the
+        // node at ρ = 0.02 (free regime) the goal-ward step lands at ρ = 0.005 < x_lower
+        // and is rejected, every time. The tree never grows past three nodes.
+        assert_eq!(stats.tree_size, 3, "{stats:?}");
+        assert_eq!(stats.regimes[1] + stats.regimes[2], 0, "{stats:?}");
+    }
+}
+
+#[test]
+fn the_same_seed_gives_the_same_path_bit_for_bit() {
+    let scene = fixture("s4_clutter.json");
+    let bits = |p: &Path| -> Vec<[u64; 3]> {
+        p.waypoints
+            .iter()
+            .map(|w| [w.x.to_bits(), w.y.to_bits(), w.z.to_bits()])
+            .collect()
+    };
+    for algorithm in [PlannerAlgorithm::RrtStarApf, PlannerAlgorithm::RrtStar] {
+        let a = plan_scene(&scene, Some(algorithm), Some(7)).unwrap();
+        let b = plan_scene(&scene, Some(algorithm), Some(7)).unwrap();
+        let c = plan_scene(&scene, Some(algorithm), Some(8)).unwrap();
+        assert_eq!(
+            bits(a.raw_path.as_ref().unwrap()),
+            bits(b.raw_path.as_ref().unwrap())
+        );
+        assert_eq!(
+            bits(a.path.as_ref().unwrap()),
+            bits(b.path.as_ref().unwrap())
+        );
+        assert_eq!(a.stats.iterations, b.stats.iterations);
+        assert_eq!(a.stats.tree_size, b.stats.tree_size);
+        assert_ne!(
+            bits(a.raw_path.as_ref().unwrap()),
+            bits(c.raw_path.as_ref().unwrap())
+        );
+    }
+}
+
+fn with_task(scene: &Scene, start: Vector3<f64>, goal: Vector3<f64>) -> Scene {
+    let mut s = scene.clone();
+    let task = s.task.as_mut().unwrap();
+    task.start = start;
+    task.goal = goal;
+    s
+}
+
+#[test]
+fn start_or_goal_in_collision_or_outside_is_reported_before_planning() {
+    let s3 = fixture("s3_blocked.json");
+    let inside = Vector3::new(1.0, 0.75, 0.5); // the cylinder's axis
+    let grazing = Vector3::new(1.0, 0.75, 0.205); // box top 0.045 m above the cylinder: 0.005 < x_lower
+    let free = Vector3::new(1.0, 0.75, 1.0);
+    let outside = Vector3::new(2.1, 0.75, 1.0);
+    for (start, goal, expect) in [
+        (inside, free, PlannerStatus::InvalidStart),
+        (grazing, free, PlannerStatus::InvalidStart),
+        (outside, free, PlannerStatus::InvalidStart),
+        (free, inside, PlannerStatus::InvalidGoal),
+        (free, grazing, PlannerStatus::InvalidGoal),
+        (free, outside, PlannerStatus::InvalidGoal),
+    ] {
+        let scene = with_task(&s3, start, goal);
+        for algorithm in [PlannerAlgorithm::RrtStarApf, PlannerAlgorithm::RrtStar] {
+            let report = plan_scene(&scene, Some(algorithm), None).unwrap();
+            assert_eq!(report.status, expect);
+            assert_eq!(report.stats.iterations, 0);
+            assert!(report.path.is_none());
+        }
+    }
+}
+
+/// Six walls 0.02 m thick leaving a hollow 0.4 m cube around `c`.
+fn sealed_around(scene: &Scene, c: Vector3<f64>) -> Scene {
+    let mut s = scene.clone();
+    let (inner, t) = (0.2, 0.01);
+    for k in 0..3 {
+        for sign in [-1.0, 1.0] {
+            let mut center = c;
+            center[k] += sign * (inner + t);
+            let mut half = Vector3::repeat(inner + 2.0 * t);
+            half[k] = t;
+            s.obstacles.push(Obstacle::Cuboid(CuboidSpec {
+                center,
+                half_extents: half,
+                euler_deg: Vector3::zeros(),
+            }));
+        }
+    }
+    s
+}
+
+#[test]
+fn a_sealed_goal_gives_no_path_within_the_budget_and_no_panic() {
+    let s1 = fixture("s1_paper.json");
+    let goal = Vector3::new(1.4, 0.75, 1.4);
+    let scene = sealed_around(&with_task(&s1, Vector3::new(0.3, 0.3, 0.2), goal), goal);
+    for algorithm in [PlannerAlgorithm::RrtStarApf, PlannerAlgorithm::RrtStar] {
+        let mut cfg = scene.planner_config();
+        cfg.algorithm = algorithm;
+        cfg.uniform_share = 0.1;
+        cfg.max_iterations = 1000;
+        let (status, path, stats) = run(&scene, &cfg, &first(&cfg));
+        assert_eq!(
+            status,
+            PlannerStatus::Timeout { approximate: true },
+            "{algorithm:?}"
+        );
+        assert_eq!(stats.iterations, 1000);
+        verify(&scene, &path.unwrap());
+        // A wall-time budget is respected too.
+        let mut planner = planner_for(&scene, &cfg).unwrap();
+        let budget = Duration::from_millis(100);
+        let status = planner.solve(&Termination::WallTime(budget).or(Termination::FirstSolution));
+        assert!(matches!(status, PlannerStatus::Timeout { .. }));
+        assert!(
+            planner.stats().elapsed < budget + Duration::from_millis(500),
+            "{:?}",
+            planner.stats().elapsed
+        );
+    }
+}
+
+#[test]
+fn anytime_mode_reports_a_falling_cost_and_keeps_the_path_valid() {
+    let scene = fixture("s3_blocked.json");
+    let mut cfg = scene.planner_config();
+    cfg.algorithm = PlannerAlgorithm::RrtStar;
+    cfg.anytime = true;
+    cfg.max_iterations = 1500;
+    let (status, path, stats) = run(&scene, &cfg, &first(&cfg));
+    assert_eq!(status, PlannerStatus::ExactSolution);
+    assert_eq!(stats.iterations, 1500);
+    let h = &stats.cost_history;
+    assert!(h.len() >= 2, "the cost improved at least once: {h:?}");
+    assert!(h.windows(2).all(|w| w[1].0 > w[0].0 && w[1].1 < w[0].1));
+    let path = path.unwrap();
+    assert!((path.length() - h.last().unwrap().1).abs() < 1e-9);
+    verify(&scene, &path);
+}
+
+#[test]
+fn shortcutting_never_lengthens_and_keeps_paths_valid() {
+    let scene = fixture("s4_clutter.json");
+    let checker = CdprChecker::from_scene(&scene).unwrap();
+    for seed in 0..3 {
+        let report = plan_scene(&scene, None, Some(seed)).unwrap();
+        let raw = report.raw_path.unwrap();
+        let short = raw.shortcut(&checker);
+        assert!(short.length() <= raw.length() + 1e-12);
+        assert!(short.len() <= raw.len());
+        verify(&scene, &short);
+        // Shortcutting again changes nothing that matters: no longer, still valid.
+        let again = short.shortcut(&checker);
+        assert!(again.length() <= short.length() + 1e-12);
+        // And the discretised path is the same curve.
+        let d = short.discretise(0.05);
+        assert!((d.length() - short.length()).abs() < 1e-9);
+        assert!(
+            d.waypoints
+                .windows(2)
+                .all(|w| (w[1] - w[0]).norm() <= 0.05 + 1e-12)
+        );
+        verify(&scene, &d);
+    }
+}
+
+#[test]
+fn sphere_world_paths_verify_against_the_analytic_distance() {
+    // Independent of cdpr-collide: a ball of radius 0.1 among spheres, checked every
+    // millimetre with the closed-form distance.
+    let ws = Aabb::new(Vector3::zeros(), Vector3::repeat(1.0));
+    let spheres = vec![
+        (Vector3::new(0.5, 0.5, 0.5), 0.2),
+        (Vector3::new(0.2, 0.7, 0.5), 0.1),
+        (Vector3::new(0.8, 0.3, 0.4), 0.12),
+    ];
+    let world = SphereWorld::new(ws, spheres.clone(), 0.1, 0.01);
+    let space = StateSpace::new(ws, Vector3::zeros());
+    let problem = ProblemDefinition::new(
+        Vector3::new(0.5, 0.5, 0.05),
+        Vector3::new(0.5, 0.5, 0.95),
+        0.02,
+    );
+    for (algorithm, share) in [
+        (PlannerAlgorithm::RrtStarApf, 0.1),
+        (PlannerAlgorithm::RrtStar, 0.0),
+    ] {
+        for seed in 0..4 {
+            let cfg = PlannerConfig {
+                algorithm,
+                seed,
+                uniform_share: share,
+                step: 0.02,
+                ..Default::default()
+            };
+            let mut planner = RrtStar::new(
+                space.clone(),
+                world.clone(),
+                problem.clone(),
+                RrtStarSettings::from_config(&cfg),
+            );
+            let status =
+                planner.solve(&Termination::Iterations(20_000).or(Termination::FirstSolution));
+            assert_eq!(
+                status,
+                PlannerStatus::ExactSolution,
+                "{algorithm:?} seed {seed}"
+            );
+            let raw = planner.solution().unwrap();
+            let short = raw.shortcut(&world);
+            assert!(short.length() <= raw.length() + 1e-12);
+            for path in [&raw, &short] {
+                for w in path.waypoints.windows(2) {
+                    let n = (((w[1] - w[0]).norm() / 1e-3).ceil() as usize).max(1);
+                    for i in 0..=n {
+                        let p = w[0] + (w[1] - w[0]) * (i as f64 / n as f64);
+                        let d = spheres
+                            .iter()
+                            .map(|(c, r)| (p - c).norm() - r - 0.1)
+                            .fold(f64::INFINITY, f64::min);
+                        assert!(d >= 0.01 - 1e-9, "{d} at {p:?}");
+                        assert!(ws.contains(&p, 0.0));
+                    }
+                }
+            }
+        }
+    }
+}
