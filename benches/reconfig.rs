@@ -2,8 +2,12 @@
 //! iterations — the same problem `benches/peers/pso_sphere.py` gives pyswarms, so the two
 //! medians compare the engines' overhead.
 
-use cdpr_reconfig::{Evaluation, ParticleSwarm};
+use cdpr_benches::fixture;
+use cdpr_collide::Collider;
+use cdpr_model::Pose;
+use cdpr_reconfig::{Evaluation, ParticleSwarm, SegmentProblem};
 use criterion::{Criterion, criterion_group, criterion_main};
+use nalgebra::Vector3;
 use std::hint::black_box;
 
 fn sphere(x: &[f64]) -> Evaluation {
@@ -32,5 +36,38 @@ fn pso(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, pso);
+/// One S1 reconfiguration: the moved goal's last segment (z 0.35 → 0.40 m on the
+/// cylinder's +y side), where cable 1 touches the cylinder with the initial anchors;
+/// 40 particles × 100 iterations, as the fixture says. Target ≤ 20 ms on 2 cores.
+fn s1_reconfiguration(c: &mut Criterion) {
+    let scene = fixture("s1_reconfigurable.json");
+    let collider = Collider::from_scene(&scene).unwrap();
+    let config = scene.reconfig_config();
+    let problem = SegmentProblem {
+        robot: &scene.robot,
+        collider: &collider,
+        load: &scene.load,
+        config: &config,
+        cable_clearance: config.d_min,
+        index: 0,
+        from: Pose::from_position(Vector3::new(1.4, 1.2, 0.35)),
+        to: Pose::from_position(Vector3::new(1.4, 1.2, 0.4)),
+    };
+    let swarm = ParticleSwarm::new(problem.bounds(), config.particles)
+        .with_max_iterations(config.iterations)
+        .with_seed(config.seed)
+        .with_initial_positions(vec![problem.current()]);
+    let mut group = c.benchmark_group("reconfig/s1");
+    group.sample_size(20);
+    group.bench_function("one_reconfiguration_40x100", |b| {
+        b.iter(|| swarm.minimize(&problem).unwrap())
+    });
+    group.bench_function("one_evaluation", |b| {
+        let x = problem.current();
+        b.iter(|| cdpr_reconfig::Objective::evaluate(&problem, black_box(&x)))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, pso, s1_reconfiguration);
 criterion_main!(benches);

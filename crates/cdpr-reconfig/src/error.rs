@@ -1,0 +1,88 @@
+//! The one error type of this crate.
+
+use crate::problem::{Margin, Reachable};
+use cdpr_model::Pose;
+
+/// What can go wrong in a reconfiguration.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum ReconfigError {
+    /// Bad robot or pose.
+    #[error(transparent)]
+    Model(#[from] cdpr_model::ModelError),
+    /// Bad shapes or poses for a distance query.
+    #[error(transparent)]
+    Collide(#[from] cdpr_collide::CollideError),
+    /// A tension distribution failed on bad input.
+    #[error(transparent)]
+    Tension(#[from] cdpr_tension::TensionError),
+    /// The optimiser's settings are out of range.
+    #[error(transparent)]
+    Pso(#[from] crate::pso::PsoError),
+    /// A path with fewer than two points.
+    #[error("the path has {points} point(s); a walk needs at least 2")]
+    ShortPath {
+        /// Points given.
+        points: usize,
+    },
+    /// No anchor positions inside the reach boxes meet every constraint of a segment.
+    #[error("{0}")]
+    Unsolvable(Box<Unsolvable>),
+}
+
+/// The details of [`ReconfigError::Unsolvable`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Unsolvable {
+    /// Index `k` of the segment `k → k+1`.
+    pub segment: usize,
+    /// Point `k`.
+    pub from: Pose,
+    /// Point `k+1`.
+    pub to: Pose,
+    /// The constraints the best candidate found still violates.
+    pub violated: Vec<Margin>,
+    /// For each violated cable-obstacle constraint, the best clearance a search over
+    /// that cable's own reach box could reach: below `required`, no anchor position in the
+    /// box meets it.
+    pub reachable: Vec<Reachable>,
+}
+
+impl std::fmt::Display for Unsolvable {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&unsolvable_message(
+            self.segment,
+            &self.from,
+            &self.to,
+            &self.violated,
+            &self.reachable,
+        ))
+    }
+}
+
+fn unsolvable_message(
+    segment: usize,
+    from: &Pose,
+    to: &Pose,
+    violated: &[Margin],
+    reachable: &[Reachable],
+) -> String {
+    let mut s = format!(
+        "segment {segment} (point {segment} {from} → point {} {to}): no anchor positions inside the reach boxes meet every constraint",
+        segment + 1
+    );
+    for r in reachable {
+        s.push_str(&format!("; {r}"));
+    }
+    let listed: Vec<String> = violated
+        .iter()
+        .filter(|m| !reachable.iter().any(|r| r.constraint == m.constraint))
+        .map(|m| format!("{} (margin {:.4})", m.constraint, m.margin))
+        .collect();
+    if !listed.is_empty() {
+        s.push_str(&format!(
+            "; also violated by the best candidate: {}",
+            listed.join(", ")
+        ));
+    }
+    s
+}

@@ -1,0 +1,510 @@
+//! The reconfiguration problem of one path segment ([P1] §IV, eqs. 17–18, in SPEC §5's
+//! reading): anchor positions inside their reach boxes that keep every constraint of the
+//! segment `k → k+1`, minimising `F = Σ t_i / ‖K‖` at point `k+1`.
+//!
+//! Constraints, each with a margin (positive when met):
+//!
+//! | constraint | margin |
+//! |---|---|
+//! | tensions within `[t_min, t_max]` exist at point `k` and at `k+1` | 0 when feasible, else minus the least total bound violation (N) |
+//! | each cable's swept triangle for the platform's motion `k → k+1` | `d_i − D_min` (m) |
+//! | each cable's triangle swept by its own anchor's move, platform at `k` | `d_i − D_min` (m) |
+//! | each pair of cables at `k` and `k+1` | `d_ij − D_cable` (m) |
+//! | no cable crosses the platform at `k` or `k+1` | minus the length inside (m) |
+//!
+//! The anchors' moves are listed after the constraints at the path points; the
+//! optimiser's evaluation stops before them when an earlier one is violated.
+//!
+//! Anchors stay inside their boxes because the search space is the boxes. The total
+//! violation handed to the optimiser is the sum of the negative margins, tensions
+//! divided by the cable's range `t_max − t_min` so that every term is of order one.
+//! Pairs of cables tied to the same attachment point are not compared.
+
+use cdpr_collide::{Collider, cable};
+use cdpr_model::{Load, Pose, ReconfigConfig, Robot, StiffnessMeasure, TensionPolicy};
+use cdpr_tension::{Method, NullSpace, Policy, distribute};
+use nalgebra::Vector3;
+use serde::Serialize;
+
+use crate::error::ReconfigError;
+use crate::pso::{Evaluation, Objective};
+
+/// What a constraint is about.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Constraint {
+    /// Feasible tensions at a path point.
+    Tension {
+        /// Path point index.
+        point: usize,
+    },
+    /// A cable's swept triangle while the platform moves along the segment.
+    CableSweep {
+        /// Zero-based cable index.
+        cable: usize,
+    },
+    /// The triangle a cable sweeps while its anchor moves to the new position.
+    AnchorMove {
+        /// Zero-based cable index.
+        cable: usize,
+    },
+    /// Two cables' distance at a path point.
+    CablePair {
+        /// First cable (zero-based).
+        i: usize,
+        /// Second cable (zero-based).
+        j: usize,
+        /// Path point index.
+        point: usize,
+    },
+    /// A cable's segment clear of obstacles with the platform resting at a path point
+    /// (the walk checks the goal this way before it starts).
+    CableAtPoint {
+        /// Zero-based cable index.
+        cable: usize,
+        /// Path point index.
+        point: usize,
+    },
+    /// A cable crossing the platform at a path point.
+    PlatformCrossing {
+        /// Zero-based cable index.
+        cable: usize,
+        /// Path point index.
+        point: usize,
+    },
+}
+
+impl std::fmt::Display for Constraint {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match *self {
+            Self::Tension { point } => write!(f, "feasible tensions at point {point}"),
+            Self::CableSweep { cable } => {
+                write!(f, "cable {}'s swept triangle clear of obstacles", cable + 1)
+            }
+            Self::AnchorMove { cable } => {
+                write!(f, "cable {}'s anchor move clear of obstacles", cable + 1)
+            }
+            Self::CablePair { i, j, point } => {
+                write!(f, "cables {} and {} apart at point {point}", i + 1, j + 1)
+            }
+            Self::CableAtPoint { cable, point } => {
+                write!(f, "cable {} clear of obstacles at point {point}", cable + 1)
+            }
+            Self::PlatformCrossing { cable, point } => {
+                write!(
+                    f,
+                    "cable {} outside the platform at point {point}",
+                    cable + 1
+                )
+            }
+        }
+    }
+}
+
+/// One constraint's margin: positive or zero when it holds.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Margin {
+    /// The constraint.
+    pub constraint: Constraint,
+    /// Its margin (m, or N for tensions).
+    pub margin: f64,
+    /// The obstacle involved, where one is (the scene's `obstacles[index]`).
+    pub obstacle: Option<usize>,
+}
+
+/// How far one cable-obstacle constraint can be met at best, anchor anywhere in its box.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Reachable {
+    /// The constraint ([`Constraint::CableSweep`] or [`Constraint::AnchorMove`]).
+    pub constraint: Constraint,
+    /// The best clearance found over the cable's reach box, m.
+    pub best_clearance: f64,
+    /// The clearance required (`D_min`), m.
+    pub required: f64,
+    /// The nearest obstacle there (the scene's `obstacles[index]`).
+    pub obstacle: Option<usize>,
+    /// That obstacle's shape (`"cylinder"`, …).
+    pub obstacle_kind: Option<&'static str>,
+}
+
+impl std::fmt::Display for Reachable {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let what = match self.constraint {
+            Constraint::CableSweep { cable } => {
+                format!(
+                    "no anchor position in cable {}'s reach box keeps its swept triangle",
+                    cable + 1
+                )
+            }
+            Constraint::AnchorMove { cable } => {
+                format!(
+                    "no anchor position in cable {}'s reach box keeps its anchor's move",
+                    cable + 1
+                )
+            }
+            Constraint::CableAtPoint { cable, point } => {
+                format!(
+                    "at point {point} (the path's end), no anchor position in cable {}'s reach box keeps the cable",
+                    cable + 1
+                )
+            }
+            other => format!("{other}:"),
+        };
+        write!(
+            f,
+            "{what} D_min = {} m from the obstacles (best clearance {:.4} m{})",
+            self.required,
+            self.best_clearance,
+            self.obstacle
+                .map(|o| format!(
+                    ", to obstacles[{o}] ({})",
+                    self.obstacle_kind.unwrap_or("obstacle")
+                ))
+                .unwrap_or_default()
+        )
+    }
+}
+
+/// Every margin of one candidate and its objective.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Assessment {
+    /// The margins, in a fixed order.
+    pub margins: Vec<Margin>,
+    /// `Σt / ‖K‖` at point `k+1` (s/m-like: N over N/m), `None` when tensions are infeasible.
+    pub objective: Option<f64>,
+    /// The tensions chosen at point `k+1` (N), when feasible.
+    pub tensions: Option<Vec<f64>>,
+}
+
+impl Assessment {
+    /// The violated constraints.
+    pub fn violated(&self) -> impl Iterator<Item = &Margin> {
+        self.margins.iter().filter(|m| m.margin < 0.0)
+    }
+
+    /// Whether every constraint holds.
+    pub fn is_feasible(&self) -> bool {
+        self.violated().next().is_none() && self.objective.is_some()
+    }
+}
+
+/// The segment `k → k+1` to reconfigure for, with everything needed to judge a candidate.
+#[derive(Debug, Clone)]
+pub struct SegmentProblem<'a> {
+    /// The robot with its current (old) anchors.
+    pub robot: &'a Robot,
+    /// Obstacles and platform shape.
+    pub collider: &'a Collider,
+    /// The load besides gravity.
+    pub load: &'a Load,
+    /// Settings (`d_min`, policy, measure…).
+    pub config: &'a ReconfigConfig,
+    /// Least cable–cable distance, m.
+    pub cable_clearance: f64,
+    /// Index `k` of the segment's first point (for messages).
+    pub index: usize,
+    /// Point `k`.
+    pub from: Pose,
+    /// Point `k+1`.
+    pub to: Pose,
+}
+
+/// The tension policy of the scene file as the tension crate's, with the method that
+/// serves it for redundancy `r`.
+pub fn tension_method(policy: TensionPolicy, r: usize) -> (Method, Policy) {
+    let policy = match policy {
+        TensionPolicy::Centroid => Policy::Centroid,
+        TensionPolicy::MinNorm => Policy::MinNorm,
+        TensionPolicy::MinSum => Policy::MinSum,
+        TensionPolicy::IntervalMidpoint => Policy::IntervalMidpoint,
+    };
+    let method = if r <= 2 && policy != Policy::MinSum {
+        Method::Clip
+    } else {
+        Method::Qp
+    };
+    (method, policy)
+}
+
+/// The least total bound violation `min_λ Σ_i max(0, t_min,i − t_i, t_i − t_max,i)` (N)
+/// over `t = t_p + N·λ`, exact for `r ≤ 1` (a convex piecewise-linear function of one
+/// variable is least at a breakpoint), and its value at `t_p` for `r ≥ 2` (an upper bound).
+/// Zero when feasible.
+///
+/// # Example
+/// ```
+/// use cdpr_reconfig::problem::least_bound_violation;
+/// use cdpr_tension::NullSpace;
+/// use cdpr_model::{Pose, WrenchMatrix};
+/// use nalgebra::{Matrix3xX, DVector};
+/// // Two opposed cables along x and two holding 9.81 N along y and z.
+/// let j = Matrix3xX::from_columns(&[
+///     nalgebra::Vector3::x(), -nalgebra::Vector3::x(),
+///     nalgebra::Vector3::y(), nalgebra::Vector3::z(),
+/// ]);
+/// let w = DVector::from_column_slice(&[0.0, -5.0, -9.81]);
+/// // t₃ must be 5 N and t₄ 9.81 N; with t_max = 4 N the least violation is 1 + 5.81 N.
+/// let ns = NullSpace::new(&WrenchMatrix::Three(j), w.as_slice(), &[1.0; 4], &[4.0; 4], Pose::from_array([0.0; 6])).unwrap();
+/// assert!((least_bound_violation(&ns) - 6.81).abs() < 1e-9);
+/// ```
+pub fn least_bound_violation(ns: &NullSpace) -> f64 {
+    let m = ns.cable_count();
+    let r = ns.redundancy();
+    let total = |lambda: f64| -> f64 {
+        (0..m)
+            .map(|i| {
+                let t = ns.t_particular[i]
+                    + if r == 1 {
+                        ns.basis[(i, 0)] * lambda
+                    } else {
+                        0.0
+                    };
+                (ns.t_min[i] - t).max(0.0) + (t - ns.t_max[i]).max(0.0)
+            })
+            .sum()
+    };
+    if r != 1 {
+        return total(0.0);
+    }
+    let mut best = total(0.0);
+    for i in 0..m {
+        let n = ns.basis[(i, 0)];
+        if n.abs() > 1e-14 {
+            for bound in [ns.t_min[i], ns.t_max[i]] {
+                best = best.min(total((bound - ns.t_particular[i]) / n));
+            }
+        }
+    }
+    best
+}
+
+/// The tension margin at `pose`: 0 when feasible, else minus the least violation (N).
+/// A rank-deficient wrench matrix counts as infinitely infeasible.
+fn tension_margin(robot: &Robot, pose: &Pose, load: &Load) -> (f64, Option<NullSpace>) {
+    match NullSpace::at_pose(robot, pose, load) {
+        Ok(ns) => {
+            if ns.is_feasible() {
+                (0.0, Some(ns))
+            } else {
+                (-least_bound_violation(&ns).max(1e-12), None)
+            }
+        }
+        Err(_) => (f64::NEG_INFINITY, None),
+    }
+}
+
+/// `Σt / ‖K‖` with the configured policy and measure at the null space's pose.
+fn objective(
+    robot: &Robot,
+    ns: NullSpace,
+    policy: TensionPolicy,
+    measure: StiffnessMeasure,
+) -> Option<(f64, Vec<f64>)> {
+    let pose = ns.pose;
+    let (method, policy) = tension_method(policy, ns.redundancy());
+    let d = distribute(ns, method, Some(policy)).ok()?;
+    let t = d.tensions?;
+    let k = robot.stiffness(&pose, &t).ok()?.measure(measure);
+    (k > 0.0 && k.is_finite()).then(|| (t.sum() / k, t.as_slice().to_vec()))
+}
+
+impl SegmentProblem<'_> {
+    /// The anchors a decision vector `x` (3 coordinates per cable) stands for.
+    pub fn anchors(x: &[f64]) -> Vec<Vector3<f64>> {
+        x.chunks(3)
+            .map(|c| Vector3::new(c[0], c[1], c[2]))
+            .collect()
+    }
+
+    /// Judges the anchors `anchors` for this segment.
+    ///
+    /// # Errors
+    /// [`ReconfigError`] when the anchors are not one per cable or a pose is not finite.
+    pub fn assess(&self, anchors: &[Vector3<f64>]) -> Result<Assessment, ReconfigError> {
+        self.assess_staged(anchors, false)
+    }
+
+    /// As [`SegmentProblem::assess`]; with `staged`, stops after the constraints at the
+    /// two path points and the cable sweeps when one of them is violated, leaving out the
+    /// anchors' moves and the objective. The optimiser uses this: an infeasible candidate
+    /// is then ranked by the violations found first, and half the distance queries are
+    /// saved on most candidates.
+    fn assess_staged(
+        &self,
+        anchors: &[Vector3<f64>],
+        staged: bool,
+    ) -> Result<Assessment, ReconfigError> {
+        let d_min = self.config.d_min;
+        let moved = self.robot.with_anchors(anchors)?;
+        let (k, k1) = (self.index, self.index + 1);
+        let mut margins = Vec::with_capacity(4 * moved.cables.len() + 8);
+        let (m_from, _) = tension_margin(&moved, &self.from, self.load);
+        let (m_to, ns_to) = tension_margin(&moved, &self.to, self.load);
+        margins.push(Margin {
+            constraint: Constraint::Tension { point: k },
+            margin: m_from,
+            obstacle: None,
+        });
+        margins.push(Margin {
+            constraint: Constraint::Tension { point: k1 },
+            margin: m_to,
+            obstacle: None,
+        });
+        for (i, near) in self
+            .collider
+            .cables_motion(&moved, &self.from, &self.to)?
+            .into_iter()
+            .enumerate()
+        {
+            margins.push(Margin {
+                constraint: Constraint::CableSweep { cable: i },
+                margin: near.map_or(f64::INFINITY, |n| n.distance() - d_min),
+                obstacle: near.map(|n| n.obstacle),
+            });
+        }
+        for (point, pose) in [(k, &self.from), (k1, &self.to)] {
+            for pair in cable::cable_pairs(&moved, pose)? {
+                let (bi, bj) = (
+                    moved.cables[pair.i].attachment,
+                    moved.cables[pair.j].attachment,
+                );
+                if (bi - bj).norm() < 1e-9 {
+                    continue;
+                }
+                margins.push(Margin {
+                    constraint: Constraint::CablePair {
+                        i: pair.i,
+                        j: pair.j,
+                        point,
+                    },
+                    margin: pair.segments.distance - self.cable_clearance,
+                    obstacle: None,
+                });
+            }
+            for (i, inside) in self
+                .collider
+                .cable_platform_interference(&moved, pose)?
+                .into_iter()
+                .enumerate()
+            {
+                margins.push(Margin {
+                    constraint: Constraint::PlatformCrossing { cable: i, point },
+                    margin: -inside,
+                    obstacle: None,
+                });
+            }
+        }
+        if staged && margins.iter().any(|m| m.margin < 0.0) {
+            return Ok(Assessment {
+                margins,
+                objective: None,
+                tensions: None,
+            });
+        }
+        for (i, near) in self
+            .collider
+            .anchors_motion(self.robot, &self.from, anchors)?
+            .into_iter()
+            .enumerate()
+        {
+            margins.push(Margin {
+                constraint: Constraint::AnchorMove { cable: i },
+                margin: near.map_or(f64::INFINITY, |n| n.distance() - d_min),
+                obstacle: near.map(|n| n.obstacle),
+            });
+        }
+        let feasible_so_far = margins.iter().all(|m| m.margin >= 0.0);
+        let (objective, tensions) = match (ns_to, feasible_so_far) {
+            (Some(ns), true) => match objective(
+                &moved,
+                ns,
+                self.config.tension_policy,
+                self.config.stiffness_measure,
+            ) {
+                Some((f, t)) => (Some(f), Some(t)),
+                None => (None, None),
+            },
+            _ => (None, None),
+        };
+        Ok(Assessment {
+            margins,
+            objective,
+            tensions,
+        })
+    }
+
+    /// The total violation of an assessment (dimensionless-ish: metres plus tension
+    /// violations over the cables' ranges).
+    pub fn violation(&self, a: &Assessment) -> f64 {
+        let range = self
+            .robot
+            .cables
+            .iter()
+            .map(|c| c.t_max - c.t_min)
+            .fold(f64::INFINITY, f64::min);
+        let mut v: f64 = a
+            .violated()
+            .map(|m| match m.constraint {
+                Constraint::Tension { .. } => -m.margin / range,
+                _ => -m.margin,
+            })
+            .sum();
+        if v == 0.0 && a.objective.is_none() {
+            // Constraints hold but no tension distribution could be chosen.
+            v = 1e-9;
+        }
+        v
+    }
+
+    /// The PSO's search box: each anchor's reach box, or its current position when the
+    /// robot has none.
+    pub fn bounds(&self) -> Vec<(f64, f64)> {
+        let mut b = Vec::with_capacity(3 * self.robot.cables.len());
+        for (i, c) in self.robot.cables.iter().enumerate() {
+            for axis in 0..3 {
+                b.push(match &self.robot.reach {
+                    Some(reach) => (reach[i].min[axis], reach[i].max[axis]),
+                    None => (c.anchor[axis], c.anchor[axis]),
+                });
+            }
+        }
+        b
+    }
+
+    /// The current anchors as a decision vector.
+    pub fn current(&self) -> Vec<f64> {
+        self.robot
+            .cables
+            .iter()
+            .flat_map(|c| [c.anchor.x, c.anchor.y, c.anchor.z])
+            .collect()
+    }
+
+    /// Whether the trigger fires for this segment with the current anchors: no feasible
+    /// tensions at point `k+1`, or some cable's swept triangle closer than `D_min`
+    /// ([P1] §IV, SPEC §5).
+    ///
+    /// # Errors
+    /// As [`SegmentProblem::assess`].
+    pub fn triggers(&self) -> Result<bool, ReconfigError> {
+        let (m_to, _) = tension_margin(self.robot, &self.to, self.load);
+        if m_to < 0.0 {
+            return Ok(true);
+        }
+        let d_min = self.config.d_min;
+        Ok(self
+            .collider
+            .cables_motion(self.robot, &self.from, &self.to)?
+            .iter()
+            .any(|n| n.is_some_and(|n| n.distance() < d_min)))
+    }
+}
+
+impl Objective for SegmentProblem<'_> {
+    fn evaluate(&self, x: &[f64]) -> Evaluation {
+        match self.assess_staged(&Self::anchors(x), true) {
+            Ok(a) => Evaluation::new(a.objective.unwrap_or(f64::INFINITY), self.violation(&a)),
+            Err(_) => Evaluation::new(f64::INFINITY, f64::INFINITY),
+        }
+    }
+}

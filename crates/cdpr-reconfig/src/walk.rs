@@ -1,0 +1,395 @@
+//! The trigger walk along a discretised path ([P1] §IV, SPEC §5): before moving from
+//! point `k` to `k+1`, check with the current anchors that tensions are feasible at `k+1`
+//! and that every cable's swept triangle keeps `D_min`; if not, reconfigure at `k` with a
+//! particle swarm over the reach boxes, then move on.
+//!
+//! Two modes: [`Mode::Paper`] minimises `Σt / ‖K‖` for the segment at hand;
+//! [`Mode::LookAhead`] (beyond the paper) first maximises how many of the following
+//! segments the new anchors also serve, so that fewer reconfigurations are needed.
+
+use crate::error::{ReconfigError, Unsolvable};
+use crate::problem::{Assessment, Constraint, Margin, Reachable, SegmentProblem};
+use crate::pso::{Evaluation, Objective, ParticleSwarm};
+use cdpr_collide::Collider;
+use cdpr_model::{Load, Pose, ReconfigConfig, Robot};
+use nalgebra::Vector3;
+use serde::Serialize;
+
+/// How anchors are chosen when the trigger fires.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(tag = "mode", rename_all = "snake_case")]
+pub enum Mode {
+    /// [P1]: the best `Σt / ‖K‖` for the segment that triggered.
+    #[default]
+    Paper,
+    /// Anchors valid for as many following segments as possible (up to `horizon`), then
+    /// the best `Σt / ‖K‖`.
+    LookAhead {
+        /// How many following segments are counted at most.
+        horizon: usize,
+    },
+}
+
+/// What the swarm did at one reconfiguration.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Search {
+    /// Iterations run.
+    pub iterations: usize,
+    /// Objective evaluations.
+    pub evaluations: usize,
+    /// `Σt / ‖K‖` of the chosen anchors at point `k+1`.
+    pub objective: f64,
+    /// Following segments the new anchors also serve without a trigger (look-ahead).
+    pub valid_ahead: usize,
+    /// Every constraint's margin at the chosen anchors.
+    pub margins: Vec<Margin>,
+}
+
+/// One segment `k → k+1` of the walk.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Segment {
+    /// `k`.
+    pub index: usize,
+    /// Point `k` as `[x, y, z, α, β, γ]` (m, rad).
+    pub from: [f64; 6],
+    /// Point `k+1`.
+    pub to: [f64; 6],
+    /// The anchors used along the segment, m.
+    pub anchors: Vec<[f64; 3]>,
+    /// Tensions at point `k+1` with the configured policy, N.
+    pub tensions: Vec<f64>,
+    /// Distance of the platform's swept body to the nearest obstacle, m (∞ without).
+    pub platform_clearance: f64,
+    /// Per cable, distance of its swept triangle to the nearest obstacle, m.
+    pub cable_clearance: Vec<f64>,
+    /// Whether the anchors were moved at point `k`, before this segment.
+    pub reconfigured: bool,
+    /// The search, when reconfigured.
+    pub search: Option<Search>,
+}
+
+/// The whole walk.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Walk {
+    /// One entry per segment.
+    pub segments: Vec<Segment>,
+    /// How many times the anchors moved.
+    pub reconfigurations: usize,
+    /// The anchors at the end, m.
+    pub final_anchors: Vec<[f64; 3]>,
+}
+
+/// The walk's inputs besides the path.
+#[derive(Debug, Clone, Copy)]
+pub struct Context<'a> {
+    /// The robot with its initial anchors and reach boxes.
+    pub robot: &'a Robot,
+    /// Obstacles and platform.
+    pub collider: &'a Collider,
+    /// Load besides gravity.
+    pub load: &'a Load,
+    /// Settings.
+    pub config: &'a ReconfigConfig,
+    /// The mode.
+    pub mode: Mode,
+}
+
+fn arr3(v: &Vector3<f64>) -> [f64; 3] {
+    [v.x, v.y, v.z]
+}
+
+impl<'a> Context<'a> {
+    fn problem<'b>(&'b self, robot: &'b Robot, path: &[Pose], k: usize) -> SegmentProblem<'b> {
+        SegmentProblem {
+            robot,
+            collider: self.collider,
+            load: self.load,
+            config: self.config,
+            cable_clearance: self.config.cable_clearance.unwrap_or(self.config.d_min),
+            index: k,
+            from: path[k],
+            to: path[k + 1],
+        }
+    }
+
+    fn kind(&self, obstacle: Option<usize>) -> Option<&'static str> {
+        obstacle
+            .and_then(|o| self.collider.obstacles.obstacles().get(o))
+            .map(|o| o.kind())
+    }
+
+    /// How many segments after `k` the robot `moved` serves without a trigger.
+    fn valid_ahead(&self, moved: &Robot, path: &[Pose], k: usize, horizon: usize) -> usize {
+        let mut count = 0;
+        for j in k + 1..(k + 1 + horizon).min(path.len() - 1) {
+            match self.problem(moved, path, j).triggers() {
+                Ok(false) => count += 1,
+                _ => break,
+            }
+        }
+        count
+    }
+
+    /// Walks `path`, reconfiguring where the trigger fires.
+    ///
+    /// # Errors
+    /// [`ReconfigError::Unsolvable`] naming the segment and the constraints no anchor
+    /// position meets; [`ReconfigError::ShortPath`]; errors of the layers below for bad
+    /// input.
+    pub fn walk(&self, path: &[Pose]) -> Result<Walk, ReconfigError> {
+        if path.len() < 2 {
+            return Err(ReconfigError::ShortPath { points: path.len() });
+        }
+        self.check_goal(path)?;
+        let mut robot = self.robot.clone();
+        let mut segments = Vec::with_capacity(path.len() - 1);
+        let mut reconfigurations = 0;
+        for k in 0..path.len() - 1 {
+            let problem = self.problem(&robot, path, k);
+            let mut search = None;
+            if problem.triggers()? {
+                let (anchors, found) = self.reconfigure(&problem, path)?;
+                robot = robot.with_anchors(&anchors)?;
+                reconfigurations += 1;
+                search = Some(found);
+            }
+            segments.push(self.record(&robot, path, k, search)?);
+        }
+        let final_anchors = robot.cables.iter().map(|c| arr3(&c.anchor)).collect();
+        Ok(Walk {
+            segments,
+            reconfigurations,
+            final_anchors,
+        })
+    }
+
+    fn record(
+        &self,
+        robot: &Robot,
+        path: &[Pose],
+        k: usize,
+        search: Option<Search>,
+    ) -> Result<Segment, ReconfigError> {
+        let (from, to) = (&path[k], &path[k + 1]);
+        let platform_clearance = self
+            .collider
+            .platform_motion(from, to)?
+            .map_or(f64::INFINITY, |n| n.distance());
+        let cable_clearance = self
+            .collider
+            .cables_motion(robot, from, to)?
+            .into_iter()
+            .map(|n| n.map_or(f64::INFINITY, |n| n.distance()))
+            .collect();
+        let ns = cdpr_tension::NullSpace::at_pose(robot, to, self.load)?;
+        let (method, policy) =
+            crate::problem::tension_method(self.config.tension_policy, ns.redundancy());
+        let tensions = cdpr_tension::distribute(ns, method, Some(policy))?
+            .tensions
+            .map(|t| t.as_slice().to_vec())
+            .unwrap_or_default();
+        Ok(Segment {
+            index: k,
+            from: from.to_array(),
+            to: to.to_array(),
+            anchors: robot.cables.iter().map(|c| arr3(&c.anchor)).collect(),
+            tensions,
+            platform_clearance,
+            cable_clearance,
+            reconfigured: search.is_some(),
+            search,
+        })
+    }
+
+    /// Fails early when, at the path's last point, some cable cannot be kept `D_min` from
+    /// the obstacles by any anchor position in its reach box: then no path ending there
+    /// can be served, whatever the reconfigurations on the way.
+    fn check_goal(&self, path: &[Pose]) -> Result<(), ReconfigError> {
+        let last = path.len() - 1;
+        let goal = &path[last];
+        let problem = self.problem(self.robot, path, last - 1);
+        let bounds = problem.bounds();
+        let d_min = self.config.d_min;
+        let mut reachable = Vec::new();
+        for i in 0..self.robot.cables.len() {
+            let clearance = |x: &[f64]| -> (f64, Option<usize>) {
+                let mut anchors: Vec<Vector3<f64>> =
+                    self.robot.cables.iter().map(|c| c.anchor).collect();
+                anchors[i] = Vector3::new(x[0], x[1], x[2]);
+                let near = self
+                    .robot
+                    .with_anchors(&anchors)
+                    .ok()
+                    .and_then(|r| cdpr_collide::cable::segment(&r, i, goal).ok())
+                    .and_then(|body| self.collider.obstacles.nearest(&body));
+                near.map_or((f64::INFINITY, None), |n| (n.distance(), Some(n.obstacle)))
+            };
+            let current = self.robot.cables[i].anchor;
+            if clearance(&[current.x, current.y, current.z]).0 >= d_min {
+                continue;
+            }
+            let own = bounds[3 * i..3 * i + 3].to_vec();
+            let found = ParticleSwarm::new(own, 20)
+                .with_max_iterations(60)
+                .with_seed(self.config.seed)
+                .with_initial_positions(vec![vec![current.x, current.y, current.z]])
+                .minimize(&|x: &[f64]| Evaluation::feasible(-clearance(x).0.min(1.0)))?;
+            let (best_clearance, obstacle) = clearance(&found.position);
+            if best_clearance < d_min {
+                reachable.push(Reachable {
+                    constraint: Constraint::CableAtPoint {
+                        cable: i,
+                        point: last,
+                    },
+                    best_clearance,
+                    required: d_min,
+                    obstacle,
+                    obstacle_kind: self.kind(obstacle),
+                });
+            }
+        }
+        if reachable.is_empty() {
+            return Ok(());
+        }
+        let violated = reachable
+            .iter()
+            .map(|r| Margin {
+                constraint: r.constraint,
+                margin: r.best_clearance - d_min,
+                obstacle: r.obstacle,
+            })
+            .collect();
+        Err(ReconfigError::Unsolvable(Box::new(Unsolvable {
+            segment: last - 1,
+            from: path[last - 1],
+            to: *goal,
+            violated,
+            reachable,
+        })))
+    }
+
+    /// Runs the swarm for the segment of `problem`; the chosen anchors and the search.
+    fn reconfigure(
+        &self,
+        problem: &SegmentProblem<'_>,
+        path: &[Pose],
+    ) -> Result<(Vec<Vector3<f64>>, Search), ReconfigError> {
+        let swarm = ParticleSwarm::new(problem.bounds(), self.config.particles)
+            .with_max_iterations(self.config.iterations)
+            .with_seed(self.config.seed.wrapping_add(problem.index as u64))
+            .with_initial_positions(vec![problem.current()]);
+        let result = match self.mode {
+            Mode::Paper => swarm.minimize(problem)?,
+            Mode::LookAhead { horizon } => swarm.minimize(&LookAhead {
+                context: self,
+                problem,
+                path,
+                horizon,
+            })?,
+        };
+        let anchors = SegmentProblem::anchors(&result.position);
+        let assessment = problem.assess(&anchors)?;
+        if !assessment.is_feasible() {
+            return Err(self.unsolvable(problem, &anchors, &assessment));
+        }
+        let moved = problem.robot.with_anchors(&anchors)?;
+        let valid_ahead = match self.mode {
+            Mode::Paper => self.valid_ahead(&moved, path, problem.index, path.len()),
+            Mode::LookAhead { horizon } => self.valid_ahead(&moved, path, problem.index, horizon),
+        };
+        Ok((
+            anchors,
+            Search {
+                iterations: result.iterations,
+                evaluations: result.evaluations,
+                objective: assessment.objective.unwrap_or(f64::NAN),
+                valid_ahead,
+                margins: assessment.margins,
+            },
+        ))
+    }
+
+    /// The error for a segment no candidate solves, with the best clearance each
+    /// violated cable–obstacle constraint can reach over its own cable's box.
+    fn unsolvable(
+        &self,
+        problem: &SegmentProblem<'_>,
+        best: &[Vector3<f64>],
+        a: &Assessment,
+    ) -> ReconfigError {
+        let violated: Vec<Margin> = a.violated().copied().collect();
+        let bounds = problem.bounds();
+        let mut reachable = Vec::new();
+        for m in &violated {
+            let cable = match m.constraint {
+                Constraint::CableSweep { cable } | Constraint::AnchorMove { cable } => cable,
+                _ => continue,
+            };
+            // The constraint depends on this cable's anchor alone: search its box.
+            let clearance = |x: &[f64]| -> (f64, Option<usize>) {
+                let mut anchors = best.to_vec();
+                anchors[cable] = Vector3::new(x[0], x[1], x[2]);
+                let Ok(a) = problem.assess(&anchors) else {
+                    return (f64::NEG_INFINITY, None);
+                };
+                a.margins
+                    .iter()
+                    .find(|n| n.constraint == m.constraint)
+                    .map_or((f64::NEG_INFINITY, None), |n| {
+                        (n.margin + self.config.d_min, n.obstacle)
+                    })
+            };
+            let objective = |x: &[f64]| Evaluation::feasible(-clearance(x).0);
+            let own = bounds[3 * cable..3 * cable + 3].to_vec();
+            let start = vec![best[cable].x, best[cable].y, best[cable].z];
+            let found = ParticleSwarm::new(own, 20)
+                .with_max_iterations(60)
+                .with_seed(self.config.seed)
+                .with_initial_positions(vec![start])
+                .minimize(&objective);
+            if let Ok(r) = found {
+                let (best_clearance, obstacle) = clearance(&r.position);
+                reachable.push(Reachable {
+                    constraint: m.constraint,
+                    best_clearance,
+                    required: self.config.d_min,
+                    obstacle,
+                    obstacle_kind: self.kind(obstacle),
+                });
+            }
+        }
+        ReconfigError::Unsolvable(Box::new(Unsolvable {
+            segment: problem.index,
+            from: problem.from,
+            to: problem.to,
+            violated,
+            reachable,
+        }))
+    }
+}
+
+/// The look-ahead objective: `(horizon − valid following segments) + F / (1 + F)`, so that
+/// serving more segments always wins and `F = Σt/‖K‖` breaks ties; the violation is the
+/// segment's own.
+struct LookAhead<'c, 'p> {
+    context: &'c Context<'c>,
+    problem: &'p SegmentProblem<'p>,
+    path: &'p [Pose],
+    horizon: usize,
+}
+
+impl Objective for LookAhead<'_, '_> {
+    fn evaluate(&self, x: &[f64]) -> Evaluation {
+        let e = self.problem.evaluate(x);
+        if !e.is_feasible() {
+            return e;
+        }
+        let Ok(moved) = self.problem.robot.with_anchors(&SegmentProblem::anchors(x)) else {
+            return Evaluation::new(f64::INFINITY, f64::INFINITY);
+        };
+        let ahead = self
+            .context
+            .valid_ahead(&moved, self.path, self.problem.index, self.horizon);
+        Evaluation::feasible((self.horizon - ahead) as f64 + e.objective / (1.0 + e.objective))
+    }
+}
