@@ -34,6 +34,8 @@ enum Command {
     Tension(commands::tension::Args),
     /// Signed distances of the platform and each cable to the nearest obstacle (swept with --to).
     Clearance(commands::clearance::Args),
+    /// Plan the scene's task: RRT*-APF or RRT*, shortcut, least clearance.
+    Plan(commands::plan::Args),
 }
 
 fn main() -> ExitCode {
@@ -44,6 +46,7 @@ fn main() -> ExitCode {
         Command::Stiffness(args) => commands::stiffness::run(&args),
         Command::Tension(args) => commands::tension::run(&args),
         Command::Clearance(args) => commands::clearance::run(&args),
+        Command::Plan(args) => commands::plan::run(&args),
     };
     finish(result, cli.json)
 }

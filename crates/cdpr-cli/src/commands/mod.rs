@@ -3,6 +3,7 @@
 
 pub mod check;
 pub mod clearance;
+pub mod plan;
 pub mod stiffness;
 pub mod tension;
 pub mod wrench;

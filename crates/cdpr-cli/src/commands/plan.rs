@@ -1,0 +1,105 @@
+//! `cdpr plan SCENE [--planner rrt-star-apf|rrt-star] [--seed N]`: plan the scene's task
+//! with RRT*-APF or the RRT* baseline, shortcut the path, and report it (SPEC §4, §7).
+
+use super::{Failure, Output, SceneArg, load_scene};
+use anyhow::anyhow;
+use cdpr_model::PlannerAlgorithm;
+use cdpr_plan::{PlannerStatus, plan_scene, to_arrays};
+use serde_json::json;
+
+/// The planner named on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum PlannerArg {
+    /// RRT*-APF ([P1]).
+    RrtStarApf,
+    /// Plain RRT*, the baseline.
+    RrtStar,
+}
+
+/// Arguments of `cdpr plan`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    scene: SceneArg,
+    /// The planner (default: the scene's `planner.algorithm`).
+    #[arg(long, value_enum)]
+    planner: Option<PlannerArg>,
+    /// The RNG seed (default: the scene's `planner.seed`).
+    #[arg(long)]
+    seed: Option<u64>,
+}
+
+/// Runs `cdpr plan`.
+pub fn run(args: &Args) -> Result<Output, Failure> {
+    let scene = load_scene(&args.scene.scene)?;
+    let file = args.scene.scene.display();
+    let algorithm = args.planner.map(|p| match p {
+        PlannerArg::RrtStarApf => PlannerAlgorithm::RrtStarApf,
+        PlannerArg::RrtStar => PlannerAlgorithm::RrtStar,
+    });
+    let report = plan_scene(&scene, algorithm, args.seed).map_err(|e| anyhow!("{file}: {e}"))?;
+    let algorithm = match report.config.algorithm {
+        PlannerAlgorithm::RrtStarApf => "rrt_star_apf",
+        PlannerAlgorithm::RrtStar => "rrt_star",
+    };
+    let raw = report.raw_path.as_ref().map(to_arrays);
+    let path = report.path.as_ref().map(to_arrays);
+    let s = &report.stats;
+    let json = json!({
+        "status": report.status.name(),
+        "planner": algorithm,
+        "seed": report.config.seed,
+        "raw_path": raw,
+        "path": path,
+        "iterations": s.iterations,
+        "tree_size": s.tree_size,
+        "cost": report.cost,
+        "path_length": report.path.as_ref().map(|p| p.length()),
+        "min_clearance": report.min_clearance,
+        "x_lower": report.config.band[0],
+        "elapsed_ms": report.elapsed.as_secs_f64() * 1e3,
+        "first_solution_iteration": s.first_solution_iteration,
+        "cost_history": s.cost_history,
+        "validity_checks": report.checks.clearance,
+        "motion_checks": report.checks.motion,
+    });
+    let reason = match report.status {
+        PlannerStatus::ExactSolution => None,
+        PlannerStatus::InvalidStart => Some(format!(
+            "the start is invalid: the platform is closer than x_lower = {} m to an obstacle, or outside the workspace",
+            report.config.band[0]
+        )),
+        PlannerStatus::InvalidGoal => Some(format!(
+            "the goal is invalid: the platform is closer than x_lower = {} m to an obstacle, or outside the workspace",
+            report.config.band[0]
+        )),
+        PlannerStatus::ApproximateSolution => Some(
+            "a node came within goal_radius of the goal but no valid edge reaches the goal itself"
+                .into(),
+        ),
+        PlannerStatus::Timeout { .. } => Some(format!(
+            "no path within {} iterations ({})",
+            s.iterations, algorithm
+        )),
+    };
+    if let Some(reason) = reason {
+        return Err(Failure::NoSolution { reason, json });
+    }
+    let path = report.path.as_ref().map_or(0, |p| p.len());
+    let human = format!(
+        "{algorithm} (seed {}): {} after {} iterations, tree of {} nodes, {:.1} ms\n\
+         raw path: {} waypoints, length {:.4} m\n\
+         shortcut path: {path} waypoints, length {:.4} m, least clearance {:.4} m (x_lower {})\n",
+        report.config.seed,
+        report.status.name(),
+        s.iterations,
+        s.tree_size,
+        report.elapsed.as_secs_f64() * 1e3,
+        report.raw_path.as_ref().map_or(0, |p| p.len()),
+        report.cost.unwrap_or(f64::NAN),
+        report.path.as_ref().map_or(f64::NAN, |p| p.length()),
+        report.min_clearance.unwrap_or(f64::NAN),
+        report.config.band[0],
+    );
+    Ok(Output { json, human })
+}

@@ -1,0 +1,164 @@
+//! `cdpr plan` end to end: SPEC §7's JSON keys, determinism by seed, exit 1 with the reason
+//! when there is no path, exit 2 for bad input.
+
+use serde_json::Value;
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn fixture(name: &str) -> String {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../fixtures")
+        .join(name)
+        .display()
+        .to_string()
+}
+
+fn cdpr(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_cdpr"))
+        .args(args)
+        .output()
+        .expect("the cdpr binary runs")
+}
+
+fn json(out: &Output) -> Value {
+    serde_json::from_slice(&out.stdout).expect("stdout is one JSON object")
+}
+
+fn points(v: &Value) -> Vec<[f64; 3]> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|p| {
+            let p = p.as_array().unwrap();
+            [
+                p[0].as_f64().unwrap(),
+                p[1].as_f64().unwrap(),
+                p[2].as_f64().unwrap(),
+            ]
+        })
+        .collect()
+}
+
+#[test]
+fn plan_prints_the_spec_keys_and_a_valid_shortcut_path() {
+    for planner in ["rrt-star-apf", "rrt-star"] {
+        let out = cdpr(&[
+            "plan",
+            &fixture("s3_blocked.json"),
+            "--planner",
+            planner,
+            "--seed",
+            "3",
+            "--json",
+        ]);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let v = json(&out);
+        for key in [
+            "status",
+            "raw_path",
+            "path",
+            "iterations",
+            "tree_size",
+            "cost",
+            "min_clearance",
+            "elapsed_ms",
+        ] {
+            assert!(v.get(key).is_some(), "missing {key}");
+        }
+        assert_eq!(v["status"], "exact_solution");
+        let path = points(&v["path"]);
+        let raw = points(&v["raw_path"]);
+        assert_eq!(path.first(), Some(&[1.0, 0.75, 0.15]));
+        assert_eq!(path.last(), Some(&[1.0, 0.75, 1.0]));
+        assert!(path.len() <= raw.len());
+        assert!(v["min_clearance"].as_f64().unwrap() >= 0.01 - 1e-9);
+        assert!(v["tree_size"].as_u64().unwrap() >= 2);
+        let len = |p: &[[f64; 3]]| -> f64 {
+            p.windows(2)
+                .map(|w| {
+                    ((w[1][0] - w[0][0]).powi(2)
+                        + (w[1][1] - w[0][1]).powi(2)
+                        + (w[1][2] - w[0][2]).powi(2))
+                    .sqrt()
+                })
+                .sum()
+        };
+        assert!((len(&raw) - v["cost"].as_f64().unwrap()).abs() < 1e-9);
+        assert!(len(&path) <= len(&raw) + 1e-12);
+    }
+}
+
+#[test]
+fn the_same_seed_prints_the_same_path() {
+    let run = |seed: &str| {
+        let v = json(&cdpr(&[
+            "plan",
+            &fixture("s4_clutter.json"),
+            "--seed",
+            seed,
+            "--json",
+        ]));
+        (v["raw_path"].to_string(), v["path"].to_string())
+    };
+    assert_eq!(run("5"), run("5"));
+    assert_ne!(run("5").0, run("6").0);
+}
+
+#[test]
+fn human_output_names_the_planner_and_the_lengths() {
+    let out = cdpr(&["plan", &fixture("s1_paper.json")]);
+    assert!(out.status.success());
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.starts_with("rrt_star_apf (seed 1): exact_solution"),
+        "{text}"
+    );
+    assert!(text.contains("shortcut path: 2 waypoints"), "{text}");
+}
+
+#[test]
+fn no_path_exits_1_with_the_reason() {
+    // The start inside the cylinder.
+    let text = std::fs::read_to_string(fixture("s3_blocked.json")).unwrap();
+    let mut scene: Value = serde_json::from_str(&text).unwrap();
+    scene["task"]["start"] = serde_json::json!([1.0, 0.75, 0.5]);
+    let dir = std::env::temp_dir().join(format!("cdpr-plan-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("start_inside.json");
+    std::fs::write(&file, scene.to_string()).unwrap();
+    let out = cdpr(&["plan", file.to_str().unwrap(), "--json"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert_eq!(json(&out)["status"], "invalid_start");
+    assert!(String::from_utf8_lossy(&out.stderr).contains("the start is invalid"));
+
+    // As printed (uniform_share 0) and a small budget: the tree cannot get around.
+    scene["task"]["start"] = serde_json::json!([1.0, 0.75, 0.15]);
+    scene["planner"]["uniform_share"] = serde_json::json!(0.0);
+    scene["planner"]["max_iterations"] = serde_json::json!(300);
+    let file = dir.join("printed.json");
+    std::fs::write(&file, scene.to_string()).unwrap();
+    let out = cdpr(&["plan", file.to_str().unwrap(), "--json"]);
+    assert_eq!(out.status.code(), Some(1));
+    let v = json(&out);
+    assert_eq!(v["status"], "timeout");
+    assert_eq!(v["iterations"], 300);
+    assert!(String::from_utf8_lossy(&out.stderr).contains("no path within 300 iterations"));
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn bad_input_exits_2() {
+    let out = cdpr(&["plan", &fixture("s3_blocked.json"), "--planner", "prm"]);
+    assert_eq!(out.status.code(), Some(2));
+    let out = cdpr(&["plan", &fixture("s2_ipanema1.json")]);
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
