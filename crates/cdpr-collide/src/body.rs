@@ -160,8 +160,8 @@ impl Body {
                 what: "an empty point set".into(),
             });
         }
-        for (i, p) in points.iter().enumerate() {
-            check_point(&format!("point {i}"), p)?;
+        if let Some(i) = points.iter().position(|p| !p.iter().all(|x| x.is_finite())) {
+            check_point(&format!("point {i}"), &points[i])?;
         }
         let pts: Vec<Vector> = points.iter().map(vec).collect();
         Ok(Self::from_glam_points(&pts))

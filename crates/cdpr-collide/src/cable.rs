@@ -88,7 +88,9 @@ pub fn swept_by_platform(
     check_pose(from)?;
     check_pose(to)?;
     let cable = cable_at(robot, i)?;
-    check_point(&format!("anchor of cable {i}"), &cable.anchor)?;
+    if !cable.anchor.iter().all(|x| x.is_finite()) {
+        check_point(&format!("anchor of cable {i}"), &cable.anchor)?;
+    }
     let angle = rotation_angle(from, to);
     let sub = subdivision(angle, cable.attachment.norm(), options);
     let mut pieces = Vec::with_capacity(sub.pieces);

@@ -16,6 +16,7 @@ use nalgebra::Vector3;
 use parry3d_f64::math::{Pose as Iso, Vector};
 use parry3d_f64::query::PointQuery;
 use parry3d_f64::query::details::contact_support_map_support_map;
+use parry3d_f64::query::gjk::{self, CsoPoint, GJKResult, VoronoiSimplex};
 use parry3d_f64::shape::{Cylinder, SupportMap};
 
 /// The result of a distance query between a body and an obstacle (metres).
@@ -117,6 +118,33 @@ impl ObstacleShape {
             obstacle_point: na(on_surface),
             normal: na(normal),
         })
+    }
+}
+
+/// GJK only (no EPA): the separation when the shapes are apart, `None` when they touch or
+/// overlap.
+fn gjk_separated(
+    g1: &dyn SupportMap,
+    pos1: &Iso,
+    g2: &dyn SupportMap,
+    pos2: &Iso,
+) -> Option<Separation> {
+    let pos12 = pos1.inv_mul(pos2);
+    let dir = pos12.translation.try_normalize().unwrap_or(Vector::X);
+    let mut simplex = VoronoiSimplex::new();
+    simplex.reset(CsoPoint::from_shapes(&pos12, g1, g2, dir));
+    match gjk::closest_points(&pos12, g1, g2, f64::MAX, true, &mut simplex) {
+        GJKResult::ClosestPoints(p1, p2, _) => {
+            let (p1, p2) = (*pos1 * p1, *pos1 * p2);
+            let (normal, distance) = (p1 - p2).normalize_and_length();
+            (distance > 0.0 && distance.is_finite()).then(|| Separation {
+                distance,
+                body_point: na(p1),
+                obstacle_point: na(p2),
+                normal: na(normal),
+            })
+        }
+        _ => None,
     }
 }
 
@@ -227,7 +255,7 @@ fn cylinder_side_or_cap(
         a: Vector::new(0.0, -h, 0.0),
         b: Vector::new(0.0, h, 0.0),
     };
-    let to_axis = gjk_epa(g1, pos1, &axis, pose);
+    let to_axis = gjk_separated(g1, pos1, &axis, pose);
     if let Some(s) = to_axis {
         // The offset from the axis point must be normal to the axis (an interior axis
         // point, or an end point with a radial offset: then the rim point is the answer).
@@ -269,7 +297,7 @@ fn cylinder_side_or_cap(
         let l = pose.inverse_transform_point(p);
         let phi = l.z.atan2(l.x);
         let c = *pose * Vector::new(r * phi.cos(), y, r * phi.sin());
-        let pair = gjk_epa(g1, pos1, &SegmentCore { a: c, b: c }, &Iso::IDENTITY)?;
+        let pair = gjk_separated(g1, pos1, &SegmentCore { a: c, b: c }, &Iso::IDENTITY)?;
         if pair.distance <= 0.0 {
             return None;
         }
@@ -378,7 +406,7 @@ fn polish_rim(
     for _ in 0..3 {
         let l = pose.inverse_transform_point(p);
         let c = *pose * rim(l.z.atan2(l.x));
-        let s = gjk_epa(g1, pos1, &SegmentCore { a: c, b: c }, &Iso::IDENTITY)?;
+        let s = gjk_separated(g1, pos1, &SegmentCore { a: c, b: c }, &Iso::IDENTITY)?;
         let moved = (vec(&s.body_point) - p).length();
         p = vec(&s.body_point);
         if moved <= 1e-14 * (1.0 + r) {
@@ -390,7 +418,7 @@ fn polish_rim(
     let eval = |phi: f64| -> Option<(f64, f64, Separation)> {
         let c = *pose * rim(phi);
         let point = SegmentCore { a: c, b: c };
-        let s = gjk_epa(g1, pos1, &point, &Iso::IDENTITY)?;
+        let s = gjk_separated(g1, pos1, &point, &Iso::IDENTITY)?;
         if s.distance <= 0.0 {
             return None;
         }
