@@ -1,13 +1,14 @@
 //! cdpr-tension on the S2 robot (8 cables, 6-DOF, r = 2) at [P2]'s pose and load.
 //! Targets (issue 3): full distribution (J, factorisation, polygon, centroid) ≤ 1.5 µs,
-//! feasibility only ≤ 0.7 µs; [P2]'s method measured too. The QP row solves the same
+//! feasibility only ≤ 0.7 µs (J, w and the query `is_wrench_feasible`); [P2]'s method
+//! measured too. The QP row solves the same
 //! problem that `benches/peers/qp_tension.py` gives quadprog (dumped by
 //! `cargo run -p cdpr-tension --example s2_qp_problem`).
 
 use cdpr_benches::s2;
 use cdpr_tension::halfplane::HalfPlanes;
 use cdpr_tension::polygon::{clip, cui};
-use cdpr_tension::{Method, NullSpace, Policy, distribute_at};
+use cdpr_tension::{Method, NullSpace, Policy, distribute_at, is_wrench_feasible};
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 
@@ -45,6 +46,12 @@ fn tension(c: &mut Criterion) {
         })
     });
     group.bench_function("feasibility", |b| {
+        b.iter(|| {
+            let w = robot.external_wrench(black_box(&pose), load);
+            is_wrench_feasible(robot, black_box(&pose), w.as_slice()).unwrap()
+        })
+    });
+    group.bench_function("feasibility_via_null_space", |b| {
         b.iter(|| {
             NullSpace::at_pose(robot, black_box(&pose), load)
                 .unwrap()

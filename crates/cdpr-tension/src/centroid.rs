@@ -69,7 +69,7 @@ impl Polygon {
             twice += c;
             cx += (ax + bx) * c;
             cy += (ay + by) * c;
-            extent = extent.max(ax.abs()).max(ay.abs());
+            extent = crate::nullspace::fmax(crate::nullspace::fmax(extent, ax.abs()), ay.abs());
             a = b;
         }
         if twice.abs() > 1e-14 * extent * extent {

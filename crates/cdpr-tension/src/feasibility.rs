@@ -1,15 +1,20 @@
 //! The feasibility query: do tensions within the bounds balance the wrench? The inner
 //! loop of workspace maps and of the reconfiguration search, so it builds no polygon.
 //!
-//! First the closed-form point `λ_m = Nᵀ·t_m`, `t_m = (t_min + t_max)/2`, is tried (at a
-//! well-inside pose it already satisfies every bound); otherwise the dual active-set
-//! method of [`crate::qp`] runs from there, which stops at the first bound system it
-//! proves infeasible or at a feasible point. Any redundancy.
+//! - [`NullSpace::is_feasible`] works on a null space already built: the closed-form
+//!   point `λ_m = Nᵀ·t_m`, `t_m = (t_min + t_max)/2`, is tried first (at a well-inside
+//!   pose it already satisfies every bound); otherwise the dual active-set method of
+//!   [`crate::qp`] runs from there and stops at a feasible point or at a proof that there
+//!   is none. Any redundancy.
+//! - [`is_wrench_feasible`] starts from the robot and skips the orthonormal basis: a
+//!   Gauss–Jordan reduction of `[J | −w]` is a fraction of the QR's cost.
 
 use crate::error::TensionError;
-use crate::nullspace::NullSpace;
+use crate::halfplane::INSIDE_TOLERANCE;
+use crate::nullspace::{NullSpace, fmax};
 use crate::qp::{Inequalities, project};
-use cdpr_model::{Pose, Robot};
+use cdpr_model::{Pose, Robot, WrenchMatrix};
+use nalgebra::{Const, Dyn, OMatrix};
 
 impl NullSpace {
     /// Whether some `t` with `t_min ≤ t ≤ t_max` (within `1e-12·scale`) has `J·t + w = 0`.
@@ -25,7 +30,7 @@ impl NullSpace {
     pub fn is_feasible(&self) -> bool {
         let r = self.redundancy();
         let m = self.cable_count();
-        let tol = crate::halfplane::INSIDE_TOLERANCE * self.scale();
+        let tol = INSIDE_TOLERANCE * self.scale();
         let mut lambda = [0.0f64; 8];
         let mut heap = Vec::new();
         let lambda: &mut [f64] = if r <= lambda.len() {
@@ -57,6 +62,14 @@ impl NullSpace {
 /// included if wanted: see [`Robot::external_wrench`]) with tensions within its cables'
 /// bounds.
 ///
+/// The fast path needs no orthonormal basis: a Gauss–Jordan reduction of `[J | −w]`
+/// picks `n` basic cables `B` (a pivot must exceed `1e-4·max|J|`, else the next cable is
+/// tried) and leaves `t_B = c − F·t_F` in terms of the `r` free tensions `t_F`, so the
+/// feasible set is the box `t_min,F ≤ t_F ≤ t_max,F` cut by the `2n` bounds of `t_B`. The
+/// closed-form point (nearest to the bounds' middle) is tried first, then the dual
+/// active-set method decides. When no
+/// well-conditioned basis is found it falls back to [`NullSpace::is_feasible`].
+///
 /// # Errors
 /// As [`NullSpace::new`] (a rank-deficient wrench matrix is an error, not `false`).
 ///
@@ -73,5 +86,213 @@ impl NullSpace {
 /// ```
 pub fn is_wrench_feasible(robot: &Robot, pose: &Pose, w: &[f64]) -> Result<bool, TensionError> {
     let j = robot.wrench_matrix(pose)?;
+    let m = j.cable_count();
+    if w.len() == j.dof() && m >= j.dof() && w.iter().all(|x| x.is_finite()) {
+        let bounds = |i: usize| (robot.cables[i].t_min, robot.cables[i].t_max);
+        let fast = match &j {
+            WrenchMatrix::Three(j) => by_elimination::<3>(j, w, bounds),
+            WrenchMatrix::Six(j) => by_elimination::<6>(j, w, bounds),
+        };
+        if let Some(answer) = fast {
+            return Ok(answer);
+        }
+    }
     Ok(NullSpace::with_robot_bounds(robot, &j, w, pose)?.is_feasible())
+}
+
+/// See [`is_wrench_feasible`]; `None` when no well-conditioned basis exists.
+fn by_elimination<const N: usize>(
+    j: &OMatrix<f64, Const<N>, Dyn>,
+    w: &[f64],
+    bounds: impl Fn(usize) -> (f64, f64),
+) -> Option<bool> {
+    let m = j.ncols();
+    let stride = m + 1;
+    // Row-major [J | −w], on the stack when small.
+    let mut stack = [0.0f64; 6 * 17];
+    let mut heap = Vec::new();
+    let a: &mut [f64] = if N * stride <= stack.len() {
+        &mut stack[..N * stride]
+    } else {
+        heap.resize(N * stride, 0.0);
+        &mut heap
+    };
+    let js = j.as_slice();
+    let mut max_abs = 0.0f64;
+    for i in 0..m {
+        for k in 0..N {
+            let v = js[i * N + k];
+            if !v.is_finite() {
+                return None;
+            }
+            let av = v.abs();
+            if av > max_abs {
+                max_abs = av;
+            }
+            a[k * stride + i] = v;
+        }
+    }
+    for k in 0..N {
+        a[k * stride + m] = -w[k];
+    }
+    let threshold = 1e-4 * max_abs;
+    let mut basic = [usize::MAX; N];
+    let mut is_basic_stack = [false; 32];
+    let mut is_basic_heap = Vec::new();
+    let is_basic: &mut [bool] = if m <= is_basic_stack.len() {
+        &mut is_basic_stack[..m]
+    } else {
+        is_basic_heap.resize(m, false);
+        &mut is_basic_heap
+    };
+    let mut k = 0;
+    for c in 0..m {
+        if k == N {
+            break;
+        }
+        // Partial pivoting down column c.
+        let (mut pr, mut best) = (k, 0.0f64);
+        for rr in k..N {
+            let v = a[rr * stride + c].abs();
+            if v > best {
+                best = v;
+                pr = rr;
+            }
+        }
+        if best <= threshold {
+            continue;
+        }
+        if pr != k {
+            for col in 0..stride {
+                a.swap(k * stride + col, pr * stride + col);
+            }
+        }
+        let inv = 1.0 / a[k * stride + c];
+        for x in &mut a[k * stride..(k + 1) * stride] {
+            *x *= inv;
+        }
+        // Eliminate column c from the other rows: row ← row − f·pivot row.
+        let (before, rest) = a.split_at_mut(k * stride);
+        let (pivot, after) = rest.split_at_mut(stride);
+        for row in before
+            .chunks_exact_mut(stride)
+            .chain(after.chunks_exact_mut(stride))
+        {
+            let f = row[c];
+            if f != 0.0 {
+                for (x, p) in row.iter_mut().zip(pivot.iter()) {
+                    *x -= f * p;
+                }
+            }
+        }
+        basic[k] = c;
+        is_basic[c] = true;
+        k += 1;
+    }
+    if k < N {
+        return None;
+    }
+    // Row k now reads t_{basic[k]} + Σ_f a[k][f]·t_f = a[k][m] over the free cables f.
+    let r = m - N;
+    let mut free_stack = [0usize; 32];
+    let mut free_heap = Vec::new();
+    let free: &mut [usize] = if r <= free_stack.len() {
+        &mut free_stack[..r]
+    } else {
+        free_heap.resize(r, 0);
+        &mut free_heap
+    };
+    let mut q = 0;
+    for (c, &b) in is_basic.iter().enumerate() {
+        if !b {
+            free[q] = c;
+            q += 1;
+        }
+    }
+    let mut scale = 1.0f64;
+    for i in 0..m {
+        let (lo, hi) = bounds(i);
+        if lo > hi {
+            return Some(false);
+        }
+        scale = fmax(fmax(scale, lo.abs()), hi.abs());
+    }
+    for row in 0..N {
+        scale = fmax(scale, a[row * stride + m].abs());
+    }
+    let tol = INSIDE_TOLERANCE * scale;
+    // The closed-form point: the λ nearest to t_m = (t_min + t_max)/2 in the tension
+    // norm, λ = (I + FᵀF)⁻¹·(t_m,F + Fᵀ·(c − t_m,B)) — the same point the null-space
+    // query tries first.
+    let mid = |i: usize| {
+        let (lo, hi) = bounds(i);
+        0.5 * (lo + hi)
+    };
+    let mut gram = vec![0.0; r * r + r];
+    let (g, rhs) = gram.split_at_mut(r * r);
+    for (q, &f) in free.iter().enumerate() {
+        g[q * r + q] = 1.0;
+        rhs[q] = mid(f);
+    }
+    for row in 0..N {
+        let fr = &a[row * stride..(row + 1) * stride];
+        let resid = fr[m] - mid(basic[row]);
+        for (q, &fq) in free.iter().enumerate() {
+            rhs[q] += fr[fq] * resid;
+            for (p, &fp) in free.iter().enumerate() {
+                g[q * r + p] += fr[fq] * fr[fp];
+            }
+        }
+    }
+    // Gaussian elimination on the SPD system (no pivoting needed: diagonal ≥ 1).
+    for col in 0..r {
+        for rr in col + 1..r {
+            let f = g[rr * r + col] / g[col * r + col];
+            for cc in col..r {
+                g[rr * r + cc] -= f * g[col * r + cc];
+            }
+            rhs[rr] -= f * rhs[col];
+        }
+    }
+    let mut lambda = vec![0.0; r];
+    for col in (0..r).rev() {
+        let mut v = rhs[col];
+        for cc in col + 1..r {
+            v -= g[col * r + cc] * lambda[cc];
+        }
+        lambda[col] = v / g[col * r + col];
+    }
+    let in_box = free.iter().zip(&lambda).all(|(&f, &l)| {
+        let (lo, hi) = bounds(f);
+        l >= lo - tol && l <= hi + tol
+    });
+    let inside = in_box
+        && (0..N).all(|row| {
+            let mut t = a[row * stride + m];
+            for (q, &f) in free.iter().enumerate() {
+                t -= a[row * stride + f] * lambda[q];
+            }
+            let (lo, hi) = bounds(basic[row]);
+            t >= lo - tol && t <= hi + tol
+        });
+    if inside {
+        return Some(true);
+    }
+    let mut ineq = Inequalities::new(r, m, tol);
+    let mut row_buf = vec![0.0; r];
+    for (q, &f) in free.iter().enumerate() {
+        row_buf.fill(0.0);
+        row_buf[q] = 1.0;
+        let (lo, hi) = bounds(f);
+        ineq.push_cable(f, &row_buf, lo, hi);
+    }
+    for row in 0..N {
+        for (q, &f) in free.iter().enumerate() {
+            row_buf[q] = -a[row * stride + f];
+        }
+        let c = a[row * stride + m];
+        let (lo, hi) = bounds(basic[row]);
+        ineq.push_cable(basic[row], &row_buf, lo - c, hi - c);
+    }
+    Some(!ineq.violated_constant && project(&ineq, &lambda).is_some())
 }

@@ -2,7 +2,7 @@
 //! half-planes `a·λ ≤ b` with unit normals ([P2] eq. 29).
 
 use crate::error::TensionError;
-use crate::nullspace::NullSpace;
+use crate::nullspace::{NullSpace, fmax};
 use serde::Serialize;
 
 /// Relative tolerance (times [`HalfPlanes::scale`]) within which a point counts as inside
@@ -109,7 +109,8 @@ impl HalfPlanes {
         let mut violated_constant = None;
         for i in 0..m {
             let (lo, hi) = ns.row_bounds(i);
-            radius2 += lo.abs().max(hi.abs()).powi(2);
+            let big = fmax(lo.abs(), hi.abs());
+            radius2 += big * big;
             let (nx, ny) = (ns.basis[(i, 0)], ns.basis[(i, 1)]);
             let norm = (nx * nx + ny * ny).sqrt();
             if norm <= 1e-12 {

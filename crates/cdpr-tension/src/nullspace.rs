@@ -235,9 +235,16 @@ impl NullSpace {
     pub fn scale(&self) -> f64 {
         (0..self.cable_count()).fold(1.0f64, |s, i| {
             let (lo, hi) = self.row_bounds(i);
-            s.max(lo.abs()).max(hi.abs())
+            fmax(fmax(s, lo.abs()), hi.abs())
         })
     }
+}
+
+/// `max(a, b)` for numbers known not to be NaN: a compare and a select, without the
+/// NaN handling of `f64::max` that serialises hot loops.
+#[inline(always)]
+pub(crate) fn fmax(a: f64, b: f64) -> f64 {
+    if b > a { b } else { a }
 }
 
 pub(crate) fn check_len(
@@ -267,12 +274,15 @@ fn factor_matrix<const N: usize>(
     if m < N {
         return Err(TensionError::TooFewCables { cables: m, dof: N });
     }
-    if let Some((index, &value)) = j.iter().enumerate().find(|(_, x)| !x.is_finite()) {
-        return Err(TensionError::NonFinite {
-            what: "J",
-            index,
-            value,
-        });
+    let js = j.as_slice();
+    if !js.iter().all(|x| x.is_finite()) {
+        if let Some((index, &value)) = js.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+            return Err(TensionError::NonFinite {
+                what: "J",
+                index,
+                value,
+            });
+        }
     }
     // Jᵀ column-major (m × N): column k of Jᵀ is row k of J; on the stack when small.
     let mut stack = [0.0f64; 96];
@@ -283,9 +293,9 @@ fn factor_matrix<const N: usize>(
         heap.resize(m * N, 0.0);
         &mut heap
     };
-    for i in 0..m {
-        for k in 0..N {
-            a[k * m + i] = j[(k, i)];
+    for (i, col) in js.chunks_exact(N).enumerate() {
+        for (k, &v) in col.iter().enumerate() {
+            a[k * m + i] = v;
         }
     }
     let mut wn = [0.0; N];
@@ -307,21 +317,94 @@ pub(crate) fn factor<const N: usize>(
     t_p: &mut [f64],
     basis: &mut [f64],
 ) -> Result<(), TensionError> {
+    // The common cable counts get a copy of the code with `m` known at compile time,
+    // which the compiler unrolls and vectorises (about 3× faster for S2's 8 × 6).
+    match m {
+        4 => factor_m::<N, 4>(a, m, w, pose, t_p, basis),
+        5 => factor_m::<N, 5>(a, m, w, pose, t_p, basis),
+        6 => factor_m::<N, 6>(a, m, w, pose, t_p, basis),
+        7 => factor_m::<N, 7>(a, m, w, pose, t_p, basis),
+        8 => factor_m::<N, 8>(a, m, w, pose, t_p, basis),
+        9 => factor_m::<N, 9>(a, m, w, pose, t_p, basis),
+        10 => factor_m::<N, 10>(a, m, w, pose, t_p, basis),
+        12 => factor_m::<N, 12>(a, m, w, pose, t_p, basis),
+        _ => factor_m::<N, 0>(a, m, w, pose, t_p, basis),
+    }
+}
+
+/// `Σ a_i·b_i` with four accumulators, so that the additions do not wait on each other.
+#[inline(always)]
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let mut acc = [0.0f64; 4];
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (ra, rb) = (ca.remainder(), cb.remainder());
+    for (x, y) in ca.zip(cb) {
+        for l in 0..4 {
+            acc[l] += x[l] * y[l];
+        }
+    }
+    let mut tail = 0.0;
+    for (x, y) in ra.iter().zip(rb) {
+        tail += x * y;
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+}
+
+/// `y ← y − d·x`.
+#[inline(always)]
+fn axpy(y: &mut [f64], d: f64, x: &[f64]) {
+    for (p, q) in y.iter_mut().zip(x) {
+        *p -= d * q;
+    }
+}
+
+/// [`factor`] with `m = M` fixed at compile time, or read from `m_dyn` when `M = 0`.
+///
+/// Householder QR with column pivoting `Jᵀ·P = Q·R`; then
+/// `t_p = Q₁·y = (Jᵀ·P)·R⁻¹·y` with `Rᵀ·y = −Pᵀ·w` (from a copy of `Jᵀ`, a
+/// matrix–vector product rather than `n` reflections), and `N = Q·[0; I]`.
+fn factor_m<const N: usize, const M: usize>(
+    a: &mut [f64],
+    m_dyn: usize,
+    w: &[f64; N],
+    pose: &Pose,
+    t_p: &mut [f64],
+    basis: &mut [f64],
+) -> Result<(), TensionError> {
+    let m = if M == 0 { m_dyn } else { M };
+    debug_assert_eq!(m, m_dyn);
+    let a = &mut a[..m * N];
+    let mut orig_stack = [0.0f64; 96];
+    let mut orig_heap = Vec::new();
+    let orig: &mut [f64] = if m * N <= orig_stack.len() {
+        &mut orig_stack[..m * N]
+    } else {
+        orig_heap.resize(m * N, 0.0);
+        &mut orig_heap
+    };
+    orig.copy_from_slice(a);
     let mut perm = [0usize; N];
     for (k, p) in perm.iter_mut().enumerate() {
         *p = k;
     }
     let mut diag = [0.0f64; N];
     let mut beta = [0.0f64; N];
+    // Squared norms of the remaining parts of the columns, downdated after each step
+    // (recomputed when cancellation has eaten most of a value, as LAPACK does).
+    let mut norms = [0.0f64; N];
+    let mut first = [0.0f64; N];
+    for c in 0..N {
+        let col = &a[c * m..(c + 1) * m];
+        norms[c] = dot(col, col);
+        first[c] = norms[c];
+    }
     let mut r00 = 0.0f64;
     for k in 0..N {
-        // Pivot: the remaining column with the largest norm below row k.
         let mut best = k;
-        let mut best_norm = -1.0;
-        for c in k..N {
-            let s: f64 = a[c * m + k..(c + 1) * m].iter().map(|x| x * x).sum();
-            if s > best_norm {
-                best_norm = s;
+        for c in k + 1..N {
+            if norms[c] > norms[best] {
                 best = c;
             }
         }
@@ -330,8 +413,11 @@ pub(crate) fn factor<const N: usize>(
                 a.swap(k * m + i, best * m + i);
             }
             perm.swap(k, best);
+            norms.swap(k, best);
+            first.swap(k, best);
         }
-        let norm = best_norm.sqrt();
+        let col = &a[k * m + k..(k + 1) * m];
+        let norm = dot(col, col).sqrt();
         if k == 0 {
             r00 = norm;
         }
@@ -347,15 +433,19 @@ pub(crate) fn factor<const N: usize>(
         let v = &mut head[k * m + k..];
         let alpha = if v[0] > 0.0 { -norm } else { norm };
         v[0] -= alpha;
-        let vtv: f64 = v.iter().map(|x| x * x).sum();
-        let b = 2.0 / vtv;
+        let b = 2.0 / dot(v, v);
         beta[k] = b;
         diag[k] = alpha;
         for c in 0..N - k - 1 {
             let col = &mut tail[c * m + k..(c + 1) * m];
-            let d: f64 = v.iter().zip(col.iter()).map(|(x, y)| x * y).sum::<f64>() * b;
-            for (y, x) in col.iter_mut().zip(v.iter()) {
-                *y -= d * x;
+            let d = dot(v, col) * b;
+            axpy(col, d, v);
+            let cc = k + 1 + c;
+            norms[cc] -= col[0] * col[0];
+            if norms[cc] <= 1e-6 * first[cc] {
+                let rest = &col[1..];
+                norms[cc] = dot(rest, rest);
+                first[cc] = norms[cc];
             }
         }
     }
@@ -368,23 +458,31 @@ pub(crate) fn factor<const N: usize>(
         }
         y[c] = s / diag[c];
     }
-    let apply_q = |x: &mut [f64]| {
-        for k in (0..N).rev() {
-            let v = &a[k * m + k..(k + 1) * m];
-            let xs = &mut x[k..];
-            let d: f64 = v.iter().zip(xs.iter()).map(|(p, q)| p * q).sum::<f64>() * beta[k];
-            for (q, p) in xs.iter_mut().zip(v.iter()) {
-                *q -= d * p;
-            }
+    // z = R⁻¹·y (back substitution), t_p = Σ_c z_c·(column perm[c] of Jᵀ).
+    let mut z = [0.0f64; N];
+    for c in (0..N).rev() {
+        let mut s = y[c];
+        for k in c + 1..N {
+            s -= a[k * m + c] * z[k];
         }
-    };
+        z[c] = s / diag[c];
+    }
     t_p.fill(0.0);
-    t_p[..N].copy_from_slice(&y);
-    apply_q(t_p);
+    for c in 0..N {
+        axpy(t_p, -z[c], &orig[perm[c] * m..(perm[c] + 1) * m]);
+    }
+    // N = H₀·H₁·…·H_{n−1}·[0; I].
     for (c, col) in basis.chunks_exact_mut(m).enumerate() {
         col.fill(0.0);
         col[N + c] = 1.0;
-        apply_q(col);
+    }
+    for k in (0..N).rev() {
+        let v = &a[k * m + k..(k + 1) * m];
+        for col in basis.chunks_exact_mut(m) {
+            let xs = &mut col[k..];
+            let d = dot(v, xs) * beta[k];
+            axpy(xs, d, v);
+        }
     }
     Ok(())
 }
@@ -429,6 +527,32 @@ mod test {
         assert_eq!(ns.redundancy(), 0);
         for v in ns.t_particular.iter() {
             assert!((v - 1.0).abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn fixed_size_and_dynamic_factorisations_agree() {
+        // A deterministic 6 × 8 matrix and wrench.
+        let m = 8;
+        let jt: Vec<f64> = (0..6 * m)
+            .map(|k| ((k as f64 * 12.9898).sin() * 43758.5453).fract())
+            .collect();
+        let w = [1.0, -2.0, 3.0, 0.5, -0.25, 0.125];
+        let pose = Pose::from_array([0.0; 6]);
+        let run = |fixed: bool| {
+            let mut a = jt.clone();
+            let mut t_p = vec![0.0; m];
+            let mut basis = vec![0.0; m * 2];
+            if fixed {
+                factor_m::<6, 8>(&mut a, m, &w, &pose, &mut t_p, &mut basis).unwrap();
+            } else {
+                factor_m::<6, 0>(&mut a, m, &w, &pose, &mut t_p, &mut basis).unwrap();
+            }
+            (t_p, basis)
+        };
+        let (a, b) = (run(true), run(false));
+        for (x, y) in a.0.iter().chain(&a.1).zip(b.0.iter().chain(&b.1)) {
+            assert!((x - y).abs() < 1e-12);
         }
     }
 

@@ -14,7 +14,7 @@
 //! and vertices on the line through their neighbours are dropped, so a polygon that is a
 //! segment comes out as two vertices and one that is a point as one, never with NaN.
 
-use crate::halfplane::{HalfPlanes, MERGE_TOLERANCE};
+use crate::halfplane::{HalfPlane, HalfPlanes, MERGE_TOLERANCE};
 use serde::Serialize;
 
 /// A convex polygon in λ-space (N): vertices counter-clockwise from the lowest one
@@ -170,12 +170,72 @@ pub fn clip(planes: &HalfPlanes) -> Polygon {
         return Polygon::default();
     }
     let tol = planes.tolerance();
-    let r = 1.5 * planes.radius + 1.0;
     let cap = planes.planes.len() + 4;
     let mut poly: Vec<[f64; 2]> = Vec::with_capacity(cap);
-    poly.extend([[-r, -r], [r, -r], [r, r], [-r, r]]);
+    let hs = &planes.planes;
+    // Start from the parallelogram of two cables' strips (a cable's Min and Max planes are
+    // parallel and adjacent in the list) when two are far from parallel; else from the
+    // square [−R, R]², R = 1.5·radius + 1, which holds the feasible set.
+    let strip = |k: usize| {
+        let ok = 2 * k + 1 < hs.len() && {
+            let (p, q) = (hs[2 * k], hs[2 * k + 1]);
+            p.cable == q.cable
+                && (p.normal[0] + q.normal[0]).abs() < 1e-12
+                && (p.normal[1] + q.normal[1]).abs() < 1e-12
+        };
+        ok.then(|| (hs[2 * k], hs[2 * k + 1]))
+    };
+    let mut start = None;
+    if let (Some(a), Some(_)) = (strip(0), strip(1)) {
+        let mut best = (0.0f64, 1usize);
+        for k in 1..hs.len() / 2 {
+            if let Some(b) = strip(k) {
+                let det = (a.1.normal[0] * b.1.normal[1] - a.1.normal[1] * b.1.normal[0]).abs();
+                if det > best.0 {
+                    best = (det, k);
+                }
+            }
+        }
+        if best.0 > 0.1 {
+            start = strip(best.1).map(|b| (a, b, best.1));
+        }
+    }
+    let skip = match start {
+        Some(((a_lo, a_hi), (b_lo, b_hi), k)) => {
+            let meet = |p: HalfPlane, q: HalfPlane| {
+                let det = p.normal[0] * q.normal[1] - p.normal[1] * q.normal[0];
+                [
+                    (p.offset * q.normal[1] - p.normal[1] * q.offset) / det,
+                    (p.normal[0] * q.offset - p.offset * q.normal[0]) / det,
+                ]
+            };
+            poly.extend([
+                meet(a_lo, b_lo),
+                meet(b_lo, a_hi),
+                meet(a_hi, b_hi),
+                meet(b_hi, a_lo),
+            ]);
+            // Counter-clockwise order.
+            if cross(poly[0], poly[1], poly[2]) + cross(poly[0], poly[2], poly[3]) < 0.0 {
+                poly.reverse();
+            }
+            // A strip whose planes cross (lo > hi) leaves nothing.
+            if a_lo.offset + a_hi.offset < -tol || b_lo.offset + b_hi.offset < -tol {
+                return Polygon::default();
+            }
+            [0, 1, 2 * k, 2 * k + 1]
+        }
+        None => {
+            let r = 1.5 * planes.radius + 1.0;
+            poly.extend([[-r, -r], [r, -r], [r, r], [-r, r]]);
+            [usize::MAX; 4]
+        }
+    };
     let mut next: Vec<[f64; 2]> = Vec::with_capacity(cap);
-    for h in &planes.planes {
+    for (idx, h) in hs.iter().enumerate() {
+        if skip.contains(&idx) {
+            continue;
+        }
         // Walk the edges (prev → cur) once, carrying the previous vertex's distance.
         let mut prev = poly[poly.len() - 1];
         let mut d_prev = h.distance(prev);

@@ -34,37 +34,47 @@ pub(crate) struct Inequalities {
 }
 
 impl Inequalities {
-    pub fn from_null_space(ns: &NullSpace) -> Self {
-        let r = ns.redundancy();
-        let m = ns.cable_count();
-        let tol = INSIDE_TOLERANCE * ns.scale();
-        let mut out = Self {
+    /// An empty system in `r` unknowns for `m` cables; `tol` in the unit of λ.
+    pub fn new(r: usize, m: usize, tol: f64) -> Self {
+        Self {
             r,
             rows: Vec::with_capacity(2 * m * r),
             d: Vec::with_capacity(2 * m),
             tag: Vec::with_capacity(2 * m),
             violated_constant: false,
             tol,
-        };
+        }
+    }
+
+    /// Adds cable `i`'s bounds `lo ≤ row·λ ≤ hi`, each divided by `‖row‖`.
+    pub fn push_cable(&mut self, i: usize, row: &[f64], lo: f64, hi: f64) {
+        let norm = row.iter().map(|x| x * x).sum::<f64>().sqrt();
+        if norm <= 1e-12 {
+            if lo > self.tol || hi < -self.tol {
+                self.violated_constant = true;
+            }
+            return;
+        }
+        let inv = 1.0 / norm;
+        self.rows.extend(row.iter().map(|x| x * inv));
+        self.d.push(lo * inv);
+        self.tag.push((i, Bound::Min));
+        self.rows.extend(row.iter().map(|x| -x * inv));
+        self.d.push(-hi * inv);
+        self.tag.push((i, Bound::Max));
+    }
+
+    pub fn from_null_space(ns: &NullSpace) -> Self {
+        let r = ns.redundancy();
+        let m = ns.cable_count();
+        let mut out = Self::new(r, m, INSIDE_TOLERANCE * ns.scale());
+        let mut row = vec![0.0; r];
         for i in 0..m {
             let (lo, hi) = ns.row_bounds(i);
-            let norm = (0..r).map(|k| ns.basis[(i, k)].powi(2)).sum::<f64>().sqrt();
-            if norm <= 1e-12 {
-                if lo > tol || hi < -tol {
-                    out.violated_constant = true;
-                }
-                continue;
+            for (k, x) in row.iter_mut().enumerate() {
+                *x = ns.basis[(i, k)];
             }
-            for k in 0..r {
-                out.rows.push(ns.basis[(i, k)] / norm);
-            }
-            out.d.push(lo / norm);
-            out.tag.push((i, Bound::Min));
-            for k in 0..r {
-                out.rows.push(-ns.basis[(i, k)] / norm);
-            }
-            out.d.push(-hi / norm);
-            out.tag.push((i, Bound::Max));
+            out.push_cable(i, &row, lo, hi);
         }
         out
     }

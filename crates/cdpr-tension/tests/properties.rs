@@ -100,6 +100,14 @@ proptest! {
     }
 
     #[test]
+    fn robot_level_query_agrees_with_the_null_space_query(seed in any::<u64>(), r in 1usize..=3, s in 0usize..2) {
+        let (motion, m) = shapes(r)[s];
+        let Some(c) = case(seed, motion, m) else { return Ok(()) };
+        let fast = cdpr_tension::is_wrench_feasible(&c.robot, &c.pose, c.w.as_slice()).unwrap();
+        prop_assert_eq!(fast, c.ns.is_feasible());
+    }
+
+    #[test]
     fn centroid_is_inside_and_equals_the_triangle_fan_centroid(seed in any::<u64>(), s in 0usize..2) {
         let (motion, m) = shapes(2)[s];
         let Some(c) = case(seed, motion, m) else { return Ok(()) };
