@@ -1,4 +1,4 @@
-//! Cables: the segment from anchor to attachment, the triangles a cable sweeps ([P1] §IV,
+//! Cables: the segment from anchor to attachment, the triangles a cable sweeps (\[P1\] §IV,
 //! Fig. 5), cable–cable distances and cable–platform interference.
 //!
 //! - Platform moving, anchor `a` fixed: the attachment runs from `B(S₀)` to `B(S₁)`; for a
@@ -21,6 +21,16 @@ use nalgebra::Vector3;
 ///
 /// # Errors
 /// [`CollideError::NonFinitePose`].
+///
+/// # Example
+/// ```
+/// use cdpr_collide::cable;
+/// use cdpr_model::{Pose, Scene};
+/// use nalgebra::Vector3;
+/// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+/// let b = cable::attachments(&scene.robot, &Pose::from_array([1.0, 0.75, 1.2, 0.0, 0.0, 0.0])).unwrap();
+/// assert!((b[2] - Vector3::new(1.1, 0.85, 1.15)).norm() < 1e-15);
+/// ```
 pub fn attachments(robot: &Robot, pose: &Pose) -> Result<Vec<Vector3<f64>>, CollideError> {
     check_pose(pose)?;
     let r = pose.rotation();
@@ -113,6 +123,19 @@ pub fn swept_by_platform(
 ///
 /// # Errors
 /// As [`segment`], and for a NaN `new_anchor`.
+///
+/// # Example
+/// ```
+/// use cdpr_collide::cable;
+/// use cdpr_model::{Pose, Scene};
+/// use nalgebra::Vector3;
+/// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+/// let pose = Pose::from_array([1.0, 0.75, 1.2, 0.0, 0.0, 0.0]);
+/// // Anchor 1 slides from (0, 0, 0) to (0.5, 0, 0): the triangle spans x ∈ [0, 0.9].
+/// let tri = cable::swept_by_anchor(&scene.robot, 0, &pose, &Vector3::new(0.5, 0.0, 0.0)).unwrap();
+/// let aabb = tri.aabb();
+/// assert!(aabb.min.x == 0.0 && (aabb.max.x - 0.9).abs() < 1e-15);
+/// ```
 pub fn swept_by_anchor(
     robot: &Robot,
     i: usize,

@@ -58,6 +58,18 @@ impl Collider {
     ///
     /// # Errors
     /// [`CollideError::NonFinitePose`].
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_collide::Collider;
+    /// use cdpr_model::{Pose, Scene};
+    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+    /// let c = Collider::from_scene(&scene).unwrap();
+    /// // Passing under the cylinder along y, the box top 0.1 m below it at y = 0.75.
+    /// let a = Pose::from_array([1.0, 0.2, 0.9, 0.0, 0.0, 0.0]);
+    /// let b = Pose::from_array([1.0, 1.3, 0.9, 0.0, 0.0, 0.0]);
+    /// assert!((c.platform_motion(&a, &b).unwrap().unwrap().distance() - 0.1).abs() < 1e-12);
+    /// ```
     pub fn platform_motion(&self, from: &Pose, to: &Pose) -> Result<Option<Nearest>, CollideError> {
         let swept = self.platform.swept(from, to, &self.options)?;
         Ok(self.obstacles.nearest_swept(&swept))
@@ -67,6 +79,18 @@ impl Collider {
     ///
     /// # Errors
     /// [`CollideError::NonFinitePose`].
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_collide::Collider;
+    /// use cdpr_model::{Pose, Scene};
+    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+    /// let c = Collider::from_scene(&scene).unwrap();
+    /// // Directly under the cylinder's middle, every cable passes beside it, symmetrically.
+    /// let d: Vec<f64> = c.cables(&scene.robot, &Pose::from_array([1.0, 0.75, 1.2, 0.0, 0.0, 0.0]))
+    ///     .unwrap().iter().map(|n| n.unwrap().distance()).collect();
+    /// assert!((d[0] - d[1]).abs() < 1e-9 && (d[0] - d[3]).abs() < 1e-9 && d[0] > 0.0);
+    /// ```
     pub fn cables(&self, robot: &Robot, pose: &Pose) -> Result<Vec<Option<Nearest>>, CollideError> {
         (0..robot.cables.len())
             .map(|i| Ok(self.obstacles.nearest(&cable::segment(robot, i, pose)?)))
@@ -97,6 +121,22 @@ impl Collider {
     ///
     /// # Errors
     /// [`CollideError::AnchorCount`] when `new_anchors` has not one entry per cable.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_collide::{CollideError, Collider};
+    /// use cdpr_model::{Pose, Scene};
+    /// use nalgebra::Vector3;
+    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+    /// let c = Collider::from_scene(&scene).unwrap();
+    /// let pose = Pose::from_array([1.0, 0.75, 1.2, 0.0, 0.0, 0.0]);
+    /// let still: Vec<Vector3<f64>> = scene.robot.cables.iter().map(|k| k.anchor).collect();
+    /// let swept = c.anchors_motion(&scene.robot, &pose, &still).unwrap();
+    /// let now = c.cables(&scene.robot, &pose).unwrap();
+    /// // Anchors that do not move sweep just the cables.
+    /// assert!((swept[0].unwrap().distance() - now[0].unwrap().distance()).abs() < 1e-9);
+    /// assert!(matches!(c.anchors_motion(&scene.robot, &pose, &still[..2]), Err(CollideError::AnchorCount { .. })));
+    /// ```
     pub fn anchors_motion(
         &self,
         robot: &Robot,

@@ -30,7 +30,7 @@ pub struct Separation {
     /// The point of the obstacle nearest to the body, world, m.
     pub obstacle_point: Vector3<f64>,
     /// Unit vector pointing away from the obstacle: translating the body by `ε·normal`
-    /// changes the distance by `+ε` to first order (`∇ρ` of [P1]'s potential field).
+    /// changes the distance by `+ε` to first order (`∇ρ` of \[P1\]'s potential field).
     pub normal: Vector3<f64>,
 }
 

@@ -65,6 +65,15 @@ impl ObstacleSet {
     ///
     /// # Errors
     /// The first bad obstacle's error ([`ObstacleShape::from_spec`]).
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_collide::ObstacleSet;
+    /// use cdpr_model::Scene;
+    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+    /// let set = ObstacleSet::from_specs(&scene.obstacles).unwrap();
+    /// assert_eq!((set.len(), set.obstacles()[0].kind()), (1, "cylinder"));
+    /// ```
     pub fn from_specs(specs: &[Obstacle]) -> Result<Self, CollideError> {
         let obstacles = specs
             .iter()
@@ -118,6 +127,15 @@ impl ObstacleSet {
     }
 
     /// The nearest obstacle by checking every one (the reference for the BVH search).
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_collide::{Body, ObstacleSet, ObstacleShape};
+    /// use nalgebra::Vector3;
+    /// let set = ObstacleSet::new((0..5).map(|i| ObstacleShape::sphere(Vector3::x() * f64::from(i), 0.1).unwrap()).collect());
+    /// let q = Body::point(&Vector3::new(2.9, 0.0, 0.0)).unwrap();
+    /// assert_eq!(set.nearest_brute_force(&q).unwrap().obstacle, set.nearest(&q).unwrap().obstacle);
+    /// ```
     pub fn nearest_brute_force(&self, body: &Body) -> Option<Nearest> {
         self.obstacles
             .iter()
@@ -131,6 +149,18 @@ impl ObstacleSet {
 
     /// The obstacle nearest to a swept body: the least over its pieces, minus its margin
     /// (a lower bound on every intermediate body's distance; exact for a translation).
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_collide::{ObstacleSet, ObstacleShape, PlatformShape, SweepOptions};
+    /// use cdpr_model::Pose;
+    /// use nalgebra::Vector3;
+    /// let set = ObstacleSet::new(vec![ObstacleShape::sphere(Vector3::new(1.0, 0.5, 0.0), 0.25).unwrap()]);
+    /// let p = PlatformShape::point();
+    /// // A point moving along x passes 0.5 m from the sphere's centre: 0.25 m from it.
+    /// let swept = p.swept(&Pose::from_array([0.0; 6]), &Pose::from_array([2.0, 0.0, 0.0, 0.0, 0.0, 0.0]), &SweepOptions::default()).unwrap();
+    /// assert!((set.nearest_swept(&swept).unwrap().distance() - 0.25).abs() < 1e-12);
+    /// ```
     pub fn nearest_swept(&self, swept: &SweptBody) -> Option<Nearest> {
         let mut best: Option<Nearest> = None;
         for piece in swept.pieces() {

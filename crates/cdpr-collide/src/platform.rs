@@ -1,4 +1,4 @@
-//! The platform's shape at a pose and swept between two poses ([P1] §III-B, Fig. 3).
+//! The platform's shape at a pose and swept between two poses (\[P1\] §III-B, Fig. 3).
 //!
 //! The platform is the box of the scene file (`robot.platform.box`, full side lengths,
 //! centred on the platform frame's origin), or its reference point when the file gives no
@@ -52,6 +52,16 @@ impl PlatformShape {
     ///
     /// # Errors
     /// As [`PlatformShape::cuboid`].
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_collide::PlatformShape;
+    /// use cdpr_model::Scene;
+    /// use nalgebra::Vector3;
+    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+    /// let p = PlatformShape::from_robot(&scene.robot).unwrap();
+    /// assert_eq!(p.half_extents(), Some(Vector3::new(0.1, 0.1, 0.05)));
+    /// ```
     pub fn from_robot(robot: &Robot) -> Result<Self, CollideError> {
         match robot.platform.box_size {
             Some(size) => Self::cuboid(size),

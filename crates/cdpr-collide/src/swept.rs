@@ -155,6 +155,17 @@ pub fn interpolate(from: &Pose, to: &Pose, s: f64) -> Pose {
 }
 
 /// As [`interpolate`], returning the position and the rotation matrix.
+///
+/// # Example
+/// ```
+/// use cdpr_collide::interpolate_rotation;
+/// use cdpr_model::Pose;
+/// let a = Pose::from_array([0.0; 6]);
+/// let b = Pose::from_array([0.0, 0.0, 0.0, 1.0, 0.0, 0.0]);
+/// let (_, r) = interpolate_rotation(&a, &b, 0.25);
+/// // A quarter of the way: 0.25 rad about X.
+/// assert!((r[(2, 1)] - 0.25f64.sin()).abs() < 1e-15);
+/// ```
 pub fn interpolate_rotation(from: &Pose, to: &Pose, s: f64) -> (Vector3<f64>, Matrix3<f64>) {
     let rel = relative(from, to);
     let step = UnitQuaternion::from_scaled_axis(rel.scaled_axis() * s);
