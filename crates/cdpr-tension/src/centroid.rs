@@ -272,6 +272,12 @@ pub struct Chord {
 
 impl Chord {
     /// Length of the chord, N.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_tension::centroid::Chord;
+    /// assert_eq!(Chord { alpha: 0.0, start: [0.0, 0.0], end: [3.0, 4.0] }.length(), 5.0);
+    /// ```
     pub fn length(&self) -> f64 {
         (self.end[0] - self.start[0]).hypot(self.end[1] - self.start[1])
     }

@@ -146,6 +146,12 @@ impl HalfPlanes {
     }
 
     /// Tolerance for "inside", N: `INSIDE_TOLERANCE · scale`.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_tension::HalfPlanes;
+    /// assert_eq!(HalfPlanes::new(vec![], 1000.0).tolerance(), 1e-9);
+    /// ```
     pub fn tolerance(&self) -> f64 {
         INSIDE_TOLERANCE * self.scale
     }

@@ -23,12 +23,20 @@ pub struct Interval {
 }
 
 impl Interval {
-    /// The midpoint `(lo + hi)/2`.
+    /// The midpoint `(lo + hi)/2`, N.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_tension::{Bound, Interval};
+    /// let iv = Interval { lo: 1.0, hi: 3.0, lo_active: (0, Bound::Min), hi_active: (2, Bound::Max) };
+    /// assert_eq!(iv.midpoint(), 2.0);
+    /// assert_eq!(iv.clamp(7.0), 3.0);
+    /// ```
     pub fn midpoint(&self) -> f64 {
         0.5 * (self.lo + self.hi)
     }
 
-    /// The point of the interval nearest to `x`.
+    /// The point of the interval nearest to `x` (N); see [`Interval::midpoint`].
     pub fn clamp(&self, x: f64) -> f64 {
         x.clamp(self.lo, self.hi)
     }

@@ -90,6 +90,15 @@ impl NullSpace {
     ///
     /// # Errors
     /// As [`NullSpace::new`].
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_model::{Pose, WrenchMatrix};
+    /// use cdpr_tension::NullSpace;
+    /// let j = WrenchMatrix::Three(nalgebra::Matrix3xX::identity(3));
+    /// let ns = NullSpace::from_matrix(j, &[-1.0, -2.0, -3.0], &[0.0; 3], &[5.0; 3], Pose::from_array([0.0; 6])).unwrap();
+    /// assert_eq!(ns.t_particular.as_slice(), &[1.0, 2.0, 3.0]);
+    /// ```
     pub fn from_matrix(
         j: WrenchMatrix,
         w: &[f64],
@@ -171,6 +180,18 @@ impl NullSpace {
     ///
     /// # Errors
     /// As [`NullSpace::new`].
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_model::Scene;
+    /// use cdpr_tension::NullSpace;
+    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
+    /// let pose = scene.default_pose().unwrap();
+    /// let j = scene.robot.wrench_matrix(&pose).unwrap();
+    /// let ns = NullSpace::with_robot_bounds(&scene.robot, &j, &[0.0, 0.0, 9.81, 0.0, 0.0, 0.0], &pose).unwrap();
+    /// assert_eq!(ns.t_min[0], 10.0);
+    /// assert_eq!(ns.t_max[7], 1000.0);
+    /// ```
     pub fn with_robot_bounds(
         robot: &Robot,
         j: &WrenchMatrix,
@@ -187,11 +208,25 @@ impl NullSpace {
     }
 
     /// Number of cables `m`.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_model::{Pose, WrenchMatrix};
+    /// use cdpr_tension::NullSpace;
+    /// use nalgebra::Matrix3xX;
+    /// // Cables along +x, −x, +y, +z holding w = (0, −5, −9.81) N; 1 ≤ t ≤ 100 N.
+    /// let j = WrenchMatrix::Three(Matrix3xX::from_column_slice(&[
+    ///     1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0,
+    /// ]));
+    /// let ns = NullSpace::new(&j, &[0.0, -5.0, -9.81], &[1.0; 4], &[100.0; 4], Pose::from_array([0.0; 6])).unwrap();
+    /// assert_eq!((ns.cable_count(), ns.redundancy()), (4, 1));
+    /// ```
     pub fn cable_count(&self) -> usize {
         self.t_particular.len()
     }
 
-    /// Degree of redundancy `r = m − n` (columns of `N`).
+    /// Degree of redundancy `r = m − n` (columns of `N`); see [`NullSpace::cable_count`]
+    /// for an example.
     pub fn redundancy(&self) -> usize {
         self.basis.ncols()
     }
@@ -200,6 +235,22 @@ impl NullSpace {
     ///
     /// # Errors
     /// [`TensionError::Dimension`] when `λ` does not have `r` entries.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_model::{Pose, WrenchMatrix};
+    /// use cdpr_tension::NullSpace;
+    /// use nalgebra::Matrix3xX;
+    /// // Cables along +x, −x, +y, +z holding w = (0, −5, −9.81) N; 1 ≤ t ≤ 100 N.
+    /// let j = WrenchMatrix::Three(Matrix3xX::from_column_slice(&[
+    ///     1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0,
+    /// ]));
+    /// let ns = NullSpace::new(&j, &[0.0, -5.0, -9.81], &[1.0; 4], &[100.0; 4], Pose::from_array([0.0; 6])).unwrap();
+    /// // λ moves the opposed pair together: t₁ = t₂ = |λ|/√2.
+    /// let t = ns.tensions(&[10.0 * 2f64.sqrt()]).unwrap();
+    /// assert!((t[0].abs() - 10.0).abs() < 1e-12 && (t[0] - t[1]).abs() < 1e-12);
+    /// assert!((t[3] - 9.81).abs() < 1e-12);
+    /// ```
     pub fn tensions(&self, lambda: &[f64]) -> Result<DVector<f64>, TensionError> {
         check_len("lambda", lambda, self.redundancy())?;
         Ok(self.tensions_unchecked(lambda))
@@ -218,6 +269,20 @@ impl NullSpace {
     ///
     /// # Errors
     /// [`TensionError::Dimension`] when `t` does not have `m` entries.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_model::{Pose, WrenchMatrix};
+    /// use cdpr_tension::NullSpace;
+    /// use nalgebra::Matrix3xX;
+    /// // Cables along +x, −x, +y, +z holding w = (0, −5, −9.81) N; 1 ≤ t ≤ 100 N.
+    /// let j = WrenchMatrix::Three(Matrix3xX::from_column_slice(&[
+    ///     1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0,
+    /// ]));
+    /// let ns = NullSpace::new(&j, &[0.0, -5.0, -9.81], &[1.0; 4], &[100.0; 4], Pose::from_array([0.0; 6])).unwrap();
+    /// let t = ns.tensions(&[3.0]).unwrap();
+    /// assert!((ns.coordinates(t.as_slice()).unwrap()[0] - 3.0).abs() < 1e-12);
+    /// ```
     pub fn coordinates(&self, t: &[f64]) -> Result<DVector<f64>, TensionError> {
         check_len("t", t, self.cable_count())?;
         Ok(self.basis.tr_mul(&DVector::from_column_slice(t)))
@@ -232,6 +297,21 @@ impl NullSpace {
 
     /// The scale of the problem in newtons, `max(1, max_i |lo_i|, |hi_i|)`: tolerances in
     /// λ-space are relative to it.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_model::{Pose, WrenchMatrix};
+    /// use cdpr_tension::NullSpace;
+    /// use nalgebra::Matrix3xX;
+    /// // Cables along +x, −x, +y, +z holding w = (0, −5, −9.81) N; 1 ≤ t ≤ 100 N.
+    /// let j = WrenchMatrix::Three(Matrix3xX::from_column_slice(&[
+    ///     1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0,
+    /// ]));
+    /// let ns = NullSpace::new(&j, &[0.0, -5.0, -9.81], &[1.0; 4], &[100.0; 4], Pose::from_array([0.0; 6])).unwrap();
+    /// // Cable 4 carries t_p = 9.81 N, so its lower bound is 1 − 9.81 and its upper
+    /// // 100 − 9.81; the opposed pair has t_p = 0 and |hi| = 100.
+    /// assert!((ns.scale() - 100.0).abs() < 1e-12);
+    /// ```
     pub fn scale(&self) -> f64 {
         (0..self.cable_count()).fold(1.0f64, |s, i| {
             let (lo, hi) = self.row_bounds(i);

@@ -32,6 +32,11 @@ pub enum Method {
 
 impl Method {
     /// The name on the command line.
+    ///
+    /// # Example
+    /// ```
+    /// assert_eq!(cdpr_tension::Method::ClosedForm.name(), "closed-form");
+    /// ```
     pub fn name(self) -> &'static str {
         match self {
             Self::Cui => "cui",
@@ -78,6 +83,11 @@ impl Policy {
     }
 
     /// The name on the command line.
+    ///
+    /// # Example
+    /// ```
+    /// assert_eq!(cdpr_tension::Policy::MinNorm.name(), "min-norm");
+    /// ```
     pub fn name(self) -> &'static str {
         match self {
             Self::Centroid => "centroid",

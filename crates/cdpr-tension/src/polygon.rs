@@ -28,6 +28,11 @@ pub struct Polygon {
 
 impl Polygon {
     /// Whether the polygon has no vertex (no feasible tensions).
+    ///
+    /// # Example
+    /// ```
+    /// assert!(cdpr_tension::Polygon::default().is_empty());
+    /// ```
     pub fn is_empty(&self) -> bool {
         self.vertices.is_empty()
     }
@@ -44,7 +49,18 @@ pub enum PolygonMethod {
     Clip,
 }
 
-/// Builds the polygon with `method`.
+/// Builds the polygon with `method` (both give the same vertices).
+///
+/// # Example
+/// ```
+/// use cdpr_tension::halfplane::{Bound, HalfPlane, HalfPlanes};
+/// use cdpr_tension::polygon::{polygon, PolygonMethod};
+/// let h = |nx: f64, ny: f64, b: f64| HalfPlane { normal: [nx, ny], offset: b, cable: 0, bound: Bound::Max };
+/// let planes = HalfPlanes::new(vec![h(1.0, 0.0, 2.0), h(-1.0, 0.0, 0.0), h(0.0, 1.0, 1.0), h(0.0, -1.0, 0.0)], 3.0);
+/// let a = polygon(&planes, PolygonMethod::Cui);
+/// assert_eq!(a, polygon(&planes, PolygonMethod::Clip));
+/// assert_eq!(a.area(), 2.0);
+/// ```
 pub fn polygon(planes: &HalfPlanes, method: PolygonMethod) -> Polygon {
     match method {
         PolygonMethod::Cui => cui(planes),

@@ -1,5 +1,5 @@
 //! Property tests on random robots with redundancy r = 1, 2, 3 (6-DOF with 7/8/9 cables,
-//! translational 3-DOF with 4/5/6 cables): every identity of SPEC §2 that could fail.
+//! translational and planar 3-DOF with 4/5/6 cables): every identity of SPEC §2 that could fail.
 
 mod common;
 
@@ -17,15 +17,23 @@ const TRANS: MotionPattern = MotionPattern::Translational3;
 
 fn config() -> ProptestConfig {
     ProptestConfig {
-        cases: 256,
+        // PROPTEST_CASES overrides (e.g. 20000 for a long hunt).
+        cases: std::env::var("PROPTEST_CASES")
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(512),
         failure_persistence: None,
         ..ProptestConfig::default()
     }
 }
 
-/// The robot shapes with redundancy `r`.
-fn shapes(r: usize) -> [(MotionPattern, usize); 2] {
-    [(SPATIAL, 6 + r), (TRANS, 3 + r)]
+/// The robot shapes with redundancy `r`: spatial 6-DOF, translational and planar 3-DOF.
+fn shapes(r: usize) -> [(MotionPattern, usize); 3] {
+    [
+        (SPATIAL, 6 + r),
+        (TRANS, 3 + r),
+        (MotionPattern::Planar3, 3 + r),
+    ]
 }
 
 fn polygons(c: &Case) -> (Polygon, Polygon, HalfPlanes) {
@@ -55,7 +63,7 @@ proptest! {
     #![proptest_config(config())]
 
     #[test]
-    fn null_space_is_orthonormal_and_t_p_balances(seed in any::<u64>(), r in 1usize..=3, s in 0usize..2) {
+    fn null_space_is_orthonormal_and_t_p_balances(seed in any::<u64>(), r in 1usize..=3, s in 0usize..3) {
         let (motion, m) = shapes(r)[s];
         let Some(c) = case(seed, motion, m) else { return Ok(()) };
         let n = &c.ns.basis;
@@ -67,7 +75,7 @@ proptest! {
     }
 
     #[test]
-    fn polygon_vertices_balance_the_wrench_within_bounds(seed in any::<u64>(), s in 0usize..2) {
+    fn polygon_vertices_balance_the_wrench_within_bounds(seed in any::<u64>(), s in 0usize..3) {
         let (motion, m) = shapes(2)[s];
         let Some(c) = case(seed, motion, m) else { return Ok(()) };
         let (a, b, _) = polygons(&c);
@@ -79,7 +87,7 @@ proptest! {
     }
 
     #[test]
-    fn cui_and_clip_give_the_same_vertices(seed in any::<u64>(), s in 0usize..2) {
+    fn cui_and_clip_give_the_same_vertices(seed in any::<u64>(), s in 0usize..3) {
         let (motion, m) = shapes(2)[s];
         let Some(c) = case(seed, motion, m) else { return Ok(()) };
         let (a, b, hp) = polygons(&c);
@@ -91,7 +99,7 @@ proptest! {
     }
 
     #[test]
-    fn feasibility_query_agrees_with_the_polygon(seed in any::<u64>(), s in 0usize..2) {
+    fn feasibility_query_agrees_with_the_polygon(seed in any::<u64>(), s in 0usize..3) {
         let (motion, m) = shapes(2)[s];
         let Some(c) = case(seed, motion, m) else { return Ok(()) };
         let (_, b, _) = polygons(&c);
@@ -100,7 +108,7 @@ proptest! {
     }
 
     #[test]
-    fn robot_level_query_agrees_with_the_null_space_query(seed in any::<u64>(), r in 1usize..=3, s in 0usize..2) {
+    fn robot_level_query_agrees_with_the_null_space_query(seed in any::<u64>(), r in 1usize..=3, s in 0usize..3) {
         let (motion, m) = shapes(r)[s];
         let Some(c) = case(seed, motion, m) else { return Ok(()) };
         let fast = cdpr_tension::is_wrench_feasible(&c.robot, &c.pose, c.w.as_slice()).unwrap();
@@ -108,7 +116,7 @@ proptest! {
     }
 
     #[test]
-    fn centroid_is_inside_and_equals_the_triangle_fan_centroid(seed in any::<u64>(), s in 0usize..2) {
+    fn centroid_is_inside_and_equals_the_triangle_fan_centroid(seed in any::<u64>(), s in 0usize..3) {
         let (motion, m) = shapes(2)[s];
         let Some(c) = case(seed, motion, m) else { return Ok(()) };
         let (_, p, hp) = polygons(&c);
@@ -142,7 +150,7 @@ proptest! {
     }
 
     #[test]
-    fn polygon_min_norm_point_equals_the_qp(seed in any::<u64>(), s in 0usize..2) {
+    fn polygon_min_norm_point_equals_the_qp(seed in any::<u64>(), s in 0usize..3) {
         let (motion, m) = shapes(2)[s];
         let Some(c) = case(seed, motion, m) else { return Ok(()) };
         let (_, p, _) = polygons(&c);
@@ -158,7 +166,7 @@ proptest! {
     }
 
     #[test]
-    fn interval_ends_have_exactly_one_active_bound(seed in any::<u64>(), s in 0usize..2) {
+    fn interval_ends_have_exactly_one_active_bound(seed in any::<u64>(), s in 0usize..3) {
         let (motion, m) = shapes(1)[s];
         let Some(c) = case(seed, motion, m) else { return Ok(()) };
         let iv = feasible_interval(&c.ns).unwrap();
@@ -182,7 +190,7 @@ proptest! {
     }
 
     #[test]
-    fn qp_meets_the_kkt_conditions_for_any_r(seed in any::<u64>(), r in 1usize..=3, s in 0usize..2, mid in any::<bool>()) {
+    fn qp_meets_the_kkt_conditions_for_any_r(seed in any::<u64>(), r in 1usize..=3, s in 0usize..3, mid in any::<bool>()) {
         let (motion, m) = shapes(r)[s];
         let Some(c) = case(seed, motion, m) else { return Ok(()) };
         let t_ref = if mid { (&c.ns.t_min + &c.ns.t_max) * 0.5 } else { DVector::zeros(m) };
@@ -204,7 +212,7 @@ proptest! {
     }
 
     #[test]
-    fn min_sum_is_feasible_and_no_worse_than_the_qp(seed in any::<u64>(), r in 1usize..=3, s in 0usize..2) {
+    fn min_sum_is_feasible_and_no_worse_than_the_qp(seed in any::<u64>(), r in 1usize..=3, s in 0usize..3) {
         let (motion, m) = shapes(r)[s];
         let Some(c) = case(seed, motion, m) else { return Ok(()) };
         let lp = c.ns.min_sum().unwrap();
@@ -219,7 +227,7 @@ proptest! {
     }
 
     #[test]
-    fn closed_forms_are_feasible_when_they_succeed(seed in any::<u64>(), r in 1usize..=3, s in 0usize..2) {
+    fn closed_forms_are_feasible_when_they_succeed(seed in any::<u64>(), r in 1usize..=3, s in 0usize..3) {
         let (motion, m) = shapes(r)[s];
         let Some(c) = case(seed, motion, m) else { return Ok(()) };
         let cf = c.ns.closed_form();
@@ -235,7 +243,7 @@ proptest! {
     }
 
     #[test]
-    fn every_policy_returns_balanced_tensions_within_bounds(seed in any::<u64>(), r in 1usize..=3, s in 0usize..2) {
+    fn every_policy_returns_balanced_tensions_within_bounds(seed in any::<u64>(), r in 1usize..=3, s in 0usize..3) {
         let (motion, m) = shapes(r)[s];
         let Some(c) = case(seed, motion, m) else { return Ok(()) };
         let feasible = c.ns.is_feasible();
