@@ -2,12 +2,23 @@
 //! and the unit direction away from the obstacle (the gradient the APF needs), and the
 //! exact segment–segment distance (cable–cable).
 //!
-//! Separated shapes: GJK (parry3d's `contact_support_map_support_map`) gives the distance
-//! and the witness points. Overlapping shapes: EPA gives the penetration depth `p`, reported
-//! as the distance `−p`. For a cylinder, whose curved side makes GJK stop within a relative
-//! `4.7e-8` of the distance, the result is then made exact where the closest points lie on
-//! the side (distance to the axis segment minus the radius) or on a cap (height above the
-//! cap plane); at the rim GJK converges to machine precision by itself.
+//! - Separated shapes: GJK (parry3d's `contact_support_map_support_map`) gives the
+//!   distance and the witness points — exact for polytopes. Spheres and capsules are a
+//!   point or a segment grown by a radius, so they are polytope queries too.
+//! - Overlapping shapes: EPA gives the penetration depth `p`, reported as `−p`. When GJK
+//!   or EPA report a deep overlap as a touch (distance 0) or EPA fails (a flat overlap),
+//!   the depth `min_{‖n‖=1} h_obs(n) + h_body(−n)` is searched directly (seeded pattern
+//!   search; never less deep than the truth). EPA depths on a cylinder are approximate
+//!   (1e-6 … 1e-3 m); a point inside a cylinder or a box uses parry's exact projection.
+//! - Cylinders: parry's GJK stops within a relative `4.7e-8` of the distance on the
+//!   curved side and slower still at the rim, so the cylinder is handled first without
+//!   it: **side** — `dist(body, axis segment) − r` when the offset is normal to the axis
+//!   (a lower bound everywhere, attained then; exact); **cap** — the lowest body point's
+//!   height above the cap plane when it projects onto the disk (exact); **rim** —
+//!   alternate the nearest rim point (closed form) and the nearest body point until the
+//!   projections on the offset certify the pair within `1e-10` m, reporting the lower
+//!   bound. Only when all three fail does parry's cylinder GJK run, followed by the same
+//!   certificate, a cap check on its witness and a secant search along the rim.
 
 use crate::body::{Body, SegmentCore};
 use crate::convert::{na, vec};
