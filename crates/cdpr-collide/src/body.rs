@@ -7,7 +7,7 @@
 //! zero-length sweep, a flat triangle) are handled exactly.
 
 use crate::convert::{iso, na, vec};
-use crate::error::{CollideError, check_point, check_positive};
+use crate::error::{CollideError, check_point, check_positive, usable};
 use nalgebra::{Matrix3, Vector3};
 use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::math::{Pose as Iso, Vector};
@@ -160,7 +160,7 @@ impl Body {
                 what: "an empty point set".into(),
             });
         }
-        if let Some(i) = points.iter().position(|p| !p.iter().all(|x| x.is_finite())) {
+        if let Some(i) = points.iter().position(|p| !usable(p)) {
             check_point(&format!("point {i}"), &points[i])?;
         }
         let pts: Vec<Vector> = points.iter().map(vec).collect();

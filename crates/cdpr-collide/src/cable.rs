@@ -98,7 +98,7 @@ pub fn swept_by_platform(
     check_pose(from)?;
     check_pose(to)?;
     let cable = cable_at(robot, i)?;
-    if !cable.anchor.iter().all(|x| x.is_finite()) {
+    if !crate::error::usable(&cable.anchor) {
         check_point(&format!("anchor of cable {i}"), &cable.anchor)?;
     }
     let angle = rotation_angle(from, to);

@@ -61,6 +61,17 @@ pub enum CollideError {
         /// The pose.
         pose: Pose,
     },
+    /// A coordinate or size is beyond [`MAX_COORDINATE`] in magnitude: GJK's dot products
+    /// would overflow.
+    #[error("{path}: |{value}| exceeds {limit} (m)")]
+    TooLarge {
+        /// The field or input at fault.
+        path: String,
+        /// The value found.
+        value: f64,
+        /// [`MAX_COORDINATE`].
+        limit: f64,
+    },
     /// A value handed in is not finite (e.g. a cable anchor or a point of a query).
     #[error("{what}: not finite")]
     NonFiniteInput {
@@ -96,20 +107,31 @@ impl CollideError {
             | Self::NonPositive { path, .. }
             | Self::CoincidentAxis { path }
             | Self::TooFewPoints { path, .. }
-            | Self::DegenerateHull { path, .. } => Some(path),
+            | Self::DegenerateHull { path, .. }
+            | Self::TooLarge { path, .. } => Some(path),
             _ => None,
         }
     }
 }
 
+/// Largest coordinate or size accepted, m: far beyond any robot, far below where squared
+/// distances overflow (parry's GJK asserts finite intermediate values).
+pub const MAX_COORDINATE: f64 = 1e9;
+
 pub(crate) fn check_finite(path: &str, value: f64) -> Result<(), CollideError> {
-    if value.is_finite() {
-        Ok(())
-    } else {
+    if !value.is_finite() {
         Err(CollideError::NonFinite {
             path: path.to_owned(),
             value,
         })
+    } else if value.abs() > MAX_COORDINATE {
+        Err(CollideError::TooLarge {
+            path: path.to_owned(),
+            value,
+            limit: MAX_COORDINATE,
+        })
+    } else {
+        Ok(())
     }
 }
 
@@ -133,16 +155,26 @@ pub(crate) fn check_positive(path: &str, value: f64) -> Result<(), CollideError>
 }
 
 pub(crate) fn check_pose(pose: &Pose) -> Result<(), CollideError> {
-    if pose.is_finite() {
+    if !pose.is_finite() {
+        return Err(CollideError::NonFinitePose { pose: *pose });
+    }
+    if usable(&pose.position) {
         Ok(())
     } else {
-        Err(CollideError::NonFinitePose { pose: *pose })
+        check_finite_vec("pose position", &pose.position)
     }
 }
 
+/// Whether every coordinate is finite and within [`MAX_COORDINATE`].
+pub(crate) fn usable(v: &nalgebra::Vector3<f64>) -> bool {
+    v.iter().all(|x| x.is_finite() && x.abs() <= MAX_COORDINATE)
+}
+
 pub(crate) fn check_point(what: &str, v: &nalgebra::Vector3<f64>) -> Result<(), CollideError> {
-    if v.iter().all(|x| x.is_finite()) {
+    if usable(v) {
         Ok(())
+    } else if v.iter().all(|x| x.is_finite()) {
+        check_finite_vec(what, v)
     } else {
         Err(CollideError::NonFiniteInput { what: what.into() })
     }

@@ -302,3 +302,35 @@ fn s1_reconfigurable_reproduces_the_spec_findings() {
         .fold(f64::INFINITY, f64::min);
     assert!(worst < -0.18 && worst >= sweeps[0] - 1e-9, "{worst}");
 }
+
+/// Coordinates so large that GJK's dot products would overflow are typed errors, not
+/// panics (parry's GJK asserts finite intermediate values).
+#[test]
+fn huge_coordinates_are_typed_errors_not_panics() {
+    let big = 1e300;
+    let too_large = |e: CollideError| matches!(e, CollideError::TooLarge { .. });
+    assert!(too_large(
+        ObstacleShape::sphere(Vector3::new(big, 0.0, 0.0), 1.0).unwrap_err()
+    ));
+    assert!(too_large(
+        ObstacleShape::cylinder(Vector3::zeros(), Vector3::x(), big).unwrap_err()
+    ));
+    assert!(too_large(
+        Body::segment(&Vector3::zeros(), &Vector3::new(0.0, big, 0.0)).unwrap_err()
+    ));
+    let p = platform();
+    assert!(too_large(
+        p.at(&Pose::from_array([0.0, 0.0, big, 0.0, 0.0, 0.0]))
+            .unwrap_err()
+    ));
+    let robot = s1().robot;
+    let far = Pose::from_array([big, 0.0, 0.0, 0.0, 0.0, 0.0]);
+    assert!(cable::segment(&robot, 0, &far).is_err());
+    assert!(cable::swept_by_platform(&robot, 0, &far, &far, &SweepOptions::default()).is_err());
+    // Large but sane values still work.
+    let s = ObstacleShape::sphere(Vector3::new(1e6, 0.0, 0.0), 1.0).unwrap();
+    let d = s
+        .signed_distance(&Body::point(&Vector3::zeros()).unwrap())
+        .distance;
+    assert!((d - (1e6 - 1.0)).abs() < 1e-6);
+}
