@@ -63,7 +63,7 @@ pub enum CollideError {
     },
     /// A coordinate or size is beyond [`MAX_COORDINATE`] in magnitude: GJK's dot products
     /// would overflow.
-    #[error("{path}: |{value}| exceeds {limit} (m)")]
+    #[error("{path}: |{value:e}| exceeds {limit:e} m")]
     TooLarge {
         /// The field or input at fault.
         path: String,
