@@ -298,31 +298,37 @@ fn cylinder_side_or_cap(
         }
     }
     // Rim: from the body point nearest to the axis, alternate the nearest rim point (closed
-    // form) and the nearest body point (polytope GJK); stop when the projections on the
-    // offset direction certify the pair (lower bound within CERTIFIED_GAP of its length).
+    // form) and the nearest body point (polytope GJK), then if need be solve for the rim
+    // angle by the secant method; accept when the projections on the offset direction
+    // certify the pair (lower bound within CERTIFIED_GAP of its length).
     let s = to_axis.filter(|s| s.distance > r)?;
     let end = pose.inverse_transform_point(vec(&s.obstacle_point)).y;
     let y = h.copysign(end);
+    let certify = |pair: Separation| {
+        let u = -vec(&pair.normal);
+        let lower = cyl.support_point(pose, -u).dot(u) - g1.support_point(pos1, u).dot(u);
+        (pair.distance - lower <= CERTIFIED_GAP).then_some(Separation {
+            distance: lower.min(pair.distance),
+            ..pair
+        })
+    };
     let mut p = vec(&s.body_point);
-    for _ in 0..8 {
+    let mut phi = 0.0;
+    for _ in 0..3 {
         let l = pose.inverse_transform_point(p);
-        let phi = l.z.atan2(l.x);
+        phi = l.z.atan2(l.x);
         let c = *pose * Vector::new(r * phi.cos(), y, r * phi.sin());
         let pair = gjk_separated(g1, pos1, &SegmentCore { a: c, b: c }, &Iso::IDENTITY)?;
         if pair.distance <= 0.0 {
             return None;
         }
         p = vec(&pair.body_point);
-        let u = -vec(&pair.normal);
-        let lower = cyl.support_point(pose, -u).dot(u) - g1.support_point(pos1, u).dot(u);
-        if pair.distance - lower <= CERTIFIED_GAP {
-            return Some(Separation {
-                distance: lower.min(pair.distance),
-                ..pair
-            });
+        if let Some(done) = certify(pair) {
+            return Some(done);
         }
     }
-    None
+    // An edge or a face facing the rim: alternation converges slowly; solve for φ.
+    rim_secant(cyl, pose, g1, pos1, y, phi).and_then(certify)
 }
 
 /// GJK's result on a cylinder is kept when its certified bounds are this close (m); the
@@ -425,6 +431,23 @@ fn polish_rim(
             return (s.distance > 0.0 && s.distance <= gjk.distance + tol).then_some(s);
         }
     }
+    let best = rim_secant(cyl, pose, g1, pos1, y, w.z.atan2(w.x))?;
+    let tol = 1e-12 * (1.0 + gjk.distance);
+    (best.distance <= gjk.distance + tol).then_some(best)
+}
+
+/// The secant method on `f'(φ) = u·c'(φ)` for `min_φ dist(body, c(φ))` over the rim
+/// circle `c(φ) = (r cos φ, y, r sin φ)` (`y = ±h`), from `phi_start`; the best pair seen.
+fn rim_secant(
+    cyl: &Cylinder,
+    pose: &Iso,
+    g1: &dyn SupportMap,
+    pos1: &Iso,
+    y: f64,
+    phi_start: f64,
+) -> Option<Separation> {
+    let r = cyl.radius;
+    let rim = |phi: f64| Vector::new(r * phi.cos(), y, r * phi.sin());
     // (f, f', separation) at φ.
     let eval = |phi: f64| -> Option<(f64, f64, Separation)> {
         let c = *pose * rim(phi);
@@ -437,7 +460,7 @@ fn polish_rim(
         // `s.normal` points from the rim point towards the body; u = −normal.
         Some((s.distance, -vec(&s.normal).dot(tangent), s))
     };
-    let mut phi0 = w.z.atan2(w.x);
+    let mut phi0 = phi_start;
     let (_, mut g0, mut best) = eval(phi0)?;
     let mut phi1 = phi0 + 1e-4;
     for _ in 0..16 {
@@ -454,8 +477,7 @@ fn polish_rim(
         }
         (phi0, g0, phi1) = (phi1, g1v, phi2);
     }
-    let tol = 1e-12 * (1.0 + gjk.distance);
-    (best.distance <= gjk.distance + tol).then_some(best)
+    Some(best)
 }
 
 /// The closest points of the segments `[p0, p1]` and `[q0, q1]` (metres).
