@@ -6,7 +6,8 @@
 //! median is a median over seeds), and the greedy shortcut of a raw path. Before that, a
 //! table over `SEEDS` seeds is printed: the median time to the first solution, the raw
 //! length, the length after shortcutting, and — for a 1 s anytime run of each planner —
-//! the length after the budget, raw and shortcut (`--no-table` skips it).
+//! the length after the budget, raw and shortcut (`--no-table` skips it). "Tightened" is
+//! [`Path::tighten`] (repeated greedy shortcutting over 0.05 m pieces), beyond [P1].
 
 use cdpr_benches::fixture;
 use cdpr_model::{PlannerAlgorithm, PlannerConfig, Scene};
@@ -28,6 +29,8 @@ const PLANNERS: [(&str, PlannerAlgorithm); 2] = [
 const SEEDS: u64 = 21;
 const BUDGET_SEEDS: u64 = 3;
 const BUDGET: Duration = Duration::from_secs(1);
+const TIGHTEN_PIECE: f64 = 0.05;
+const TIGHTEN_ROUNDS: usize = 10;
 
 fn config(scene: &Scene, algorithm: PlannerAlgorithm, seed: u64) -> PlannerConfig {
     let mut cfg = scene.planner_config();
@@ -36,8 +39,9 @@ fn config(scene: &Scene, algorithm: PlannerAlgorithm, seed: u64) -> PlannerConfi
     cfg
 }
 
-/// `(seconds to first solution, raw path, shortcut path)`, `None` if unsolved.
-fn first_solution(scene: &Scene, cfg: &PlannerConfig) -> Option<(f64, Path, Path)> {
+/// `(seconds to first solution, raw path, shortcut path, tightened path)`, `None` if
+/// unsolved.
+fn first_solution(scene: &Scene, cfg: &PlannerConfig) -> Option<(f64, Path, Path, Path)> {
     let mut planner = planner_for(scene, cfg).expect("plannable");
     let status = planner.solve(&termination_for(cfg));
     if !status.is_exact() {
@@ -46,7 +50,8 @@ fn first_solution(scene: &Scene, cfg: &PlannerConfig) -> Option<(f64, Path, Path
     let t = planner.stats().elapsed.as_secs_f64();
     let raw = planner.solution()?;
     let short = raw.shortcut(planner.checker());
-    Some((t, raw, short))
+    let taut = raw.tighten(planner.checker(), TIGHTEN_PIECE, TIGHTEN_ROUNDS);
+    Some((t, raw, short, taut))
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -66,12 +71,14 @@ fn table() {
         let scene = fixture(file);
         for (name, algorithm) in PLANNERS {
             let mut times = Vec::new();
-            let (mut raw, mut short) = (Vec::new(), Vec::new());
+            let (mut raw, mut short, mut taut) = (Vec::new(), Vec::new(), Vec::new());
             for seed in 0..SEEDS {
-                if let Some((t, r, s)) = first_solution(&scene, &config(&scene, algorithm, seed)) {
+                if let Some((t, r, s, k)) = first_solution(&scene, &config(&scene, algorithm, seed))
+                {
                     times.push(t * 1e3);
                     raw.push(r.length());
                     short.push(s.length());
+                    taut.push(k.length());
                 }
             }
             let solved = times.len();
@@ -87,10 +94,11 @@ fn table() {
                 }
             }
             println!(
-                "  {tag}/{name:12} solved {solved}/{SEEDS}: first solution {:.3} ms, length {:.4} m, shortcut {:.4} m; after {} s: {:.4} m, shortcut {:.4} m",
+                "  {tag}/{name:12} solved {solved}/{SEEDS}: first solution {:.3} ms, length {:.4} m, shortcut {:.4} m, tightened {:.4} m; after {} s: {:.4} m, shortcut {:.4} m",
                 median(times),
                 median(raw),
                 median(short),
+                median(taut),
                 BUDGET.as_secs_f64(),
                 median(b_raw),
                 median(b_short),

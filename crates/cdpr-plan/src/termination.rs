@@ -85,3 +85,39 @@ impl Termination {
         }
     }
 }
+
+#[cfg(test)]
+mod test {
+    use super::*;
+
+    fn at(iterations: u64, ms: u64, solved: bool) -> Progress {
+        Progress {
+            iterations,
+            elapsed: Duration::from_millis(ms),
+            solved,
+        }
+    }
+
+    #[test]
+    fn combinations_stop_when_they_should() {
+        let any = Termination::Iterations(100)
+            .or(Termination::WallTime(Duration::from_millis(10)))
+            .or(Termination::FirstSolution);
+        assert!(matches!(&any, Termination::Any(v) if v.len() == 3));
+        assert!(!any.should_stop(&at(99, 9, false)));
+        assert!(any.should_stop(&at(100, 0, false)));
+        assert!(any.should_stop(&at(0, 10, false)));
+        assert!(any.should_stop(&at(0, 0, true)));
+        assert!(any.uses_wall_time());
+
+        // At least 50 iterations and a solution.
+        let all = Termination::Iterations(50).and(Termination::FirstSolution);
+        assert!(!all.should_stop(&at(60, 0, false)));
+        assert!(!all.should_stop(&at(10, 0, true)));
+        assert!(all.should_stop(&at(50, 0, true)));
+        assert!(!all.uses_wall_time());
+        // An empty conjunction never stops on its own; an empty disjunction neither.
+        assert!(!Termination::All(vec![]).should_stop(&at(u64::MAX, u64::MAX, true)));
+        assert!(!Termination::Any(vec![]).should_stop(&at(u64::MAX, u64::MAX, true)));
+    }
+}

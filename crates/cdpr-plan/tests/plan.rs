@@ -359,3 +359,15 @@ fn sphere_world_paths_verify_against_the_analytic_distance() {
         }
     }
 }
+
+#[test]
+fn tightening_pulls_the_path_taut_and_keeps_it_valid() {
+    let scene = fixture("s3_blocked.json");
+    let checker = CdprChecker::from_scene(&scene).unwrap();
+    let report = plan_scene(&scene, None, Some(1)).unwrap();
+    let raw = report.raw_path.unwrap();
+    let greedy = report.path.unwrap();
+    let taut = raw.tighten(&checker, 0.05, 10);
+    assert!(taut.length() <= greedy.length() + 1e-12);
+    verify(&scene, &taut);
+}
