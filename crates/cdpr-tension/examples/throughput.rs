@@ -1,12 +1,12 @@
 //! Poses per second: the full tension distribution (J, factorisation, polygon, centroid)
-//! and the feasibility query alone, for random S2 poses on a rayon pool.
+//! and the feasibility query alone (`is_wrench_feasible`), for random S2 poses on a rayon pool.
 //!
 //! Usage: `cargo run --release -p cdpr-tension --example throughput -- [POSES] [THREADS]`
 //! (defaults 1 000 000 poses, 2 threads). Poses: position uniform in
 //! `[−1, 1] × [−0.75, 0.75] × [0.5, 1.5]` m, each Euler angle in ±10°, [P2]'s load.
 
 use cdpr_model::{Pose, Scene};
-use cdpr_tension::{Method, NullSpace, Policy, distribute_at};
+use cdpr_tension::{Method, Policy, distribute_at, is_wrench_feasible};
 use rayon::prelude::*;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -65,8 +65,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         (0..n)
             .into_par_iter()
             .map(|k| {
-                NullSpace::at_pose(robot, &pose(k), load)
-                    .map(|ns| ns.is_feasible() as u64)
+                let p = pose(k);
+                let w = robot.external_wrench(&p, load);
+                is_wrench_feasible(robot, &p, w.as_slice())
+                    .map(u64::from)
                     .unwrap_or(0)
             })
             .sum()

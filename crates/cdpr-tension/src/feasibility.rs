@@ -228,8 +228,18 @@ fn by_elimination<const N: usize>(
         let (lo, hi) = bounds(i);
         0.5 * (lo + hi)
     };
-    let mut gram = vec![0.0; r * r + r];
-    let (g, rhs) = gram.split_at_mut(r * r);
+    let need = r * r + 3 * r;
+    let mut stack = [0.0f64; 96];
+    let mut heap = Vec::new();
+    let buf: &mut [f64] = if need <= stack.len() {
+        &mut stack[..need]
+    } else {
+        heap.resize(need, 0.0);
+        &mut heap
+    };
+    let (g, rest) = buf.split_at_mut(r * r);
+    let (rhs, rest) = rest.split_at_mut(r);
+    let (lambda, row_buf) = rest.split_at_mut(r);
     for (q, &f) in free.iter().enumerate() {
         g[q * r + q] = 1.0;
         rhs[q] = mid(f);
@@ -254,7 +264,6 @@ fn by_elimination<const N: usize>(
             rhs[rr] -= f * rhs[col];
         }
     }
-    let mut lambda = vec![0.0; r];
     for col in (0..r).rev() {
         let mut v = rhs[col];
         for cc in col + 1..r {
@@ -262,7 +271,7 @@ fn by_elimination<const N: usize>(
         }
         lambda[col] = v / g[col * r + col];
     }
-    let in_box = free.iter().zip(&lambda).all(|(&f, &l)| {
+    let in_box = free.iter().zip(lambda.iter()).all(|(&f, &l)| {
         let (lo, hi) = bounds(f);
         l >= lo - tol && l <= hi + tol
     });
@@ -279,12 +288,11 @@ fn by_elimination<const N: usize>(
         return Some(true);
     }
     let mut ineq = Inequalities::new(r, m, tol);
-    let mut row_buf = vec![0.0; r];
     for (q, &f) in free.iter().enumerate() {
         row_buf.fill(0.0);
         row_buf[q] = 1.0;
         let (lo, hi) = bounds(f);
-        ineq.push_cable(f, &row_buf, lo, hi);
+        ineq.push_cable(f, row_buf, lo, hi);
     }
     for row in 0..N {
         for (q, &f) in free.iter().enumerate() {
@@ -292,7 +300,7 @@ fn by_elimination<const N: usize>(
         }
         let c = a[row * stride + m];
         let (lo, hi) = bounds(basic[row]);
-        ineq.push_cable(basic[row], &row_buf, lo - c, hi - c);
+        ineq.push_cable(basic[row], row_buf, lo - c, hi - c);
     }
-    Some(!ineq.violated_constant && project(&ineq, &lambda).is_some())
+    Some(!ineq.violated_constant && project(&ineq, lambda).is_some())
 }

@@ -123,17 +123,26 @@ pub(crate) fn project(ineq: &Inequalities, lambda_ref: &[f64]) -> Option<QpSolut
                 iterations: 0,
             });
     }
-    // J (r × r, column-major) starts as the identity, R (upper triangular) empty.
-    let mut jm = vec![0.0; r * r];
+    // Scratch on the stack for small r: J (r × r, column-major) starts as the identity,
+    // R (upper triangular) empty, and the vectors d, z, r of step 2.
+    let need = 2 * r * r + 3 * r;
+    let mut stack = [0.0f64; 64];
+    let mut heap = Vec::new();
+    let buf: &mut [f64] = if need <= stack.len() {
+        &mut stack[..need]
+    } else {
+        heap.resize(need, 0.0);
+        &mut heap
+    };
+    let (jm, rest) = buf.split_at_mut(r * r);
+    let (rm, rest) = rest.split_at_mut(r * r);
+    let (d, rest) = rest.split_at_mut(r);
+    let (z, rv) = rest.split_at_mut(r);
     for k in 0..r {
         jm[k * r + k] = 1.0;
     }
-    let mut rm = vec![0.0; r * r];
     let mut active: Vec<usize> = Vec::with_capacity(r);
     let mut u: Vec<f64> = Vec::with_capacity(r + 1);
-    let mut d = vec![0.0; r];
-    let mut z = vec![0.0; r];
-    let mut rv = vec![0.0; r];
     let max_iter = 10 * (nc + r) + 50;
     let mut iterations = 0;
     loop {
@@ -193,7 +202,7 @@ pub(crate) fn project(ineq: &Inequalities, lambda_ref: &[f64]) -> Option<QpSolut
                 }
             }
             // Full (primal) step length.
-            let zz = dot(&z, np);
+            let zz = dot(z, np);
             let s_p = ineq.slack(p, &x);
             let t2 = if zz > 1e-13 { -s_p / zz } else { f64::INFINITY };
             if t1.is_infinite() && t2.is_infinite() {
@@ -204,11 +213,11 @@ pub(crate) fn project(ineq: &Inequalities, lambda_ref: &[f64]) -> Option<QpSolut
                     u[i] -= t1 * rv[i];
                 }
                 u_p += t1;
-                drop_constraint(&mut jm, &mut rm, r, &mut active, &mut u, l);
+                drop_constraint(jm, rm, r, &mut active, &mut u, l);
                 continue;
             }
             let t = t1.min(t2);
-            for (xi, zi) in x.iter_mut().zip(&z) {
+            for (xi, zi) in x.iter_mut().zip(z.iter()) {
                 *xi += t * zi;
             }
             for i in 0..q {
@@ -217,12 +226,12 @@ pub(crate) fn project(ineq: &Inequalities, lambda_ref: &[f64]) -> Option<QpSolut
             u_p += t;
             if t2 <= t1 {
                 // Full step: p joins the active set.
-                add_constraint(&mut jm, &mut rm, r, q, &mut d);
+                add_constraint(jm, rm, r, q, d);
                 active.push(p);
                 u.push(u_p);
                 break;
             }
-            drop_constraint(&mut jm, &mut rm, r, &mut active, &mut u, l);
+            drop_constraint(jm, rm, r, &mut active, &mut u, l);
         }
     }
 }
