@@ -259,3 +259,26 @@ proptest! {
         }
     }
 }
+
+/// Seed 5 of the generator: a feasible 8-cable robot where the plain closed form leaves
+/// the bounds and Pott's improved closed form recovers (over 3000 seeds, 1699 feasible:
+/// closed form 1337, improved 1696).
+#[test]
+fn improved_closed_form_rescues_a_case_where_plain_closed_form_fails() {
+    let c = case(5, SPATIAL, 8).unwrap();
+    assert!(c.ns.is_feasible());
+    assert!(matches!(
+        c.ns.closed_form(),
+        Err(cdpr_tension::TensionError::ClosedFormFailed { .. })
+    ));
+    let t = cdpr_tension::qp::improved_closed_form(
+        &c.j,
+        c.w.as_slice(),
+        c.ns.t_min.as_slice(),
+        c.ns.t_max.as_slice(),
+        c.pose,
+    )
+    .unwrap();
+    c.residual_ok(&t).unwrap();
+    c.bounds_ok(&t).unwrap();
+}
