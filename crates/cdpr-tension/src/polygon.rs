@@ -6,9 +6,10 @@
 //! - [`cui`] — [P2]'s method, faithfully: intersect every pair of the `2m` boundary lines,
 //!   keep the points that satisfy all `2m` inequalities (within a tolerance), order them
 //!   by **Graham's scan**. `O(m³)`.
-//! - [`clip`] — the fast exact method: start from a square that holds the feasible set and
-//!   clip it by each half-plane in turn (Sutherland–Hodgman), stopping as soon as it is
-//!   empty. `O(m·k)` for `k` vertices.
+//! - [`clip`] — the fast exact method: start from a polygon that holds the feasible set
+//!   (two cables' strips crossing, or a large square) and clip it by each half-plane in
+//!   turn (Sutherland–Hodgman), stopping as soon as it is empty. `O(m·k)` for `k`
+//!   vertices.
 //!
 //! Both end with the same clean-up: vertices closer than the merge tolerance are merged
 //! and vertices on the line through their neighbours are dropped, so a polygon that is a
@@ -94,6 +95,9 @@ pub fn cui(planes: &HalfPlanes) -> Polygon {
         return Polygon::default();
     }
     let hs = &planes.planes;
+    if hs.is_empty() {
+        return Polygon::default();
+    }
     let tol = planes.tolerance();
     let mut points: Vec<[f64; 2]> = Vec::new();
     for i in 0..hs.len() {
@@ -111,9 +115,6 @@ pub fn cui(planes: &HalfPlanes) -> Polygon {
                 points.push(p);
             }
         }
-    }
-    if hs.is_empty() {
-        return Polygon::default();
     }
     let merge = MERGE_TOLERANCE * planes.scale;
     let mut unique: Vec<[f64; 2]> = Vec::with_capacity(points.len());
@@ -165,8 +166,11 @@ pub fn graham_scan(mut points: Vec<[f64; 2]>) -> Vec<[f64; 2]> {
     hull
 }
 
-/// The fast exact method: clips the square `[−R, R]²` (`R = 1.5·radius + 1`) by every
-/// half-plane in turn (Sutherland–Hodgman), returning as soon as it is empty.
+/// The fast exact method: clips a polygon that holds the feasible set by every half-plane
+/// in turn (Sutherland–Hodgman), returning as soon as it is empty. The start is the
+/// parallelogram where two cables' strips `lo_i ≤ N_i·λ ≤ hi_i` cross (the pair of strips
+/// furthest from parallel, when `|sin| > 0.1`), otherwise the square `[−R, R]²`,
+/// `R = 1.5·radius + 1`.
 ///
 /// # Example
 /// ```
