@@ -85,8 +85,8 @@ impl Path {
     }
 
     /// Repeated shortcutting beyond [P1]'s: discretise into pieces of at most `max_len`
-    /// (m), shortcut greedily, and repeat while the length falls by more than 1e-9 m, at
-    /// most `rounds` times. Because the pieces' end points become candidate waypoints, the
+    /// (m), shortcut greedily (forward in even rounds, from the goal back in odd ones), and
+    /// repeat while the length falls by more than 1e-9 m, at most `rounds` times. Because the pieces' end points become candidate waypoints, the
     /// path is pulled taut around the obstacles (string pulling) instead of keeping the
     /// tree's corners. Never longer than `self.shortcut(validator)`; every segment checked.
     ///
@@ -112,8 +112,16 @@ impl Path {
         rounds: usize,
     ) -> Path {
         let mut best = self.shortcut(validator);
-        for _ in 0..rounds {
-            let next = best.discretise(max_len).shortcut(validator);
+        for round in 0..rounds {
+            let mut next = best.discretise(max_len);
+            // Alternate the direction, so neither end's corners are favoured.
+            if round % 2 == 1 {
+                next.waypoints.reverse();
+                next = next.shortcut(validator);
+                next.waypoints.reverse();
+            } else {
+                next = next.shortcut(validator);
+            }
             if next.length() < best.length() - 1e-9 {
                 best = next;
             } else {
