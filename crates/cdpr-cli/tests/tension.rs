@@ -189,3 +189,33 @@ fn bad_input_exits_2() {
         Some(2)
     );
 }
+
+#[test]
+fn closed_form_failure_exits_1_but_the_improved_method_succeeds() {
+    // S2 with t_max = 750 N: the tensions exist, the plain closed form leaves the bounds.
+    let text = std::fs::read_to_string(fixture("s2_ipanema1.json")).unwrap();
+    let mut scene: Value = serde_json::from_str(&text).unwrap();
+    for cable in scene["robot"]["cables"].as_array_mut().unwrap() {
+        cable["t_max"] = serde_json::json!(750.0);
+    }
+    let file = std::env::temp_dir().join(format!("cdpr_tension_cf_{}.json", std::process::id()));
+    std::fs::write(&file, scene.to_string()).unwrap();
+    let path = file.to_str().unwrap();
+    let plain = cdpr(&["tension", path, "--method", "closed-form", "--json"]);
+    let improved = cdpr(&[
+        "tension",
+        path,
+        "--method",
+        "improved-closed-form",
+        "--json",
+    ]);
+    std::fs::remove_file(&file).ok();
+    assert_eq!(plain.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&plain.stderr).contains("closed-form failed"));
+    let v = json(&plain);
+    assert_eq!(v["status"], "closed_form_failed");
+    assert_eq!(v["feasible"], true);
+    assert_eq!(improved.status.code(), Some(0));
+    let t = numbers(&json(&improved)["tensions"]);
+    assert!(t.iter().all(|&x| (10.0 - 1e-9..=750.0 + 1e-9).contains(&x)));
+}
