@@ -278,9 +278,10 @@ pub struct PlannerConfig {
     pub neighbour_radius: f64,
     /// Iteration budget.
     pub max_iterations: u64,
-    /// RRT\*-APF only: the share of iterations (0…1) that sample uniformly in the
-    /// workspace and step toward the sample, as plain RRT\* does, instead of sampling in
-    /// the goal ball and following the potential field. Default 0: the algorithm as
+    /// RRT\*-APF only: the share of iterations (0…1) that are plain RRT\* iterations (the
+    /// goal with probability `goal_bias`, else a uniform sample in the workspace; an
+    /// extension of at most `range` toward it) instead of sampling in the goal ball and
+    /// following the potential field. Default 0: the algorithm as
     /// printed in [P1] (`cdpr-plan` shows it is not complete on blocked scenes).
     pub uniform_share: f64,
     /// RRT\* baseline only: the probability (0…1) of sampling the goal itself. Default
