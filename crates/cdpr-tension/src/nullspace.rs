@@ -397,8 +397,9 @@ pub(crate) fn factor<const N: usize>(
     t_p: &mut [f64],
     basis: &mut [f64],
 ) -> Result<(), TensionError> {
-    // The common cable counts get a copy of the code with `m` known at compile time,
-    // which the compiler unrolls and vectorises (about 3× faster for S2's 8 × 6).
+    // The common cable counts get a copy of the code with `m` known at compile time (it
+    // spares the bounds checks; the factorisation stays latency-bound: about 0.4 µs for
+    // S2's 8 × 6 on one core of the 2-core CI machine).
     match m {
         4 => factor_m::<N, 4>(a, m, w, pose, t_p, basis),
         5 => factor_m::<N, 5>(a, m, w, pose, t_p, basis),
