@@ -86,6 +86,10 @@ pub struct PlannerStats {
 /// A sampling-based planner.
 pub trait Planner {
     /// Plans until `termination` says stop; may be called again to continue (anytime).
+    /// The condition is checked before every iteration, so an iteration or wall-time
+    /// budget is kept to within one iteration. A condition that never holds
+    /// ([`Termination::FirstSolution`] alone on a problem without a solution) runs forever:
+    /// combine it with a budget, as [`crate::termination_for`] does.
     fn solve(&mut self, termination: &Termination) -> PlannerStatus;
     /// The best path found: to the goal if reached, else to the node nearest to it;
     /// `None` before `solve` or when the tree is only its root.
