@@ -1,6 +1,6 @@
 //! # cdpr-plan
 //!
-//! Path planning for a cable robot's platform among obstacles (SPEC §4): [P1]'s
+//! Path planning for a cable robot's platform among obstacles (SPEC §4): \[P1\]'s
 //! **RRT\*-APF** — RRT\* whose step follows an artificial potential field inside a safe
 //! band of platform–obstacle distance — and a plain **RRT\*** baseline, with greedy
 //! shortcutting and discretisation.

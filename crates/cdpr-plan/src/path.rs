@@ -1,4 +1,4 @@
-//! Paths and their post-processing ([P1] §III-C, SPEC §4): greedy shortcutting and
+//! Paths and their post-processing (\[P1\] §III-C, SPEC §4): greedy shortcutting and
 //! discretisation into segments of bounded length (OMPL's `PathSimplifier` and
 //! `PathGeometric::interpolate`).
 
@@ -45,7 +45,7 @@ impl Path {
             .sum()
     }
 
-    /// Greedy shortcutting ([P1] Fig. 4): from the current waypoint, connect to the
+    /// Greedy shortcutting (\[P1\] Fig. 4): from the current waypoint, connect to the
     /// farthest later waypoint whose straight motion `validator` accepts, drop the points
     /// in between, and repeat from there until the last. The result starts and ends where
     /// `self` does, is never longer (triangle inequality), and each of its segments was
@@ -84,7 +84,7 @@ impl Path {
         Path::new(out)
     }
 
-    /// Repeated shortcutting beyond [P1]'s: discretise into pieces of at most `max_len`
+    /// Repeated shortcutting beyond \[P1\]'s: discretise into pieces of at most `max_len`
     /// (m), shortcut greedily (forward in even rounds, from the goal back in odd ones), and
     /// repeat while the length falls by more than 1e-9 m, at most `rounds` times. Because the pieces' end points become candidate waypoints, the
     /// path is pulled taut around the obstacles (string pulling) instead of keeping the
@@ -132,7 +132,7 @@ impl Path {
     }
 
     /// The path with every segment split into `⌈ℓ/max_len⌉` equal pieces, so no segment is
-    /// longer than `max_len` (m; [P1] eq. 16's path points, SPEC §4 default 0.05 m).
+    /// longer than `max_len` (m; \[P1\] eq. 16's path points, SPEC §4 default 0.05 m).
     pub fn discretise(&self, max_len: f64) -> Path {
         let mut out = Vec::new();
         for (k, w) in self.waypoints.windows(2).enumerate() {
