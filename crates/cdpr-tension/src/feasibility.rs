@@ -101,39 +101,38 @@ pub fn is_wrench_feasible(robot: &Robot, pose: &Pose, w: &[f64]) -> Result<bool,
 }
 
 /// See [`is_wrench_feasible`]; `None` when no well-conditioned basis exists.
+#[allow(clippy::needless_range_loop)] // fixed-length row loops the compiler unrolls
 fn by_elimination<const N: usize>(
     j: &OMatrix<f64, Const<N>, Dyn>,
     w: &[f64],
     bounds: impl Fn(usize) -> (f64, f64),
 ) -> Option<bool> {
     let m = j.ncols();
-    let stride = m + 1;
-    // Row-major [J | −w], on the stack when small.
-    let mut stack = [0.0f64; 6 * 17];
+    // Column-major [J | −w]: one `[f64; N]` per cable (and one for −w), on the stack when
+    // small; row operations then run down whole columns.
+    let mut stack = [[0.0f64; N]; 17];
     let mut heap = Vec::new();
-    let a: &mut [f64] = if N * stride <= stack.len() {
-        &mut stack[..N * stride]
+    let cols: &mut [[f64; N]] = if m < stack.len() {
+        &mut stack[..m + 1]
     } else {
-        heap.resize(N * stride, 0.0);
+        heap.resize(m + 1, [0.0f64; N]);
         &mut heap
     };
-    let js = j.as_slice();
-    let mut max_abs = 0.0f64;
-    for i in 0..m {
-        for k in 0..N {
-            let v = js[i * N + k];
+    // max |J_ij| through the bits: for finite non-negative floats the integer order is
+    // the numeric order, and an integer max is a branch-free select.
+    let mut max_bits = 0u64;
+    for (col, src) in cols.iter_mut().zip(j.as_slice().chunks_exact(N)) {
+        col.copy_from_slice(src);
+        for &v in src {
             if !v.is_finite() {
                 return None;
             }
-            let av = v.abs();
-            if av > max_abs {
-                max_abs = av;
-            }
-            a[k * stride + i] = v;
+            max_bits = max_bits.max(v.abs().to_bits());
         }
     }
+    let max_abs = f64::from_bits(max_bits);
     for k in 0..N {
-        a[k * stride + m] = -w[k];
+        cols[m][k] = -w[k];
     }
     let threshold = 1e-4 * max_abs;
     let mut basic = [usize::MAX; N];
@@ -152,10 +151,9 @@ fn by_elimination<const N: usize>(
         }
         // Partial pivoting down column c.
         let (mut pr, mut best) = (k, 0.0f64);
-        for rr in k..N {
-            let v = a[rr * stride + c].abs();
-            if v > best {
-                best = v;
+        for (rr, v) in cols[c].iter().enumerate().skip(k) {
+            if v.abs() > best {
+                best = v.abs();
                 pr = rr;
             }
         }
@@ -163,27 +161,20 @@ fn by_elimination<const N: usize>(
             continue;
         }
         if pr != k {
-            for col in 0..stride {
-                a.swap(k * stride + col, pr * stride + col);
+            for col in cols.iter_mut() {
+                col.swap(k, pr);
             }
         }
-        let inv = 1.0 / a[k * stride + c];
-        for x in &mut a[k * stride..(k + 1) * stride] {
-            *x *= inv;
-        }
-        // Eliminate column c from the other rows: row ← row − f·pivot row.
-        let (before, rest) = a.split_at_mut(k * stride);
-        let (pivot, after) = rest.split_at_mut(stride);
-        for row in before
-            .chunks_exact_mut(stride)
-            .chain(after.chunks_exact_mut(stride))
-        {
-            let f = row[c];
-            if f != 0.0 {
-                for (x, p) in row.iter_mut().zip(pivot.iter()) {
-                    *x -= f * p;
-                }
+        // Gauss–Jordan step: row k ← row k / pivot, other rows ← row − f·row k.
+        let inv = 1.0 / cols[c][k];
+        let mut f = cols[c];
+        f[k] = 0.0;
+        for col in cols.iter_mut() {
+            let x = col[k] * inv;
+            for rr in 0..N {
+                col[rr] -= f[rr] * x;
             }
+            col[k] = x;
         }
         basic[k] = c;
         is_basic[c] = true;
@@ -192,7 +183,7 @@ fn by_elimination<const N: usize>(
     if k < N {
         return None;
     }
-    // Row k now reads t_{basic[k]} + Σ_f a[k][f]·t_f = a[k][m] over the free cables f.
+    // Row k now reads t_{basic[k]} + Σ_f cols[f][k]·t_f = cols[m][k] over the free cables f.
     let r = m - N;
     let mut free_stack = [0usize; 32];
     let mut free_heap = Vec::new();
@@ -217,8 +208,8 @@ fn by_elimination<const N: usize>(
         }
         scale = fmax(fmax(scale, lo.abs()), hi.abs());
     }
-    for row in 0..N {
-        scale = fmax(scale, a[row * stride + m].abs());
+    for &c in &cols[m] {
+        scale = fmax(scale, c.abs());
     }
     let tol = INSIDE_TOLERANCE * scale;
     // The closed-form point: the λ nearest to t_m = (t_min + t_max)/2 in the tension
@@ -245,12 +236,11 @@ fn by_elimination<const N: usize>(
         rhs[q] = mid(f);
     }
     for row in 0..N {
-        let fr = &a[row * stride..(row + 1) * stride];
-        let resid = fr[m] - mid(basic[row]);
+        let resid = cols[m][row] - mid(basic[row]);
         for (q, &fq) in free.iter().enumerate() {
-            rhs[q] += fr[fq] * resid;
+            rhs[q] += cols[fq][row] * resid;
             for (p, &fp) in free.iter().enumerate() {
-                g[q * r + p] += fr[fq] * fr[fp];
+                g[q * r + p] += cols[fq][row] * cols[fp][row];
             }
         }
     }
@@ -277,9 +267,9 @@ fn by_elimination<const N: usize>(
     });
     let inside = in_box
         && (0..N).all(|row| {
-            let mut t = a[row * stride + m];
+            let mut t = cols[m][row];
             for (q, &f) in free.iter().enumerate() {
-                t -= a[row * stride + f] * lambda[q];
+                t -= cols[f][row] * lambda[q];
             }
             let (lo, hi) = bounds(basic[row]);
             t >= lo - tol && t <= hi + tol
@@ -296,9 +286,9 @@ fn by_elimination<const N: usize>(
     }
     for row in 0..N {
         for (q, &f) in free.iter().enumerate() {
-            row_buf[q] = -a[row * stride + f];
+            row_buf[q] = -cols[f][row];
         }
-        let c = a[row * stride + m];
+        let c = cols[m][row];
         let (lo, hi) = bounds(basic[row]);
         ineq.push_cable(basic[row], row_buf, lo - c, hi - c);
     }
