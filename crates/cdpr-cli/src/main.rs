@@ -36,6 +36,8 @@ enum Command {
     Clearance(commands::clearance::Args),
     /// Plan the scene's task: RRT*-APF or RRT*, shortcut, least clearance.
     Plan(commands::plan::Args),
+    /// Plan, discretise, walk the path and reconfigure the anchors where needed.
+    Run(commands::run::Args),
 }
 
 fn main() -> ExitCode {
@@ -47,6 +49,7 @@ fn main() -> ExitCode {
         Command::Tension(args) => commands::tension::run(&args),
         Command::Clearance(args) => commands::clearance::run(&args),
         Command::Plan(args) => commands::plan::run(&args),
+        Command::Run(args) => commands::run::run(&args),
     };
     finish(result, cli.json)
 }

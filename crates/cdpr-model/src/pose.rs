@@ -117,9 +117,21 @@ impl Pose {
     }
 }
 
+/// A number with at most six decimals and no trailing zeros (`1.4`, `0.000123`, `-2`).
+fn short(v: f64) -> String {
+    let s = format!("{v:.6}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" {
+        "0".to_owned()
+    } else {
+        s.to_owned()
+    }
+}
+
+/// `(x, y, z m; α, β, γ rad)`, each number with at most six decimals.
 impl fmt::Display for Pose {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let a = self.to_array();
+        let a = self.to_array().map(short);
         write!(
             f,
             "({}, {}, {} m; {}, {}, {} rad)",
@@ -179,5 +191,19 @@ impl Pose {
         let alpha = rotation[(2, 1)].atan2(rotation[(2, 2)]);
         let gamma = rotation[(1, 0)].atan2(rotation[(0, 0)]);
         Self::new(position, Vector3::new(alpha, beta, gamma))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn display_is_short_and_exact_enough() {
+        let pose = Pose::from_array([1.4016958264380308, -0.0, 2.0, 1e-9, -0.5, 0.1234564]);
+        assert_eq!(
+            pose.to_string(),
+            "(1.401696, 0, 2 m; 0, -0.5, 0.123456 rad)"
+        );
     }
 }

@@ -410,6 +410,13 @@ pub struct ReconfigConfig {
     /// Least cable–cable distance, m; `None` (the default) means `d_min`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub cable_clearance: Option<f64>,
+    /// Beyond [P1]: plan only through platform positions where every cable can be kept
+    /// `d_min` (plus `cable_slack`) from the obstacles by some anchor in its reach box.
+    /// Default `false` ([P1] plans the platform alone).
+    pub cable_aware_planning: bool,
+    /// Extra clearance the cable-aware planner asks of each cable beyond `d_min`, m
+    /// (default 0.005), leaving room for the swept triangles and the tension constraints.
+    pub cable_slack: f64,
 }
 
 impl Default for ReconfigConfig {
@@ -423,6 +430,8 @@ impl Default for ReconfigConfig {
             stiffness_measure: StiffnessMeasure::Frobenius,
             segment_length: 0.05,
             cable_clearance: None,
+            cable_aware_planning: false,
+            cable_slack: 0.005,
         }
     }
 }
@@ -456,6 +465,13 @@ impl ReconfigConfig {
                     reason: format!("must be >= 0, got {c}"),
                 });
             }
+        }
+        check_finite("reconfig.cable_slack", self.cable_slack)?;
+        if self.cable_slack < 0.0 {
+            return Err(ModelError::Invalid {
+                path: "reconfig.cable_slack".into(),
+                reason: format!("must be >= 0, got {}", self.cable_slack),
+            });
         }
         check_positive("reconfig.segment_length", self.segment_length)
     }

@@ -6,15 +6,20 @@
 //!   constraint violation, deterministic for a seed whatever the number of threads;
 //! - [`problem`]: one segment's constraints and objective `Σt / ‖K‖`
 //!   ([`SegmentProblem`]);
-//! - [`walk`]: the trigger walk along a discretised path, in [P1]'s mode or looking ahead.
+//! - [`walk`]: the trigger walk along a discretised path, in [P1]'s mode or looking ahead;
+//! - [`pipeline`]: plan, shortcut, discretise, walk: [`run_scene`], as `cdpr run`;
+//! - [`cable_aware`]: beyond [P1], a planner checker that keeps every cable reachable.
 #![warn(missing_docs)]
 
+pub mod cable_aware;
 pub mod error;
+pub mod pipeline;
 pub mod problem;
 pub mod pso;
 pub mod walk;
 
 pub use error::{ReconfigError, Unsolvable};
+pub use pipeline::{Run, RunError, RunOptions, run_scene};
 pub use problem::{Assessment, Constraint, Margin, Reachable, SegmentProblem};
 pub use pso::{Evaluation, Objective, Parallelism, ParticleSwarm, PsoError, PsoResult, StopReason};
 pub use walk::{Context, Mode, Search, Segment, Walk};

@@ -349,6 +349,10 @@ impl<'a> Context<'a> {
                 .minimize(&objective);
             if let Ok(r) = found {
                 let (best_clearance, obstacle) = clearance(&r.position);
+                if best_clearance >= self.config.d_min {
+                    // This cable alone can be cleared; it is the combination that fails.
+                    continue;
+                }
                 reachable.push(Reachable {
                     constraint: m.constraint,
                     best_clearance,

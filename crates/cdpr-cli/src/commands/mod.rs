@@ -4,6 +4,7 @@
 pub mod check;
 pub mod clearance;
 pub mod plan;
+pub mod run;
 pub mod stiffness;
 pub mod tension;
 pub mod wrench;
@@ -26,7 +27,6 @@ pub struct Output {
 #[derive(Debug)]
 pub enum Failure {
     /// Exit 1: the input is fine but the task has no solution.
-    #[allow(dead_code)] // built by the subcommands that solve tasks (tension, plan, run)
     NoSolution {
         /// Why, for stderr.
         reason: String,

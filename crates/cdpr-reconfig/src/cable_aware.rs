@@ -1,0 +1,154 @@
+//! Cable-aware planning (beyond [P1]): a validity checker for `cdpr-plan` that accepts a
+//! platform position only when, besides the platform's own clearance, **every cable can
+//! still be kept clear of the obstacles by some anchor position in its reach box**.
+//!
+//! [P1] plans the platform alone and reconfigures afterwards. In S1 with the moved goal
+//! the shortest way round the cylinder passes where no anchor in cable 1's box keeps the
+//! cable off the cylinder (SPEC §6 reading; `cargo xtask reproduce` shows the map), so
+//! the walk must fail there whatever the swarm does. Planning with this checker keeps
+//! the path inside the region where a reconfiguration can exist.
+//!
+//! The robot with those anchors (for each cable the clear one nearest its current
+//! anchor) must also be able to hold the platform there (feasible tensions).
+//!
+//! The cable test is a necessary condition checked on a grid: for cable `i` at platform position
+//! `p`, some anchor of a `grid × grid` lattice over its reach box (one point per flat axis)
+//! gives the cable segment a clearance `≥ D_min + slack`. Motions are checked every
+//! `resolution` metres.
+
+use cdpr_collide::Collider;
+use cdpr_model::{Load, Pose, Robot};
+use cdpr_plan::{CdprChecker, Clearance, MotionValidator, StateValidityChecker};
+use nalgebra::Vector3;
+
+/// The checker: [`CdprChecker`]'s platform test plus the cables' reachability.
+#[derive(Debug, Clone)]
+pub struct CableAwareChecker {
+    inner: CdprChecker,
+    robot: Robot,
+    candidates: Vec<Vec<Vector3<f64>>>,
+    required: f64,
+    resolution: f64,
+    orientation: Vector3<f64>,
+    load: Load,
+}
+
+impl CableAwareChecker {
+    /// Wraps `inner`: cables of `robot` (anchors on a `grid × grid` lattice over each reach
+    /// box) must keep `required` metres from the obstacles; motions are sampled every
+    /// `resolution` metres.
+    pub fn new(
+        inner: CdprChecker,
+        robot: &Robot,
+        load: &Load,
+        required: f64,
+        grid: usize,
+        resolution: f64,
+    ) -> Self {
+        let grid = grid.max(1);
+        let candidates = robot
+            .cables
+            .iter()
+            .enumerate()
+            .map(|(i, c)| match &robot.reach {
+                None => vec![c.anchor],
+                Some(reach) => {
+                    let b = &reach[i];
+                    let steps = |k: usize| if b.max[k] > b.min[k] { grid } else { 1 };
+                    let at = |k: usize, j: usize, n: usize| {
+                        if n == 1 {
+                            b.min[k]
+                        } else {
+                            b.min[k] + (b.max[k] - b.min[k]) * j as f64 / (n - 1) as f64
+                        }
+                    };
+                    let (nx, ny, nz) = (steps(0), steps(1), steps(2));
+                    let mut v = Vec::with_capacity(nx * ny * nz);
+                    for jx in 0..nx {
+                        for jy in 0..ny {
+                            for jz in 0..nz {
+                                v.push(Vector3::new(at(0, jx, nx), at(1, jy, ny), at(2, jz, nz)));
+                            }
+                        }
+                    }
+                    // Nearest to the current anchor first: the anchors move least.
+                    v.sort_by(|p, q| (p - c.anchor).norm().total_cmp(&(q - c.anchor).norm()));
+                    v.insert(0, c.anchor);
+                    v
+                }
+            })
+            .collect();
+        let orientation = inner.space().pose(&Vector3::zeros()).euler;
+        Self {
+            inner,
+            robot: robot.clone(),
+            candidates,
+            required,
+            resolution,
+            orientation,
+            load: *load,
+        }
+    }
+
+    fn collider(&self) -> &Collider {
+        self.inner.collider()
+    }
+
+    /// Whether every cable has some candidate anchor keeping it `required` from the
+    /// obstacles with the platform at `p`, and the robot with, for each cable, the clear
+    /// candidate nearest to its current anchor can hold the platform there (feasible
+    /// tensions).
+    pub fn cables_reachable(&self, p: &Vector3<f64>) -> bool {
+        let pose = Pose::new(*p, self.orientation);
+        let r = pose.rotation();
+        let mut chosen = Vec::with_capacity(self.robot.cables.len());
+        for i in 0..self.robot.cables.len() {
+            let b = p + r * self.robot.cables[i].attachment;
+            let clear = self.candidates[i].iter().find(|a| {
+                cdpr_collide::Body::segment(a, &b).is_ok_and(|body| {
+                    self.collider()
+                        .obstacles
+                        .nearest_below(&body, self.required)
+                        .is_none_or(|n| n.distance() >= self.required)
+                })
+            });
+            match clear {
+                Some(a) => chosen.push(*a),
+                None => return false,
+            }
+        }
+        let Ok(robot) = self.robot.with_anchors(&chosen) else {
+            return false;
+        };
+        let w = robot.external_wrench(&pose, &self.load);
+        cdpr_tension::is_wrench_feasible(&robot, &pose, w.as_slice()).unwrap_or(false)
+    }
+}
+
+impl StateValidityChecker for CableAwareChecker {
+    fn min_clearance(&self) -> f64 {
+        self.inner.min_clearance()
+    }
+
+    fn in_workspace(&self, p: &Vector3<f64>) -> bool {
+        self.inner.in_workspace(p)
+    }
+
+    fn clearance(&self, p: &Vector3<f64>) -> Clearance {
+        self.inner.clearance(p)
+    }
+
+    fn is_valid(&self, p: &Vector3<f64>) -> bool {
+        self.inner.is_valid(p) && self.cables_reachable(p)
+    }
+}
+
+impl MotionValidator for CableAwareChecker {
+    fn check_motion(&self, a: &Vector3<f64>, b: &Vector3<f64>) -> bool {
+        if !self.inner.check_motion(a, b) {
+            return false;
+        }
+        let n = ((b - a).norm() / self.resolution).ceil().max(1.0) as usize;
+        (0..=n).all(|s| self.cables_reachable(&a.lerp(b, s as f64 / n as f64)))
+    }
+}
