@@ -112,6 +112,13 @@ pub enum TensionError {
         /// The limit.
         limit: u128,
     },
+    /// The dual active-set method reached its iteration limit (a numerical breakdown; the
+    /// dual objective rises at every step, so in exact arithmetic it cannot happen).
+    #[error("the tension QP made no progress after {iterations} iterations")]
+    QpStalled {
+        /// Iterations done.
+        iterations: usize,
+    },
     /// The policy cannot be used with this method.
     #[error("policy {policy} cannot be used with method {method}")]
     Unsupported {

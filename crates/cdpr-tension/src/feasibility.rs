@@ -54,7 +54,8 @@ impl NullSpace {
             return true;
         }
         let ineq = Inequalities::from_null_space(self);
-        !ineq.violated_constant && project(&ineq, lambda).is_some()
+        // A stalled dual method (never seen) counts as "no tensions found".
+        !ineq.violated_constant && matches!(project(&ineq, lambda), Ok(Some(_)))
     }
 }
 
@@ -292,5 +293,9 @@ fn by_elimination<const N: usize>(
         let (lo, hi) = bounds(basic[row]);
         ineq.push_cable(basic[row], row_buf, lo - c, hi - c);
     }
-    Some(!ineq.violated_constant && project(&ineq, lambda).is_some())
+    match project(&ineq, lambda) {
+        _ if ineq.violated_constant => Some(false),
+        Ok(found) => Some(found.is_some()),
+        Err(_) => None, // let the null-space path decide
+    }
 }

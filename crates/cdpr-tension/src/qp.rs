@@ -105,23 +105,28 @@ pub struct QpSolution {
     pub iterations: usize,
 }
 
-/// `min ½‖λ − λ_ref‖²` s.t. `lo ≤ N·λ ≤ hi`: `Ok(None)` when the bounds cannot be met.
-pub(crate) fn project(ineq: &Inequalities, lambda_ref: &[f64]) -> Option<QpSolution> {
+/// `min ½‖λ − λ_ref‖²` s.t. `lo ≤ N·λ ≤ hi`: `Ok(None)` when the bounds cannot be met,
+/// `Err(iterations)` if the iteration limit is reached (the dual objective rises at every
+/// step, so this would take a numerical breakdown; it has not been seen in testing).
+pub(crate) fn project(
+    ineq: &Inequalities,
+    lambda_ref: &[f64],
+) -> Result<Option<QpSolution>, usize> {
     if ineq.violated_constant {
-        return None;
+        return Ok(None);
     }
     let r = ineq.r;
     let nc = ineq.d.len();
     let mut x = lambda_ref.to_vec();
     if r == 0 {
-        return (0..nc)
+        return Ok((0..nc)
             .all(|k| ineq.slack(k, &x) >= -ineq.tol)
             .then(|| QpSolution {
                 lambda: DVector::zeros(0),
                 active: vec![],
                 multipliers: vec![],
                 iterations: 0,
-            });
+            }));
     }
     // Scratch on the stack for small r: J (r × r, column-major) starts as the identity,
     // R (upper triangular) empty, and the vectors d, z, r of step 2.
@@ -157,18 +162,18 @@ pub(crate) fn project(ineq: &Inequalities, lambda_ref: &[f64]) -> Option<QpSolut
             }
         }
         if p == usize::MAX {
-            return Some(QpSolution {
+            return Ok(Some(QpSolution {
                 lambda: DVector::from_vec(x),
                 active: active.iter().map(|&k| ineq.tag[k]).collect(),
                 multipliers: u,
                 iterations,
-            });
+            }));
         }
         let mut u_p = 0.0;
         loop {
             iterations += 1;
             if iterations > max_iter {
-                return None;
+                return Err(iterations);
             }
             let np = ineq.row(p);
             let q = active.len();
@@ -206,7 +211,7 @@ pub(crate) fn project(ineq: &Inequalities, lambda_ref: &[f64]) -> Option<QpSolut
             let s_p = ineq.slack(p, &x);
             let t2 = if zz > 1e-13 { -s_p / zz } else { f64::INFINITY };
             if t1.is_infinite() && t2.is_infinite() {
-                return None; // no step can satisfy constraint p: infeasible
+                return Ok(None); // no step can satisfy constraint p: infeasible
             }
             if t2.is_infinite() {
                 for i in 0..q {
@@ -307,7 +312,8 @@ impl NullSpace {
     /// active set, see the module docs). `Ok(None)` when no tensions meet the bounds.
     ///
     /// # Errors
-    /// [`TensionError::Dimension`] when `t_ref` does not have `m` entries.
+    /// [`TensionError::Dimension`] when `t_ref` does not have `m` entries,
+    /// [`TensionError::QpStalled`] if the dual method hits its iteration limit.
     ///
     /// # Example
     /// ```
@@ -328,7 +334,9 @@ impl NullSpace {
         check_len("t_ref", t_ref, self.cable_count())?;
         let lambda_ref = self.basis.tr_mul(&DVector::from_column_slice(t_ref));
         let ineq = Inequalities::from_null_space(self);
-        Ok(project(&ineq, lambda_ref.as_slice()).map(|sol| {
+        let sol = project(&ineq, lambda_ref.as_slice())
+            .map_err(|iterations| TensionError::QpStalled { iterations })?;
+        Ok(sol.map(|sol| {
             let t = self.tensions_unchecked(sol.lambda.as_slice());
             (t, sol)
         }))

@@ -228,6 +228,10 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
                 json: v,
             })
         }
+        Err(e @ TensionError::QpStalled { .. }) => Err(Failure::NoSolution {
+            reason: e.to_string(),
+            json: json!({ "status": "qp_stalled", "pose": pose_json(&pose), "error": e.to_string() }),
+        }),
         Err(e) => Err(Failure::BadInput(anyhow!("--policy/--method: {e}"))),
     }
 }
