@@ -7,7 +7,7 @@
 //! table over `SEEDS` seeds is printed: the median time to the first solution, the raw
 //! length, the length after shortcutting, and — for a 1 s anytime run of each planner —
 //! the length after the budget, raw and shortcut (`--no-table` skips it). "Tightened" is
-//! [`Path::tighten`] (repeated greedy shortcutting over 0.05 m pieces), beyond [P1].
+//! [`Path::tighten`] (repeated greedy shortcutting over 0.02 m pieces), beyond [P1].
 
 use cdpr_benches::fixture;
 use cdpr_model::{PlannerAlgorithm, PlannerConfig, Scene};
@@ -29,7 +29,7 @@ const PLANNERS: [(&str, PlannerAlgorithm); 2] = [
 const SEEDS: u64 = 21;
 const BUDGET_SEEDS: u64 = 3;
 const BUDGET: Duration = Duration::from_secs(1);
-const TIGHTEN_PIECE: f64 = 0.05;
+const TIGHTEN_PIECE: f64 = 0.02;
 const TIGHTEN_ROUNDS: usize = 10;
 
 fn config(scene: &Scene, algorithm: PlannerAlgorithm, seed: u64) -> PlannerConfig {
