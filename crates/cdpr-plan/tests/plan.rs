@@ -371,3 +371,28 @@ fn tightening_pulls_the_path_taut_and_keeps_it_valid() {
     assert!(taut.length() <= greedy.length() + 1e-12);
     verify(&scene, &taut);
 }
+
+#[test]
+fn s1_reconfigurable_as_printed_hugs_the_band_past_the_cylinder() {
+    // SPEC §6: the straight segment grazes the cylinder (−0.002 m), so the band and the
+    // field do work; the printed algorithm (uniform_share 0) solves it.
+    let scene = fixture("s1_reconfigurable.json");
+    assert_eq!(scene.planner_config().uniform_share, 0.0);
+    let [x_lower, x_upper] = scene.planner_config().band;
+    for seed in [1, 2, 3] {
+        let report = plan_scene(&scene, None, Some(seed)).unwrap();
+        assert_eq!(report.status, PlannerStatus::ExactSolution, "seed {seed}");
+        let s = &report.stats;
+        assert!(s.regimes[1] + s.regimes[2] > 0, "the band acted: {s:?}");
+        let raw = report.raw_path.unwrap();
+        let path = report.path.unwrap();
+        verify(&scene, &raw);
+        verify(&scene, &path);
+        assert!(path.len() < raw.len());
+        let m = report.min_clearance.unwrap();
+        assert!(
+            x_lower - 1e-9 <= m && m < x_upper,
+            "least clearance {m} inside the band"
+        );
+    }
+}
