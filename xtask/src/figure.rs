@@ -278,8 +278,10 @@ pub struct HeatMap {
     pub cells: Vec<(f64, f64, f64)>,
     /// Cell size `(dx, dy)`.
     pub cell: (f64, f64),
-    /// Outline (closed polygon), e.g. the tension polygon.
+    /// Outline, e.g. the tension polygon or a path.
     pub outline: Vec<(f64, f64)>,
+    /// Whether the outline is a closed polygon (else an open polyline).
+    pub closed: bool,
 }
 
 /// A viridis-like colour for `t ∈ [0, 1]`.
@@ -311,7 +313,11 @@ pub fn write_heat_maps(
     value_label: &str,
 ) -> Result<()> {
     let rows = panels.len().div_ceil(columns.max(1));
-    let (pw, ph) = (440u32, 340u32);
+    let (pw, ph) = if panels.len() == 1 {
+        (640u32, 480u32)
+    } else {
+        (440u32, 340u32)
+    };
     let root =
         SVGBackend::new(file, (pw * columns as u32, ph * rows as u32 + 40)).into_drawing_area();
     root.fill(&WHITE).map_err(err)?;
@@ -386,7 +392,9 @@ pub fn write_heat_maps(
             .map_err(err)?;
         if !panel.outline.is_empty() {
             let mut o = panel.outline.clone();
-            o.push(o[0]);
+            if panel.closed {
+                o.push(o[0]);
+            }
             chart
                 .draw_series(LineSeries::new(o, BLACK.stroke_width(2)))
                 .map_err(err)?;

@@ -1,11 +1,14 @@
 //! `cargo xtask TASK`: the repository's own tasks, wired by `.cargo/config.toml`.
 //!
 //! - `tidy`: the repository checks of [`tidy`] (also run as tests by `cargo test`);
-//! - `reproduce [--quick] [--out DIR]`: the papers' figures and claims ([`reproduce`]).
+//! - `reproduce [--quick] [--out DIR]`: the papers' figures and claims ([`reproduce`]);
+//! - `bench [--quick]`: criterion benchmarks beside the peer tools ([`bench`]).
 
+mod bench;
 mod claims;
 mod figure;
 mod reproduce;
+mod s1;
 mod s2;
 mod tidy;
 
@@ -15,7 +18,8 @@ const USAGE: &str = "usage: cargo xtask <task>
 
 tasks:
   tidy                          check the architecture doc, crate docs and lints
-  reproduce [--quick] [--out D] regenerate the papers' figures and check their claims";
+  reproduce [--quick] [--out D] regenerate the papers' figures and check their claims
+  bench [--quick]               criterion benchmarks and the peers, one table";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -33,18 +37,26 @@ fn main() -> ExitCode {
                 ExitCode::FAILURE
             }
         }
+        Some("bench") => match bench::run(&root, &args[1..]) {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(e) => {
+                eprintln!("bench: {e:#}");
+                ExitCode::from(2)
+            }
+        },
         Some("reproduce") => {
             let run = reproduce::Options::parse(&args[1..], &root)
                 .and_then(|opts| reproduce::run(&root, &opts).map(|c| (c, opts)));
             match run {
                 Ok((claims, opts)) => {
                     for c in &claims {
-                        println!(
-                            "{:<5} {:<34} {}",
-                            if c.fails() { "FAIL" } else { "ok" },
-                            c.id,
-                            c.ours
-                        );
+                        let verdict = match (c.fails(), c.holds) {
+                            (true, _) => "FAIL",
+                            (false, claims::Verdict::Holds) => "holds",
+                            (false, claims::Verdict::DoesNotHold) => "no",
+                            (false, claims::Verdict::NotReproducible) => "n/a",
+                        };
+                        println!("{verdict:<5} {:<36} {}", c.id, c.ours);
                     }
                     let failed = claims.iter().filter(|c| c.fails()).count();
                     println!(

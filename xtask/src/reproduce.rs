@@ -3,7 +3,7 @@
 //! (or `DIR`), and fails when a claim that should hold does not.
 
 use crate::claims::{Claim, write_reports};
-use crate::s2;
+use crate::{s1, s2};
 use anyhow::{Context, Result, bail};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
@@ -56,17 +56,40 @@ fn progress(steps: u64) -> ProgressBar {
 pub fn run(root: &Path, opts: &Options) -> Result<Vec<Claim>> {
     std::fs::create_dir_all(&opts.out).with_context(|| opts.out.display().to_string())?;
     let fixtures = root.join("fixtures");
-    let bar = progress(3);
+    let bar = progress(5);
     let tick = |msg: &str| {
         bar.set_message(msg.to_string());
         bar.inc(1);
     };
     let mut claims = Vec::new();
     let mut figures = Vec::new();
+    tick("S1 as printed");
+    let paper = s1::run(
+        &fixtures,
+        "s1_paper.json",
+        "paper",
+        "S1 — [P1] as printed",
+        &opts.out,
+        opts.quick,
+    )?;
+    tick("S1 with the moved goal");
+    let moved = s1::run(
+        &fixtures,
+        "s1_reconfigurable.json",
+        "moved",
+        "S1 — moved goal (SPEC 6)",
+        &opts.out,
+        opts.quick,
+    )?;
     let s2 = s2::run(&fixtures, &opts.out, opts.quick, &tick)?;
-    claims.extend(s2.claims);
-    figures.extend(s2.figures);
-    let tables = serde_json::json!({ "s2": s2.tables });
+    let tables =
+        serde_json::json!({ "s1_paper": paper.tables, "s1_moved": moved.tables, "s2": s2.tables });
+    for part in [paper.claims, moved.claims, s2.claims] {
+        claims.extend(part);
+    }
+    for part in [paper.figures, moved.figures, s2.figures] {
+        figures.extend(part);
+    }
     bar.finish_and_clear();
     write_reports(&opts.out, &claims, &figures, tables)?;
     Ok(claims)

@@ -268,6 +268,7 @@ pub fn run(fixtures: &Path, out: &Path, quick: bool, tick: &dyn Fn(&str)) -> Res
                 .collect(),
             cell,
             outline: outline.clone(),
+            closed: true,
         })
         .collect();
     write_heat_maps(
@@ -293,6 +294,7 @@ pub fn run(fixtures: &Path, out: &Path, quick: bool, tick: &dyn Fn(&str)) -> Res
                 .collect(),
             cell,
             outline: outline.clone(),
+            closed: true,
         })
         .collect();
     write_heat_maps(

@@ -19,6 +19,49 @@ pub fn check_all(root: &Path) -> Vec<String> {
     problems.extend(library_crates_warn_missing_docs(root));
     problems.extend(every_module_has_docs(root));
     problems.extend(ci_runs_the_readme_test_command(root));
+    problems.extend(layers_depend_only_downwards(root));
+    problems
+}
+
+/// The layers, lowest first; a crate may depend only on crates before it.
+pub const LAYERS: &[&str] = &[
+    "cdpr-model",
+    "cdpr-tension",
+    "cdpr-collide",
+    "cdpr-plan",
+    "cdpr-reconfig",
+    "cdpr-cli",
+];
+
+/// Every crate under `crates/` is a known layer and names in its `[dependencies]` only
+/// layers below it.
+pub fn layers_depend_only_downwards(root: &Path) -> Vec<String> {
+    let mut problems = Vec::new();
+    for c in crate_names(root) {
+        let Some(rank) = LAYERS.iter().position(|l| *l == c) else {
+            problems.push(format!(
+                "crates/{c} is not in tidy::LAYERS: place it in the layering"
+            ));
+            continue;
+        };
+        let manifest =
+            fs::read_to_string(root.join("crates").join(&c).join("Cargo.toml")).unwrap_or_default();
+        let deps = manifest
+            .split("\n[")
+            .find(|section| section.starts_with("dependencies]"))
+            .unwrap_or("");
+        for (other_rank, other) in LAYERS.iter().enumerate() {
+            let named = deps.lines().any(|l| {
+                l.trim_start().starts_with(&format!("{other}."))
+                    || l.trim_start().starts_with(&format!("{other} "))
+            });
+            if named && other_rank >= rank {
+                problems.push(format!(
+                    "crates/{c} depends on {other}, which is not below it"
+                ));
+            }
+        }
+    }
     problems
 }
 
@@ -156,6 +199,11 @@ mod tests {
     #[test]
     fn ci_runs_the_documented_commands() {
         assert_clean(ci_runs_the_readme_test_command(&repo_root()));
+    }
+
+    #[test]
+    fn layers_depend_only_on_layers_below() {
+        assert_clean(layers_depend_only_downwards(&repo_root()));
     }
 
     #[test]

@@ -1,0 +1,390 @@
+//! `cargo xtask bench [--quick]`: the criterion benchmarks and, where python3 is there, the
+//! peer tools on the same problems in the same run (a virtual environment under
+//! `target/peers/` with ompl, quadprog, coal and pyswarms from PyPI), then one table of
+//! task | cdpr median | peer median | ratio in `target/bench/report.md` and `.json`.
+
+use anyhow::{Context, Result, bail};
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// Peer packages installed into the virtual environment.
+const PEER_PACKAGES: &[&str] = &[
+    "ompl",
+    "coal",
+    "python-fcl",
+    "pyswarms",
+    "quadprog",
+    "numpy",
+    "scipy",
+];
+
+/// One row: a cdpr criterion benchmark beside a peer's figure on the same problem.
+struct Row {
+    task: &'static str,
+    /// Criterion's folder under `target/criterion/`.
+    cdpr: &'static str,
+    /// Peer script (under `benches/peers/`) and the JSON pointer to its figure.
+    peer: Option<(&'static str, &'static str, &'static str)>,
+    /// The peer figure's unit as a factor to nanoseconds.
+    peer_ns: f64,
+}
+
+const ROWS: &[Row] = &[
+    Row {
+        task: "S2 wrench matrix J (8 cables, 6-DOF)",
+        cdpr: "model_s2/wrench_matrix",
+        peer: None,
+        peer_ns: 1.0,
+    },
+    Row {
+        task: "S2 stiffness K = K1 + K2",
+        cdpr: "model_s2/stiffness",
+        peer: None,
+        peer_ns: 1.0,
+    },
+    Row {
+        task: "S2 full tension distribution (J, factorisation, polygon, centroid)",
+        cdpr: "tension_s2/full_distribution_clip_centroid",
+        peer: None,
+        peer_ns: 1.0,
+    },
+    Row {
+        task: "S2 feasibility query",
+        cdpr: "tension_s2/feasibility",
+        peer: None,
+        peer_ns: 1.0,
+    },
+    Row {
+        task: "S2 tension QP min |t|^2 (cdpr active set vs quadprog, prebuilt)",
+        cdpr: "tension_s2/qp_min_norm_from_j_w",
+        peer: Some(("qp_tension.py", "quadprog", "/solve_only_median_us")),
+        peer_ns: 1e3,
+    },
+    Row {
+        task: "GJK box-capsule",
+        cdpr: "collide_pair/box_capsule",
+        peer: Some(("collision.py", "coal", "/coal pair~1box_capsule")),
+        peer_ns: 1e3,
+    },
+    Row {
+        task: "GJK box-cylinder",
+        cdpr: "collide_pair/box_cylinder",
+        peer: Some(("collision.py", "coal", "/coal pair~1box_cylinder")),
+        peer_ns: 1e3,
+    },
+    Row {
+        task: "GJK hull16-hull16",
+        cdpr: "collide_pair/hull16_hull16",
+        peer: Some(("collision.py", "coal", "/coal pair~1hull16_hull16")),
+        peer_ns: 1e3,
+    },
+    Row {
+        task: "S1 platform box vs cylinder",
+        cdpr: "collide_s1/platform_box",
+        peer: Some(("collision.py", "coal", "/coal s1~1platform_box")),
+        peer_ns: 1e3,
+    },
+    Row {
+        task: "S1 platform swept hull vs cylinder",
+        cdpr: "collide_s1/platform_swept_hull",
+        peer: Some((
+            "collision.py",
+            "coal",
+            "/coal s1~1platform_swept_hull (prebuilt hull)",
+        )),
+        peer_ns: 1e3,
+    },
+    Row {
+        task: "S1 cable swept triangle vs cylinder",
+        cdpr: "collide_s1/cable_swept_triangle",
+        peer: Some((
+            "collision.py",
+            "coal",
+            "/coal s1~1cable_swept_triangle (prebuilt)",
+        )),
+        peer_ns: 1e3,
+    },
+    Row {
+        task: "nearest of 1 box",
+        cdpr: "collide_set/nearest_box/1",
+        peer: Some(("collision.py", "coal", "/coal set~1nearest_box~11")),
+        peer_ns: 1e3,
+    },
+    Row {
+        task: "nearest of 10 boxes",
+        cdpr: "collide_set/nearest_box/10",
+        peer: Some(("collision.py", "coal", "/coal set~1nearest_box~110")),
+        peer_ns: 1e3,
+    },
+    Row {
+        task: "nearest of 100 boxes",
+        cdpr: "collide_set/nearest_box/100",
+        peer: Some(("collision.py", "coal", "/coal set~1nearest_box~1100")),
+        peer_ns: 1e3,
+    },
+    Row {
+        task: "nearest of 1000 boxes",
+        cdpr: "collide_set/nearest_box/1000",
+        peer: Some(("collision.py", "coal", "/coal set~1nearest_box~11000")),
+        peer_ns: 1e3,
+    },
+    Row {
+        task: "S1 first solution (cdpr RRT*-APF vs OMPL RRT*)",
+        cdpr: "plan_s1/first_solution/rrt_star_apf",
+        peer: Some((
+            "ompl_plan.py",
+            "OMPL RRT*",
+            "/s1_paper.json~1RRTstar/t_first_ms",
+        )),
+        peer_ns: 1e6,
+    },
+    Row {
+        task: "S3 first solution (cdpr RRT*-APF vs OMPL RRT*)",
+        cdpr: "plan_s3/first_solution/rrt_star_apf",
+        peer: Some((
+            "ompl_plan.py",
+            "OMPL RRT*",
+            "/s3_blocked.json~1RRTstar/t_first_ms",
+        )),
+        peer_ns: 1e6,
+    },
+    Row {
+        task: "S3 first solution (cdpr RRT* vs OMPL RRT*)",
+        cdpr: "plan_s3/first_solution/rrt_star",
+        peer: Some((
+            "ompl_plan.py",
+            "OMPL RRT*",
+            "/s3_blocked.json~1RRTstar/t_first_ms",
+        )),
+        peer_ns: 1e6,
+    },
+    Row {
+        task: "S4 first solution (cdpr RRT* vs OMPL RRT*)",
+        cdpr: "plan_s4/first_solution/rrt_star",
+        peer: Some((
+            "ompl_plan.py",
+            "OMPL RRT*",
+            "/s4_clutter.json~1RRTstar/t_first_ms",
+        )),
+        peer_ns: 1e6,
+    },
+    Row {
+        task: "PSO 8-D sphere, 40 x 100 (same coefficients)",
+        cdpr: "pso/sphere8_40x100_pyswarms_coefficients",
+        peer: Some(("pso_sphere.py", "pyswarms", "/median_s")),
+        peer_ns: 1e9,
+    },
+    Row {
+        task: "S1 reconfiguration, 40 particles x 100 iterations",
+        cdpr: "reconfig_s1/one_reconfiguration_40x100",
+        peer: None,
+        peer_ns: 1.0,
+    },
+];
+
+fn cargo() -> String {
+    std::env::var("CARGO").unwrap_or_else(|_| "cargo".into())
+}
+
+fn run_checked(cmd: &mut Command, what: &str) -> Result<String> {
+    let out = cmd.output().with_context(|| format!("running {what}"))?;
+    if !out.status.success() {
+        bail!(
+            "{what} failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+                .lines()
+                .last()
+                .unwrap_or("")
+        );
+    }
+    Ok(String::from_utf8_lossy(&out.stdout).into_owned())
+}
+
+/// Criterion's median for `id` (ns), from `target/criterion/ID/new/estimates.json`.
+fn criterion_median(root: &Path, id: &str) -> Option<f64> {
+    let file = root
+        .join("target/criterion")
+        .join(id)
+        .join("new/estimates.json");
+    let v: Value = serde_json::from_str(&std::fs::read_to_string(file).ok()?).ok()?;
+    v.pointer("/median/point_estimate")?.as_f64()
+}
+
+/// The virtual environment's python, installing it if needed; `None` (with the reason
+/// printed) when python3 or the packages cannot be had.
+fn peer_python(root: &Path) -> Option<PathBuf> {
+    let venv = root.join("target/peers/venv");
+    let python = venv.join("bin/python");
+    if python.is_file() {
+        return Some(python);
+    }
+    if !Command::new("python3")
+        .arg("--version")
+        .output()
+        .is_ok_and(|o| o.status.success())
+    {
+        println!("bench: python3 not found; running cdpr's benchmarks only");
+        return None;
+    }
+    println!("bench: installing the peers into {} (once)", venv.display());
+    let ok = Command::new("python3")
+        .args(["-m", "venv"])
+        .arg(&venv)
+        .status()
+        .is_ok_and(|s| s.success())
+        && Command::new(&python)
+            .args(["-m", "pip", "install", "-q"])
+            .args(PEER_PACKAGES)
+            .status()
+            .is_ok_and(|s| s.success());
+    if ok {
+        Some(python)
+    } else {
+        println!("bench: could not install the peers; running cdpr's benchmarks only");
+        None
+    }
+}
+
+/// Runs the peer scripts; their JSON output by script name.
+fn run_peers(root: &Path, python: &Path, quick: bool) -> Vec<(&'static str, Value)> {
+    let peers = root.join("benches/peers");
+    let qp_file = root.join("target/peers/s2_qp.json");
+    let made_qp = run_checked(
+        Command::new(cargo())
+            .current_dir(root)
+            .args([
+                "run",
+                "-q",
+                "--release",
+                "-p",
+                "cdpr-tension",
+                "--example",
+                "s2_qp_problem",
+                "--",
+            ])
+            .arg(&qp_file),
+        "the S2 QP dump",
+    );
+    let runs = if quick { "3" } else { "7" };
+    let mut jobs: Vec<(&'static str, Vec<String>)> = vec![
+        ("pso_sphere.py", vec![]),
+        ("collision.py", vec!["--json".into()]),
+        (
+            "ompl_plan.py",
+            vec!["--json".into(), "--runs".into(), runs.into()],
+        ),
+    ];
+    if made_qp.is_ok() {
+        jobs.push(("qp_tension.py", vec![qp_file.display().to_string()]));
+    }
+    let mut out = Vec::new();
+    for (script, args) in jobs {
+        print!("bench: peer {script} … ");
+        let result = run_checked(
+            Command::new(python)
+                .current_dir(root)
+                .arg(peers.join(script))
+                .args(&args),
+            script,
+        );
+        match result.map(|s| {
+            // The JSON is the last line that opens an object, or the whole output.
+            serde_json::from_str::<Value>(s.trim()).ok().or_else(|| {
+                s.lines()
+                    .rev()
+                    .find(|l| l.trim_start().starts_with('{'))
+                    .and_then(|l| serde_json::from_str(l).ok())
+            })
+        }) {
+            Ok(Some(v)) => {
+                println!("ok");
+                out.push((script, v));
+            }
+            Ok(None) => println!("no JSON"),
+            Err(e) => println!("{e}"),
+        }
+    }
+    out
+}
+
+fn fmt_ns(ns: f64) -> String {
+    if ns < 1e3 {
+        format!("{ns:.0} ns")
+    } else if ns < 1e6 {
+        format!("{:.2} µs", ns / 1e3)
+    } else if ns < 1e9 {
+        format!("{:.2} ms", ns / 1e6)
+    } else {
+        format!("{:.2} s", ns / 1e9)
+    }
+}
+
+/// Runs `cargo xtask bench`.
+pub fn run(root: &Path, args: &[String]) -> Result<()> {
+    let quick = args.iter().any(|a| a == "--quick");
+    if let Some(other) = args.iter().find(|a| *a != "--quick") {
+        bail!("bench: unknown argument `{other}` (expected --quick)");
+    }
+    let mut bench = Command::new(cargo());
+    bench
+        .current_dir(root)
+        .args(["bench", "-p", "cdpr-benches", "--benches", "--", "--noplot"]);
+    if quick {
+        bench.args(["--warm-up-time", "0.5", "--measurement-time", "1"]);
+    }
+    println!(
+        "bench: cargo bench -p cdpr-benches{}",
+        if quick { " (quick)" } else { "" }
+    );
+    let status = bench.status().context("cargo bench")?;
+    if !status.success() {
+        bail!("cargo bench failed");
+    }
+    let peers = peer_python(root)
+        .map(|py| run_peers(root, &py, quick))
+        .unwrap_or_default();
+    let mut md = String::from(
+        "# cdpr benchmarks\n\nMedians from one `cargo xtask bench` run; the peers ran right after cdpr on the same problems.\n\n| task | cdpr median | peer | peer median | ratio (peer / cdpr) |\n|---|---|---|---|---|\n",
+    );
+    let mut rows = Vec::new();
+    for r in ROWS {
+        let ours = criterion_median(root, r.cdpr);
+        let theirs = r.peer.and_then(|(script, _, pointer)| {
+            peers
+                .iter()
+                .find(|(s, _)| *s == script)
+                .and_then(|(_, v)| v.pointer(pointer))
+                .and_then(Value::as_f64)
+                .map(|x| x * r.peer_ns)
+        });
+        let peer_name = r.peer.map_or("—", |p| p.1);
+        let ratio = match (ours, theirs) {
+            (Some(a), Some(b)) if a > 0.0 => format!("{:.2}", b / a),
+            _ => "—".into(),
+        };
+        md.push_str(&format!(
+            "| {} | {} | {} | {} | {} |\n",
+            r.task,
+            ours.map_or("not run".into(), fmt_ns),
+            peer_name,
+            theirs.map_or("—".into(), fmt_ns),
+            ratio
+        ));
+        rows.push(serde_json::json!({ "task": r.task, "cdpr_id": r.cdpr, "cdpr_ns": ours, "peer": peer_name, "peer_ns": theirs }));
+    }
+    let dir = root.join("target/bench");
+    std::fs::create_dir_all(&dir)?;
+    std::fs::write(dir.join("report.md"), &md)?;
+    let peers_json: serde_json::Map<String, Value> =
+        peers.into_iter().map(|(s, v)| (s.to_string(), v)).collect();
+    std::fs::write(
+        dir.join("report.json"),
+        serde_json::to_string_pretty(&serde_json::json!({ "rows": rows, "peers": peers_json }))?,
+    )?;
+    println!(
+        "\n{md}\nbench: written to {}",
+        dir.join("report.md").display()
+    );
+    Ok(())
+}
