@@ -118,6 +118,53 @@ impl RrtStarSettings {
     }
 }
 
+impl Default for RrtStarSettings {
+    /// The settings of [`PlannerConfig::default`] (SPEC §7's example values).
+    fn default() -> Self {
+        Self::from_config(&PlannerConfig::default())
+    }
+}
+
+impl RrtStarSettings {
+    /// With planner `variant`.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_plan::{RrtStarSettings, Variant};
+    /// let s = RrtStarSettings::default().with_variant(Variant::Uniform).with_seed(7).with_range(0.3);
+    /// assert_eq!((s.variant, s.seed, s.range), (Variant::Uniform, 7, Some(0.3)));
+    /// assert_eq!(s.goal_bias, 0.05);
+    /// ```
+    pub fn with_variant(mut self, variant: Variant) -> Self {
+        self.variant = variant;
+        self
+    }
+
+    /// With RNG seed `seed`.
+    pub fn with_seed(mut self, seed: u64) -> Self {
+        self.seed = seed;
+        self
+    }
+
+    /// With RRT\*-APF step `v_step` = `step`, m.
+    pub fn with_step(mut self, step: f64) -> Self {
+        self.step = step;
+        self
+    }
+
+    /// With `uniform_share` (0…1) of plain RRT\* iterations in RRT\*-APF.
+    pub fn with_uniform_share(mut self, share: f64) -> Self {
+        self.uniform_share = share;
+        self
+    }
+
+    /// With RRT\*'s longest edge `range`, m.
+    pub fn with_range(mut self, range: f64) -> Self {
+        self.range = Some(range);
+        self
+    }
+}
+
 #[derive(Debug, Clone)]
 struct Node {
     p: Vector3<f64>,
