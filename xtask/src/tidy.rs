@@ -20,7 +20,30 @@ pub fn check_all(root: &Path) -> Vec<String> {
     problems.extend(every_module_has_docs(root));
     problems.extend(ci_runs_the_readme_test_command(root));
     problems.extend(layers_depend_only_downwards(root));
+    problems.extend(readme_claims_match_the_snapshot(root));
     problems
+}
+
+/// The claims tables in README.md (between `<!-- claims:start -->` and `<!-- claims:end
+/// -->`) are those of `docs/reproduction/report.md`, headings one level down.
+pub fn readme_claims_match_the_snapshot(root: &Path) -> Vec<String> {
+    let readme = fs::read_to_string(root.join("README.md")).unwrap_or_default();
+    let report = fs::read_to_string(root.join("docs/reproduction/report.md")).unwrap_or_default();
+    let block = readme
+        .split("<!-- claims:start -->")
+        .nth(1)
+        .and_then(|rest| rest.split("<!-- claims:end -->").next())
+        .map(str::trim);
+    let tables = report
+        .find("## S1")
+        .zip(report.find("## Figures"))
+        .map(|(a, b)| report[a..b].trim().replace("## ", "### "));
+    match (block, tables) {
+        (Some(b), Some(t)) if b == t => Vec::new(),
+        (None, _) => vec!["README.md has no <!-- claims:start --> … <!-- claims:end --> block".into()],
+        (_, None) => vec!["docs/reproduction/report.md has no claims tables".into()],
+        _ => vec!["README.md's claims differ from docs/reproduction/report.md: copy them again after `cargo xtask reproduce --out docs/reproduction`".into()],
+    }
 }
 
 /// The layers, lowest first; a crate may depend only on crates before it.
@@ -199,6 +222,11 @@ mod tests {
     #[test]
     fn ci_runs_the_documented_commands() {
         assert_clean(ci_runs_the_readme_test_command(&repo_root()));
+    }
+
+    #[test]
+    fn readme_shows_the_reproduction_snapshot() {
+        assert_clean(readme_claims_match_the_snapshot(&repo_root()));
     }
 
     #[test]
