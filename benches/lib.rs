@@ -15,7 +15,7 @@ pub fn fixture(name: &str) -> Scene {
     Scene::from_file(&file).unwrap_or_else(|e| panic!("{}: {e}", file.display()))
 }
 
-/// The S2 robot and [P2]'s analysis pose.
+/// The S2 robot and \[P2\]'s analysis pose.
 pub fn s2() -> (Scene, Pose) {
     let scene = fixture("s2_ipanema1.json");
     let pose = scene.default_pose().expect("S2 names its analysis pose");

@@ -2,7 +2,7 @@
 //!
 //! - `tidy`: the repository checks of [`tidy`] (also run as tests by `cargo test`);
 //! - `reproduce [--quick] [--out DIR]`: the papers' figures and claims ([`reproduce`]);
-//! - `bench [--quick]`: criterion benchmarks beside the peer tools ([`bench`]).
+//! - `bench [--quick]`: criterion benchmarks beside the peer tools ([`mod@bench`]).
 
 mod bench;
 mod claims;

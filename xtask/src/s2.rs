@@ -1,4 +1,4 @@
-//! S2 — [P2] §IV–V on the IPAnema 1 stand-in: the tension polygon (CTFR) with its
+//! S2 — \[P2\] §IV–V on the IPAnema 1 stand-in: the tension polygon (CTFR) with its
 //! centroid and twelve centroid lines (Figs. 9, 12), tensions along the α = π/4 chord
 //! (Fig. 10), each cable's tension over the CTFR (Fig. 13), pose changes under the load
 //! over the CTFR (Fig. 14) and their extremes (Table III).
@@ -27,7 +27,7 @@ pub struct Output {
 }
 
 /// Flips null-space columns so that each sums to ≥ 0: then increasing λ_k raises the
-/// cables' tensions on the whole, the convention under which [P2] reads its Fig. 13.
+/// cables' tensions on the whole, the convention under which \[P2\] reads its Fig. 13.
 fn orient(mut ns: NullSpace) -> NullSpace {
     for k in 0..ns.basis.ncols() {
         if ns.basis.column(k).sum() < 0.0 {

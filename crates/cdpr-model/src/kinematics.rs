@@ -1,5 +1,5 @@
 //! Inverse kinematics: attachment points in the world, cable vectors, lengths and unit
-//! vectors at a pose ([P1] eq. 1).
+//! vectors at a pose (\[P1\] eq. 1).
 
 use crate::error::ModelError;
 use crate::pose::Pose;

@@ -8,7 +8,7 @@ use std::fmt;
 /// A platform pose `S = (p, φ)`: position `p` in metres (world frame) and Euler angles
 /// `φ = (α, β, γ)` in radians about X, Y and Z.
 ///
-/// The rotation is `R = Rz(γ)·Ry(β)·Rx(α)` ([P1] eq. 2), see [`Pose::rotation`].
+/// The rotation is `R = Rz(γ)·Ry(β)·Rx(α)` (\[P1\] eq. 2), see [`Pose::rotation`].
 ///
 /// # Example
 /// ```

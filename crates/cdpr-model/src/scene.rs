@@ -222,7 +222,7 @@ impl Task {
     }
 }
 
-/// A named pose for analysis (e.g. [P2]'s pose for the tension polygon).
+/// A named pose for analysis (e.g. \[P2\]'s pose for the tension polygon).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct NamedPose {
@@ -246,7 +246,7 @@ impl NamedPose {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum PlannerAlgorithm {
-    /// RRT\* guided by an artificial potential field inside a safe-distance band ([P1]).
+    /// RRT\* guided by an artificial potential field inside a safe-distance band (\[P1\]).
     #[default]
     RrtStarApf,
     /// Plain RRT\* with uniform sampling: the baseline.
@@ -282,7 +282,7 @@ pub struct PlannerConfig {
     /// goal with probability `goal_bias`, else a uniform sample in the workspace; an
     /// extension of at most `range` toward it) instead of sampling in the goal ball and
     /// following the potential field. Default 0: the algorithm as
-    /// printed in [P1] (`cdpr-plan` shows it is not complete on blocked scenes).
+    /// printed in \[P1\] (`cdpr-plan` shows it is not complete on blocked scenes).
     pub uniform_share: f64,
     /// RRT\* baseline only: the probability (0…1) of sampling the goal itself. Default
     /// 0.05 (OMPL's).
@@ -292,7 +292,7 @@ pub struct PlannerConfig {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub range: Option<f64>,
     /// Keep improving the path until `max_iterations` instead of stopping at the first
-    /// solution ([P1] stops). Default false.
+    /// solution (\[P1\] stops). Default false.
     pub anytime: bool,
 }
 
@@ -393,7 +393,7 @@ pub enum TensionPolicy {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ReconfigConfig {
-    /// Least cable–obstacle distance `D_min`, m ([P1] gives none; default 0.02 m).
+    /// Least cable–obstacle distance `D_min`, m (\[P1\] gives none; default 0.02 m).
     pub d_min: f64,
     /// PSO swarm size.
     pub particles: usize,
@@ -410,9 +410,9 @@ pub struct ReconfigConfig {
     /// Least cable–cable distance, m; `None` (the default) means `d_min`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub cable_clearance: Option<f64>,
-    /// Beyond [P1]: plan only through platform positions where every cable can be kept
+    /// Beyond \[P1\]: plan only through platform positions where every cable can be kept
     /// `d_min` (plus `cable_slack`) from the obstacles by some anchor in its reach box.
-    /// Default `false` ([P1] plans the platform alone).
+    /// Default `false` (\[P1\] plans the platform alone).
     pub cable_aware_planning: bool,
     /// Extra clearance the cable-aware planner asks of each cable beyond `d_min`, m
     /// (default 0.005), leaving room for the swept triangles and the tension constraints.

@@ -1,4 +1,4 @@
-//! Stiffness `K = −∂W/∂S = K₁ + K₂` of the platform ([P1] eqs. 4–7, [P2] eqs. 5–25), its
+//! Stiffness `K = −∂W/∂S = K₁ + K₂` of the platform (\[P1\] eqs. 4–7, \[P2\] eqs. 5–25), its
 //! conversion to Euler-angle coordinates, scalar measures, and the pose change under a
 //! load change.
 //!
@@ -13,6 +13,15 @@
 //!
 //! K₂ = J·diag(k_i)·Jᵀ,   k_i = E_i·A_i / l_i
 //! ```
+//!
+//! In KaTeX (rendered in the HTML docs):
+//!
+//! $$
+//! K_1 = \sum_i \frac{t_i}{l_i}\begin{bmatrix} P_i & -P_i\[r_i\]_\times \\\\
+//!   \[r_i\]_\times P_i & -\frac{l_i}{t_i}\[f_i\]_\times\[r_i\]_\times - \[r_i\]_\times P_i \[r_i\]_\times
+//! \end{bmatrix},
+//! \qquad K_2 = J\,\mathrm{diag}\!\left(\frac{E_i A_i}{l_i}\right) J^\top .
+//! $$
 //!
 //! `K₁` (the pose or "controllable" stiffness) changes with the tensions at a fixed pose;
 //! `K₂` (the cable or "inherent" stiffness) is symmetric positive semi-definite. The
@@ -31,11 +40,11 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum CableLength {
-    /// `ℓ = l_i`, the current (stretched) length ([P1] eq. 7). The default.
+    /// `ℓ = l_i`, the current (stretched) length (\[P1\] eq. 7). The default.
     #[default]
     Current,
     /// `ℓ = l₀_i = l_i·EA / (EA + t_i)`, the unstretched length of a linear-elastic cable
-    /// carrying `t_i` ([P2] eq. 25), so `k_i = (EA + t_i) / l_i`.
+    /// carrying `t_i` (\[P2\] eq. 25), so `k_i = (EA + t_i) / l_i`.
     Unstretched,
 }
 
@@ -43,7 +52,7 @@ pub enum CableLength {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum StiffnessMeasure {
-    /// Frobenius norm `‖K‖_F = (Σ K_ij²)^½` ([P1] eq. 17). The default.
+    /// Frobenius norm `‖K‖_F = (Σ K_ij²)^½` (\[P1\] eq. 17). The default.
     #[default]
     Frobenius,
     /// Spectral norm: the largest singular value of `K`.
@@ -256,7 +265,7 @@ impl Stiffness {
     }
 
     /// The small pose change `δS = K⁻¹·δw` (twist coordinates: m and rad) caused by a
-    /// change `δw` of the external wrench ([P2] §V-A).
+    /// change `δw` of the external wrench (\[P2\] §V-A).
     ///
     /// # Errors
     /// [`ModelError::Length`] when `δw` does not have `n` entries;

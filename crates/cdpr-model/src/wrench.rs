@@ -1,6 +1,6 @@
 //! The wrench (structure) matrix `J` and the external wrench `w` (gravity and load).
 //!
-//! Equilibrium of the platform is `J·t + w = 0` ([P2] eq. 4), where `t` are the cable
+//! Equilibrium of the platform is `J·t + w = 0` (\[P2\] eq. 4), where `t` are the cable
 //! tensions and `w` the external wrench acting on the platform, gravity included.
 
 use crate::error::ModelError;

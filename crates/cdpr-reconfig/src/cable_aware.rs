@@ -1,8 +1,8 @@
-//! Cable-aware planning (beyond [P1]): a validity checker for `cdpr-plan` that accepts a
+//! Cable-aware planning (beyond \[P1\]): a validity checker for `cdpr-plan` that accepts a
 //! platform position only when, besides the platform's own clearance, **every cable can
 //! still be kept clear of the obstacles by some anchor position in its reach box**.
 //!
-//! [P1] plans the platform alone and reconfigures afterwards. In S1 with the moved goal
+//! \[P1\] plans the platform alone and reconfigures afterwards. In S1 with the moved goal
 //! the shortest way round the cylinder passes where no anchor in cable 1's box keeps the
 //! cable off the cylinder (SPEC §6 reading; `cargo xtask reproduce` shows the map), so
 //! the walk must fail there whatever the swarm does. Planning with this checker keeps

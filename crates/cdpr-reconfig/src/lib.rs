@@ -1,14 +1,14 @@
 //! # cdpr-reconfig
 //!
-//! Reconfiguration of a cable robot whose anchors move on rails ([P1] §IV):
+//! Reconfiguration of a cable robot whose anchors move on rails (\[P1\] §IV):
 //!
 //! - [`pso`]: a [`ParticleSwarm`] optimiser, generic over an [`Objective`] with a
 //!   constraint violation, deterministic for a seed whatever the number of threads;
 //! - [`problem`]: one segment's constraints and objective `Σt / ‖K‖`
 //!   ([`SegmentProblem`]);
-//! - [`walk`]: the trigger walk along a discretised path, in [P1]'s mode or looking ahead;
+//! - [`walk`]: the trigger walk along a discretised path, in \[P1\]'s mode or looking ahead;
 //! - [`pipeline`]: plan, shortcut, discretise, walk: [`run_scene`], as `cdpr run`;
-//! - [`cable_aware`]: beyond [P1], a planner checker that keeps every cable reachable.
+//! - [`cable_aware`]: beyond \[P1\], a planner checker that keeps every cable reachable.
 #![warn(missing_docs)]
 
 pub mod cable_aware;

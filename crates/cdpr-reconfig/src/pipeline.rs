@@ -1,4 +1,4 @@
-//! The whole pipeline of [P1]: plan the platform's path, shortcut it, discretise it, walk
+//! The whole pipeline of \[P1\]: plan the platform's path, shortcut it, discretise it, walk
 //! it and reconfigure the anchors where the trigger fires — `cdpr run`.
 
 use crate::cable_aware::CableAwareChecker;

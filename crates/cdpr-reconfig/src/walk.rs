@@ -1,4 +1,4 @@
-//! The trigger walk along a discretised path ([P1] §IV, SPEC §5): before moving from
+//! The trigger walk along a discretised path (\[P1\] §IV, SPEC §5): before moving from
 //! point `k` to `k+1`, check with the current anchors that tensions are feasible at `k+1`
 //! and that every cable's swept triangle keeps `D_min`; if not, reconfigure at `k` with a
 //! particle swarm over the reach boxes, then move on.
@@ -19,7 +19,7 @@ use serde::Serialize;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
 #[serde(tag = "mode", rename_all = "snake_case")]
 pub enum Mode {
-    /// [P1]: the best `Σt / ‖K‖` for the segment that triggered.
+    /// \[P1\]: the best `Σt / ‖K‖` for the segment that triggered.
     #[default]
     Paper,
     /// Anchors valid for as many following segments as possible (up to `horizon`), then

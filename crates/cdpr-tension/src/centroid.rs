@@ -1,5 +1,5 @@
-//! Area and centroid of the tension polygon by the shoelace formulas ([P2] eqs. 30–31),
-//! and the centroid lines with their chords ([P2] eq. 32).
+//! Area and centroid of the tension polygon by the shoelace formulas (\[P2\] eqs. 30–31),
+//! and the centroid lines with their chords (\[P2\] eq. 32).
 //!
 //! For vertices `(x_k, y_k)`, `k = 0 … n−1`, with the closing edge `n−1 → 0` included:
 //!
@@ -42,7 +42,7 @@ impl Polygon {
         0.5 * twice
     }
 
-    /// The centroid `(λc1, λc2)` (N) by [P2] eqs. 30–31, or `None` for an empty polygon.
+    /// The centroid `(λc1, λc2)` (N) by \[P2\] eqs. 30–31, or `None` for an empty polygon.
     /// Zero area (a point, a segment): the midpoint of the two vertices farthest apart.
     ///
     /// # Example
@@ -150,7 +150,7 @@ impl Polygon {
     }
 
     /// The chord of the polygon along the centroid line through `center` at angle `alpha`
-    /// (rad) from the λ₁ axis ([P2] eq. 32: `λ₂ = tan α·(λ₁ − λc1) + λc2`; α = π/2 is
+    /// (rad) from the λ₁ axis (\[P2\] eq. 32: `λ₂ = tan α·(λ₁ − λc1) + λc2`; α = π/2 is
     /// `λ₁ = λc1`), clipped to the polygon (Cyrus–Beck). `None` when the line misses it.
     ///
     /// # Example
@@ -246,7 +246,7 @@ impl Polygon {
     }
 }
 
-/// [P2]'s twelve centroid-line angles `α_k = −5π/12 + k·π/12`, `k = 0 … 11` (rad).
+/// \[P2\]'s twelve centroid-line angles `α_k = −5π/12 + k·π/12`, `k = 0 … 11` (rad).
 ///
 /// # Example
 /// ```

@@ -82,7 +82,7 @@ impl NullSpace {
 /// let pose = scene.default_pose().unwrap();
 /// let w = scene.robot.external_wrench(&pose, &scene.load);
 /// assert!(is_wrench_feasible(&scene.robot, &pose, w.as_slice()).unwrap());
-/// // Ten times [P2]'s load is too much for 1000 N cables.
+/// // Ten times \[P2\]'s load is too much for 1000 N cables.
 /// assert!(!is_wrench_feasible(&scene.robot, &pose, (w * 10.0).as_slice()).unwrap());
 /// ```
 pub fn is_wrench_feasible(robot: &Robot, pose: &Pose, w: &[f64]) -> Result<bool, TensionError> {

@@ -1,5 +1,5 @@
 //! The bound system in λ-space for `r = 2`: `t_min − t_p ≤ N·λ ≤ t_max − t_p`, as `2m`
-//! half-planes `a·λ ≤ b` with unit normals ([P2] eq. 29).
+//! half-planes `a·λ ≤ b` with unit normals (\[P2\] eq. 29).
 
 use crate::error::TensionError;
 use crate::nullspace::{NullSpace, fmax};

@@ -1,11 +1,11 @@
 //! # cdpr-tension
 //!
 //! Tension distribution of cable-driven parallel robots (SPEC §2): every tension vector
-//! that balances the external wrench is `t = t_p + N·λ` ([P2] eq. 26), and the bounds
-//! `t_min ≤ t ≤ t_max` carve a convex set out of λ-space ([P2] eq. 29).
+//! that balances the external wrench is `t = t_p + N·λ` (\[P2\] eq. 26), and the bounds
+//! `t_min ≤ t ≤ t_max` carve a convex set out of λ-space (\[P2\] eq. 29).
 //!
 //! - [`NullSpace`]: `t_p = J⁺·(−w)` and an orthonormal `N` from one QR of `Jᵀ`;
-//! - [`interval`] for `r = 1`, the tension [`polygon`] for `r = 2` ([P2]'s pairwise
+//! - [`interval`] for `r = 1`, the tension [`polygon`] for `r = 2` (\[P2\]'s pairwise
 //!   intersections with Graham's scan, and half-plane clipping), its [`centroid`] and
 //!   centroid-line chords;
 //! - [`qp`]: `min ‖t − t_ref‖²` for any `r` by an exact dual active-set method, and the

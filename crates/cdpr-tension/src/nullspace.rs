@@ -1,5 +1,5 @@
 //! The particular solution `t_p = J⁺·(−w)` and an orthonormal null-space basis `N` of `J`,
-//! both from one Householder QR of `Jᵀ` with column pivoting ([P2] eq. 26).
+//! both from one Householder QR of `Jᵀ` with column pivoting (\[P2\] eq. 26).
 //!
 //! With `Jᵀ·P = Q·R` (`Q` orthogonal `m × m`, `R` upper triangular `n × n`, `P` a
 //! permutation of the wrench components) and `Q = [Q₁ Q₂]`:
@@ -9,7 +9,7 @@
 //! - `N = Q₂` (`m × r`, `r = m − n`): `J·N = 0`, `NᵀN = I`, and `Nᵀ·t_p = 0`.
 //!
 //! Every tension vector that balances the wrench is `t = t_p + N·λ`, `λ ∈ Rʳ`; the
-//! bounds become `t_min − t_p ≤ N·λ ≤ t_max − t_p` ([P2] eq. 29).
+//! bounds become `t_min − t_p ≤ N·λ ≤ t_max − t_p` (\[P2\] eq. 29).
 //!
 //! A pivot `|R_kk| ≤ RANK_TOLERANCE·|R_00|` means `J` has lost rank: the result is
 //! [`TensionError::RankDeficient`] naming the pose, never a NaN.

@@ -16,7 +16,7 @@ use serde::Serialize;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Method {
-    /// [P2]'s polygon: pairwise intersections and Graham's scan (`r = 2`); the interval
+    /// \[P2\]'s polygon: pairwise intersections and Graham's scan (`r = 2`); the interval
     /// for `r = 1`; the QP for `r ≥ 3`.
     Cui,
     /// Half-plane clipping (`r = 2`); the interval for `r = 1`; the QP for `r ≥ 3`.
@@ -52,7 +52,7 @@ impl Method {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Policy {
-    /// The polygon's centroid ([P2] eqs. 30–31; `r = 2`; the midpoint for `r = 1`).
+    /// The polygon's centroid (\[P2\] eqs. 30–31; `r = 2`; the midpoint for `r = 1`).
     Centroid,
     /// The least 2-norm `‖t‖` (QP with `t_ref = 0`).
     MinNorm,

@@ -1,9 +1,9 @@
-//! The cable tension polygon (CTFR) of a redundancy-2 robot ([P2] §IV-A, B): the convex
+//! The cable tension polygon (CTFR) of a redundancy-2 robot (\[P2\] §IV-A, B): the convex
 //! set of λ with `t_min ≤ t_p + N·λ ≤ t_max`, as its vertices in counter-clockwise order.
 //!
 //! Two algorithms return the same polygon:
 //!
-//! - [`cui`] — [P2]'s method, faithfully: intersect every pair of the `2m` boundary lines,
+//! - [`cui`] — \[P2\]'s method, faithfully: intersect every pair of the `2m` boundary lines,
 //!   keep the points that satisfy all `2m` inequalities (within a tolerance), order them
 //!   by **Graham's scan**. `O(m³)`.
 //! - [`clip`] — the fast exact method: start from a polygon that holds the feasible set
@@ -43,7 +43,7 @@ impl Polygon {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum PolygonMethod {
-    /// [P2]'s pairwise intersections with Graham's scan ([`cui`]).
+    /// \[P2\]'s pairwise intersections with Graham's scan ([`cui`]).
     Cui,
     /// Half-plane clipping ([`clip`]).
     #[default]
@@ -78,7 +78,7 @@ fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
     (dx * dx + dy * dy).sqrt()
 }
 
-/// [P2]'s method: every pairwise intersection of the `2m` lines `normal·λ = offset`, the
+/// \[P2\]'s method: every pairwise intersection of the `2m` lines `normal·λ = offset`, the
 /// ones inside every half-plane, ordered by Graham's scan.
 ///
 /// # Example
