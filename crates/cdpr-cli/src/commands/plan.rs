@@ -10,7 +10,7 @@ use serde_json::json;
 /// The planner named on the command line.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum PlannerArg {
-    /// RRT*-APF (\[P1\]).
+    /// RRT*-APF (P1).
     RrtStarApf,
     /// Plain RRT*, the baseline.
     RrtStar,

@@ -11,7 +11,7 @@ use serde_json::json;
 /// How anchors are chosen when the trigger fires.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum ModeArg {
-    /// \[P1\]: the best Σt/‖K‖ for the segment that triggered.
+    /// P1: the best Σt/‖K‖ for the segment that triggered.
     Paper,
     /// Anchors valid for as many following segments as possible (up to --horizon).
     LookAhead,

@@ -25,7 +25,7 @@ pub struct Args {
 
 #[derive(Debug, Clone, Copy, clap::ValueEnum)]
 enum MethodArg {
-    /// \[P2\]'s polygon: pairwise line intersections ordered by Graham's scan (r = 2).
+    /// P2's polygon: pairwise line intersections ordered by Graham's scan (r = 2).
     Cui,
     /// The polygon by half-plane clipping (r = 2).
     Clip,
@@ -39,7 +39,7 @@ enum MethodArg {
 
 #[derive(Debug, Clone, Copy, clap::ValueEnum)]
 enum PolicyArg {
-    /// The polygon's centroid (\[P2\] eqs. 30-31).
+    /// The polygon's centroid (P2 eqs. 30-31).
     Centroid,
     /// The least 2-norm of the tensions.
     MinNorm,
