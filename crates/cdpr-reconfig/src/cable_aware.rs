@@ -13,8 +13,9 @@
 //!
 //! The cable test is a necessary condition checked on a grid: for cable `i` at platform position
 //! `p`, some anchor of a `grid × grid` lattice over its reach box (one point per flat axis)
-//! gives the cable segment a clearance `≥ D_min + slack`. Motions are checked every
-//! `resolution` metres.
+//! gives the cable segment a clearance `≥ D_min + slack`. Motions are cut into pieces of
+//! at most `resolution` metres, and on each piece one anchor per cable must keep the
+//! triangle the cable sweeps clear, as the walk's segments need.
 
 use cdpr_collide::Collider;
 use cdpr_model::{Load, Pose, Robot};
@@ -99,13 +100,29 @@ impl CableAwareChecker {
     /// candidate nearest to its current anchor can hold the platform there (feasible
     /// tensions).
     pub fn cables_reachable(&self, p: &Vector3<f64>) -> bool {
-        let pose = Pose::new(*p, self.orientation);
-        let r = pose.rotation();
+        self.cables_reachable_along(p, p)
+    }
+
+    /// As [`CableAwareChecker::cables_reachable`] for the platform moving from `p` to
+    /// `q`: each cable needs one candidate anchor whose swept triangle `(a, B(p), B(q))`
+    /// keeps `required`, as the walk's segments do; tensions must be feasible at both ends.
+    pub fn cables_reachable_along(&self, p: &Vector3<f64>, q: &Vector3<f64>) -> bool {
+        let (pp, pq) = (
+            Pose::new(*p, self.orientation),
+            Pose::new(*q, self.orientation),
+        );
+        let r = pp.rotation();
         let mut chosen = Vec::with_capacity(self.robot.cables.len());
         for i in 0..self.robot.cables.len() {
-            let b = p + r * self.robot.cables[i].attachment;
+            let attachment = self.robot.cables[i].attachment;
+            let (bp, bq) = (p + r * attachment, q + r * attachment);
             let clear = self.candidates[i].iter().find(|a| {
-                cdpr_collide::Body::segment(a, &b).is_ok_and(|body| {
+                let body = if p == q {
+                    cdpr_collide::Body::segment(a, &bp)
+                } else {
+                    cdpr_collide::Body::triangle(a, &bp, &bq)
+                };
+                body.is_ok_and(|body| {
                     self.collider()
                         .obstacles
                         .nearest_below(&body, self.required)
@@ -120,8 +137,10 @@ impl CableAwareChecker {
         let Ok(robot) = self.robot.with_anchors(&chosen) else {
             return false;
         };
-        let w = robot.external_wrench(&pose, &self.load);
-        cdpr_tension::is_wrench_feasible(&robot, &pose, w.as_slice()).unwrap_or(false)
+        [pp, pq].iter().all(|pose| {
+            let w = robot.external_wrench(pose, &self.load);
+            cdpr_tension::is_wrench_feasible(&robot, pose, w.as_slice()).unwrap_or(false)
+        })
     }
 }
 
@@ -149,6 +168,9 @@ impl MotionValidator for CableAwareChecker {
             return false;
         }
         let n = ((b - a).norm() / self.resolution).ceil().max(1.0) as usize;
-        (0..=n).all(|s| self.cables_reachable(&a.lerp(b, s as f64 / n as f64)))
+        (0..n).all(|s| {
+            let (u, v) = (s as f64 / n as f64, (s + 1) as f64 / n as f64);
+            self.cables_reachable_along(&a.lerp(b, u), &a.lerp(b, v))
+        })
     }
 }

@@ -146,7 +146,7 @@ pub fn plan_for_cables(scene: &Scene, options: &RunOptions) -> Result<PlanReport
         &scene.load,
         reconfig.d_min + reconfig.cable_slack,
         8,
-        0.01,
+        reconfig.segment_length,
     );
     let problem = ProblemDefinition::new(task.start, task.goal, config.goal_radius);
     let mut planner = RrtStar::new(
