@@ -1,28 +1,10 @@
 //! `cdpr plan` end to end: SPEC §7's JSON keys, determinism by seed, exit 1 with the reason
 //! when there is no path, exit 2 for bad input.
 
+mod common;
+use common::*;
+
 use serde_json::Value;
-use std::path::PathBuf;
-use std::process::{Command, Output};
-
-fn fixture(name: &str) -> String {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../fixtures")
-        .join(name)
-        .display()
-        .to_string()
-}
-
-fn cdpr(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_cdpr"))
-        .args(args)
-        .output()
-        .expect("the cdpr binary runs")
-}
-
-fn json(out: &Output) -> Value {
-    serde_json::from_slice(&out.stdout).expect("stdout is one JSON object")
-}
 
 fn points(v: &Value) -> Vec<[f64; 3]> {
     v.as_array()

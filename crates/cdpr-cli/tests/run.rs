@@ -1,22 +1,11 @@
 //! `cdpr run` end to end: a task whose walk reconfigures once and re-verifies, the
 //! printed S1 goal that no anchor can serve, and reach boxes shrunk to points.
 
+mod common;
+use common::*;
+
 use serde_json::Value;
 use std::path::PathBuf;
-use std::process::{Command, Output};
-
-fn fixture(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../fixtures")
-        .join(name)
-}
-
-fn cdpr(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_cdpr"))
-        .args(args)
-        .output()
-        .unwrap()
-}
 
 /// The S1 moved-goal fixture edited by `edit`, written to a scratch file.
 fn edited(name: &str, edit: impl FnOnce(&mut Value)) -> PathBuf {
@@ -81,7 +70,7 @@ fn a_descent_to_the_moved_goal_reconfigures_once() {
 
 #[test]
 fn the_printed_goal_exits_1_naming_cable_1() {
-    let out = cdpr(&["run", fixture("s1_paper.json").to_str().unwrap(), "--json"]);
+    let out = cdpr(&["run", &fixture("s1_paper.json"), "--json"]);
     assert_eq!(out.status.code(), Some(1));
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(
