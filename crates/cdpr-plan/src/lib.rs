@@ -55,7 +55,9 @@ pub use path::{Path, to_arrays};
 pub use planner::{Planner, PlannerStats, PlannerStatus};
 pub use problem::ProblemDefinition;
 pub use rrt_star::{RrtStar, RrtStarSettings, Variant};
-pub use scene_plan::{CLEARANCE_RESOLUTION, PlanReport, plan_scene, planner_for, termination_for};
+pub use scene_plan::{
+    CLEARANCE_RESOLUTION, PlanReport, plan_scene, planner_for, run_planner, termination_for,
+};
 pub use space::StateSpace;
 pub use termination::{Progress, Termination};
 pub use validity::{CheckCounts, Clearance, MotionValidator, SphereWorld, StateValidityChecker};

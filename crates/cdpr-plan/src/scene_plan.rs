@@ -8,7 +8,7 @@ use crate::planner::{Planner, PlannerStats, PlannerStatus};
 use crate::problem::ProblemDefinition;
 use crate::rrt_star::{RrtStar, RrtStarSettings};
 use crate::termination::Termination;
-use crate::validity::CheckCounts;
+use crate::validity::{CheckCounts, MotionValidator, StateValidityChecker};
 use cdpr_collide::Collider;
 use cdpr_model::{PlannerAlgorithm, PlannerConfig, Scene};
 use std::time::{Duration, Instant};
@@ -106,18 +106,32 @@ pub fn plan_scene(
     }
     let t0 = Instant::now();
     let mut planner = planner_for(scene, &config)?;
+    let mut report = run_planner(&mut planner, config, t0);
+    report.checks = planner.checker().counts();
+    Ok(report)
+}
+
+/// Runs `planner` to the termination `config` asks for ([`termination_for`]), shortcuts
+/// its path with the planner's own checker and measures it; `started` is when the caller
+/// began (for [`PlanReport::elapsed`]). `checks` is left at zero for the caller to fill:
+/// only it knows its checker's counters. This is [`plan_scene`] for any checker.
+pub fn run_planner<C: StateValidityChecker + MotionValidator>(
+    planner: &mut RrtStar<C>,
+    config: PlannerConfig,
+    started: Instant,
+) -> PlanReport {
     let status = planner.solve(&termination_for(&config));
     let raw_path = match status {
         PlannerStatus::InvalidStart | PlannerStatus::InvalidGoal => None,
         _ => planner.solution(),
     };
     let path = raw_path.as_ref().map(|p| p.shortcut(planner.checker()));
-    let elapsed = t0.elapsed();
+    let elapsed = started.elapsed();
     let cost = raw_path.as_ref().map(Path::length);
     let min_clearance = path
         .as_ref()
         .map(|p| p.min_clearance(planner.checker(), CLEARANCE_RESOLUTION));
-    Ok(PlanReport {
+    PlanReport {
         status,
         config,
         raw_path,
@@ -125,7 +139,7 @@ pub fn plan_scene(
         cost,
         min_clearance,
         stats: planner.stats().clone(),
-        checks: planner.checker().counts(),
+        checks: CheckCounts::default(),
         elapsed,
-    })
+    }
 }

@@ -7,8 +7,8 @@ use crate::walk::{Context, Mode, Walk};
 use cdpr_collide::Collider;
 use cdpr_model::{PlannerAlgorithm, Pose, Scene};
 use cdpr_plan::{
-    CLEARANCE_RESOLUTION, CdprChecker, Path, PlanError, PlanReport, Planner, PlannerStatus,
-    ProblemDefinition, RrtStar, RrtStarSettings, plan_scene, space_of, termination_for,
+    CdprChecker, PlanError, PlanReport, PlannerStatus, ProblemDefinition, RrtStar, RrtStarSettings,
+    plan_scene, run_planner, space_of,
 };
 use std::time::Instant;
 
@@ -155,24 +155,5 @@ pub fn plan_for_cables(scene: &Scene, options: &RunOptions) -> Result<PlanReport
         problem,
         RrtStarSettings::from_config(&config),
     );
-    let status = planner.solve(&termination_for(&config));
-    let raw_path = match status {
-        PlannerStatus::InvalidStart | PlannerStatus::InvalidGoal => None,
-        _ => planner.solution(),
-    };
-    let path = raw_path.as_ref().map(|p| p.shortcut(planner.checker()));
-    let elapsed = t0.elapsed();
-    Ok(PlanReport {
-        status,
-        cost: raw_path.as_ref().map(Path::length),
-        min_clearance: path
-            .as_ref()
-            .map(|p| p.min_clearance(planner.checker(), CLEARANCE_RESOLUTION)),
-        raw_path,
-        path,
-        config,
-        stats: planner.stats().clone(),
-        checks: Default::default(),
-        elapsed,
-    })
+    Ok(run_planner(&mut planner, config, t0))
 }
