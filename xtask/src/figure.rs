@@ -199,7 +199,7 @@ impl Figure {
         area.fill(&WHITE).map_err(err)?;
         let ((x0, x1), (y0, y1)) = self.ranges();
         let mut chart = ChartBuilder::on(area)
-            .caption(&self.title, ("sans-serif", 20))
+            .caption(&self.title, ("sans-serif", 17))
             .margin(15)
             .x_label_area_size(45)
             .y_label_area_size(70)

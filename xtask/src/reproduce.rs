@@ -56,7 +56,7 @@ fn progress(steps: u64) -> ProgressBar {
 pub fn run(root: &Path, opts: &Options) -> Result<Vec<Claim>> {
     std::fs::create_dir_all(&opts.out).with_context(|| opts.out.display().to_string())?;
     let fixtures = root.join("fixtures");
-    let bar = progress(5);
+    let bar = progress(6);
     let tick = |msg: &str| {
         bar.set_message(msg.to_string());
         bar.inc(1);
@@ -81,13 +81,26 @@ pub fn run(root: &Path, opts: &Options) -> Result<Vec<Claim>> {
         &opts.out,
         opts.quick,
     )?;
+    tick("S1 story variant");
+    let story = s1::run(
+        &fixtures,
+        "s1_story.json",
+        "story",
+        "S1 — story variant (s1_story.json)",
+        &opts.out,
+        opts.quick,
+    )?;
     let s2 = s2::run(&fixtures, &opts.out, opts.quick, &tick)?;
-    let tables =
-        serde_json::json!({ "s1_paper": paper.tables, "s1_moved": moved.tables, "s2": s2.tables });
-    for part in [paper.claims, moved.claims, s2.claims] {
+    let tables = serde_json::json!({
+        "s1_paper": paper.tables,
+        "s1_moved": moved.tables,
+        "s1_story": story.tables,
+        "s2": s2.tables,
+    });
+    for part in [paper.claims, moved.claims, story.claims, s2.claims] {
         claims.extend(part);
     }
-    for part in [paper.figures, moved.figures, s2.figures] {
+    for part in [paper.figures, moved.figures, story.figures, s2.figures] {
         figures.extend(part);
     }
     bar.finish_and_clear();

@@ -167,7 +167,12 @@ pub fn run(
     let (x_lower, x_upper) = (planner.band[0], planner.band[1]);
     let d_min = reconfig.d_min;
     let collider = Collider::from_scene(&scene)?;
-    let plan = plan_scene(&scene, None, None)?;
+    let plan = if reconfig.cable_aware_planning {
+        cdpr_reconfig::pipeline::plan_for_cables(&scene, &Default::default())
+            .map_err(|e| anyhow!("{name}: {e}"))?
+    } else {
+        plan_scene(&scene, None, None)?
+    };
     let mut claims = Vec::new();
     let mut figures = Vec::new();
     let (Some(raw), Some(path)) = (plan.raw_path.clone(), plan.path.clone()) else {
@@ -437,11 +442,36 @@ pub fn run(
         story_text.clone(),
         Verdict::from_bool(story),
     );
-    claims.push(if tag == "paper" {
-        paper_story.informational().note("does not hold as printed (SPEC 6): no anchor in cable 1's box clears the cylinder at the goal")
-    } else {
-        paper_story.informational().note("SPEC 6 expects this to hold; the walk's failure is in 'ours', and the cable-1 map shows the platform-only path crossing where no anchor in cable 1's box clears the cylinder")
+    claims.push(match tag {
+        "paper" => paper_story.informational().note("does not hold as printed (SPEC 6): no anchor in cable 1's box clears the cylinder at the goal"),
+        "moved" => paper_story.informational().note("SPEC 6 expects this to hold; the walk's failure is in 'ours', and the cable-1 map shows the platform-only path crossing where no anchor in cable 1's box clears the cylinder (s1_story.json works around it)"),
+        _ => paper_story.note("re-verified: every cable sampled 51 times along every segment with the reported anchors"),
     });
+    if let (Ok(w), true) = (&walk, tag == "story") {
+        let ahead = Context {
+            mode: Mode::LookAhead { horizon: 40 },
+            ..context
+        }
+        .walk(&poses);
+        let ahead_text = match &ahead {
+            Ok(a) => format!(
+                "{} in [P1]'s mode, {} looking ahead",
+                w.reconfigurations, a.reconfigurations
+            ),
+            Err(e) => format!(
+                "{} in [P1]'s mode; look-ahead failed: {e}",
+                w.reconfigurations
+            ),
+        };
+        claims.push(Claim::new(
+            scenario,
+            "story_reconfigurations_by_mode",
+            "Looking ahead (beyond [P1]) needs fewer reconfigurations than [P1]'s per-segment choice",
+            "(not in [P1])",
+            ahead_text,
+            Verdict::from_bool(ahead.as_ref().is_ok_and(|a| a.reconfigurations < w.reconfigurations)),
+        ).informational());
+    }
     if tag == "paper" {
         let at_goal = match &walk {
             Err(ReconfigError::Unsolvable(u)) => u

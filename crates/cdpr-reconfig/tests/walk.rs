@@ -366,3 +366,84 @@ proptest! {
         }
     }
 }
+
+/// The planned path of a scene, discretised as the pipeline does.
+fn planned_points(scene: &Scene) -> Vec<Pose> {
+    let plan = cdpr_plan::plan_scene(scene, None, None).unwrap();
+    let orientation = scene.task.as_ref().unwrap().start_pose().euler;
+    plan.path
+        .unwrap()
+        .discretise(scene.reconfig_config().segment_length)
+        .waypoints
+        .iter()
+        .map(|p| Pose::new(*p, orientation))
+        .collect()
+}
+
+/// The cables whose segment comes closer than D_min to an obstacle at some point of the
+/// path, with the initial anchors (cable numbers from 1).
+fn cables_breaking_d_min(scene: &Scene, points: &[Pose]) -> Vec<usize> {
+    let collider = Collider::from_scene(scene).unwrap();
+    let d_min = scene.reconfig_config().d_min;
+    (0..scene.robot.cables.len())
+        .filter(|&i| {
+            points.iter().any(|p| {
+                let body = cable::segment(&scene.robot, i, p).unwrap();
+                collider.obstacles.nearest(&body).unwrap().distance() < d_min
+            })
+        })
+        .map(|i| i + 1)
+        .collect()
+}
+
+#[test]
+fn on_the_moved_goal_cables_1_and_2_break_d_min_with_the_initial_anchors() {
+    // SPEC §6 expects cables 1 and 2 on the way to the moved goal.
+    let scene = fixture("s1_reconfigurable.json");
+    let points = planned_points(&scene);
+    assert_eq!(cables_breaking_d_min(&scene, &points), vec![1, 2]);
+    // And the pipeline then stops where no anchor in cable 1's box clears the cylinder
+    // beside its lower half (the finding s1_story.json works around).
+    let err = cdpr_reconfig::run_scene(&scene, &Default::default()).unwrap_err();
+    assert!(err.is_no_solution(), "{err}");
+    assert!(err.to_string().contains("cable 1's reach box"), "{err}");
+}
+
+#[test]
+fn the_story_variant_runs_end_to_end_and_every_segment_re_verifies() {
+    let scene = fixture("s1_story.json");
+    let options = cdpr_reconfig::RunOptions {
+        mode: Mode::LookAhead { horizon: 40 },
+        ..Default::default()
+    };
+    let run = cdpr_reconfig::run_scene(&scene, &options).unwrap();
+    let breaking = cables_breaking_d_min(&scene, &run.points);
+    assert!(
+        !breaking.is_empty(),
+        "with the initial anchors some cable breaks D_min on the way"
+    );
+    assert!(run.walk.reconfigurations >= 1);
+    verify(&scene, &run.points, &run.walk);
+    // The path reaches the goal.
+    let goal = scene.task.as_ref().unwrap().goal;
+    assert!((run.points.last().unwrap().position - goal).norm() < 1e-12);
+}
+
+#[test]
+fn paper_mode_needs_more_reconfigurations_than_look_ahead_on_the_story_variant() {
+    let scene = fixture("s1_story.json");
+    let paper = cdpr_reconfig::run_scene(&scene, &Default::default()).unwrap();
+    verify(&scene, &paper.points, &paper.walk);
+    let options = cdpr_reconfig::RunOptions {
+        mode: Mode::LookAhead { horizon: 40 },
+        ..Default::default()
+    };
+    let ahead = cdpr_reconfig::run_scene(&scene, &options).unwrap();
+    assert_eq!(paper.points, ahead.points, "the same plan");
+    assert!(
+        ahead.walk.reconfigurations < paper.walk.reconfigurations,
+        "look-ahead {} vs paper {}",
+        ahead.walk.reconfigurations,
+        paper.walk.reconfigurations
+    );
+}
