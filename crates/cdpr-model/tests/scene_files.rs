@@ -28,11 +28,17 @@ fn parse_edited(edit: impl FnOnce(&mut Value)) -> SceneError {
 
 #[test]
 fn every_fixture_round_trips_through_serde() {
-    for name in [
-        "s1_paper.json",
-        "s1_reconfigurable.json",
-        "s2_ipanema1.json",
-    ] {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fixtures");
+    let mut names: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".json"))
+        .collect();
+    names.sort();
+    assert!(names.len() >= 6, "{names:?}");
+    for name in &names {
+        let name = name.as_str();
         let scene = Scene::from_file(&fixture_path(name)).unwrap();
         assert!(
             !scene.notes.is_empty(),
