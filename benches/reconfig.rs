@@ -48,7 +48,6 @@ fn s1_reconfiguration(c: &mut Criterion) {
         collider: &collider,
         load: &scene.load,
         config: &config,
-        cable_clearance: config.d_min,
         index: 0,
         from: Pose::from_position(Vector3::new(1.4, 1.2, 0.35)),
         to: Pose::from_position(Vector3::new(1.4, 1.2, 0.4)),

@@ -199,8 +199,6 @@ pub struct SegmentProblem<'a> {
     pub load: &'a Load,
     /// Settings (`d_min`, policy, measure…).
     pub config: &'a ReconfigConfig,
-    /// Least cable–cable distance, m.
-    pub cable_clearance: f64,
     /// Index `k` of the segment's first point (for messages).
     pub index: usize,
     /// Point `k`.
@@ -309,6 +307,11 @@ fn objective(
 }
 
 impl SegmentProblem<'_> {
+    /// Least cable–cable distance, m: `reconfig.cable_clearance`, else `d_min`.
+    pub fn cable_clearance(&self) -> f64 {
+        self.config.cable_clearance.unwrap_or(self.config.d_min)
+    }
+
     /// The anchors a decision vector `x` (3 coordinates per cable) stands for.
     pub fn anchors(x: &[f64]) -> Vec<Vector3<f64>> {
         x.chunks(3)
@@ -377,7 +380,7 @@ impl SegmentProblem<'_> {
                         j: pair.j,
                         point,
                     },
-                    margin: pair.segments.distance - self.cable_clearance,
+                    margin: pair.segments.distance - self.cable_clearance(),
                     obstacle: None,
                 });
             }

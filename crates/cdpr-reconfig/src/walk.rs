@@ -105,7 +105,6 @@ impl<'a> Context<'a> {
             collider: self.collider,
             load: self.load,
             config: self.config,
-            cable_clearance: self.config.cable_clearance.unwrap_or(self.config.d_min),
             index: k,
             from: path[k],
             to: path[k + 1],
