@@ -117,8 +117,12 @@ impl Pose {
     }
 }
 
-/// A number with at most six decimals and no trailing zeros (`1.4`, `0.000123`, `-2`).
+/// A number with at most six decimals and no trailing zeros (`1.4`, `0.000123`, `-2`),
+/// or in scientific notation outside `[1e-6, 1e6)` (`1e300`).
 fn short(v: f64) -> String {
+    if v != 0.0 && !(1e-6..1e6).contains(&v.abs()) {
+        return format!("{v:e}");
+    }
     let s = format!("{v:.6}");
     let s = s.trim_end_matches('0').trim_end_matches('.');
     if s == "-0" {
@@ -203,7 +207,9 @@ mod tests {
         let pose = Pose::from_array([1.4016958264380308, -0.0, 2.0, 1e-9, -0.5, 0.1234564]);
         assert_eq!(
             pose.to_string(),
-            "(1.401696, 0, 2 m; 0, -0.5, 0.123456 rad)"
+            "(1.401696, 0, 2 m; 1e-9, -0.5, 0.123456 rad)"
         );
+        let far = Pose::from_array([1e300, -2.5e7, 0.0, 0.0, 0.0, 0.0]);
+        assert_eq!(far.to_string(), "(1e300, -2.5e7, 0 m; 0, 0, 0 rad)");
     }
 }

@@ -21,7 +21,7 @@ use std::path::{Path, PathBuf};
 #[non_exhaustive]
 pub enum SceneError {
     /// The file could not be read.
-    #[error("cannot read {}: {source}", file.display())]
+    #[error("cannot read {}", file.display())]
     Io {
         /// The file.
         file: PathBuf,
@@ -532,13 +532,16 @@ impl Scene {
         let de = &mut serde_json::Deserializer::from_str(text);
         let scene: Scene = serde_path_to_error::deserialize(de).map_err(|e| {
             let mut path = e.path().to_string();
+            if path == "." {
+                path = "(the document)".into();
+            }
             let message = e.inner().to_string();
             // serde reports a missing field at its parent; name the field itself.
             if let Some(field) = message
                 .strip_prefix("missing field `")
                 .and_then(|rest| rest.split('`').next())
             {
-                path = if path == "." {
+                path = if path == "(the document)" {
                     field.to_owned()
                 } else {
                     format!("{path}.{field}")

@@ -10,7 +10,7 @@ pub mod tension;
 pub mod wrench;
 
 use anyhow::{Context, anyhow, bail};
-use cdpr_model::{Pose, Scene};
+use cdpr_model::{Pose, Scene, SceneError};
 use nalgebra::{DMatrix, Vector3};
 use std::path::{Path, PathBuf};
 
@@ -80,7 +80,11 @@ impl PoseArg {
 
 /// Reads and validates a scene file; errors name the file and the JSON path.
 pub fn load_scene(file: &Path) -> anyhow::Result<Scene> {
-    Scene::from_file(file).with_context(|| format!("{}", file.display()))
+    Scene::from_file(file).map_err(|e| match e {
+        // Its message names the file already.
+        SceneError::Io { .. } => anyhow::Error::new(e),
+        e => anyhow::Error::new(e).context(format!("{}", file.display())),
+    })
 }
 
 /// Parses a comma-separated list of finite numbers given to `--{arg}`.
