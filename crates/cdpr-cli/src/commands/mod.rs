@@ -9,7 +9,7 @@ pub mod stiffness;
 pub mod tension;
 pub mod wrench;
 
-use anyhow::{Context, anyhow, bail};
+use anyhow::{anyhow, bail};
 use cdpr_model::{Pose, Scene, SceneError};
 use nalgebra::{DMatrix, Vector3};
 use std::path::{Path, PathBuf};
