@@ -172,3 +172,37 @@ fn bad_arguments_exit_2_naming_the_argument() {
     // clap's own usage errors also exit 2.
     assert_eq!(cdpr(&["wrench"]).status.code(), Some(2));
 }
+
+#[test]
+fn the_readme_worked_example_is_what_the_binary_prints() {
+    // Every line the README shows for these commands is printed by them, so the example
+    // cannot drift from the code.
+    let readme = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../README.md"),
+    )
+    .unwrap();
+    let s1 = fixture("s1_reconfigurable.json");
+    for args in [
+        vec!["check", s1.as_str()],
+        vec![
+            "stiffness",
+            s1.as_str(),
+            "--pose",
+            "1.0,0.75,1.0",
+            "--tensions",
+            "5,5,5,5",
+        ],
+    ] {
+        let out = cdpr(&args);
+        assert!(out.status.success());
+        let text = String::from_utf8_lossy(&out.stdout)
+            .replace(s1.as_str(), "fixtures/s1_reconfigurable.json");
+        for line in text.lines() {
+            assert!(
+                readme.contains(line),
+                "README lacks `{line}` of `cdpr {}`",
+                args.join(" ")
+            );
+        }
+    }
+}
