@@ -105,6 +105,47 @@ impl ObstacleShape {
 }
 
 impl ObstacleShape {
+    /// Whether `body` comes closer than `limit` (m) to this obstacle:
+    /// `signed_distance(body).distance < limit`, but answered by GJK with a margin where it
+    /// can be — an overlap or a gap beyond `limit` ends GJK early, without EPA's
+    /// penetration depth or the closest points — so a rejected motion costs about as much
+    /// as an accepted one. Only a gap within 10⁻⁹ m of `limit`, or `limit + radii ≤ 0`,
+    /// goes to [`ObstacleShape::signed_distance`].
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_collide::{Body, ObstacleShape};
+    /// use nalgebra::{Matrix3, Vector3};
+    /// let cyl = ObstacleShape::cylinder(Vector3::new(0.5, 0.75, 0.5), Vector3::new(1.5, 0.75, 0.5), 0.25).unwrap();
+    /// // The S1 platform box 0.1 m below the cylinder.
+    /// let platform = Body::cuboid(&Vector3::new(1.0, 0.75, 0.9), &Vector3::new(0.1, 0.1, 0.05), &Matrix3::identity()).unwrap();
+    /// assert!(cyl.is_closer_than(&platform, 0.11));
+    /// assert!(!cyl.is_closer_than(&platform, 0.09));
+    /// ```
+    pub fn is_closer_than(&self, body: &Body, limit: f64) -> bool {
+        let (sm_body, pose_body) = body.support_map();
+        let (sm_obs, radius) = self.support_map();
+        // The cores' distance is the signed distance plus both radii.
+        let margin = limit + radius + body.radius();
+        if margin > 0.0 && margin.is_finite() {
+            let pos12 = pose_body.inv_mul(&self.pose);
+            let mut simplex = VoronoiSimplex::new();
+            let dir = -pos12.translation;
+            simplex.reset(CsoPoint::from_shapes(
+                &pos12,
+                sm_body,
+                sm_obs,
+                dir.try_normalize().unwrap_or(Vector::X),
+            ));
+            match gjk::closest_points(&pos12, sm_body, sm_obs, margin + 1e-9, true, &mut simplex) {
+                GJKResult::Intersection => return true,
+                GJKResult::NoIntersection(_) => return false,
+                _ => {}
+            }
+        }
+        self.signed_distance(body).distance < limit
+    }
+
     /// A point against a cylinder or a box: parry's exact point projection, inside too.
     fn point_projection(&self, p: Vector) -> Option<Separation> {
         let local = self.pose.inverse_transform_point(p);

@@ -8,7 +8,7 @@ use crate::error::CollideError;
 use crate::obstacle::ObstacleShape;
 use crate::swept::SweptBody;
 use cdpr_model::Obstacle;
-use parry3d_f64::bounding_volume::Aabb;
+use parry3d_f64::bounding_volume::{Aabb, BoundingVolume};
 use parry3d_f64::partitioning::{Bvh, BvhBuildStrategy, BvhLeafCost};
 
 /// The obstacle nearest to a body.
@@ -124,6 +124,29 @@ impl ObstacleSet {
             },
         )?;
         Some(best)
+    }
+
+    /// Whether some obstacle is closer than `limit` (m) to `body`
+    /// ([`ObstacleShape::is_closer_than`]): the obstacles whose bounding boxes come within
+    /// `limit` of the body's, until one is. What a motion's validity needs, at a fraction
+    /// of [`ObstacleSet::nearest_below`]'s cost when the body overlaps an obstacle.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_collide::{Body, ObstacleSet, ObstacleShape};
+    /// use nalgebra::Vector3;
+    /// let set = ObstacleSet::new((0..5).map(|i| ObstacleShape::sphere(Vector3::x() * f64::from(i), 0.1).unwrap()).collect());
+    /// let q = Body::point(&Vector3::new(2.0, 0.3, 0.0)).unwrap();
+    /// assert!(set.any_closer_than(&q, 0.21));
+    /// assert!(!set.any_closer_than(&q, 0.19));
+    /// ```
+    pub fn any_closer_than(&self, body: &Body, limit: f64) -> bool {
+        let query = body.parry_aabb().loosened(limit.max(0.0));
+        self.bvh.intersect_aabb(&query).any(|leaf| {
+            self.obstacles
+                .get(leaf as usize)
+                .is_some_and(|o| o.is_closer_than(body, limit))
+        })
     }
 
     /// The nearest obstacle by checking every one (the reference for the BVH search).

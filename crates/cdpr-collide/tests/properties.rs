@@ -193,6 +193,34 @@ proptest! {
         prop_assert!((fast.distance() - slow.distance()).abs() < 1e-12, "{fast:?} vs {slow:?}");
     }
 
+    /// The early-exit query agrees with the distance, for every obstacle kind and for
+    /// limits on both sides of it (a gap within 10⁻⁹ m of the limit is left out: there
+    /// the two may round apart).
+    #[test]
+    fn is_closer_than_agrees_with_the_signed_distance(
+        o in obstacle(), pose in pose(true), limit in -0.1..0.4f64, grow in prop_oneof![Just(0.0), 0.0..0.05f64]
+    ) {
+        let body = platform().at(&pose).unwrap().with_radius(grow).unwrap();
+        let d = o.signed_distance(&body).distance;
+        prop_assume!((d - limit).abs() > 1e-9);
+        prop_assert_eq!(o.is_closer_than(&body, limit), d < limit, "d = {}, limit = {}", d, limit);
+    }
+
+    /// The set's early-exit query agrees with the nearest obstacle's distance.
+    #[test]
+    fn any_closer_than_agrees_with_the_nearest(
+        centers in prop::collection::vec(vec3(-2.0, 2.0), 1..60),
+        q in vec3(-2.5, 2.5), h in vec3(0.01, 0.3), r in rotation(), limit in -0.2..0.6f64
+    ) {
+        let set = ObstacleSet::new(
+            centers.iter().map(|c| ObstacleShape::cuboid(*c, Vector3::new(0.1, 0.2, 0.15), Matrix3::identity()).unwrap()).collect(),
+        );
+        let body = Body::cuboid(&q, &h, &r).unwrap();
+        let d = set.nearest_brute_force(&body).unwrap().distance();
+        prop_assume!((d - limit).abs() > 1e-9);
+        prop_assert_eq!(set.any_closer_than(&body, limit), d < limit, "d = {}, limit = {}", d, limit);
+    }
+
     /// Zero, negative or NaN radii and sides, and NaN points, are typed errors.
     #[test]
     fn bad_sizes_are_typed_errors(bad in prop_oneof![-10.0..=0.0f64, Just(f64::NAN)], c in vec3(-1.0, 1.0)) {

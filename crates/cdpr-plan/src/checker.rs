@@ -138,13 +138,12 @@ impl MotionValidator for CdprChecker {
         else {
             return false;
         };
-        // Only obstacles closer than the threshold (plus the sweep's margin) matter.
+        // Valid when no piece of the sweep comes closer than the threshold (plus the
+        // sweep's margin) to any obstacle; the early-exit query skips EPA on overlaps.
         let limit = self.min_clearance + swept.margin();
-        swept.pieces().iter().all(|piece| {
-            self.collider
-                .obstacles
-                .nearest_below(piece, limit)
-                .is_none_or(|n| n.distance() - swept.margin() >= self.min_clearance)
-        })
+        swept
+            .pieces()
+            .iter()
+            .all(|piece| !self.collider.obstacles.any_closer_than(piece, limit))
     }
 }
