@@ -51,8 +51,8 @@ pub use motion::MotionPattern;
 pub use pose::Pose;
 pub use robot::{Aabb, Cable, Platform, Robot};
 pub use scene::{
-    NamedPose, Obstacle, PlannerAlgorithm, PlannerConfig, ReconfigConfig, Scene, SceneError, Task,
-    TensionPolicy,
+    NamedPose, Obstacle, PlannerAlgorithm, PlannerConfig, ReconfigConfig, Scene, SceneError,
+    ShortcutMethod, Task, TensionPolicy,
 };
 pub use stiffness::{CableLength, Stiffness, StiffnessMeasure};
 pub use wrench::{Load, WrenchMatrix};

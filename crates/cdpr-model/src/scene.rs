@@ -253,6 +253,20 @@ pub enum PlannerAlgorithm {
     RrtStar,
 }
 
+/// How the planner's raw path is shortened before it is used (SPEC §4, `cdpr plan`'s
+/// `path`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ShortcutMethod {
+    /// \[P1\]'s greedy shortcut: from each waypoint to the farthest later one in view.
+    /// The default.
+    #[default]
+    Greedy,
+    /// Beyond \[P1\]: the path pulled taut around the obstacles, to the shortest path in
+    /// its homotopy class at the band's lower edge (`cdpr_plan::taut`).
+    Taut,
+}
+
 /// The planner's settings (SPEC §4). Every field has a default (the values of SPEC §7's
 /// example); distances in metres.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -294,6 +308,8 @@ pub struct PlannerConfig {
     /// Keep improving the path until `max_iterations` instead of stopping at the first
     /// solution (\[P1\] stops). Default false.
     pub anytime: bool,
+    /// How the raw path is shortened: `greedy` (\[P1\], the default) or `taut`.
+    pub shortcut: ShortcutMethod,
 }
 
 impl Default for PlannerConfig {
@@ -313,6 +329,7 @@ impl Default for PlannerConfig {
             goal_bias: 0.05,
             range: None,
             anytime: false,
+            shortcut: ShortcutMethod::Greedy,
         }
     }
 }

@@ -3,7 +3,8 @@
 //! Path planning for a cable robot's platform among obstacles (SPEC §4): \[P1\]'s
 //! **RRT\*-APF** — RRT\* whose step follows an artificial potential field inside a safe
 //! band of platform–obstacle distance — and a plain **RRT\*** baseline, with greedy
-//! shortcutting and discretisation.
+//! shortcutting, pulling taut (beyond \[P1\]: the shortest path in the homotopy class) and
+//! discretisation.
 //!
 //! The interfaces follow OMPL's:
 //! - [`StateSpace`]: the reference point in the workspace box, at a fixed orientation;
@@ -11,7 +12,8 @@
 //!   [`MotionValidator`] (`check_motion` with the platform's swept body);
 //! - [`ProblemDefinition`]: start, goal, goal radius;
 //! - [`Planner::solve`]`(&`[`Termination`]`) -> `[`PlannerStatus`];
-//! - [`Path::shortcut`] and [`Path::discretise`].
+//! - [`Path::shortcut`] (\[P1\]'s greedy pass), [`Path::pull_taut`] and
+//!   [`Path::discretise`] (OMPL's `PathSimplifier` and `PathGeometric::interpolate`).
 //!
 //! The planners are generic over the checker: [`SphereWorld`] is an analytic one (a ball
 //! among spheres) for tests; [`CdprChecker`] is the robot's, on `cdpr-collide`: the
@@ -44,6 +46,7 @@ pub mod problem;
 pub mod rrt_star;
 pub mod scene_plan;
 pub mod space;
+pub mod taut;
 pub mod termination;
 pub mod validity;
 
@@ -56,8 +59,10 @@ pub use planner::{Planner, PlannerStats, PlannerStatus};
 pub use problem::ProblemDefinition;
 pub use rrt_star::{RrtStar, RrtStarSettings, Variant};
 pub use scene_plan::{
-    CLEARANCE_RESOLUTION, PlanReport, plan_scene, planner_for, run_planner, termination_for,
+    CLEARANCE_RESOLUTION, PlanReport, plan_scene, planner_for, run_planner, shorten,
+    termination_for,
 };
 pub use space::StateSpace;
+pub use taut::TautSettings;
 pub use termination::{Progress, Termination};
 pub use validity::{CheckCounts, Clearance, MotionValidator, SphereWorld, StateValidityChecker};

@@ -1,6 +1,7 @@
 //! Paths and their post-processing (\[P1\] §III-C, SPEC §4): greedy shortcutting and
 //! discretisation into segments of bounded length (OMPL's `PathSimplifier` and
-//! `PathGeometric::interpolate`).
+//! `PathGeometric::interpolate`). Pulling a path taut, beyond \[P1\], is in
+//! [`crate::taut`].
 
 use crate::validity::{MotionValidator, StateValidityChecker};
 use nalgebra::Vector3;
@@ -82,53 +83,6 @@ impl Path {
             i = next;
         }
         Path::new(out)
-    }
-
-    /// Repeated shortcutting beyond \[P1\]'s: discretise into pieces of at most `max_len`
-    /// (m), shortcut greedily (forward in even rounds, from the goal back in odd ones), and
-    /// repeat while the length falls by more than 1e-9 m, at most `rounds` times. Because the pieces' end points become candidate waypoints, the
-    /// path is pulled taut around the obstacles (string pulling) instead of keeping the
-    /// tree's corners. Never longer than `self.shortcut(validator)`; every segment checked.
-    ///
-    /// # Example
-    /// ```
-    /// use cdpr_model::Aabb;
-    /// use cdpr_plan::{Path, SphereWorld};
-    /// use nalgebra::Vector3;
-    /// // A detour over a sphere through a far corner: greedy shortcutting keeps the corner,
-    /// // tightening pulls the path toward the sphere.
-    /// let ws = Aabb::new(Vector3::repeat(-2.0), Vector3::repeat(2.0));
-    /// let world = SphereWorld::new(ws, vec![(Vector3::zeros(), 0.5)], 0.0, 0.0);
-    /// let detour = Path::new(vec![Vector3::new(-1.0, 0.0, 0.0), Vector3::new(0.0, 1.5, 0.0), Vector3::new(1.0, 0.0, 0.0)]);
-    /// let greedy = detour.shortcut(&world);
-    /// let taut = detour.tighten(&world, 0.05, 20);
-    /// assert_eq!(greedy.len(), 3);
-    /// assert!(taut.length() < greedy.length() - 0.5);
-    /// ```
-    pub fn tighten<M: MotionValidator + ?Sized>(
-        &self,
-        validator: &M,
-        max_len: f64,
-        rounds: usize,
-    ) -> Path {
-        let mut best = self.shortcut(validator);
-        for round in 0..rounds {
-            let mut next = best.discretise(max_len);
-            // Alternate the direction, so neither end's corners are favoured.
-            if round % 2 == 1 {
-                next.waypoints.reverse();
-                next = next.shortcut(validator);
-                next.waypoints.reverse();
-            } else {
-                next = next.shortcut(validator);
-            }
-            if next.length() < best.length() - 1e-9 {
-                best = next;
-            } else {
-                break;
-            }
-        }
-        best
     }
 
     /// The path with every segment split into `⌈ℓ/max_len⌉` equal pieces, so no segment is

@@ -1,5 +1,6 @@
 //! Planning a scene's task end to end, as `cdpr plan` does: build the exact-box checker,
-//! run the configured planner to its termination, shortcut the raw path, and measure it.
+//! run the configured planner to its termination, shorten the raw path the configured way
+//! (\[P1\]'s greedy shortcut, or pulled taut), and measure it.
 
 use crate::checker::{CdprChecker, space_of};
 use crate::error::PlanError;
@@ -7,10 +8,11 @@ use crate::path::Path;
 use crate::planner::{Planner, PlannerStats, PlannerStatus};
 use crate::problem::ProblemDefinition;
 use crate::rrt_star::{RrtStar, RrtStarSettings};
+use crate::taut::TautSettings;
 use crate::termination::Termination;
 use crate::validity::{CheckCounts, MotionValidator, StateValidityChecker};
 use cdpr_collide::Collider;
-use cdpr_model::{PlannerAlgorithm, PlannerConfig, Scene};
+use cdpr_model::{PlannerAlgorithm, PlannerConfig, Scene, ShortcutMethod};
 use std::time::{Duration, Instant};
 
 /// Sampling step of the clearance reported along a path, m (1 mm).
@@ -25,7 +27,7 @@ pub struct PlanReport {
     pub config: PlannerConfig,
     /// The tree's path (to the goal, or the approximate one), if any.
     pub raw_path: Option<Path>,
-    /// The raw path after greedy shortcutting.
+    /// The raw path after shortening ([`PlannerConfig::shortcut`]: greedy or taut).
     pub path: Option<Path>,
     /// The raw path's length, m (the tree's cost-to-come of its end).
     pub cost: Option<f64>,
@@ -64,6 +66,19 @@ pub fn planner_for(
         problem,
         RrtStarSettings::from_config(config),
     ))
+}
+
+/// `path` shortened by `method`: \[P1\]'s greedy [`Path::shortcut`], or
+/// [`Path::pull_taut`] with the default [`TautSettings`].
+pub fn shorten<C: StateValidityChecker + MotionValidator + ?Sized>(
+    path: &Path,
+    checker: &C,
+    method: ShortcutMethod,
+) -> Path {
+    match method {
+        ShortcutMethod::Greedy => path.shortcut(checker),
+        ShortcutMethod::Taut => path.pull_taut(checker, &TautSettings::default()),
+    }
 }
 
 /// The termination a planner section asks for: `max_iterations`, and the first solution
@@ -111,8 +126,8 @@ pub fn plan_scene(
     Ok(report)
 }
 
-/// Runs `planner` to the termination `config` asks for ([`termination_for`]), shortcuts
-/// its path with the planner's own checker and measures it; `started` is when the caller
+/// Runs `planner` to the termination `config` asks for ([`termination_for`]), shortens
+/// its path with the planner's own checker ([`shorten`]) and measures it; `started` is when the caller
 /// began (for [`PlanReport::elapsed`]). `checks` is left at zero for the caller to fill:
 /// only it knows its checker's counters. This is [`plan_scene`] for any checker.
 pub fn run_planner<C: StateValidityChecker + MotionValidator>(
@@ -125,7 +140,9 @@ pub fn run_planner<C: StateValidityChecker + MotionValidator>(
         PlannerStatus::InvalidStart | PlannerStatus::InvalidGoal => None,
         _ => planner.solution(),
     };
-    let path = raw_path.as_ref().map(|p| p.shortcut(planner.checker()));
+    let path = raw_path
+        .as_ref()
+        .map(|p| shorten(p, planner.checker(), config.shortcut));
     let elapsed = started.elapsed();
     let cost = raw_path.as_ref().map(Path::length);
     let min_clearance = path

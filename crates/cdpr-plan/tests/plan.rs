@@ -5,7 +5,7 @@
 
 use cdpr_collide::Collider;
 use cdpr_model::scene::{CuboidSpec, Obstacle};
-use cdpr_model::{Aabb, PlannerAlgorithm, PlannerConfig, Pose, Scene};
+use cdpr_model::{Aabb, PlannerAlgorithm, PlannerConfig, Pose, Scene, ShortcutMethod};
 use cdpr_plan::*;
 use nalgebra::Vector3;
 use std::time::Duration;
@@ -341,8 +341,10 @@ fn sphere_world_paths_verify_against_the_analytic_distance() {
             );
             let raw = planner.solution().unwrap();
             let short = raw.shortcut(&world);
+            let taut = raw.pull_taut(&world, &TautSettings::default());
             assert!(short.length() <= raw.length() + 1e-12);
-            for path in [&raw, &short] {
+            assert!(taut.length() <= short.length() + 1e-12);
+            for path in [&raw, &short, &taut] {
                 for w in path.waypoints.windows(2) {
                     let n = (((w[1] - w[0]).norm() / 1e-3).ceil() as usize).max(1);
                     for i in 0..=n {
@@ -360,16 +362,96 @@ fn sphere_world_paths_verify_against_the_analytic_distance() {
     }
 }
 
+/// S3's shortest path, computed independently of the planner: in the plane x = 1 the
+/// cylinder (axis along x, centre (y, z) = (0.75, 0.5), radius 0.25) and the platform
+/// (0.2 × 0.1 in y × z) at clearance x_lower = 0.01 bound a rounded rectangle: corner
+/// circles of radius 0.26 centred (±0.1, ±0.05) from the axis. The path goes from the start
+/// along a tangent to the corner circle C1 = (0.1, −0.05), around it to the side
+/// u = 0.36, down the side (0.1 m), around C2 = (0.1, 0.05), and along a tangent to the
+/// goal. Any path from start to goal projects onto this plane outside the rectangle (the
+/// platform overlaps the cylinder's x-extent all the way), so none is shorter.
+fn s3_shortest_length() -> f64 {
+    let r = 0.26_f64;
+    let tangent_and_arc = |p: (f64, f64), c: (f64, f64), side_angle: f64| {
+        // From point p to the tangent point on circle c on the +u side, then along the arc
+        // to the direction side_angle (0 = +u).
+        let (du, dv) = (p.0 - c.0, p.1 - c.1);
+        let d = du.hypot(dv);
+        let phi = dv.atan2(du);
+        let toward = if phi < 0.0 { 1.0 } else { -1.0 };
+        let touch = phi + toward * (r / d).acos();
+        ((d * d - r * r).sqrt(), r * (side_angle - touch).abs())
+    };
+    let (t1, a1) = tangent_and_arc((0.0, 0.15 - 0.5), (0.1, -0.05), 0.0);
+    let (t2, a2) = tangent_and_arc((0.0, 1.0 - 0.5), (0.1, 0.05), 0.0);
+    t1 + a1 + 0.1 + a2 + t2
+}
+
 #[test]
-fn tightening_pulls_the_path_taut_and_keeps_it_valid() {
+fn the_s3_shortest_length_is_the_hand_computed_one() {
+    // By hand: tangents √(0.1 − 0.26²) = 0.18 and √(0.2125 − 0.26²) = 0.38066, arcs
+    // 0.26 × 1.28686 and 0.26 × 0.81803 rad, and the 0.1 m side.
+    let by_hand = 0.18 + 0.26 * 1.28686 + 0.1 + 0.26 * 0.81803 + 0.1449_f64.sqrt();
+    assert!(
+        (s3_shortest_length() - by_hand).abs() < 1e-5,
+        "{}",
+        s3_shortest_length()
+    );
+}
+
+#[test]
+fn s3_pulled_taut_is_the_shortest_path_to_a_thousandth() {
     let scene = fixture("s3_blocked.json");
+    assert_eq!(scene.planner_config().shortcut, ShortcutMethod::Taut);
     let checker = CdprChecker::from_scene(&scene).unwrap();
-    let report = plan_scene(&scene, None, Some(1)).unwrap();
-    let raw = report.raw_path.unwrap();
-    let greedy = report.path.unwrap();
-    let taut = raw.tighten(&checker, 0.05, 10);
-    assert!(taut.length() <= greedy.length() + 1e-12);
-    verify(&scene, &taut);
+    let shortest = s3_shortest_length();
+    let mut side = 0;
+    for seed in 0..6 {
+        let report = plan_scene(&scene, None, Some(seed)).unwrap();
+        let raw = report.raw_path.unwrap();
+        let taut = report.path.unwrap();
+        verify(&scene, &taut);
+        let greedy = raw.shortcut(&checker);
+        assert!(taut.length() <= greedy.length() + 1e-12, "seed {seed}");
+        // Valid, so never shorter than the shortest path (up to the 1e-9 of verify).
+        assert!(
+            taut.length() >= shortest - 1e-6,
+            "seed {seed}: {}",
+            taut.length()
+        );
+        // The paths past the cylinder's side (not round its ends) reach it to 0.1 %.
+        if taut.waypoints.iter().all(|p| (p.x - 1.0).abs() < 0.3) {
+            side += 1;
+            assert!(
+                taut.length() <= shortest * 1.001,
+                "seed {seed}: {} vs {shortest}",
+                taut.length()
+            );
+        }
+        // Deterministic: the same input, the same path bit for bit.
+        assert_eq!(raw.pull_taut(&checker, &TautSettings::default()), taut);
+    }
+    assert!(side >= 4, "{side} of 6 seeds pass the side");
+}
+
+#[test]
+fn s4_pulled_taut_is_valid_and_never_longer() {
+    let scene = fixture("s4_clutter.json");
+    let checker = CdprChecker::from_scene(&scene).unwrap();
+    let mut gains = Vec::new();
+    for seed in 0..4 {
+        let report = plan_scene(&scene, None, Some(seed)).unwrap();
+        let taut = report.path.unwrap();
+        let greedy = report.raw_path.unwrap().shortcut(&checker);
+        verify(&scene, &taut);
+        assert!(taut.length() <= greedy.length() + 1e-12, "seed {seed}");
+        gains.push(greedy.length() - taut.length());
+    }
+    // Not a no-op: it shortens S4's greedy paths (by 0.2–0.6 m when this was written).
+    assert!(
+        gains.iter().filter(|g| **g > 0.05).count() >= 3,
+        "{gains:?}"
+    );
 }
 
 #[test]

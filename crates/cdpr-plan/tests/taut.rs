@@ -1,0 +1,95 @@
+//! `Path::pull_taut` against the closed-form shortest path around one sphere, and re-checked
+//! independently of the checker it used: every millimetre of every piece, with the
+//! distance computed here.
+
+use cdpr_model::Aabb;
+use cdpr_plan::{MotionValidator, Path, SphereWorld, TautSettings};
+use nalgebra::Vector3;
+use proptest::prelude::*;
+
+/// The shortest path from `a` to `b` outside the ball of radius `r` about the origin,
+/// when the segment `ab` passes through the ball: in the plane of `a`, `b` and the
+/// centre, a tangent from each end and the arc between the tangent points.
+fn around_ball(a: Vector3<f64>, b: Vector3<f64>, r: f64) -> f64 {
+    let (da, db) = (a.norm(), b.norm());
+    let angle = a.angle(&b);
+    let arc = angle - (r / da).acos() - (r / db).acos();
+    (da * da - r * r).sqrt() + (db * db - r * r).sqrt() + r * arc
+}
+
+/// The least distance from the origin to points every millimetre along the path.
+fn least_distance(path: &Path) -> f64 {
+    let mut least = f64::INFINITY;
+    for w in path.waypoints.windows(2) {
+        let n = (((w[1] - w[0]).norm() / 1e-3).ceil() as usize).max(1);
+        for i in 0..=n {
+            least = least.min((w[0] + (w[1] - w[0]) * (i as f64 / n as f64)).norm());
+        }
+    }
+    least
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    #[test]
+    fn pulled_taut_around_a_sphere_is_the_shortest_path(
+        radius in 0.2..1.0f64,
+        body in 0.0..0.2f64,
+        clearance in 0.0..0.05f64,
+        (ax, ay, az) in (1.5..3.0f64, -0.15..0.15f64, -0.15..0.15f64),
+        (bx, by, bz) in (1.5..3.0f64, -0.15..0.15f64, -0.15..0.15f64),
+        lift in 0.3..1.5f64,
+        tilt in -1.0..1.0f64,
+    ) {
+        let ws = Aabb::new(Vector3::repeat(-4.0), Vector3::repeat(4.0));
+        let world = SphereWorld::new(ws, vec![(Vector3::zeros(), radius)], body, clearance);
+        let keep = radius + body + clearance;
+        let (a, b) = (Vector3::new(-ax, ay, az), Vector3::new(bx, by, bz));
+        // A detour over the sphere, valid by construction if its two pieces are.
+        let over = Vector3::new(0.0, tilt, 1.0).normalize() * (keep + lift) * 1.5;
+        let detour = Path::new(vec![a, over, b]);
+        prop_assume!(world.check_motion(&a, &over) && world.check_motion(&over, &b));
+        prop_assume!(!world.check_motion(&a, &b));
+        let taut = detour.pull_taut(&world, &TautSettings::default());
+        let shortest = around_ball(a, b, keep);
+        prop_assert_eq!(taut.waypoints.first(), Some(&a));
+        prop_assert_eq!(taut.waypoints.last(), Some(&b));
+        prop_assert!(taut.length() <= detour.shortcut(&world).length() + 1e-12);
+        // Valid, so no shorter than the shortest path; and within 0.1 % of it.
+        prop_assert!(least_distance(&taut) >= keep - 1e-9, "{} < {keep}", least_distance(&taut));
+        prop_assert!(taut.length() >= shortest - 1e-9);
+        prop_assert!(taut.length() <= shortest * 1.001, "{} vs {shortest}", taut.length());
+    }
+}
+
+#[test]
+fn a_free_path_is_pulled_to_the_straight_line() {
+    let ws = Aabb::new(Vector3::repeat(-1.0), Vector3::repeat(1.0));
+    let free = SphereWorld::new(ws, vec![], 0.0, 0.0);
+    let zigzag = Path::new(
+        (0..=8)
+            .map(|i| Vector3::new(0.2 * f64::from(i) - 0.8, 0.1 * f64::from(i % 2), 0.0))
+            .collect(),
+    );
+    let taut = zigzag.pull_taut(&free, &TautSettings::default());
+    assert_eq!(
+        taut.waypoints,
+        vec![zigzag.waypoints[0], zigzag.waypoints[8]]
+    );
+}
+
+#[test]
+fn a_path_of_one_or_two_waypoints_is_returned_as_it_is() {
+    let ws = Aabb::new(Vector3::repeat(-1.0), Vector3::repeat(1.0));
+    let world = SphereWorld::new(ws, vec![(Vector3::zeros(), 0.2)], 0.0, 0.0);
+    for p in [
+        Path::new(vec![Vector3::new(0.5, 0.5, 0.5)]),
+        Path::new(vec![
+            Vector3::new(0.5, 0.5, 0.5),
+            Vector3::new(0.5, -0.5, 0.5),
+        ]),
+    ] {
+        assert_eq!(p.pull_taut(&world, &TautSettings::default()), p);
+    }
+}
