@@ -56,7 +56,9 @@ fn plan_prints_the_spec_keys_and_a_valid_shortcut_path() {
         let raw = points(&v["raw_path"]);
         assert_eq!(path.first(), Some(&[1.0, 0.75, 0.15]));
         assert_eq!(path.last(), Some(&[1.0, 0.75, 1.0]));
-        assert!(path.len() <= raw.len());
+        // S3 pulls the path taut: it may have more waypoints than the tree's (on the arc
+        // around the cylinder), but it is never longer (below).
+        assert!(path.len() >= 2);
         assert!(v["min_clearance"].as_f64().unwrap() >= 0.01 - 1e-9);
         assert!(v["tree_size"].as_u64().unwrap() >= 2);
         let len = |p: &[[f64; 3]]| -> f64 {
@@ -99,7 +101,41 @@ fn human_output_names_the_planner_and_the_lengths() {
         text.starts_with("rrt_star_apf (seed 1): exact_solution"),
         "{text}"
     );
-    assert!(text.contains("shortcut path: 2 waypoints"), "{text}");
+    assert!(
+        text.contains("shortcut path (greedy): 2 waypoints"),
+        "{text}"
+    );
+}
+
+#[test]
+fn shortcut_flag_chooses_greedy_or_taut() {
+    // S3 selects `taut`; `--shortcut greedy` is [P1]'s pass over the same raw path.
+    let run = |extra: &[&str]| {
+        let mut args = vec!["plan", "--json", "--seed", "2"];
+        let file = fixture("s3_blocked.json");
+        args.push(&file);
+        args.extend_from_slice(extra);
+        let out = cdpr(&args);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        serde_json::from_slice::<Value>(&out.stdout).unwrap()
+    };
+    let taut = run(&[]);
+    let greedy = run(&["--shortcut", "greedy"]);
+    assert_eq!(taut["shortcut"], "taut");
+    assert_eq!(greedy["shortcut"], "greedy");
+    assert_eq!(taut["raw_path"], greedy["raw_path"], "same seed, same tree");
+    let (lt, lg) = (
+        taut["path_length"].as_f64().unwrap(),
+        greedy["path_length"].as_f64().unwrap(),
+    );
+    assert!(lt < 0.9 * lg, "taut {lt} vs greedy {lg}");
+    assert!(taut["min_clearance"].as_f64().unwrap() >= taut["x_lower"].as_f64().unwrap() - 1e-9);
+    let bad = cdpr(&["plan", &fixture("s3_blocked.json"), "--shortcut", "tight"]);
+    assert_eq!(bad.status.code(), Some(2));
 }
 
 #[test]

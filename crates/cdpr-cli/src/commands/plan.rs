@@ -1,9 +1,10 @@
-//! `cdpr plan SCENE [--planner rrt-star-apf|rrt-star] [--seed N]`: plan the scene's task
-//! with RRT*-APF or the RRT* baseline, shortcut the path, and report it (SPEC §4, §7).
+//! `cdpr plan SCENE [--planner rrt-star-apf|rrt-star] [--seed N] [--shortcut greedy|taut]`:
+//! plan the scene's task with RRT*-APF or the RRT* baseline, shorten the path (\[P1\]'s
+//! greedy shortcut, or pulled taut), and report it (SPEC §4, §7).
 
 use super::{Failure, Output, SceneArg, load_scene};
 use anyhow::anyhow;
-use cdpr_model::PlannerAlgorithm;
+use cdpr_model::{PlannerAlgorithm, ShortcutMethod};
 use cdpr_plan::{PlannerStatus, plan_scene, to_arrays};
 use serde_json::json;
 
@@ -27,11 +28,29 @@ pub struct Args {
     /// The RNG seed (default: the scene's `planner.seed`).
     #[arg(long)]
     seed: Option<u64>,
+    /// How the raw path is shortened (default: the scene's `planner.shortcut`).
+    #[arg(long, value_enum)]
+    shortcut: Option<ShortcutArg>,
+}
+
+/// The shortening named on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum ShortcutArg {
+    /// P1's greedy shortcut.
+    Greedy,
+    /// Pulled taut: the shortest path in its homotopy class.
+    Taut,
 }
 
 /// Runs `cdpr plan`.
 pub fn run(args: &Args) -> Result<Output, Failure> {
-    let scene = load_scene(&args.scene.scene)?;
+    let mut scene = load_scene(&args.scene.scene)?;
+    if let Some(method) = args.shortcut {
+        scene.planner.get_or_insert_with(Default::default).shortcut = match method {
+            ShortcutArg::Greedy => ShortcutMethod::Greedy,
+            ShortcutArg::Taut => ShortcutMethod::Taut,
+        };
+    }
     let file = args.scene.scene.display();
     let algorithm = args.planner.map(|p| match p {
         PlannerArg::RrtStarApf => PlannerAlgorithm::RrtStarApf,
@@ -44,6 +63,10 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
     };
     let raw = report.raw_path.as_ref().map(to_arrays);
     let path = report.path.as_ref().map(to_arrays);
+    let shortcut = match report.config.shortcut {
+        ShortcutMethod::Greedy => "greedy",
+        ShortcutMethod::Taut => "taut",
+    };
     let s = &report.stats;
     let json = json!({
         "status": report.status.name(),
@@ -51,6 +74,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         "seed": report.config.seed,
         "raw_path": raw,
         "path": path,
+        "shortcut": shortcut,
         "iterations": s.iterations,
         "tree_size": s.tree_size,
         "cost": report.cost,
@@ -89,7 +113,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
     let human = format!(
         "{algorithm} (seed {}): {} after {} iterations, tree of {} nodes, {:.1} ms\n\
          raw path: {} waypoints, length {:.4} m\n\
-         shortcut path: {path} waypoints, length {:.4} m, least clearance {:.4} m (x_lower {})\n",
+         shortcut path ({shortcut}): {path} waypoints, length {:.4} m, least clearance {:.4} m (x_lower {})\n",
         report.config.seed,
         report.status.name(),
         s.iterations,
