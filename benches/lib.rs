@@ -9,6 +9,14 @@ pub fn fixtures_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../fixtures")
 }
 
+/// The workspace's target folder: `CARGO_TARGET_DIR` if set, else `target/` (where
+/// criterion writes too, and where `cargo xtask bench` reads).
+pub fn target_dir() -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target"))
+}
+
 /// Loads `fixtures/NAME` or panics with the reason (benchmarks only).
 pub fn fixture(name: &str) -> Scene {
     let file = fixtures_dir().join(name);

@@ -3,19 +3,21 @@
 //! 5 % of OMPL RRT*'s after 1 s (`benches/peers/ompl_plan.py`, run in the same session).
 //!
 //! Criterion times the run to the first solution, one new seed per iteration (so its
-//! median is a median over seeds), and the greedy shortcut of a raw path. Before that, a
-//! table over `SEEDS` seeds is printed: the median time to the first solution, the raw
-//! length, the length after shortcutting, and — for a 1 s anytime run of each planner —
-//! the length after the budget, raw and shortcut (`--no-table` skips it). "Tightened" is
-//! [`Path::tighten`] (repeated greedy shortcutting over 0.02 m pieces), beyond [P1].
+//! median is a median over seeds), \[P1\]'s greedy shortcut of a raw path, and pulling it
+//! taut. Before that, a table over `SEEDS` seeds is printed and written to
+//! `target/bench/plan_lengths.json` (for `cargo xtask bench`): the median time to the first
+//! solution, the raw length, the length after the greedy shortcut and pulled taut (and the
+//! time that takes), and — for a 1 s anytime run of each planner — the length after the
+//! budget, raw, greedy and taut (`--no-table` skips it).
 
-use cdpr_benches::fixture;
+use cdpr_benches::{fixture, target_dir};
 use cdpr_model::{PlannerAlgorithm, PlannerConfig, Scene};
-use cdpr_plan::{Path, Planner, Termination, planner_for, termination_for};
+use cdpr_plan::{Planner, TautSettings, Termination, planner_for, termination_for};
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use serde_json::json;
 use std::cell::Cell;
 use std::hint::black_box;
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 const SCENES: [(&str, &str); 3] = [
     ("s1", "s1_paper.json"),
@@ -29,8 +31,6 @@ const PLANNERS: [(&str, PlannerAlgorithm); 2] = [
 const SEEDS: u64 = 21;
 const BUDGET_SEEDS: u64 = 3;
 const BUDGET: Duration = Duration::from_secs(1);
-const TIGHTEN_PIECE: f64 = 0.02;
-const TIGHTEN_ROUNDS: usize = 10;
 
 fn config(scene: &Scene, algorithm: PlannerAlgorithm, seed: u64) -> PlannerConfig {
     let mut cfg = scene.planner_config();
@@ -39,19 +39,26 @@ fn config(scene: &Scene, algorithm: PlannerAlgorithm, seed: u64) -> PlannerConfi
     cfg
 }
 
-/// `(seconds to first solution, raw path, shortcut path, tightened path)`, `None` if
-/// unsolved.
-fn first_solution(scene: &Scene, cfg: &PlannerConfig) -> Option<(f64, Path, Path, Path)> {
-    let mut planner = planner_for(scene, cfg).expect("plannable");
-    let status = planner.solve(&termination_for(cfg));
-    if !status.is_exact() {
-        return None;
-    }
-    let t = planner.stats().elapsed.as_secs_f64();
+/// Lengths (m) of a solved run: raw, greedy shortcut, pulled taut; and the seconds the
+/// taut pass took.
+struct Lengths {
+    raw: f64,
+    greedy: f64,
+    taut: f64,
+    taut_s: f64,
+}
+
+fn lengths(planner: &cdpr_plan::RrtStar<cdpr_plan::CdprChecker>) -> Option<Lengths> {
     let raw = planner.solution()?;
-    let short = raw.shortcut(planner.checker());
-    let taut = raw.tighten(planner.checker(), TIGHTEN_PIECE, TIGHTEN_ROUNDS);
-    Some((t, raw, short, taut))
+    let greedy = raw.shortcut(planner.checker());
+    let t0 = Instant::now();
+    let taut = raw.pull_taut(planner.checker(), &TautSettings::default());
+    Some(Lengths {
+        raw: raw.length(),
+        greedy: greedy.length(),
+        taut: taut.length(),
+        taut_s: t0.elapsed().as_secs_f64(),
+    })
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -62,48 +69,73 @@ fn median(mut v: Vec<f64>) -> f64 {
     v[v.len() / 2]
 }
 
+/// Medians of each field over the solved runs.
+fn medians(runs: &[Lengths]) -> [f64; 4] {
+    let m = |f: fn(&Lengths) -> f64| median(runs.iter().map(f).collect());
+    [
+        m(|l| l.raw),
+        m(|l| l.greedy),
+        m(|l| l.taut),
+        m(|l| l.taut_s),
+    ]
+}
+
 fn table() {
     println!(
         "plan: medians over {SEEDS} seeds (first solution) and {BUDGET_SEEDS} seeds ({} s anytime runs)",
         BUDGET.as_secs_f64()
     );
+    let mut out = serde_json::Map::new();
     for (tag, file) in SCENES {
         let scene = fixture(file);
         for (name, algorithm) in PLANNERS {
             let mut times = Vec::new();
-            let (mut raw, mut short, mut taut) = (Vec::new(), Vec::new(), Vec::new());
+            let mut first = Vec::new();
             for seed in 0..SEEDS {
-                if let Some((t, r, s, k)) = first_solution(&scene, &config(&scene, algorithm, seed))
-                {
-                    times.push(t * 1e3);
-                    raw.push(r.length());
-                    short.push(s.length());
-                    taut.push(k.length());
+                let cfg = config(&scene, algorithm, seed);
+                let mut planner = planner_for(&scene, &cfg).expect("plannable");
+                if planner.solve(&termination_for(&cfg)).is_exact() {
+                    times.push(planner.stats().elapsed.as_secs_f64() * 1e3);
+                    first.extend(lengths(&planner));
                 }
             }
-            let solved = times.len();
-            let (mut b_raw, mut b_short) = (Vec::new(), Vec::new());
+            let mut budget = Vec::new();
             for seed in 0..BUDGET_SEEDS {
                 let cfg = config(&scene, algorithm, seed);
                 let mut planner = planner_for(&scene, &cfg).expect("plannable");
-                let status = planner.solve(&Termination::WallTime(BUDGET));
-                if status.is_exact() {
-                    let p = planner.solution().expect("a path");
-                    b_raw.push(p.length());
-                    b_short.push(p.shortcut(planner.checker()).length());
+                if planner.solve(&Termination::WallTime(BUDGET)).is_exact() {
+                    budget.extend(lengths(&planner));
                 }
             }
+            let solved = first.len();
+            let [raw, greedy, taut, taut_s] = medians(&first);
+            let [b_raw, b_greedy, b_taut, _] = medians(&budget);
+            let t_first = median(times);
             println!(
-                "  {tag}/{name:12} solved {solved}/{SEEDS}: first solution {:.3} ms, length {:.4} m, shortcut {:.4} m, tightened {:.4} m; after {} s: {:.4} m, shortcut {:.4} m",
-                median(times),
-                median(raw),
-                median(short),
-                median(taut),
+                "  {tag}/{name:12} solved {solved}/{SEEDS}: first solution {t_first:.3} ms, length {raw:.4} m, greedy {greedy:.4} m, taut {taut:.4} m ({:.1} ms); after {} s: {b_raw:.4} m, greedy {b_greedy:.4} m, taut {b_taut:.4} m",
+                taut_s * 1e3,
                 BUDGET.as_secs_f64(),
-                median(b_raw),
-                median(b_short),
+            );
+            out.insert(
+                format!("{tag}/{name}"),
+                json!({
+                    "solved": solved, "seeds": SEEDS, "t_first_ms": t_first,
+                    "length": raw, "greedy": greedy, "taut": taut, "taut_ms": taut_s * 1e3,
+                    "budget_s": BUDGET.as_secs_f64(), "budget_length": b_raw,
+                    "budget_greedy": b_greedy, "budget_taut": b_taut,
+                }),
             );
         }
+    }
+    let dir = target_dir().join("bench");
+    let written = std::fs::create_dir_all(&dir).and_then(|()| {
+        std::fs::write(
+            dir.join("plan_lengths.json"),
+            serde_json::to_string_pretty(&out).unwrap_or_default(),
+        )
+    });
+    if let Err(e) = written {
+        println!("plan: could not write {}: {e}", dir.display());
     }
 }
 
@@ -133,6 +165,9 @@ fn plan(c: &mut Criterion) {
         if let Some(raw) = planner.solution() {
             group.bench_function("shortcut", |b| {
                 b.iter(|| black_box(&raw).shortcut(planner.checker()))
+            });
+            group.bench_function("pull_taut", |b| {
+                b.iter(|| black_box(&raw).pull_taut(planner.checker(), &TautSettings::default()))
             });
         }
         group.finish();

@@ -1,7 +1,8 @@
 //! `cargo xtask bench [--quick]`: the criterion benchmarks and, where python3 is there, the
 //! peer tools on the same problems in the same run (a virtual environment under
 //! `target/peers/` with ompl, quadprog, coal and pyswarms from PyPI), then one table of
-//! task | cdpr median | peer median | ratio in `target/bench/report.md` and `.json`.
+//! task | cdpr median | peer median | ratio, and one of path lengths (cdpr's raw, greedy and
+//! taut paths beside OMPL RRT*'s), in `target/bench/report.md` and `.json`.
 
 use anyhow::{Context, Result, bail};
 use serde_json::Value;
@@ -201,10 +202,18 @@ fn run_checked(cmd: &mut Command, what: &str) -> Result<String> {
     Ok(String::from_utf8_lossy(&out.stdout).into_owned())
 }
 
+/// The target folder: `CARGO_TARGET_DIR` if set (criterion and the benches write there),
+/// else `ROOT/target`.
+fn target_dir(root: &Path) -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root.join("target"))
+}
+
 /// Criterion's median for `id` (ns), from `target/criterion/ID/new/estimates.json`.
 fn criterion_median(root: &Path, id: &str) -> Option<f64> {
-    let file = root
-        .join("target/criterion")
+    let file = target_dir(root)
+        .join("criterion")
         .join(id)
         .join("new/estimates.json");
     let v: Value = serde_json::from_str(&std::fs::read_to_string(file).ok()?).ok()?;
@@ -214,7 +223,7 @@ fn criterion_median(root: &Path, id: &str) -> Option<f64> {
 /// The virtual environment's python, installing it if needed; `None` (with the reason
 /// printed) when python3 or the packages cannot be had.
 fn peer_python(root: &Path) -> Option<PathBuf> {
-    let venv = root.join("target/peers/venv");
+    let venv = target_dir(root).join("peers/venv");
     let python = venv.join("bin/python");
     if python.is_file() {
         return Some(python);
@@ -249,7 +258,7 @@ fn peer_python(root: &Path) -> Option<PathBuf> {
 /// Runs the peer scripts; their JSON output by script name.
 fn run_peers(root: &Path, python: &Path, quick: bool) -> Vec<(&'static str, Value)> {
     let peers = root.join("benches/peers");
-    let qp_file = root.join("target/peers/s2_qp.json");
+    let qp_file = target_dir(root).join("peers/s2_qp.json");
     let made_qp = run_checked(
         Command::new(cargo())
             .current_dir(root)
@@ -320,6 +329,62 @@ fn fmt_ns(ns: f64) -> String {
     }
 }
 
+/// The path-length table: cdpr's medians from `target/bench/plan_lengths.json` (written by
+/// the plan benchmark in this run) beside OMPL RRT*'s from `ompl_plan.py`, and the ratio
+/// the target is about: cdpr's first solution pulled taut over OMPL RRT*'s path
+/// after its 1 s budget (≤ 1.05 is the target).
+fn lengths_table(root: &Path, peers: &[(&'static str, Value)]) -> String {
+    let file = target_dir(root).join("bench/plan_lengths.json");
+    let Some(ours) = std::fs::read_to_string(&file)
+        .ok()
+        .and_then(|t| serde_json::from_str::<Value>(&t).ok())
+    else {
+        return format!("\nNo path lengths: {} is missing.\n", file.display());
+    };
+    let ompl = peers
+        .iter()
+        .find(|(s, _)| *s == "ompl_plan.py")
+        .map(|(_, v)| v);
+    let mut md = String::from(
+        "\n## Path lengths, m (medians)\n\ncdpr: first solution over 21 seeds, raw / greedy shortcut ([P1]) / pulled taut, and after a 1 s anytime run pulled taut; OMPL RRT*: first solution / after simplifySolution / after its 1 s budget. Ratio: cdpr taut at first solution over OMPL after 1 s (target ≤ 1.05).\n\n| scene, planner | cdpr raw | greedy | taut | taut pass | cdpr 1 s, taut | OMPL first | OMPL simplified | OMPL 1 s | ratio |\n|---|---|---|---|---|---|---|---|---|---|\n",
+    );
+    let f = |v: Option<&Value>| v.and_then(Value::as_f64);
+    let show = |x: Option<f64>| {
+        x.filter(|x| x.is_finite())
+            .map_or("—".into(), |x| format!("{x:.4}"))
+    };
+    for (tag, file) in [
+        ("s1", "s1_paper.json"),
+        ("s3", "s3_blocked.json"),
+        ("s4", "s4_clutter.json"),
+    ] {
+        let peer = ompl.and_then(|v| v.get(format!("{file}/RRTstar")));
+        for planner in ["rrt_star_apf", "rrt_star"] {
+            let Some(row) = ours.get(format!("{tag}/{planner}")) else {
+                continue;
+            };
+            let taut = f(row.get("taut"));
+            let budget = f(peer.and_then(|p| p.get("budget_length")));
+            let ratio = match (taut, budget) {
+                (Some(a), Some(b)) if b > 0.0 => format!("{:.2}", a / b),
+                _ => "—".into(),
+            };
+            md.push_str(&format!(
+                "| {tag} {planner} | {} | {} | {} | {} ms | {} | {} | {} | {} | {ratio} |\n",
+                show(f(row.get("length"))),
+                show(f(row.get("greedy"))),
+                show(taut),
+                f(row.get("taut_ms")).map_or("—".into(), |x| format!("{x:.1}")),
+                show(f(row.get("budget_taut"))),
+                show(f(peer.and_then(|p| p.get("length")))),
+                show(f(peer.and_then(|p| p.get("simplified")))),
+                show(budget),
+            ));
+        }
+    }
+    md
+}
+
 /// Runs `cargo xtask bench`.
 pub fn run(root: &Path, args: &[String]) -> Result<()> {
     let quick = args.iter().any(|a| a == "--quick");
@@ -373,7 +438,8 @@ pub fn run(root: &Path, args: &[String]) -> Result<()> {
         ));
         rows.push(serde_json::json!({ "task": r.task, "cdpr_id": r.cdpr, "cdpr_ns": ours, "peer": peer_name, "peer_ns": theirs }));
     }
-    let dir = root.join("target/bench");
+    md.push_str(&lengths_table(root, &peers));
+    let dir = target_dir(root).join("bench");
     std::fs::create_dir_all(&dir)?;
     std::fs::write(dir.join("report.md"), &md)?;
     let peers_json: serde_json::Map<String, Value> =
