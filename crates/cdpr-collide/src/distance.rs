@@ -66,13 +66,7 @@ impl ObstacleShape {
     pub fn signed_distance(&self, body: &Body) -> Separation {
         let (sm_body, pose_body) = body.support_map();
         let (sm_obs, radius) = self.support_map();
-        let exact_point = body
-            .single_point()
-            .and_then(|p| self.point_projection(p))
-            .or_else(|| match &self.kind {
-                Kind::Cylinder(c) => cylinder_side_or_cap(c, &self.pose, sm_body, &pose_body),
-                _ => None,
-            });
+        let exact_point = self.analytic(body);
         let measured = exact_point.or_else(|| gjk_epa(sm_body, &pose_body, sm_obs, &self.pose));
         let mut sep = match measured {
             // GJK/EPA sometimes report a deep overlap as a touch (distance 0, e.g. a cable
@@ -109,8 +103,9 @@ impl ObstacleShape {
     /// `signed_distance(body).distance < limit`, but answered by GJK with a margin where it
     /// can be — an overlap or a gap beyond `limit` ends GJK early, without EPA's
     /// penetration depth or the closest points — so a rejected motion costs about as much
-    /// as an accepted one. Only a gap within 10⁻⁹ m of `limit`, or `limit + radii ≤ 0`,
-    /// goes to [`ObstacleShape::signed_distance`].
+    /// as an accepted one, and so do closest points found nearer than `limit`; a point, or a
+    /// cylinder's side or cap, is answered in closed form first. Only a gap within 10⁻⁹ m
+    /// of `limit`, or `limit + radii ≤ 0`, goes to [`ObstacleShape::signed_distance`].
     ///
     /// # Example
     /// ```
@@ -127,6 +122,11 @@ impl ObstacleShape {
         let (sm_obs, radius) = self.support_map();
         // The cores' distance is the signed distance plus both radii.
         let margin = limit + radius + body.radius();
+        // A point, or a cylinder's side or cap: exact in closed form, and cheaper than GJK
+        // on the curved support map near the margin.
+        if let Some(core) = self.analytic(body) {
+            return core.distance < margin;
+        }
         if margin > 0.0 && margin.is_finite() {
             let pos12 = pose_body.inv_mul(&self.pose);
             let mut simplex = VoronoiSimplex::new();
@@ -140,10 +140,29 @@ impl ObstacleShape {
             match gjk::closest_points(&pos12, sm_body, sm_obs, margin + 1e-9, true, &mut simplex) {
                 GJKResult::Intersection => return true,
                 GJKResult::NoIntersection(_) => return false,
+                // Points on both shapes (in the body's frame): their gap bounds the
+                // distance from above.
+                GJKResult::ClosestPoints(p1, p2, _) if (p2 - p1).length() < margin - 1e-9 => {
+                    return true;
+                }
                 _ => {}
             }
         }
         self.signed_distance(body).distance < limit
+    }
+
+    /// The cores' separation in closed form where there is one (a point against a box or
+    /// a cylinder; a body against a cylinder's side or cap), before the radii.
+    fn analytic(&self, body: &Body) -> Option<Separation> {
+        body.single_point()
+            .and_then(|p| self.point_projection(p))
+            .or_else(|| match &self.kind {
+                Kind::Cylinder(c) => {
+                    let (sm_body, pose_body) = body.support_map();
+                    cylinder_side_or_cap(c, &self.pose, sm_body, &pose_body)
+                }
+                _ => None,
+            })
     }
 
     /// A point against a cylinder or a box: parry's exact point projection, inside too.
