@@ -123,10 +123,10 @@ impl CableAwareChecker {
                     cdpr_collide::Body::triangle(a, &bp, &bq)
                 };
                 body.is_ok_and(|body| {
-                    self.collider()
+                    !self
+                        .collider()
                         .obstacles
-                        .nearest_below(&body, self.required)
-                        .is_none_or(|n| n.distance() >= self.required)
+                        .any_closer_than(&body, self.required)
                 })
             });
             match clear {
