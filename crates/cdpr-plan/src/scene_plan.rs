@@ -70,6 +70,22 @@ pub fn planner_for(
 
 /// `path` shortened by `method`: \[P1\]'s greedy [`Path::shortcut`], or
 /// [`Path::pull_taut`] with the default [`TautSettings`].
+///
+/// # Example
+/// ```
+/// use cdpr_model::{Aabb, ShortcutMethod};
+/// use cdpr_plan::{Path, SphereWorld, shorten};
+/// use nalgebra::Vector3;
+/// // Over a ball of radius 0.5 by way of a far corner.
+/// let ws = Aabb::new(Vector3::repeat(-2.0), Vector3::repeat(2.0));
+/// let world = SphereWorld::new(ws, vec![(Vector3::zeros(), 0.5)], 0.0, 0.0);
+/// let detour = Path::new(vec![Vector3::new(-1.0, 0.0, 0.0), Vector3::new(0.0, 1.5, 0.0), Vector3::new(1.0, 0.0, 0.0)]);
+/// let greedy = shorten(&detour, &world, ShortcutMethod::Greedy);
+/// let taut = shorten(&detour, &world, ShortcutMethod::Taut);
+/// assert_eq!(greedy, detour); // no waypoint can be skipped
+/// // Tangents √(1 − 0.25) each and the arc between them: 2·0.8660 + 0.5·π/3 = 2.2556 m.
+/// assert!((taut.length() - 2.2556).abs() < 1e-3);
+/// ```
 pub fn shorten<C: StateValidityChecker + MotionValidator + ?Sized>(
     path: &Path,
     checker: &C,

@@ -44,7 +44,17 @@ use crate::path::Path;
 use crate::validity::{Clearance, MotionValidator, StateValidityChecker};
 use nalgebra::{Matrix3, Vector3};
 
-/// Settings of [`Path::pull_taut`].
+/// Settings of [`Path::pull_taut`]. Finer pieces follow a curved obstacle more closely
+/// (a chord of length `h` on a bend of radius `R` cuts `h²/(8R)` into the band, which the
+/// margin and the repair absorb) at the cost of more waypoints to move.
+///
+/// # Example
+/// ```
+/// use cdpr_plan::TautSettings;
+/// let fine = TautSettings { piece: 0.005, ..TautSettings::default() };
+/// assert_eq!(TautSettings::default().piece, 0.02);
+/// assert!(fine.piece < fine.coarse_piece);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TautSettings {
     /// The piece length of the string pulling (stage 1), m.

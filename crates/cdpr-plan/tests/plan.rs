@@ -478,3 +478,63 @@ fn s1_reconfigurable_as_printed_hugs_the_band_past_the_cylinder() {
         );
     }
 }
+
+/// A free world whose only invalid motions are those into or out of one point: the goal
+/// is a valid state that no edge can reach.
+struct SealedGoal {
+    world: SphereWorld,
+    goal: Vector3<f64>,
+}
+
+impl StateValidityChecker for SealedGoal {
+    fn min_clearance(&self) -> f64 {
+        self.world.min_clearance()
+    }
+    fn in_workspace(&self, p: &Vector3<f64>) -> bool {
+        self.world.in_workspace(p)
+    }
+    fn clearance(&self, p: &Vector3<f64>) -> Clearance {
+        self.world.clearance(p)
+    }
+}
+
+impl MotionValidator for SealedGoal {
+    fn check_motion(&self, a: &Vector3<f64>, b: &Vector3<f64>) -> bool {
+        *a != self.goal && *b != self.goal && self.world.check_motion(a, b)
+    }
+}
+
+#[test]
+fn a_goal_no_edge_reaches_gives_an_approximate_solution_within_the_goal_radius() {
+    let ws = Aabb::new(Vector3::zeros(), Vector3::repeat(1.0));
+    let goal = Vector3::new(0.8, 0.8, 0.8);
+    let checker = SealedGoal {
+        world: SphereWorld::new(ws, vec![], 0.0, 0.0),
+        goal,
+    };
+    let problem = ProblemDefinition::new(Vector3::new(0.1, 0.1, 0.1), goal, 0.05);
+    let cfg = PlannerConfig {
+        algorithm: PlannerAlgorithm::RrtStar,
+        goal_bias: 0.2,
+        ..Default::default()
+    };
+    let mut planner = RrtStar::new(
+        StateSpace::new(ws, Vector3::zeros()),
+        checker,
+        problem,
+        RrtStarSettings::from_config(&cfg),
+    );
+    let status = planner.solve(&Termination::Iterations(3000));
+    assert_eq!(status, PlannerStatus::ApproximateSolution);
+    assert_eq!(status.name(), "approximate_solution");
+    let path = planner.solution().expect("the approximate path");
+    assert_eq!(path.waypoints[0], Vector3::new(0.1, 0.1, 0.1));
+    let end = *path.waypoints.last().unwrap();
+    assert!(end != goal && (end - goal).norm() < 0.05, "ends at {end:?}");
+    // Every edge of it is one the checker accepts.
+    assert!(
+        path.waypoints
+            .windows(2)
+            .all(|e| planner.checker().check_motion(&e[0], &e[1]))
+    );
+}
