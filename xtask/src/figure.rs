@@ -232,12 +232,18 @@ impl Figure {
             .map_err(err)?;
             if !s.label.is_empty() {
                 let drawn = drawn.label(s.label.clone());
-                if s.style == Style::Points {
-                    drawn.legend(move |(x, y)| Circle::new((x + 10, y), 3, c.filled()));
-                } else {
-                    drawn.legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2))
-                    });
+                match s.style {
+                    Style::Points => {
+                        drawn.legend(move |(x, y)| Circle::new((x + 10, y), 3, c.filled()));
+                    }
+                    Style::Dashed => {
+                        drawn.legend(move |(x, y)| dashes((x, y), c.stroke_width(2)));
+                    }
+                    Style::Line | Style::Closed => {
+                        drawn.legend(move |(x, y)| {
+                            PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2))
+                        });
+                    }
                 }
             }
         }
@@ -252,9 +258,7 @@ impl Figure {
                 ))
                 .map_err(err)?
                 .label(label.clone())
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(1))
-                });
+                .legend(move |(x, y)| dashes((x, y), c.stroke_width(1)));
         }
         chart
             .configure_series_labels()
@@ -429,6 +433,17 @@ pub fn write_heat_maps(
     root.present()
         .map_err(err)
         .with_context(|| file.display().to_string())
+}
+
+/// A legend sample for a dashed series: two 6-pixel dashes with a 4-pixel gap, as the
+/// series is drawn.
+fn dashes<'a, DB: DrawingBackend + 'a>(
+    (x, y): (i32, i32),
+    style: ShapeStyle,
+) -> impl IntoDynElement<'a, DB, (i32, i32)> + 'a {
+    EmptyElement::at((x, y))
+        + PathElement::new(vec![(0, 0), (6, 0)], style)
+        + PathElement::new(vec![(10, 0), (16, 0)], style)
 }
 
 #[cfg(test)]
