@@ -12,7 +12,6 @@ use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use nalgebra::{Matrix3, Rotation3, Vector3};
 use std::fmt::Write as _;
 use std::hint::black_box;
-use std::path::PathBuf;
 
 /// A 64-bit LCG, so the shapes are the same on every run.
 struct Lcg(u64);
@@ -346,7 +345,7 @@ fn collide(c: &mut Criterion) {
         sets_json.join(",\n")
     );
 
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/peers");
+    let dir = cdpr_benches::target_dir().join("peers");
     if std::fs::create_dir_all(&dir).is_ok() {
         let _ = std::fs::write(dir.join("collide_shapes.json"), json);
     }

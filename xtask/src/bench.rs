@@ -278,7 +278,17 @@ fn run_peers(root: &Path, python: &Path, quick: bool) -> Vec<(&'static str, Valu
     let runs = if quick { "3" } else { "7" };
     let mut jobs: Vec<(&'static str, Vec<String>)> = vec![
         ("pso_sphere.py", vec![]),
-        ("collision.py", vec!["--json".into()]),
+        (
+            "collision.py",
+            vec![
+                "--json".into(),
+                "--shapes".into(),
+                target_dir(root)
+                    .join("peers/collide_shapes.json")
+                    .display()
+                    .to_string(),
+            ],
+        ),
         (
             "ompl_plan.py",
             vec!["--json".into(), "--runs".into(), runs.into()],
@@ -288,11 +298,17 @@ fn run_peers(root: &Path, python: &Path, quick: bool) -> Vec<(&'static str, Valu
         jobs.push(("qp_tension.py", vec![qp_file.display().to_string()]));
     }
     let mut out = Vec::new();
+    // The peers run in target/peers (pyswarms writes a report.log where it runs).
+    let work = target_dir(root).join("peers");
+    if let Err(e) = std::fs::create_dir_all(&work) {
+        println!("bench: cannot create {}: {e}", work.display());
+        return Vec::new();
+    }
     for (script, args) in jobs {
         print!("bench: peer {script} … ");
         let result = run_checked(
             Command::new(python)
-                .current_dir(root)
+                .current_dir(&work)
                 .arg(peers.join(script))
                 .args(&args),
             script,
