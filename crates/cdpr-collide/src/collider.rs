@@ -116,6 +116,36 @@ impl Collider {
             .collect()
     }
 
+    /// As [`Collider::cables_motion`], but only the cables whose sweep comes closer than
+    /// `limit` (m) to an obstacle get their nearest obstacle; the others are `None`, decided
+    /// by the early-exit [`ObstacleSet::any_closer_than`] without computing a distance. For
+    /// a constraint `distance ≥ limit` whose satisfied margins are not needed.
+    ///
+    /// # Errors
+    /// [`CollideError::NonFinitePose`].
+    pub fn cables_motion_below(
+        &self,
+        robot: &Robot,
+        from: &Pose,
+        to: &Pose,
+        limit: f64,
+    ) -> Result<Vec<Option<Nearest>>, CollideError> {
+        (0..robot.cables.len())
+            .map(|i| {
+                let swept = cable::swept_by_platform(robot, i, from, to, &self.options)?;
+                let near = swept.pieces().iter().any(|piece| {
+                    self.obstacles
+                        .any_closer_than(piece, limit + swept.margin())
+                });
+                Ok(if near {
+                    self.obstacles.nearest_swept(&swept)
+                } else {
+                    None
+                })
+            })
+            .collect()
+    }
+
     /// For every cable, the obstacle nearest to the triangle it sweeps while its anchor
     /// moves to `new_anchors[i]` with the platform still at `pose`.
     ///
@@ -156,6 +186,38 @@ impl Collider {
                 Ok(self
                     .obstacles
                     .nearest(&cable::swept_by_anchor(robot, i, pose, a)?))
+            })
+            .collect()
+    }
+
+    /// As [`Collider::anchors_motion`], but `None` for the cables whose anchor sweep stays
+    /// at least `limit` (m) from every obstacle, decided without computing a distance.
+    ///
+    /// # Errors
+    /// As [`Collider::anchors_motion`].
+    pub fn anchors_motion_below(
+        &self,
+        robot: &Robot,
+        pose: &Pose,
+        new_anchors: &[Vector3<f64>],
+        limit: f64,
+    ) -> Result<Vec<Option<Nearest>>, CollideError> {
+        if new_anchors.len() != robot.cables.len() {
+            return Err(CollideError::AnchorCount {
+                expected: robot.cables.len(),
+                found: new_anchors.len(),
+            });
+        }
+        new_anchors
+            .iter()
+            .enumerate()
+            .map(|(i, a)| {
+                let body = cable::swept_by_anchor(robot, i, pose, a)?;
+                Ok(if self.obstacles.any_closer_than(&body, limit) {
+                    self.obstacles.nearest(&body)
+                } else {
+                    None
+                })
             })
             .collect()
     }

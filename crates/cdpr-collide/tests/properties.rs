@@ -221,6 +221,31 @@ proptest! {
         prop_assert_eq!(set.any_closer_than(&body, limit), d < limit, "d = {}, limit = {}", d, limit);
     }
 
+    /// The `_below` sweeps are `Some` exactly for the cables closer than the limit, with
+    /// the same nearest obstacle as the full query.
+    #[test]
+    fn below_queries_keep_exactly_the_close_cables(
+        (a, b) in motion(), limit in -0.1..0.4f64, anchors in prop::collection::vec(vec3(0.0, 2.0), 4)
+    ) {
+        let scene = s1();
+        let collider = cdpr_collide::Collider::from_scene(&scene).unwrap();
+        let robot = &scene.robot;
+        let anchors: Vec<_> = anchors.iter().map(|p| Vector3::new(p.x, p.y * 0.75, 0.0)).collect();
+        for (full, below) in [
+            (collider.cables_motion(robot, &a, &b).unwrap(), collider.cables_motion_below(robot, &a, &b, limit).unwrap()),
+            (collider.anchors_motion(robot, &a, &anchors).unwrap(), collider.anchors_motion_below(robot, &a, &anchors, limit).unwrap()),
+        ] {
+            for (f, w) in full.iter().zip(&below) {
+                let d = f.unwrap().distance();
+                prop_assume!((d - limit).abs() > 1e-9);
+                prop_assert_eq!(w.is_some(), d < limit, "d = {}, limit = {}", d, limit);
+                if let Some(w) = w {
+                    prop_assert_eq!(w.distance(), d);
+                }
+            }
+        }
+    }
+
     /// Zero, negative or NaN radii and sides, and NaN points, are typed errors.
     #[test]
     fn bad_sizes_are_typed_errors(bad in prop_oneof![-10.0..=0.0f64, Just(f64::NAN)], c in vec3(-1.0, 1.0)) {

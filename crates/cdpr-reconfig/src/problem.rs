@@ -353,12 +353,15 @@ impl SegmentProblem<'_> {
             margin: m_to,
             obstacle: None,
         });
-        for (i, near) in self
-            .collider
-            .cables_motion(&moved, &self.from, &self.to)?
-            .into_iter()
-            .enumerate()
-        {
+        // Staged (the optimiser), only a violated sweep's distance matters: the others are
+        // decided without computing theirs.
+        let sweeps = if staged {
+            self.collider
+                .cables_motion_below(&moved, &self.from, &self.to, d_min)?
+        } else {
+            self.collider.cables_motion(&moved, &self.from, &self.to)?
+        };
+        for (i, near) in sweeps.into_iter().enumerate() {
             margins.push(Margin {
                 constraint: Constraint::CableSweep { cable: i },
                 margin: near.map_or(f64::INFINITY, |n| n.distance() - d_min),
@@ -404,12 +407,14 @@ impl SegmentProblem<'_> {
                 tensions: None,
             });
         }
-        for (i, near) in self
-            .collider
-            .anchors_motion(self.robot, &self.from, anchors)?
-            .into_iter()
-            .enumerate()
-        {
+        let moves = if staged {
+            self.collider
+                .anchors_motion_below(self.robot, &self.from, anchors, d_min)?
+        } else {
+            self.collider
+                .anchors_motion(self.robot, &self.from, anchors)?
+        };
+        for (i, near) in moves.into_iter().enumerate() {
             margins.push(Margin {
                 constraint: Constraint::AnchorMove { cable: i },
                 margin: near.map_or(f64::INFINITY, |n| n.distance() - d_min),
@@ -497,7 +502,7 @@ impl SegmentProblem<'_> {
         let d_min = self.config.d_min;
         Ok(self
             .collider
-            .cables_motion(self.robot, &self.from, &self.to)?
+            .cables_motion_below(self.robot, &self.from, &self.to, d_min)?
             .iter()
             .any(|n| n.is_some_and(|n| n.distance() < d_min)))
     }
