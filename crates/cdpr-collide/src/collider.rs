@@ -108,12 +108,7 @@ impl Collider {
         from: &Pose,
         to: &Pose,
     ) -> Result<Vec<Option<Nearest>>, CollideError> {
-        (0..robot.cables.len())
-            .map(|i| {
-                let swept = cable::swept_by_platform(robot, i, from, to, &self.options)?;
-                Ok(self.obstacles.nearest_swept(&swept))
-            })
-            .collect()
+        self.cable_sweeps(robot, from, to, None)
     }
 
     /// As [`Collider::cables_motion`], but only the cables whose sweep comes closer than
@@ -130,18 +125,28 @@ impl Collider {
         to: &Pose,
         limit: f64,
     ) -> Result<Vec<Option<Nearest>>, CollideError> {
+        self.cable_sweeps(robot, from, to, Some(limit))
+    }
+
+    /// The nearest obstacle to each cable's sweep, for every cable or (with `limit`) for
+    /// those closer than it.
+    fn cable_sweeps(
+        &self,
+        robot: &Robot,
+        from: &Pose,
+        to: &Pose,
+        limit: Option<f64>,
+    ) -> Result<Vec<Option<Nearest>>, CollideError> {
         (0..robot.cables.len())
             .map(|i| {
                 let swept = cable::swept_by_platform(robot, i, from, to, &self.options)?;
-                let near = swept.pieces().iter().any(|piece| {
-                    self.obstacles
-                        .any_closer_than(piece, limit + swept.margin())
+                let near = limit.is_none_or(|limit| {
+                    swept.pieces().iter().any(|piece| {
+                        self.obstacles
+                            .any_closer_than(piece, limit + swept.margin())
+                    })
                 });
-                Ok(if near {
-                    self.obstacles.nearest_swept(&swept)
-                } else {
-                    None
-                })
+                Ok(near.then(|| self.obstacles.nearest_swept(&swept)).flatten())
             })
             .collect()
     }
@@ -173,21 +178,7 @@ impl Collider {
         pose: &Pose,
         new_anchors: &[Vector3<f64>],
     ) -> Result<Vec<Option<Nearest>>, CollideError> {
-        if new_anchors.len() != robot.cables.len() {
-            return Err(CollideError::AnchorCount {
-                expected: robot.cables.len(),
-                found: new_anchors.len(),
-            });
-        }
-        new_anchors
-            .iter()
-            .enumerate()
-            .map(|(i, a)| {
-                Ok(self
-                    .obstacles
-                    .nearest(&cable::swept_by_anchor(robot, i, pose, a)?))
-            })
-            .collect()
+        self.anchor_sweeps(robot, pose, new_anchors, None)
     }
 
     /// As [`Collider::anchors_motion`], but `None` for the cables whose anchor sweep stays
@@ -202,6 +193,18 @@ impl Collider {
         new_anchors: &[Vector3<f64>],
         limit: f64,
     ) -> Result<Vec<Option<Nearest>>, CollideError> {
+        self.anchor_sweeps(robot, pose, new_anchors, Some(limit))
+    }
+
+    /// The nearest obstacle to each anchor move's sweep, for every cable or (with `limit`)
+    /// for those closer than it.
+    fn anchor_sweeps(
+        &self,
+        robot: &Robot,
+        pose: &Pose,
+        new_anchors: &[Vector3<f64>],
+        limit: Option<f64>,
+    ) -> Result<Vec<Option<Nearest>>, CollideError> {
         if new_anchors.len() != robot.cables.len() {
             return Err(CollideError::AnchorCount {
                 expected: robot.cables.len(),
@@ -213,11 +216,8 @@ impl Collider {
             .enumerate()
             .map(|(i, a)| {
                 let body = cable::swept_by_anchor(robot, i, pose, a)?;
-                Ok(if self.obstacles.any_closer_than(&body, limit) {
-                    self.obstacles.nearest(&body)
-                } else {
-                    None
-                })
+                let near = limit.is_none_or(|limit| self.obstacles.any_closer_than(&body, limit));
+                Ok(near.then(|| self.obstacles.nearest(&body)).flatten())
             })
             .collect()
     }
