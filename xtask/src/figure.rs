@@ -75,6 +75,8 @@ pub enum Legend {
     UpperRight,
     /// Lower left.
     LowerLeft,
+    /// Upper left.
+    UpperLeft,
 }
 
 impl Legend {
@@ -82,6 +84,7 @@ impl Legend {
         match self {
             Self::UpperRight => SeriesLabelPosition::UpperRight,
             Self::LowerLeft => SeriesLabelPosition::LowerLeft,
+            Self::UpperLeft => SeriesLabelPosition::UpperLeft,
         }
     }
 }

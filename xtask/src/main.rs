@@ -10,6 +10,7 @@ mod figure;
 mod reproduce;
 mod s1;
 mod s2;
+mod s3;
 mod tidy;
 
 use std::process::ExitCode;

@@ -1,9 +1,9 @@
 //! `cargo xtask reproduce [--quick] [--out DIR]`: runs the papers' scenarios end to end
-//! (SPEC §6), writes the figures, `report.md` and `report.json` into `target/reproduce/`
+//! (SPEC §6) and S3's taut path (issue 5), writes the figures, `report.md` and `report.json` into `target/reproduce/`
 //! (or `DIR`), and fails when a claim that should hold does not.
 
 use crate::claims::{Claim, write_reports};
-use crate::{s1, s2};
+use crate::{s1, s2, s3};
 use anyhow::{Context, Result, bail};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
@@ -56,7 +56,7 @@ fn progress(steps: u64) -> ProgressBar {
 pub fn run(root: &Path, opts: &Options) -> Result<Vec<Claim>> {
     std::fs::create_dir_all(&opts.out).with_context(|| opts.out.display().to_string())?;
     let fixtures = root.join("fixtures");
-    let bar = progress(6);
+    let bar = progress(7);
     let tick = |msg: &str| {
         bar.set_message(msg.to_string());
         bar.inc(1);
@@ -91,16 +91,31 @@ pub fn run(root: &Path, opts: &Options) -> Result<Vec<Claim>> {
         opts.quick,
     )?;
     let s2 = s2::run(&fixtures, &opts.out, opts.quick, &tick)?;
+    tick("S3 pulled taut");
+    let s3 = s3::run(&fixtures, &opts.out, opts.quick)?;
     let tables = serde_json::json!({
         "s1_paper": paper.tables,
         "s1_moved": moved.tables,
         "s1_story": story.tables,
         "s2": s2.tables,
+        "s3": s3.tables,
     });
-    for part in [paper.claims, moved.claims, story.claims, s2.claims] {
+    for part in [
+        paper.claims,
+        moved.claims,
+        story.claims,
+        s2.claims,
+        s3.claims,
+    ] {
         claims.extend(part);
     }
-    for part in [paper.figures, moved.figures, story.figures, s2.figures] {
+    for part in [
+        paper.figures,
+        moved.figures,
+        story.figures,
+        s2.figures,
+        s3.figures,
+    ] {
         figures.extend(part);
     }
     bar.finish_and_clear();

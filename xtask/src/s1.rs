@@ -87,12 +87,16 @@ fn outline(o: &Obstacle, u: usize, v: usize) -> Vec<(f64, f64)> {
         .collect()
 }
 
-fn projected(path: &Path, u: usize, v: usize) -> Vec<(f64, f64)> {
+pub(crate) fn projected(path: &Path, u: usize, v: usize) -> Vec<(f64, f64)> {
     path.waypoints.iter().map(|p| (p[u], p[v])).collect()
 }
 
 /// Arc length and a value sampled every `step` metres along `points`.
-fn along<F: Fn(&Vector3<f64>) -> f64>(points: &[Vector3<f64>], step: f64, f: F) -> Vec<(f64, f64)> {
+pub(crate) fn along<F: Fn(&Vector3<f64>) -> f64>(
+    points: &[Vector3<f64>],
+    step: f64,
+    f: F,
+) -> Vec<(f64, f64)> {
     let mut out = Vec::new();
     let mut s0 = 0.0;
     for w in points.windows(2) {
