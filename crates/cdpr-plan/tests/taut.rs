@@ -93,3 +93,27 @@ fn a_path_of_one_or_two_waypoints_is_returned_as_it_is() {
         assert_eq!(p.pull_taut(&world, &TautSettings::default()), p);
     }
 }
+
+#[test]
+fn odd_paths_neither_panic_nor_give_nan() {
+    // Repeated waypoints, a piece through the ball, a waypoint outside the workspace:
+    // whatever comes back starts and ends where the input does and is finite.
+    let ws = Aabb::new(Vector3::repeat(-1.0), Vector3::repeat(1.0));
+    let world = SphereWorld::new(ws, vec![(Vector3::zeros(), 0.3)], 0.05, 0.01);
+    let (a, b) = (Vector3::new(-0.8, 0.0, 0.0), Vector3::new(0.8, 0.0, 0.0));
+    let over = Vector3::new(0.0, 0.7, 0.0);
+    for path in [
+        Path::new(vec![a, a, over, over, b, b]),
+        Path::new(vec![a, b]),
+        Path::new(vec![a, Vector3::zeros(), b]),
+        Path::new(vec![a, Vector3::new(0.0, 3.0, 0.0), b]),
+        Path::new(vec![a]),
+        Path::new(vec![]),
+    ] {
+        let taut = path.pull_taut(&world, &TautSettings::default());
+        assert_eq!(taut.waypoints.first(), path.waypoints.first());
+        assert_eq!(taut.waypoints.last(), path.waypoints.last());
+        assert!(taut.waypoints.iter().all(|p| p.iter().all(|x| x.is_finite())));
+        assert!(taut.length() <= path.length() + 1e-12, "{path:?}");
+    }
+}
