@@ -91,6 +91,16 @@ pub(crate) fn projected(path: &Path, u: usize, v: usize) -> Vec<(f64, f64)> {
     path.waypoints.iter().map(|p| (p[u], p[v])).collect()
 }
 
+/// The platform's exact distance to the nearest obstacle at `pose`, m (`+∞` without
+/// obstacles or for a pose that cannot be placed).
+pub(crate) fn platform_clearance(collider: &Collider, pose: &Pose) -> f64 {
+    collider
+        .platform(pose)
+        .ok()
+        .flatten()
+        .map_or(f64::INFINITY, |n| n.distance())
+}
+
 /// Arc length and a value sampled every `step` metres along `points`.
 pub(crate) fn along<F: Fn(&Vector3<f64>) -> f64>(
     points: &[Vector3<f64>],
@@ -244,13 +254,7 @@ pub fn run(
 
     // Fig. 8: platform clearance along both paths, sampled every millimetre.
     let step = if quick { 0.005 } else { 0.001 };
-    let clearance = |p: &Vector3<f64>| {
-        collider
-            .platform(&pose(p))
-            .ok()
-            .flatten()
-            .map_or(f64::INFINITY, |n| n.distance())
-    };
+    let clearance = |p: &Vector3<f64>| platform_clearance(&collider, &pose(p));
     let raw_clear = along(&raw.waypoints, step, clearance);
     let short_clear = along(&path.waypoints, step, clearance);
     let min_of = |s: &[(f64, f64)]| s.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);

@@ -430,9 +430,7 @@ mod tests {
     use super::*;
 
     fn scratch(name: &str) -> std::path::PathBuf {
-        let dir = std::env::temp_dir().join(format!("cdpr-s2-{name}-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        dir
+        crate::tidy::scratch_dir(&format!("s2-{name}"))
     }
 
     fn ours(claims: &[Claim], id: &str) -> String {

@@ -12,7 +12,7 @@
 
 use crate::claims::{Claim, Verdict};
 use crate::figure::{Figure, Legend, Series, Style};
-use crate::s1::{Output, along, projected};
+use crate::s1::{Output, along, platform_clearance, projected};
 use anyhow::{Result, anyhow};
 use cdpr_collide::Collider;
 use cdpr_model::{Obstacle, Pose, Scene, ShortcutMethod};
@@ -33,13 +33,8 @@ fn band_edge(
     x_lower: f64,
     n: usize,
 ) -> Vec<(f64, f64)> {
-    let clearance = |y: f64, z: f64| {
-        collider
-            .platform(&Pose::from_position(Vector3::new(x0, y, z)))
-            .ok()
-            .flatten()
-            .map_or(f64::INFINITY, |near| near.distance())
-    };
+    let clearance =
+        |y: f64, z: f64| platform_clearance(collider, &Pose::from_position(Vector3::new(x0, y, z)));
     (0..n)
         .map(|k| {
             let t = k as f64 * std::f64::consts::TAU / n as f64;
@@ -162,13 +157,8 @@ pub fn run(fixtures: &FsPath, out: &FsPath, quick: bool) -> Result<Output> {
     figures.push("s3_paths_yz.svg".to_string());
 
     let step = if quick { 0.005 } else { 0.001 };
-    let clearance = |p: &Vector3<f64>| {
-        collider
-            .platform(&Pose::new(*p, task.start_pose().euler))
-            .ok()
-            .flatten()
-            .map_or(f64::INFINITY, |n| n.distance())
-    };
+    let orientation = task.start_pose().euler;
+    let clearance = |p: &Vector3<f64>| platform_clearance(&collider, &Pose::new(*p, orientation));
     let greedy_clear = along(&greedy.waypoints, step, clearance);
     let taut_clear = along(&taut.waypoints, step, clearance);
     let least = |v: &[(f64, f64)]| v.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
@@ -258,14 +248,9 @@ fn yz(path: &Path) -> Vec<(f64, f64)> {
 mod tests {
     use super::*;
 
-    fn scratch(name: &str) -> std::path::PathBuf {
-        let dir = std::env::temp_dir().join(format!("cdpr-s3-{name}-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        dir
-    }
-
     #[test]
     fn the_taut_claim_follows_the_fixture() {
+        let scratch = |name: &str| crate::tidy::scratch_dir(&format!("s3-{name}"));
         let root = crate::tidy::repo_root();
         let out = scratch("out");
         let base = run(&root.join("fixtures"), &out, true).unwrap();

@@ -13,6 +13,15 @@ pub fn repo_root() -> PathBuf {
         .to_owned()
 }
 
+/// A fresh folder under the system's temporary folder for a test's files,
+/// `cdpr-NAME-PID`.
+#[cfg(test)]
+pub fn scratch_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("cdpr-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a writable temporary folder");
+    dir
+}
+
 /// Every check's problems.
 pub fn check_all(root: &Path) -> Vec<String> {
     let mut problems = architecture_names_every_crate(root);

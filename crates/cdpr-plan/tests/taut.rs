@@ -113,7 +113,11 @@ fn odd_paths_neither_panic_nor_give_nan() {
         let taut = path.pull_taut(&world, &TautSettings::default());
         assert_eq!(taut.waypoints.first(), path.waypoints.first());
         assert_eq!(taut.waypoints.last(), path.waypoints.last());
-        assert!(taut.waypoints.iter().all(|p| p.iter().all(|x| x.is_finite())));
+        assert!(
+            taut.waypoints
+                .iter()
+                .all(|p| p.iter().all(|x| x.is_finite()))
+        );
         assert!(taut.length() <= path.length() + 1e-12, "{path:?}");
     }
 }
