@@ -218,7 +218,7 @@ fn curvatures<C: StateValidityChecker + ?Sized>(
 /// Stage 2 in place: the interior waypoints of `w` minimise `E` above the bounds
 /// `b_i = min(c_i, ρ_i − 10⁻⁹)` (`c[i]` for `w[i + 1]`; a waypoint that starts nearer
 /// than its target may not come nearer), by a log-barrier continuation: Newton steps on
-/// `F_μ` for `μ = τ·h²`, `τ` = 10⁻² … 10⁻⁶, each with a backtracking (Armijo) line search
+/// `F_μ` for `μ = τ·h²`, `τ` = 10⁻², 10⁻³, 10⁻⁴, each with a backtracking (Armijo) line search
 /// that keeps every waypoint above its bound and inside the workspace.
 fn minimise<C: StateValidityChecker + ?Sized>(
     checker: &C,
