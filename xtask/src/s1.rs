@@ -600,8 +600,7 @@ mod tests {
     #[test]
     fn s1_claims_follow_the_fixture() {
         let root = crate::tidy::repo_root();
-        let out = std::env::temp_dir().join(format!("cdpr-s1-{}", std::process::id()));
-        std::fs::create_dir_all(&out).unwrap();
+        let out = crate::tidy::scratch_dir("s1");
         let base = run(
             &root.join("fixtures"),
             "s1_reconfigurable.json",

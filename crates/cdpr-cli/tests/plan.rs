@@ -115,13 +115,7 @@ fn shortcut_flag_chooses_greedy_or_taut() {
         let file = fixture("s3_blocked.json");
         args.push(&file);
         args.extend_from_slice(extra);
-        let out = cdpr(&args);
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        serde_json::from_slice::<Value>(&out.stdout).unwrap()
+        json_of(&cdpr(&args))
     };
     let taut = run(&[]);
     let greedy = run(&["--shortcut", "greedy"]);

@@ -13,13 +13,7 @@ fn points(v: &Value) -> Vec<Vec<f64>> {
 #[test]
 fn s2_prints_every_key_with_the_right_shapes() {
     let out = cdpr(&["tension", &fixture("s2_ipanema1.json"), "--json"]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v = json(&out);
+    let v = json_of(&out);
     assert_eq!(v["status"], "ok");
     assert_eq!(v["feasible"], true);
     assert_eq!(v["method"], "clip");
@@ -80,13 +74,7 @@ fn four_cable_robot_has_an_interval_and_its_midpoint() {
         "1.0,0.75,1.0",
         "--json",
     ]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v = json(&out);
+    let v = json_of(&out);
     assert_eq!(v["redundancy"], 1);
     assert_eq!(v["policy"], "interval-midpoint");
     let iv = numbers(&v["interval"]);
