@@ -13,6 +13,7 @@ use crate::error::TensionError;
 use crate::halfplane::INSIDE_TOLERANCE;
 use crate::nullspace::{NullSpace, fmax};
 use crate::qp::{Inequalities, project};
+use crate::scratch::Scratch;
 use cdpr_model::{Pose, Robot, WrenchMatrix};
 use nalgebra::{Const, Dyn, OMatrix};
 
@@ -221,14 +222,8 @@ fn by_elimination<const N: usize>(
         0.5 * (lo + hi)
     };
     let need = r * r + 3 * r;
-    let mut stack = [0.0f64; 96];
-    let mut heap = Vec::new();
-    let buf: &mut [f64] = if need <= stack.len() {
-        &mut stack[..need]
-    } else {
-        heap.resize(need, 0.0);
-        &mut heap
-    };
+    let mut scratch = Scratch::<96>::new();
+    let buf = scratch.zeros(need);
     let (g, rest) = buf.split_at_mut(r * r);
     let (rhs, rest) = rest.split_at_mut(r);
     let (lambda, row_buf) = rest.split_at_mut(r);

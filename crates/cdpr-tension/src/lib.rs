@@ -41,6 +41,7 @@ pub mod nullspace;
 pub mod policy;
 pub mod polygon;
 pub mod qp;
+mod scratch;
 
 pub use centroid::Chord;
 pub use error::TensionError;

@@ -15,6 +15,7 @@
 //! [`TensionError::RankDeficient`] naming the pose, never a NaN.
 
 use crate::error::TensionError;
+use crate::scratch::Scratch;
 use cdpr_model::{Load, Pose, Robot, WrenchMatrix};
 use nalgebra::{Const, DMatrix, DVector, Dyn, OMatrix};
 
@@ -365,14 +366,8 @@ fn factor_matrix<const N: usize>(
         }
     }
     // Jᵀ column-major (m × N): column k of Jᵀ is row k of J; on the stack when small.
-    let mut stack = [0.0f64; 96];
-    let mut heap = Vec::new();
-    let a: &mut [f64] = if m * N <= stack.len() {
-        &mut stack[..m * N]
-    } else {
-        heap.resize(m * N, 0.0);
-        &mut heap
-    };
+    let mut scratch = Scratch::<96>::new();
+    let a = scratch.zeros(m * N);
     for (i, col) in js.chunks_exact(N).enumerate() {
         for (k, &v) in col.iter().enumerate() {
             a[k * m + i] = v;

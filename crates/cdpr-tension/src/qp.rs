@@ -18,6 +18,7 @@
 use crate::error::TensionError;
 use crate::halfplane::{Bound, INSIDE_TOLERANCE};
 use crate::nullspace::{NullSpace, check_len, factor};
+use crate::scratch::Scratch;
 use cdpr_model::{Pose, WrenchMatrix};
 use nalgebra::{Const, DVector, Dyn, OMatrix};
 
@@ -131,14 +132,8 @@ pub(crate) fn project(
     // Scratch on the stack for small r: J (r × r, column-major) starts as the identity,
     // R (upper triangular) empty, and the vectors d, z, r of step 2.
     let need = 2 * r * r + 3 * r;
-    let mut stack = [0.0f64; 64];
-    let mut heap = Vec::new();
-    let buf: &mut [f64] = if need <= stack.len() {
-        &mut stack[..need]
-    } else {
-        heap.resize(need, 0.0);
-        &mut heap
-    };
+    let mut scratch = Scratch::<64>::new();
+    let buf = scratch.zeros(need);
     let (jm, rest) = buf.split_at_mut(r * r);
     let (rm, rest) = rest.split_at_mut(r * r);
     let (d, rest) = rest.split_at_mut(r);
