@@ -277,7 +277,7 @@ impl ObstacleShape {
     /// # Example
     /// ```
     /// use cdpr_collide::{CollideError, ObstacleShape};
-    /// use cdpr_model::scene::{Obstacle, SphereSpec};
+    /// use cdpr_model::obstacle::{Obstacle, SphereSpec};
     /// use nalgebra::Vector3;
     /// let spec = Obstacle::Sphere(SphereSpec { center: Vector3::zeros(), radius: -1.0 });
     /// let err = ObstacleShape::from_spec(&spec, "obstacles[2]").unwrap_err();
@@ -395,7 +395,7 @@ fn hull_height(points: &[Vector3<f64>]) -> f64 {
 #[cfg(test)]
 mod test {
     use super::*;
-    use cdpr_model::scene::{CapsuleSpec, ConvexSpec, CuboidSpec, CylinderSpec};
+    use cdpr_model::obstacle::{CapsuleSpec, ConvexSpec, CuboidSpec, CylinderSpec};
 
     #[test]
     fn bad_shapes_name_their_field() {

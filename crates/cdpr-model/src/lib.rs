@@ -36,23 +36,28 @@
 #[doc = include_str!("../../../README.md")]
 pub struct ReadmeDoctest;
 
+pub mod check;
 pub mod error;
 pub mod kinematics;
 pub mod motion;
+pub mod obstacle;
 pub mod pose;
 pub mod robot;
 pub mod scene;
 pub mod stiffness;
+pub mod task;
 pub mod wrench;
 
 pub use error::ModelError;
 pub use kinematics::Kinematics;
 pub use motion::MotionPattern;
+pub use obstacle::{CapsuleSpec, ConvexSpec, CuboidSpec, CylinderSpec, Obstacle, SphereSpec};
 pub use pose::Pose;
 pub use robot::{Aabb, Cable, Platform, Robot};
 pub use scene::{
-    NamedPose, Obstacle, PlannerAlgorithm, PlannerConfig, ReconfigConfig, Scene, SceneError,
-    ShortcutMethod, Task, TensionPolicy,
+    PlannerAlgorithm, PlannerConfig, ReconfigConfig, Scene, SceneError, ShortcutMethod,
+    TensionPolicy,
 };
 pub use stiffness::{CableLength, Stiffness, StiffnessMeasure};
+pub use task::{NamedPose, Task};
 pub use wrench::{Load, WrenchMatrix};

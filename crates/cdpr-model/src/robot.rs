@@ -1,5 +1,6 @@
 //! The robot: its cables, its platform and its motion pattern, with validation.
 
+use crate::check::{check_finite, check_finite_vec, check_positive};
 use crate::error::ModelError;
 use crate::motion::MotionPattern;
 use nalgebra::Vector3;
@@ -253,35 +254,5 @@ impl Robot {
             }
         }
         Ok(())
-    }
-}
-
-pub(crate) fn check_finite(path: &str, value: f64) -> Result<(), ModelError> {
-    if value.is_finite() {
-        Ok(())
-    } else {
-        Err(ModelError::NonFinite {
-            path: path.to_owned(),
-            value,
-        })
-    }
-}
-
-pub(crate) fn check_finite_vec(path: &str, v: &Vector3<f64>) -> Result<(), ModelError> {
-    for k in 0..3 {
-        check_finite(&format!("{path}[{k}]"), v[k])?;
-    }
-    Ok(())
-}
-
-pub(crate) fn check_positive(path: &str, value: f64) -> Result<(), ModelError> {
-    check_finite(path, value)?;
-    if value > 0.0 {
-        Ok(())
-    } else {
-        Err(ModelError::NonPositive {
-            path: path.to_owned(),
-            value,
-        })
     }
 }

@@ -7,12 +7,14 @@
 //! The sections above the model (obstacles, planner, reconfig) are plain data here: the
 //! crates that use them interpret them.
 
+use crate::check::{check_finite, check_finite_vec, check_positive};
 use crate::error::ModelError;
+use crate::obstacle::Obstacle;
 use crate::pose::Pose;
-use crate::robot::{Aabb, Robot, check_finite, check_finite_vec, check_positive};
+use crate::robot::{Aabb, Robot};
 use crate::stiffness::StiffnessMeasure;
+use crate::task::{NamedPose, Task};
 use crate::wrench::Load;
-use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
@@ -60,185 +62,6 @@ impl SceneError {
                 _ => None,
             },
         }
-    }
-}
-
-/// An obstacle shape (SPEC §7). In JSON each is an object with one key naming the shape.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case", deny_unknown_fields)]
-pub enum Obstacle {
-    /// A solid cylinder from the end points of its axis and its radius.
-    Cylinder(CylinderSpec),
-    /// An oriented box.
-    #[serde(rename = "box")]
-    Cuboid(CuboidSpec),
-    /// A sphere.
-    Sphere(SphereSpec),
-    /// A capsule: the points within `radius` of the segment `a`–`b`.
-    Capsule(CapsuleSpec),
-    /// The convex hull of a set of points.
-    Convex(ConvexSpec),
-}
-
-/// `{ "a": [..], "b": [..], "radius": r }`: a solid cylinder, metres.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct CylinderSpec {
-    /// One end of the axis.
-    pub a: Vector3<f64>,
-    /// The other end of the axis.
-    pub b: Vector3<f64>,
-    /// Radius (> 0).
-    pub radius: f64,
-}
-
-/// `{ "center": [..], "half_extents": [..], "euler_deg": [..] }`: an oriented box, metres;
-/// orientation `Rz(γ)·Ry(β)·Rx(α)` in degrees.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct CuboidSpec {
-    /// Centre.
-    pub center: Vector3<f64>,
-    /// Half side lengths along the box's own axes (each > 0).
-    pub half_extents: Vector3<f64>,
-    /// Orientation `(α, β, γ)`, degrees. Default zero.
-    #[serde(default = "Vector3::zeros")]
-    pub euler_deg: Vector3<f64>,
-}
-
-/// `{ "center": [..], "radius": r }`, metres.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct SphereSpec {
-    /// Centre.
-    pub center: Vector3<f64>,
-    /// Radius (> 0).
-    pub radius: f64,
-}
-
-/// `{ "a": [..], "b": [..], "radius": r }`, metres.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct CapsuleSpec {
-    /// One end of the core segment.
-    pub a: Vector3<f64>,
-    /// The other end.
-    pub b: Vector3<f64>,
-    /// Radius (> 0).
-    pub radius: f64,
-}
-
-/// `{ "points": [[..], ..] }`: the convex hull of at least four non-coplanar points, metres.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ConvexSpec {
-    /// The points.
-    pub points: Vec<Vector3<f64>>,
-}
-
-impl Obstacle {
-    /// The shape's name as in scene files.
-    pub fn kind(&self) -> &'static str {
-        match self {
-            Self::Cylinder(_) => "cylinder",
-            Self::Cuboid(_) => "box",
-            Self::Sphere(_) => "sphere",
-            Self::Capsule(_) => "capsule",
-            Self::Convex(_) => "convex",
-        }
-    }
-
-    /// Checks finite coordinates, positive radii and sides, distinct axis end points and
-    /// at least four hull points; `path` names the obstacle (`obstacles[2]`). Whether the
-    /// hull points are coplanar is checked where the hull is built (`cdpr-collide`).
-    pub fn validate(&self, path: &str) -> Result<(), ModelError> {
-        let path = format!("{path}.{}", self.kind());
-        let axis = |a: &Vector3<f64>, b: &Vector3<f64>, radius: f64| {
-            check_finite_vec(&format!("{path}.a"), a)?;
-            check_finite_vec(&format!("{path}.b"), b)?;
-            check_positive(&format!("{path}.radius"), radius)?;
-            if (a - b).norm() == 0.0 {
-                return Err(ModelError::Invalid {
-                    path: format!("{path}.b"),
-                    reason: "the axis end points coincide".into(),
-                });
-            }
-            Ok(())
-        };
-        match self {
-            Self::Cylinder(c) => axis(&c.a, &c.b, c.radius),
-            Self::Capsule(c) => axis(&c.a, &c.b, c.radius),
-            Self::Sphere(s) => {
-                check_finite_vec(&format!("{path}.center"), &s.center)?;
-                check_positive(&format!("{path}.radius"), s.radius)
-            }
-            Self::Cuboid(b) => {
-                check_finite_vec(&format!("{path}.center"), &b.center)?;
-                check_finite_vec(&format!("{path}.euler_deg"), &b.euler_deg)?;
-                for k in 0..3 {
-                    check_positive(&format!("{path}.half_extents[{k}]"), b.half_extents[k])?;
-                }
-                Ok(())
-            }
-            Self::Convex(c) => {
-                for (i, p) in c.points.iter().enumerate() {
-                    check_finite_vec(&format!("{path}.points[{i}]"), p)?;
-                }
-                if c.points.len() < 4 {
-                    return Err(ModelError::Length {
-                        path: format!("{path}.points"),
-                        expected: 4,
-                        found: c.points.len(),
-                    });
-                }
-                Ok(())
-            }
-        }
-    }
-}
-
-/// A point-to-point task: start and goal positions (m) at one orientation (degrees).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Task {
-    /// Start position, metres.
-    pub start: Vector3<f64>,
-    /// Goal position, metres.
-    pub goal: Vector3<f64>,
-    /// Platform orientation `(α, β, γ)` held along the task, degrees. Default zero.
-    #[serde(default = "Vector3::zeros")]
-    pub euler_deg: Vector3<f64>,
-}
-
-impl Task {
-    /// The start pose.
-    pub fn start_pose(&self) -> Pose {
-        Pose::new(self.start, self.euler_deg.map(f64::to_radians))
-    }
-
-    /// The goal pose.
-    pub fn goal_pose(&self) -> Pose {
-        Pose::new(self.goal, self.euler_deg.map(f64::to_radians))
-    }
-}
-
-/// A named pose for analysis (e.g. \[P2\]'s pose for the tension polygon).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct NamedPose {
-    /// What the pose is.
-    pub name: String,
-    /// Position, metres.
-    pub position: Vector3<f64>,
-    /// Orientation `(α, β, γ)`, degrees. Default zero.
-    #[serde(default = "Vector3::zeros")]
-    pub euler_deg: Vector3<f64>,
-}
-
-impl NamedPose {
-    /// The pose in SI units.
-    pub fn pose(&self) -> Pose {
-        Pose::new(self.position, self.euler_deg.map(f64::to_radians))
     }
 }
 

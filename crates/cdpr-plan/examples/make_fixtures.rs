@@ -8,7 +8,7 @@
 //! goal would be closer than 0.05 m to it.
 
 use cdpr_collide::Collider;
-use cdpr_model::scene::{CuboidSpec, Obstacle};
+use cdpr_model::obstacle::{CuboidSpec, Obstacle};
 use cdpr_model::{Scene, ShortcutMethod};
 use nalgebra::Vector3;
 use rand::{Rng, SeedableRng};

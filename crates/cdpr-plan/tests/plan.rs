@@ -4,7 +4,7 @@
 //! checked) must be ≥ x_lower − 1e-9, with the reference point inside the workspace.
 
 use cdpr_collide::Collider;
-use cdpr_model::scene::{CuboidSpec, Obstacle};
+use cdpr_model::obstacle::{CuboidSpec, Obstacle};
 use cdpr_model::{Aabb, PlannerAlgorithm, PlannerConfig, Pose, Scene, ShortcutMethod};
 use cdpr_plan::*;
 use nalgebra::Vector3;
