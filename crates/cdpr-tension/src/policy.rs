@@ -10,7 +10,7 @@ use crate::polygon::{Polygon, PolygonMethod, polygon};
 use crate::qp::improved_closed_form;
 use cdpr_model::{Load, Pose, Robot};
 use nalgebra::DVector;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// How the feasible set (or the tensions) is computed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
@@ -48,9 +48,19 @@ impl Method {
     }
 }
 
-/// Which feasible tensions to pick.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "kebab-case")]
+/// Which feasible tensions to pick. In scene files (`reconfig.tension_policy`) by its
+/// snake-case name: `centroid`, `min_norm`, `min_sum`, `interval_midpoint`, `nearest_mid`;
+/// on the command line by [`Policy::name`].
+///
+/// # Example
+/// ```
+/// use cdpr_tension::Policy;
+/// let p: Policy = serde_json::from_str("\"interval_midpoint\"").unwrap();
+/// assert_eq!(p, Policy::IntervalMidpoint);
+/// assert_eq!(serde_json::to_string(&Policy::MinNorm).unwrap(), "\"min_norm\"");
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Policy {
     /// The polygon's centroid (\[P2\] eqs. 30–31; `r = 2`; the midpoint for `r = 1`).
     Centroid,
