@@ -149,7 +149,7 @@ fn collide(c: &mut Criterion) {
     group.finish();
 
     // ------------------------------------------------ S1: platform hull, cable triangle
-    let scene = fixture("s1_paper.json");
+    let scene = fixture("s1_paper.json").scene;
     let cylinder = ObstacleShape::from_spec(&scene.obstacles[0], "obstacles[0]").unwrap();
     let platform = PlatformShape::from_robot(&scene.robot).unwrap();
     let options = SweepOptions::default();

@@ -2,6 +2,7 @@
 #![warn(missing_docs)]
 
 use cdpr_model::{Pose, Scene};
+use cdpr_scene::SceneFile;
 use std::path::PathBuf;
 
 /// The repository's `fixtures/` folder.
@@ -18,14 +19,14 @@ pub fn target_dir() -> PathBuf {
 }
 
 /// Loads `fixtures/NAME` or panics with the reason (benchmarks only).
-pub fn fixture(name: &str) -> Scene {
+pub fn fixture(name: &str) -> SceneFile {
     let file = fixtures_dir().join(name);
-    Scene::from_file(&file).unwrap_or_else(|e| panic!("{}: {e}", file.display()))
+    SceneFile::from_file(&file).unwrap_or_else(|e| panic!("{}: {e}", file.display()))
 }
 
 /// The S2 robot and \[P2\]'s analysis pose.
 pub fn s2() -> (Scene, Pose) {
-    let scene = fixture("s2_ipanema1.json");
+    let scene = fixture("s2_ipanema1.json").scene;
     let pose = scene.default_pose().expect("S2 names its analysis pose");
     (scene, pose)
 }

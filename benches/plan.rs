@@ -11,8 +11,11 @@
 //! budget, raw, greedy and taut (`--no-table` skips it).
 
 use cdpr_benches::{fixture, target_dir};
-use cdpr_model::{PlannerAlgorithm, PlannerConfig, Scene};
-use cdpr_plan::{Planner, TautSettings, Termination, planner_for, termination_for};
+use cdpr_plan::{
+    Planner, PlannerAlgorithm, PlannerSettings, TautSettings, Termination, planner_for,
+    termination_for,
+};
+use cdpr_scene::SceneFile;
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use serde_json::json;
 use std::cell::Cell;
@@ -32,11 +35,10 @@ const SEEDS: u64 = 21;
 const BUDGET_SEEDS: u64 = 3;
 const BUDGET: Duration = Duration::from_secs(1);
 
-fn config(scene: &Scene, algorithm: PlannerAlgorithm, seed: u64) -> PlannerConfig {
-    let mut cfg = scene.planner_config();
-    cfg.algorithm = algorithm;
-    cfg.seed = seed;
-    cfg
+fn config(file: &SceneFile, algorithm: PlannerAlgorithm, seed: u64) -> PlannerSettings {
+    file.planner_settings()
+        .with_algorithm(algorithm)
+        .with_seed(seed)
 }
 
 /// Lengths (m) of a solved run: raw, greedy shortcut, pulled taut; and the seconds the
@@ -93,7 +95,7 @@ fn table() {
             let mut first = Vec::new();
             for seed in 0..SEEDS {
                 let cfg = config(&scene, algorithm, seed);
-                let mut planner = planner_for(&scene, &cfg).expect("plannable");
+                let mut planner = planner_for(&scene.scene, &cfg).expect("plannable");
                 if planner.solve(&termination_for(&cfg)).is_exact() {
                     times.push(planner.stats().elapsed.as_secs_f64() * 1e3);
                     first.extend(lengths(&planner));
@@ -102,7 +104,7 @@ fn table() {
             let mut budget = Vec::new();
             for seed in 0..BUDGET_SEEDS {
                 let cfg = config(&scene, algorithm, seed);
-                let mut planner = planner_for(&scene, &cfg).expect("plannable");
+                let mut planner = planner_for(&scene.scene, &cfg).expect("plannable");
                 if planner.solve(&Termination::WallTime(BUDGET)).is_exact() {
                     budget.extend(lengths(&planner));
                 }
@@ -154,13 +156,14 @@ fn plan(c: &mut Criterion) {
                     let s = seed.get();
                     seed.set(s + 1);
                     let cfg = config(&scene, algorithm, s);
-                    let mut planner = planner_for(black_box(&scene), &cfg).expect("plannable");
+                    let mut planner =
+                        planner_for(black_box(&scene.scene), &cfg).expect("plannable");
                     planner.solve(&termination_for(&cfg))
                 })
             });
         }
         let cfg = config(&scene, PlannerAlgorithm::RrtStarApf, 1);
-        let mut planner = planner_for(&scene, &cfg).expect("plannable");
+        let mut planner = planner_for(&scene.scene, &cfg).expect("plannable");
         planner.solve(&termination_for(&cfg));
         if let Some(raw) = planner.solution() {
             group.bench_function("shortcut", |b| {

@@ -40,9 +40,10 @@ fn pso(c: &mut Criterion) {
 /// cylinder's +y side), where cable 1 touches the cylinder with the initial anchors;
 /// 40 particles × 100 iterations, as the fixture says. Target ≤ 20 ms on 2 cores.
 fn s1_reconfiguration(c: &mut Criterion) {
-    let scene = fixture("s1_reconfigurable.json");
-    let collider = Collider::from_scene(&scene).unwrap();
-    let config = scene.reconfig_config();
+    let file = fixture("s1_reconfigurable.json");
+    let scene = &file.scene;
+    let collider = Collider::from_scene(scene).unwrap();
+    let config = file.reconfig_settings();
     let problem = SegmentProblem {
         robot: &scene.robot,
         collider: &collider,

@@ -10,8 +10,9 @@ use crate::figure::{Figure, HeatMap, Legend, Series, Style, write_heat_maps};
 use anyhow::{Result, anyhow};
 use cdpr_collide::{Body, Collider, cable};
 use cdpr_model::{Obstacle, Pose, Robot, Scene};
-use cdpr_plan::{Path, plan_scene};
-use cdpr_reconfig::{Context, Mode, ReconfigError, Walk};
+use cdpr_plan::Path;
+use cdpr_reconfig::{Context, Mode, ReconfigError, Walk, plan_for_run};
+use cdpr_scene::SceneFile;
 use cdpr_tension::polygon::graham_scan;
 use nalgebra::Vector3;
 use std::path::Path as FsPath;
@@ -170,23 +171,20 @@ pub fn run(
     out: &FsPath,
     quick: bool,
 ) -> Result<Output> {
-    let scene = Scene::from_file(&fixtures.join(name))?;
+    let file = SceneFile::from_file(&fixtures.join(name))?;
+    let scene = &file.scene;
     let robot = &scene.robot;
     let task = scene
         .task
         .as_ref()
         .ok_or_else(|| anyhow!("{name}: no task"))?;
-    let planner = scene.planner_config();
-    let reconfig = scene.reconfig_config();
-    let (x_lower, x_upper) = (planner.band[0], planner.band[1]);
-    let d_min = reconfig.d_min;
-    let collider = Collider::from_scene(&scene)?;
-    let plan = if reconfig.cable_aware_planning {
-        cdpr_reconfig::pipeline::plan_for_cables(&scene, &Default::default())
-            .map_err(|e| anyhow!("{name}: {e}"))?
-    } else {
-        plan_scene(&scene, None, None)?
-    };
+    let planner = file.planner_settings();
+    let reconfig = file.reconfig_settings();
+    let clearances = file.clearances();
+    let (x_lower, x_upper) = (clearances.platform, planner.band[1]);
+    let d_min = clearances.cable;
+    let collider = Collider::from_scene(scene)?;
+    let plan = plan_for_run(scene, &planner, &reconfig).map_err(|e| anyhow!("{name}: {e}"))?;
     let mut claims = Vec::new();
     let mut figures = Vec::new();
     let (Some(raw), Some(path)) = (plan.raw_path.clone(), plan.path.clone()) else {
@@ -428,7 +426,7 @@ pub fn run(
 
     let (story, story_text, failure) = match &walk {
         Ok(w) => (
-            verify_walk(&scene, &collider, &poses, w),
+            verify_walk(scene, d_min, &collider, &poses, w),
             format!(
                 "{} reconfiguration(s); every cable ≥ D_min on every segment",
                 w.reconfigurations
@@ -569,8 +567,13 @@ pub fn run(
 
 /// Re-checks a successful walk independently: cables sampled along each segment keep
 /// `D_min`.
-fn verify_walk(scene: &Scene, collider: &Collider, poses: &[Pose], walk: &Walk) -> bool {
-    let d_min = scene.reconfig_config().d_min;
+fn verify_walk(
+    scene: &Scene,
+    d_min: f64,
+    collider: &Collider,
+    poses: &[Pose],
+    walk: &Walk,
+) -> bool {
     walk.segments.iter().all(|s| {
         let anchors: Vec<Vector3<f64>> = s
             .anchors

@@ -6,7 +6,8 @@
 use crate::claims::{Claim, Verdict};
 use crate::figure::{Figure, HeatMap, Series, Style, write_heat_maps};
 use anyhow::{Context, Result, anyhow};
-use cdpr_model::{Scene, StiffnessMeasure};
+use cdpr_model::StiffnessMeasure;
+use cdpr_scene::SceneFile;
 use cdpr_tension::centroid::paper_angles;
 use cdpr_tension::polygon::{clip, cui};
 use cdpr_tension::{HalfPlanes, NullSpace, Polygon};
@@ -79,7 +80,7 @@ fn grid(poly: &Polygon, n: usize) -> (Vec<[f64; 2]>, (f64, f64)) {
 
 /// Runs S2 and writes its figures into `out`.
 pub fn run(fixtures: &Path, out: &Path, quick: bool, tick: &dyn Fn(&str)) -> Result<Output> {
-    let scene = Scene::from_file(&fixtures.join("s2_ipanema1.json"))?;
+    let scene = SceneFile::from_file(&fixtures.join("s2_ipanema1.json"))?.scene;
     let robot = &scene.robot;
     let pose = scene
         .default_pose()

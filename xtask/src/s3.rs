@@ -15,8 +15,9 @@ use crate::figure::{Figure, Legend, Series, Style};
 use crate::s1::{Output, along, platform_clearance, projected};
 use anyhow::{Result, anyhow};
 use cdpr_collide::Collider;
-use cdpr_model::{Obstacle, Pose, Scene, ShortcutMethod};
-use cdpr_plan::{Path, plan_scene};
+use cdpr_model::{Obstacle, Pose};
+use cdpr_plan::{Path, ShortcutMethod, plan_scene};
+use cdpr_scene::SceneFile;
 use cdpr_tension::polygon::graham_scan;
 use nalgebra::Vector3;
 use std::path::Path as FsPath;
@@ -78,24 +79,25 @@ fn hull_path_length(edge: &[(f64, f64)], a: (f64, f64), b: (f64, f64)) -> Option
 
 /// Runs S3 from `fixtures/s3_blocked.json`.
 pub fn run(fixtures: &FsPath, out: &FsPath, quick: bool) -> Result<Output> {
-    let scene = Scene::from_file(&fixtures.join("s3_blocked.json"))?;
+    let file = SceneFile::from_file(&fixtures.join("s3_blocked.json"))?;
+    let scene = &file.scene;
     let task = scene
         .task
         .as_ref()
         .ok_or_else(|| anyhow!("s3_blocked.json: no task"))?;
-    let config = scene.planner_config();
-    let x_lower = config.band[0];
+    let config = file.planner_settings();
+    let x_lower = file.clearances().platform;
     let Some(Obstacle::Cylinder(cyl)) = scene.obstacles.first() else {
         return Err(anyhow!(
             "s3_blocked.json: the first obstacle is not the cylinder"
         ));
     };
-    let collider = Collider::from_scene(&scene)?;
-    let report = plan_scene(&scene, None, None)?;
+    let collider = Collider::from_scene(scene)?;
+    let report = plan_scene(scene, &config)?;
     let (Some(raw), Some(taut)) = (report.raw_path.clone(), report.path.clone()) else {
         return Err(anyhow!("S3: no path ({})", report.status.name()));
     };
-    let checker = cdpr_plan::CdprChecker::from_scene(&scene)?;
+    let checker = cdpr_plan::CdprChecker::from_scene(scene, x_lower)?;
     let greedy = raw.shortcut(&checker);
 
     // The shortest path, in the plane of the start and goal (x = 1), across the axis.

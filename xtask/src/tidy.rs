@@ -62,6 +62,7 @@ pub const LAYERS: &[&str] = &[
     "cdpr-collide",
     "cdpr-plan",
     "cdpr-reconfig",
+    "cdpr-scene",
     "cdpr-cli",
 ];
 

@@ -15,7 +15,9 @@
 //!   see [`swept`]);
 //! - [`cable`]: cable segments, their swept triangles, cable–cable distances and
 //!   cable–platform interference;
-//! - [`Collider`]: all of it for a scene.
+//! - [`Collider`]: all of it for a scene;
+//! - [`Clearances`]: the least distances kept (platform–obstacle `x_lower`, cable–obstacle
+//!   `D_min`, cable–cable), gathered from the scene file's one home for each.
 //!
 //! The API speaks nalgebra (`Vector3<f64>`, `Matrix3<f64>`, [`cdpr_model::Pose`]) in
 //! metres and radians; parry's glam types stay inside this crate.
@@ -38,6 +40,7 @@
 
 pub mod body;
 pub mod cable;
+pub mod clearances;
 pub mod collider;
 mod convert;
 pub mod distance;
@@ -48,6 +51,7 @@ pub mod platform;
 pub mod swept;
 
 pub use body::Body;
+pub use clearances::Clearances;
 pub use collider::Collider;
 pub use distance::{SegmentDistance, Separation, segment_distance};
 pub use error::{CollideError, MAX_COORDINATE};

@@ -9,7 +9,8 @@
 //!   equilibrium `J·t + w = 0`;
 //! - the stiffness [`Stiffness`] `K = K₁ + K₂` in twist and Euler coordinates, its scalar
 //!   [`StiffnessMeasure`]s and the pose change `δS = K⁻¹·δw`;
-//! - the [`Scene`] file (JSON, via serde) with errors that name the field at fault.
+//! - the [`Scene`]: the robot and its world (load, obstacles, workspace, task, named
+//!   poses) as a scene file gives them, with errors that name the field at fault.
 //!
 //! Units are SI throughout: metres, newtons, radians (degrees only in scene fields ending
 //! in `_deg`).
@@ -54,10 +55,7 @@ pub use motion::MotionPattern;
 pub use obstacle::{CapsuleSpec, ConvexSpec, CuboidSpec, CylinderSpec, Obstacle, SphereSpec};
 pub use pose::Pose;
 pub use robot::{Aabb, Cable, Platform, Robot};
-pub use scene::{
-    PlannerAlgorithm, PlannerConfig, ReconfigConfig, Scene, SceneError, ShortcutMethod,
-    TensionPolicy,
-};
+pub use scene::{Scene, SceneError};
 pub use stiffness::{CableLength, Stiffness, StiffnessMeasure};
 pub use task::{NamedPose, Task};
 pub use wrench::{Load, WrenchMatrix};

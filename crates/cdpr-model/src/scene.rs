@@ -1,21 +1,26 @@
-//! The scene file: one JSON document with a robot and, optionally, its load, obstacles,
-//! workspace, task, named poses, and the planner's and reconfiguration's settings
-//! (SPEC §7; every field is described in `docs/scene-format.md`).
+//! The robot and its world as a scene file gives them (SPEC §7; every field is described
+//! in `docs/scene-format.md`): the robot, its load, the obstacles, the workspace, a task
+//! and named poses, with notes on where the data comes from.
 //!
-//! Parsing rejects unknown fields by name and reports a missing or wrong field with its
-//! JSON path (`robot.cables[3].anchor`); [`Scene::validate`] then checks the values.
-//! The sections above the model (obstacles, planner, reconfig) are plain data here: the
-//! crates that use them interpret them.
+//! A scene file is one JSON document. The settings of the layers above (the planner's,
+//! the reconfiguration's) are sections of the same document that this crate does not
+//! read: [`Scene::from_json_str`] reads the model's part — strictly inside it, an unknown
+//! or missing field in `robot`, `obstacles`, … is an error naming its JSON path
+//! (`robot.cables[3].anchor`) — and leaves the other top-level sections to the crates
+//! that own them. `cdpr_scene::SceneFile` reads the whole document and rejects a
+//! top-level field nobody owns. [`Scene::validate`] checks the values; [`parse_json`] is
+//! the one parser with JSON paths that every section uses.
 
-use crate::check::{check_finite, check_finite_vec, check_positive};
+use crate::check::check_finite_vec;
 use crate::error::ModelError;
 use crate::obstacle::Obstacle;
 use crate::pose::Pose;
 use crate::robot::{Aabb, Robot};
-use crate::stiffness::StiffnessMeasure;
 use crate::task::{NamedPose, Task};
 use crate::wrench::Load;
+use serde::de::{DeserializeOwned, DeserializeSeed, Deserializer, IgnoredAny, MapAccess, Visitor};
 use serde::{Deserialize, Serialize};
+use std::marker::PhantomData;
 use std::path::{Path, PathBuf};
 
 /// Why a scene file could not be read.
@@ -65,273 +70,29 @@ impl SceneError {
     }
 }
 
-/// The path planner to run.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum PlannerAlgorithm {
-    /// RRT\* guided by an artificial potential field inside a safe-distance band (\[P1\]).
-    #[default]
-    RrtStarApf,
-    /// Plain RRT\* with uniform sampling: the baseline.
-    RrtStar,
-}
-
-/// How the planner's raw path is shortened before it is used (SPEC §4, `cdpr plan`'s
-/// `path`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum ShortcutMethod {
-    /// \[P1\]'s greedy shortcut: from each waypoint to the farthest later one in view.
-    /// The default.
-    #[default]
-    Greedy,
-    /// Beyond \[P1\]: the path pulled taut around the obstacles, to the shortest path in
-    /// its homotopy class at the band's lower edge (`cdpr_plan::taut`).
-    Taut,
-}
-
-/// The planner's settings (SPEC §4). Every field has a default (the values of SPEC §7's
-/// example); distances in metres.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct PlannerConfig {
-    /// Which planner.
-    pub algorithm: PlannerAlgorithm,
-    /// RNG seed.
-    pub seed: u64,
-    /// Step length `v_step`, m.
-    pub step: f64,
-    /// Goal threshold `r_g`, m.
-    pub goal_radius: f64,
-    /// Radius `r_s` of the sampling ball around the goal, m.
-    pub sample_radius: f64,
-    /// Safe band `[x_lower, x_upper]` of platform–obstacle distance, m.
-    pub band: [f64; 2],
-    /// APF attraction gain η.
-    pub eta: f64,
-    /// APF repulsion gain k.
-    pub k: f64,
-    /// Largest RRT\* neighbourhood radius, m.
-    pub neighbour_radius: f64,
-    /// Iteration budget.
-    pub max_iterations: u64,
-    /// RRT\*-APF only: the share of iterations (0…1) that are plain RRT\* iterations (the
-    /// goal with probability `goal_bias`, else a uniform sample in the workspace; an
-    /// extension of at most `range` toward it) instead of sampling in the goal ball and
-    /// following the potential field. Default 0: the algorithm as
-    /// printed in \[P1\] (`cdpr-plan` shows it is not complete on blocked scenes).
-    pub uniform_share: f64,
-    /// RRT\* baseline only: the probability (0…1) of sampling the goal itself. Default
-    /// 0.05 (OMPL's).
-    pub goal_bias: f64,
-    /// RRT\* baseline only: the longest edge, m; also the largest neighbourhood radius.
-    /// Default none: 0.2 × the workspace's diagonal (OMPL's `range`).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub range: Option<f64>,
-    /// Keep improving the path until `max_iterations` instead of stopping at the first
-    /// solution (\[P1\] stops). Default false.
-    pub anytime: bool,
-    /// How the raw path is shortened: `greedy` (\[P1\], the default) or `taut`.
-    pub shortcut: ShortcutMethod,
-}
-
-impl Default for PlannerConfig {
-    fn default() -> Self {
-        Self {
-            algorithm: PlannerAlgorithm::RrtStarApf,
-            seed: 1,
-            step: 0.015,
-            goal_radius: 0.02,
-            sample_radius: 1.0,
-            band: [0.01, 0.02],
-            eta: 1.0,
-            k: 1.0,
-            neighbour_radius: 0.05,
-            max_iterations: 20_000,
-            uniform_share: 0.0,
-            goal_bias: 0.05,
-            range: None,
-            anytime: false,
-            shortcut: ShortcutMethod::Greedy,
-        }
-    }
-}
-
-impl PlannerConfig {
-    /// Checks that lengths and gains are positive, the band is `0 ≤ x_lower < x_upper` and
-    /// the shares `uniform_share`, `goal_bias` lie in `[0, 1]`.
-    pub fn validate(&self) -> Result<(), ModelError> {
-        check_positive("planner.step", self.step)?;
-        check_positive("planner.goal_radius", self.goal_radius)?;
-        check_positive("planner.sample_radius", self.sample_radius)?;
-        check_positive("planner.neighbour_radius", self.neighbour_radius)?;
-        check_finite("planner.eta", self.eta)?;
-        check_finite("planner.k", self.k)?;
-        check_finite("planner.band[0]", self.band[0])?;
-        check_finite("planner.band[1]", self.band[1])?;
-        if self.eta < 0.0 || self.k < 0.0 {
-            return Err(ModelError::Invalid {
-                path: if self.eta < 0.0 {
-                    "planner.eta"
-                } else {
-                    "planner.k"
-                }
-                .into(),
-                reason: "APF gains must be >= 0".into(),
-            });
-        }
-        if !(0.0 <= self.band[0] && self.band[0] < self.band[1]) {
-            return Err(ModelError::Invalid {
-                path: "planner.band".into(),
-                reason: format!(
-                    "need 0 <= x_lower < x_upper, got [{}, {}]",
-                    self.band[0], self.band[1]
-                ),
-            });
-        }
-        for (path, v) in [
-            ("planner.uniform_share", self.uniform_share),
-            ("planner.goal_bias", self.goal_bias),
-        ] {
-            check_finite(path, v)?;
-            if !(0.0..=1.0).contains(&v) {
-                return Err(ModelError::Invalid {
-                    path: path.into(),
-                    reason: format!("must be in [0, 1], got {v}"),
-                });
-            }
-        }
-        if let Some(range) = self.range {
-            check_positive("planner.range", range)?;
-        }
-        if self.max_iterations == 0 {
-            return Err(ModelError::Invalid {
-                path: "planner.max_iterations".into(),
-                reason: "must be >= 1".into(),
-            });
-        }
-        Ok(())
-    }
-}
-
-/// How a tension distribution is chosen among the feasible ones (SPEC §2).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum TensionPolicy {
-    /// The centroid of the tension polygon (redundancy 2).
-    Centroid,
-    /// The feasible distribution of least 2-norm. The default.
-    #[default]
-    MinNorm,
-    /// The feasible distribution of least sum (an LP).
-    MinSum,
-    /// The midpoint of the feasible interval (redundancy 1).
-    IntervalMidpoint,
-}
-
-/// The reconfiguration's settings (SPEC §5). Every field has a default.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct ReconfigConfig {
-    /// Least cable–obstacle distance `D_min`, m (\[P1\] gives none; default 0.02 m).
-    pub d_min: f64,
-    /// PSO swarm size.
-    pub particles: usize,
-    /// PSO iterations.
-    pub iterations: usize,
-    /// RNG seed.
-    pub seed: u64,
-    /// How tensions are chosen when the objective is evaluated.
-    pub tension_policy: TensionPolicy,
-    /// Which norm of `K` the objective `Σt / ‖K‖` divides by.
-    pub stiffness_measure: StiffnessMeasure,
-    /// Longest segment of the discretised path, m.
-    pub segment_length: f64,
-    /// Least cable–cable distance, m; `None` (the default) means `d_min`.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub cable_clearance: Option<f64>,
-    /// Beyond \[P1\]: plan only through platform positions where every cable can be kept
-    /// `d_min` (plus `cable_slack`) from the obstacles by some anchor in its reach box.
-    /// Default `false` (\[P1\] plans the platform alone).
-    pub cable_aware_planning: bool,
-    /// Extra clearance the cable-aware planner asks of each cable beyond `d_min`, m
-    /// (default 0.005), leaving room for the swept triangles and the tension constraints.
-    pub cable_slack: f64,
-}
-
-impl Default for ReconfigConfig {
-    fn default() -> Self {
-        Self {
-            d_min: 0.02,
-            particles: 40,
-            iterations: 100,
-            seed: 1,
-            tension_policy: TensionPolicy::MinNorm,
-            stiffness_measure: StiffnessMeasure::Frobenius,
-            segment_length: 0.05,
-            cable_clearance: None,
-            cable_aware_planning: false,
-            cable_slack: 0.005,
-        }
-    }
-}
-
-impl ReconfigConfig {
-    /// Checks `d_min ≥ 0`, at least one particle and iteration, a positive segment length.
-    pub fn validate(&self) -> Result<(), ModelError> {
-        check_finite("reconfig.d_min", self.d_min)?;
-        if self.d_min < 0.0 {
-            return Err(ModelError::Invalid {
-                path: "reconfig.d_min".into(),
-                reason: format!("must be >= 0, got {}", self.d_min),
-            });
-        }
-        for (path, v) in [
-            ("reconfig.particles", self.particles),
-            ("reconfig.iterations", self.iterations),
-        ] {
-            if v == 0 {
-                return Err(ModelError::Invalid {
-                    path: path.into(),
-                    reason: "must be >= 1".into(),
-                });
-            }
-        }
-        if let Some(c) = self.cable_clearance {
-            check_finite("reconfig.cable_clearance", c)?;
-            if c < 0.0 {
-                return Err(ModelError::Invalid {
-                    path: "reconfig.cable_clearance".into(),
-                    reason: format!("must be >= 0, got {c}"),
-                });
-            }
-        }
-        check_finite("reconfig.cable_slack", self.cable_slack)?;
-        if self.cable_slack < 0.0 {
-            return Err(ModelError::Invalid {
-                path: "reconfig.cable_slack".into(),
-                reason: format!("must be >= 0, got {}", self.cable_slack),
-            });
-        }
-        check_positive("reconfig.segment_length", self.segment_length)
-    }
-}
-
-/// A whole scene file.
+/// The robot and its world: the model's part of a scene file.
 ///
 /// # Example
 /// ```
 /// use cdpr_model::Scene;
-/// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
-/// assert_eq!(scene.robot.cable_count(), 4);
-/// assert_eq!(scene.obstacles.len(), 1);
+/// let scene = Scene::from_json_str(r#"{
+///   "robot": {"name": "one cable", "motion": "translational3", "gravity": [0, 0, -9.81],
+///     "platform": {"mass": 1, "com": [0, 0, 0]},
+///     "cables": [
+///       {"anchor": [0, 0, 2], "attachment": [0, 0, 0], "t_min": 1, "t_max": 100, "ea": 1e4},
+///       {"anchor": [1, 0, 2], "attachment": [0, 0, 0], "t_min": 1, "t_max": 100, "ea": 1e4},
+///       {"anchor": [0, 1, 2], "attachment": [0, 0, 0], "t_min": 1, "t_max": 100, "ea": 1e4}]},
+///   "obstacles": [{"sphere": {"center": [0.5, 0.5, 0.5], "radius": 0.1}}],
+///   "planner": {"step": 0.05}
+/// }"#).unwrap();
+/// assert_eq!(scene.robot.cable_count(), 3);
+/// assert_eq!(scene.obstacles[0].kind(), "sphere");
 ///
 /// // A typo is reported with its path.
 /// let err = Scene::from_json_str(r#"{"robot": {"nmae": "x"}}"#).unwrap_err();
 /// assert!(err.to_string().starts_with("robot.nmae: unknown field `nmae`"), "{err}");
 /// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
 pub struct Scene {
     /// Where the data comes from and every departure from the source.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
@@ -353,57 +114,157 @@ pub struct Scene {
     /// Named poses for analysis.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub poses: Vec<NamedPose>,
-    /// The planner's settings.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub planner: Option<PlannerConfig>,
-    /// The reconfiguration's settings.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub reconfig: Option<ReconfigConfig>,
+}
+
+/// Parses `text` as a `T` — a scene document or a section of one — naming the field at
+/// fault by its JSON path: an unknown field, a missing one (the path names the field
+/// itself, not its parent), a wrong type, malformed JSON.
+///
+/// # Errors
+/// [`SceneError::Parse`].
+///
+/// # Example
+/// ```
+/// use cdpr_model::{Task, scene::parse_json};
+/// let e = parse_json::<Task>(r#"{"start": [0, 0, 0]}"#).unwrap_err();
+/// assert_eq!(e.path().as_deref(), Some("goal"));
+/// let e = parse_json::<Task>(r#"{"start": [0, 0], "goal": [1, 1, 1]}"#).unwrap_err();
+/// assert_eq!(e.path().as_deref(), Some("start"));
+/// ```
+pub fn parse_json<T: DeserializeOwned>(text: &str) -> Result<T, SceneError> {
+    parse_with(text, PhantomData)
+}
+
+/// `seed` over `text` with serde's errors turned into [`SceneError::Parse`].
+fn parse_with<'de, S: DeserializeSeed<'de>>(
+    text: &'de str,
+    seed: S,
+) -> Result<S::Value, SceneError> {
+    let de = &mut serde_json::Deserializer::from_str(text);
+    let mut track = serde_path_to_error::Track::new();
+    let result = seed
+        .deserialize(serde_path_to_error::Deserializer::new(&mut *de, &mut track))
+        .and_then(|v| de.end().map(|()| v));
+    result.map_err(|inner| {
+        let e = serde_path_to_error::Error::new(track.path(), inner);
+        let mut path = e.path().to_string();
+        if path == "." {
+            path = "(the document)".into();
+        }
+        let message = e.inner().to_string();
+        // serde reports a missing field at its parent; name the field itself.
+        if let Some(field) = message
+            .strip_prefix("missing field `")
+            .and_then(|rest| rest.split('`').next())
+        {
+            path = if path == "(the document)" {
+                field.to_owned()
+            } else {
+                format!("{path}.{field}")
+            };
+        }
+        SceneError::Parse { path, message }
+    })
+}
+
+/// Parses the top-level section `name` of a scene document as a `T` (`None` when the
+/// document has no such section), skipping the others: how a layer reads its own section
+/// without knowing the rest of the document. Errors name the field by its JSON path
+/// (`planner.step`), as [`parse_json`]'s.
+///
+/// # Errors
+/// [`SceneError::Parse`] for malformed JSON, a document that is not an object, or a bad
+/// section.
+///
+/// # Example
+/// ```
+/// use cdpr_model::{Task, scene::parse_section};
+/// let text = r#"{"robot": {"anything": 1}, "task": {"start": [0, 0, 0], "goal": [1, 0, 0]}}"#;
+/// let task: Task = parse_section(text, "task").unwrap().unwrap();
+/// assert_eq!(task.goal.x, 1.0);
+/// assert!(parse_section::<Task>(text, "poses").unwrap().is_none());
+/// let e = parse_section::<Task>(r#"{"task": {"start": [0, 0, 0]}}"#, "task").unwrap_err();
+/// assert_eq!(e.path().as_deref(), Some("task.goal"));
+/// ```
+pub fn parse_section<T: DeserializeOwned>(text: &str, name: &str) -> Result<Option<T>, SceneError> {
+    parse_with(
+        text,
+        Section {
+            name,
+            found: PhantomData,
+        },
+    )
+}
+
+/// Reads one top-level entry of a document and skips the rest.
+struct Section<'a, T> {
+    name: &'a str,
+    found: PhantomData<T>,
+}
+
+impl<'de, T: Deserialize<'de>> DeserializeSeed<'de> for Section<'_, T> {
+    type Value = Option<T>;
+    fn deserialize<D: Deserializer<'de>>(self, d: D) -> Result<Option<T>, D::Error> {
+        d.deserialize_map(self)
+    }
+}
+
+impl<'de, T: Deserialize<'de>> Visitor<'de> for Section<'_, T> {
+    type Value = Option<T>;
+    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str("a scene document (a JSON object)")
+    }
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Option<T>, A::Error> {
+        let mut found = None;
+        while let Some(key) = map.next_key::<String>()? {
+            if key == self.name {
+                found = Some(map.next_value::<T>()?);
+            } else {
+                map.next_value::<IgnoredAny>()?;
+            }
+        }
+        Ok(found)
+    }
+}
+
+/// Reads the text of a scene file.
+///
+/// # Errors
+/// [`SceneError::Io`] naming the file.
+///
+/// # Example
+/// ```
+/// let e = cdpr_model::scene::read_file("no/such/scene.json".as_ref()).unwrap_err();
+/// assert_eq!(e.to_string(), "cannot read no/such/scene.json");
+/// ```
+pub fn read_file(file: &Path) -> Result<String, SceneError> {
+    std::fs::read_to_string(file).map_err(|source| SceneError::Io {
+        file: file.to_owned(),
+        source,
+    })
 }
 
 impl Scene {
-    /// Parses and validates a scene from JSON text.
+    /// Parses and validates the model's part of a scene document (other top-level
+    /// sections are left to the crates that own them).
     ///
     /// # Errors
     /// [`SceneError::Parse`] with the JSON path for malformed JSON, unknown or missing
     /// fields and wrong types; [`SceneError::Invalid`] for values that fail
     /// [`Scene::validate`].
     pub fn from_json_str(text: &str) -> Result<Scene, SceneError> {
-        let de = &mut serde_json::Deserializer::from_str(text);
-        let scene: Scene = serde_path_to_error::deserialize(de).map_err(|e| {
-            let mut path = e.path().to_string();
-            if path == "." {
-                path = "(the document)".into();
-            }
-            let message = e.inner().to_string();
-            // serde reports a missing field at its parent; name the field itself.
-            if let Some(field) = message
-                .strip_prefix("missing field `")
-                .and_then(|rest| rest.split('`').next())
-            {
-                path = if path == "(the document)" {
-                    field.to_owned()
-                } else {
-                    format!("{path}.{field}")
-                };
-            }
-            SceneError::Parse { path, message }
-        })?;
+        let scene: Scene = parse_json(text)?;
         scene.validate()?;
         Ok(scene)
     }
 
-    /// Reads, parses and validates a scene file.
+    /// Reads, parses and validates the model's part of a scene file.
     ///
     /// # Errors
     /// [`SceneError::Io`] when the file cannot be read, otherwise as
     /// [`Scene::from_json_str`].
     pub fn from_file(file: &Path) -> Result<Scene, SceneError> {
-        let text = std::fs::read_to_string(file).map_err(|source| SceneError::Io {
-            file: file.to_owned(),
-            source,
-        })?;
-        Self::from_json_str(&text)
+        Self::from_json_str(&read_file(file)?)
     }
 
     /// The scene as pretty-printed JSON (parses back to an equal scene).
@@ -412,8 +273,7 @@ impl Scene {
     }
 
     /// Checks every value: the robot ([`Robot::validate`]), the obstacles, the workspace,
-    /// the task and named poses (finite, no zero-length cable there), the planner's and
-    /// the reconfiguration's settings.
+    /// the load, the task and named poses (finite, no zero-length cable there).
     ///
     /// # Errors
     /// The first problem found, naming its field or pose.
@@ -439,23 +299,7 @@ impl Scene {
             check_finite_vec(&format!("poses[{i}].euler_deg"), &p.euler_deg)?;
             self.robot.kinematics(&p.pose())?;
         }
-        if let Some(planner) = &self.planner {
-            planner.validate()?;
-        }
-        if let Some(reconfig) = &self.reconfig {
-            reconfig.validate()?;
-        }
         Ok(())
-    }
-
-    /// The planner's settings, or the defaults when the file has none.
-    pub fn planner_config(&self) -> PlannerConfig {
-        self.planner.clone().unwrap_or_default()
-    }
-
-    /// The reconfiguration's settings, or the defaults when the file has none.
-    pub fn reconfig_config(&self) -> ReconfigConfig {
-        self.reconfig.clone().unwrap_or_default()
     }
 
     /// The pose to analyse when the user names none: the first named pose, else the

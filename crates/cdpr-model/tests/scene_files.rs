@@ -1,5 +1,7 @@
-//! Scene files: the fixtures round-trip through serde, and every class of bad input is
-//! reported with its typed error and the JSON path of the field at fault.
+//! The model's part of the scene files: it round-trips through serde, the other layers'
+//! sections are left to them, and every class of bad input is reported with its typed
+//! error and the JSON path of the field at fault. The whole document (with the settings
+//! sections) is tested in `crates/cdpr-scene/tests/scene_files.rs`.
 
 use cdpr_model::{ModelError, Scene, SceneError};
 use serde_json::{Value, json};
@@ -59,7 +61,6 @@ fn fixtures_hold_the_papers_numbers() {
     assert_eq!(task.start.as_slice(), &[1.4, 0.75, 1.32]);
     assert_eq!(task.goal.as_slice(), &[1.4, 1.115, 1.0]);
     assert_eq!(s1.robot.cables[2].anchor.as_slice(), &[2.0, 1.5, 0.0]);
-    assert_eq!(s1.planner_config().band, [0.01, 0.02]);
     let moved = Scene::from_file(&fixture_path("s1_reconfigurable.json")).unwrap();
     assert_eq!(moved.task.unwrap().goal.as_slice(), &[1.4, 1.2, 0.4]);
     let mut same_robot = s1.robot.clone();
@@ -77,9 +78,31 @@ fn unknown_fields_are_named_with_their_path() {
     let e = parse_edited(|v| v["robot"]["cables"][1]["anchr"] = json!([0, 0, 0]));
     assert_eq!(e.path().as_deref(), Some("robot.cables[1].anchr"), "{e}");
     assert!(e.to_string().contains("unknown field `anchr`"), "{e}");
+}
 
-    let e = parse_edited(|v| v["planner"]["stepp"] = json!(0.1));
-    assert_eq!(e.path().as_deref(), Some("planner.stepp"), "{e}");
+#[test]
+fn the_other_layers_sections_are_left_to_them() {
+    // The model reads its own part of a full scene file, whatever the settings sections
+    // hold (cdpr-scene checks those), and writes only its own part.
+    let mut v = fixture_value("s1_paper.json");
+    v["planner"]["stepp"] = json!(0.1);
+    v["reconfig"] = json!("not even an object");
+    let scene = Scene::from_json_str(&v.to_string()).unwrap();
+    assert_eq!(
+        scene,
+        Scene::from_file(&fixture_path("s1_paper.json")).unwrap()
+    );
+    let written: Value = serde_json::from_str(&scene.to_json_string()).unwrap();
+    let keys: Vec<&str> = written
+        .as_object()
+        .unwrap()
+        .keys()
+        .map(String::as_str)
+        .collect();
+    assert_eq!(
+        keys,
+        ["load", "notes", "obstacles", "robot", "task", "workspace"]
+    );
 }
 
 #[test]
@@ -220,10 +243,4 @@ fn reach_boxes_must_match_the_cables() {
         matches!(&e, SceneError::Invalid(ModelError::EmptyBox { path, axis: 0, .. }) if path == "robot.reach[1]"),
         "{e}"
     );
-}
-
-#[test]
-fn planner_band_must_be_ordered() {
-    let e = parse_edited(|v| v["planner"]["band"] = json!([0.02, 0.01]));
-    assert_eq!(e.path().as_deref(), Some("planner.band"), "{e}");
 }

@@ -1,8 +1,11 @@
 //! Success rate of the planners over seeds on S1, S3 and S4 (the figures behind the
 //! `uniform_share` option): `cargo run --release -p cdpr-plan --example completeness [SEEDS]`.
 
-use cdpr_model::{PlannerAlgorithm, Scene};
-use cdpr_plan::{Planner, PlannerStatus, planner_for, termination_for};
+use cdpr_model::Scene;
+use cdpr_model::scene::{parse_section, read_file};
+use cdpr_plan::{
+    Planner, PlannerAlgorithm, PlannerSettings, PlannerStatus, planner_for, termination_for,
+};
 
 fn main() {
     let seeds: u64 = std::env::args()
@@ -10,7 +13,11 @@ fn main() {
         .map_or(50, |s| s.parse().expect("a number"));
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures");
     for file in ["s1_paper.json", "s3_blocked.json", "s4_clutter.json"] {
-        let scene = Scene::from_file(&root.join(file)).expect("fixture parses");
+        let text = read_file(&root.join(file)).expect("fixture readable");
+        let scene = Scene::from_json_str(&text).expect("fixture parses");
+        let settings: PlannerSettings = parse_section(&text, "planner")
+            .expect("planner section parses")
+            .unwrap_or_default();
         for (label, algorithm, share) in [
             (
                 "rrt_star_apf printed (uniform_share 0)",
@@ -38,7 +45,7 @@ fn main() {
             let mut iters = Vec::new();
             let mut times = Vec::new();
             for seed in 0..seeds {
-                let mut cfg = scene.planner_config();
+                let mut cfg = settings.clone();
                 cfg.algorithm = algorithm;
                 cfg.uniform_share = share;
                 cfg.seed = seed;
@@ -56,7 +63,7 @@ fn main() {
             let med_t = times.get(times.len() / 2).copied().unwrap_or(f64::NAN);
             println!(
                 "{file:18} {label:40} solved {ok:3}/{seeds} within {} iterations; median {med_i} iterations, {med_t:.2} ms",
-                scene.planner_config().max_iterations
+                settings.max_iterations
             );
         }
     }

@@ -18,8 +18,19 @@ use std::cell::Cell;
 /// use cdpr_model::Scene;
 /// use cdpr_plan::{CdprChecker, MotionValidator, StateValidityChecker};
 /// use nalgebra::Vector3;
-/// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
-/// let checker = CdprChecker::from_scene(&scene).unwrap();
+/// // [P1]'s S1: the platform box among the cylinder, in the workspace box.
+/// let scene = Scene::from_json_str(r#"{
+///   "robot": {"name": "S1", "motion": "translational3", "gravity": [0, 0, 9.81],
+///     "platform": {"mass": 1, "com": [0, 0, 0], "box": [0.2, 0.2, 0.1]},
+///     "cables": [
+///       {"anchor": [0, 0, 0], "attachment": [-0.1, -0.1, -0.05], "t_min": 1, "t_max": 300, "ea": 1e4},
+///       {"anchor": [2, 0, 0], "attachment": [0.1, -0.1, -0.05], "t_min": 1, "t_max": 300, "ea": 1e4},
+///       {"anchor": [2, 1.5, 0], "attachment": [0.1, 0.1, -0.05], "t_min": 1, "t_max": 300, "ea": 1e4},
+///       {"anchor": [0, 1.5, 0], "attachment": [-0.1, 0.1, -0.05], "t_min": 1, "t_max": 300, "ea": 1e4}]},
+///   "obstacles": [{"cylinder": {"a": [0.5, 0.75, 0.5], "b": [1.5, 0.75, 0.5], "radius": 0.25}}],
+///   "workspace": {"min": [0, 0, 0], "max": [2, 1.5, 1.8]}
+/// }"#).unwrap();
+/// let checker = CdprChecker::from_scene(&scene, 0.01).unwrap();
 /// // The 0.2 × 0.2 × 0.1 m box 0.2 m below the cylinder (its top at z = 0.95, the
 /// // cylinder's bottom at z = 0.75).
 /// let c = checker.clearance(&Vector3::new(1.0, 0.75, 1.0));
@@ -47,16 +58,17 @@ impl CdprChecker {
         }
     }
 
-    /// From a scene: its obstacles and platform box, its workspace (required), its
-    /// task's orientation (zero without a task) and its planner's `band[0]`.
+    /// From a scene: its obstacles and platform box, its workspace (required) and its
+    /// task's orientation (zero without a task); valid states keep `x_lower` (m, the
+    /// planner's [`PlannerSettings::x_lower`](crate::PlannerSettings::x_lower)).
     ///
     /// # Errors
     /// [`PlanError::Collide`] for a bad obstacle or platform box,
     /// [`PlanError::Missing`] without a workspace.
-    pub fn from_scene(scene: &Scene) -> Result<Self, PlanError> {
+    pub fn from_scene(scene: &Scene, x_lower: f64) -> Result<Self, PlanError> {
         let collider = Collider::from_scene(scene)?;
         let space = space_of(scene)?;
-        Ok(Self::new(collider, space, scene.planner_config().band[0]))
+        Ok(Self::new(collider, space, x_lower))
     }
 
     /// The space it checks in.
@@ -67,11 +79,6 @@ impl CdprChecker {
     /// The collision layer it asks.
     pub fn collider(&self) -> &Collider {
         &self.collider
-    }
-
-    /// The queries answered so far.
-    pub fn counts(&self) -> CheckCounts {
-        self.counts.get()
     }
 }
 
@@ -93,6 +100,10 @@ pub fn space_of(scene: &Scene) -> Result<StateSpace, PlanError> {
 impl StateValidityChecker for CdprChecker {
     fn min_clearance(&self) -> f64 {
         self.min_clearance
+    }
+
+    fn counts(&self) -> CheckCounts {
+        self.counts.get()
     }
 
     fn in_workspace(&self, p: &Vector3<f64>) -> bool {

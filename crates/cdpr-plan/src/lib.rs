@@ -22,17 +22,33 @@
 //! ([`NearestIndex`]); randomness is one seeded `ChaCha8Rng`, so a seed gives the same path
 //! bit for bit.
 //!
+//! The planners' settings are the scene file's `planner` section as it is:
+//! [`PlannerSettings`] (with [`PlannerAlgorithm`] and [`ShortcutMethod`]).
+//!
 //! # Example
 //! ```
 //! use cdpr_model::Scene;
-//! use cdpr_plan::{PlannerStatus, plan_scene};
-//! let scene = Scene::from_json_str(include_str!("../../../fixtures/s3_blocked.json")).unwrap();
-//! let report = plan_scene(&scene, None, None).unwrap();
+//! use cdpr_plan::{PlannerSettings, PlannerStatus, ShortcutMethod, plan_scene};
+//! // S3: [P1]'s S1 robot and cylinder, the task straight through the cylinder.
+//! let scene = Scene::from_json_str(r#"{
+//!   "robot": {"name": "S1", "motion": "translational3", "gravity": [0, 0, 9.81],
+//!     "platform": {"mass": 1, "com": [0, 0, 0], "box": [0.2, 0.2, 0.1]},
+//!     "cables": [
+//!       {"anchor": [0, 0, 0], "attachment": [-0.1, -0.1, -0.05], "t_min": 1, "t_max": 300, "ea": 1e4},
+//!       {"anchor": [2, 0, 0], "attachment": [0.1, -0.1, -0.05], "t_min": 1, "t_max": 300, "ea": 1e4},
+//!       {"anchor": [2, 1.5, 0], "attachment": [0.1, 0.1, -0.05], "t_min": 1, "t_max": 300, "ea": 1e4},
+//!       {"anchor": [0, 1.5, 0], "attachment": [-0.1, 0.1, -0.05], "t_min": 1, "t_max": 300, "ea": 1e4}]},
+//!   "obstacles": [{"cylinder": {"a": [0.5, 0.75, 0.5], "b": [1.5, 0.75, 0.5], "radius": 0.25}}],
+//!   "workspace": {"min": [0, 0, 0], "max": [2, 1.5, 1.8]},
+//!   "task": {"start": [1.0, 0.75, 0.15], "goal": [1.0, 0.75, 1.0]}
+//! }"#).unwrap();
+//! let settings = PlannerSettings { uniform_share: 0.1, shortcut: ShortcutMethod::Taut, ..Default::default() };
+//! let report = plan_scene(&scene, &settings).unwrap();
 //! assert_eq!(report.status, PlannerStatus::ExactSolution);
 //! let path = report.path.unwrap();
 //! // The straight line (0.85 m) runs through the cylinder: the path goes around it.
 //! assert!(path.length() > 0.85);
-//! assert!(report.min_clearance.unwrap() >= scene.planner_config().band[0] - 1e-9);
+//! assert!(report.min_clearance.unwrap() >= settings.x_lower() - 1e-9);
 //! ```
 #![warn(missing_docs)]
 
@@ -45,6 +61,7 @@ pub mod planner;
 pub mod problem;
 pub mod rrt_star;
 pub mod scene_plan;
+pub mod settings;
 pub mod space;
 pub mod taut;
 pub mod termination;
@@ -57,11 +74,12 @@ pub use nearest::NearestIndex;
 pub use path::{Path, to_arrays};
 pub use planner::{Planner, PlannerStats, PlannerStatus};
 pub use problem::ProblemDefinition;
-pub use rrt_star::{RrtStar, RrtStarSettings, Variant};
+pub use rrt_star::RrtStar;
 pub use scene_plan::{
-    CLEARANCE_RESOLUTION, PlanReport, plan_scene, planner_for, run_planner, shorten,
-    termination_for,
+    CLEARANCE_RESOLUTION, PlanReport, plan_scene, plan_scene_with, planner_for, planner_with,
+    run_planner, shorten, termination_for,
 };
+pub use settings::{PlannerAlgorithm, PlannerSettings, ShortcutMethod};
 pub use space::StateSpace;
 pub use taut::TautSettings;
 pub use termination::{Progress, Termination};

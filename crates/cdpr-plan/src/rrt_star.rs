@@ -35,10 +35,10 @@ use crate::nearest::NearestIndex;
 use crate::path::Path;
 use crate::planner::{Planner, PlannerStats, PlannerStatus};
 use crate::problem::ProblemDefinition;
+use crate::settings::{PlannerAlgorithm, PlannerSettings};
 use crate::space::StateSpace;
 use crate::termination::{Progress, Termination};
 use crate::validity::{Clearance, MotionValidator, StateValidityChecker};
-use cdpr_model::{PlannerAlgorithm, PlannerConfig};
 use nalgebra::Vector3;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -46,124 +46,6 @@ use std::time::{Duration, Instant};
 
 /// New nodes closer than this to an existing node are dropped as duplicates, m.
 pub const DUPLICATE_DISTANCE: f64 = 1e-9;
-
-/// Which of the two planners.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Variant {
-    /// RRT\*-APF: goal-ball sampling and the potential-field step.
-    Apf,
-    /// Plain RRT\*: uniform sampling with goal bias, steering to within `range`.
-    Uniform,
-}
-
-/// The planners' settings (SPEC §4), read from the scene's `planner` section by
-/// [`RrtStarSettings::from_config`].
-#[derive(Debug, Clone, PartialEq)]
-pub struct RrtStarSettings {
-    /// Which planner.
-    pub variant: Variant,
-    /// RNG seed.
-    pub seed: u64,
-    /// RRT\*-APF step `v_step`, m.
-    pub step: f64,
-    /// RRT\*-APF sampling-ball radius `r_s`, m.
-    pub sample_radius: f64,
-    /// RRT\*-APF band and gains.
-    pub apf: ApfParams,
-    /// RRT\*-APF neighbourhood radius, m.
-    pub neighbour_radius: f64,
-    /// RRT\*-APF share of plain RRT\* steps (0: as printed).
-    pub uniform_share: f64,
-    /// RRT\* goal bias.
-    pub goal_bias: f64,
-    /// RRT\* longest edge and largest neighbourhood radius, m; `None`: 0.2 × the
-    /// workspace's diagonal.
-    pub range: Option<f64>,
-    /// RRT\* rewiring factor `f` (OMPL's default 1.1).
-    pub rewire_factor: f64,
-}
-
-impl RrtStarSettings {
-    /// From a scene's planner section.
-    ///
-    /// # Example
-    /// ```
-    /// use cdpr_model::PlannerConfig;
-    /// use cdpr_plan::{RrtStarSettings, Variant};
-    /// let s = RrtStarSettings::from_config(&PlannerConfig::default());
-    /// assert_eq!(s.variant, Variant::Apf);
-    /// assert_eq!((s.step, s.apf.x_lower, s.apf.x_upper), (0.015, 0.01, 0.02));
-    /// ```
-    pub fn from_config(cfg: &PlannerConfig) -> Self {
-        Self {
-            variant: match cfg.algorithm {
-                PlannerAlgorithm::RrtStarApf => Variant::Apf,
-                PlannerAlgorithm::RrtStar => Variant::Uniform,
-            },
-            seed: cfg.seed,
-            step: cfg.step,
-            sample_radius: cfg.sample_radius,
-            apf: ApfParams {
-                x_lower: cfg.band[0],
-                x_upper: cfg.band[1],
-                eta: cfg.eta,
-                k: cfg.k,
-            },
-            neighbour_radius: cfg.neighbour_radius,
-            uniform_share: cfg.uniform_share,
-            goal_bias: cfg.goal_bias,
-            range: cfg.range,
-            rewire_factor: 1.1,
-        }
-    }
-}
-
-impl Default for RrtStarSettings {
-    /// The settings of [`PlannerConfig::default`] (SPEC §7's example values).
-    fn default() -> Self {
-        Self::from_config(&PlannerConfig::default())
-    }
-}
-
-impl RrtStarSettings {
-    /// With planner `variant`.
-    ///
-    /// # Example
-    /// ```
-    /// use cdpr_plan::{RrtStarSettings, Variant};
-    /// let s = RrtStarSettings::default().with_variant(Variant::Uniform).with_seed(7).with_range(0.3);
-    /// assert_eq!((s.variant, s.seed, s.range), (Variant::Uniform, 7, Some(0.3)));
-    /// assert_eq!(s.goal_bias, 0.05);
-    /// ```
-    pub fn with_variant(mut self, variant: Variant) -> Self {
-        self.variant = variant;
-        self
-    }
-
-    /// With RNG seed `seed`.
-    pub fn with_seed(mut self, seed: u64) -> Self {
-        self.seed = seed;
-        self
-    }
-
-    /// With RRT\*-APF step `v_step` = `step`, m.
-    pub fn with_step(mut self, step: f64) -> Self {
-        self.step = step;
-        self
-    }
-
-    /// With `uniform_share` (0…1) of plain RRT\* iterations in RRT\*-APF.
-    pub fn with_uniform_share(mut self, share: f64) -> Self {
-        self.uniform_share = share;
-        self
-    }
-
-    /// With RRT\*'s longest edge `range`, m.
-    pub fn with_range(mut self, range: f64) -> Self {
-        self.range = Some(range);
-        self
-    }
-}
 
 #[derive(Debug, Clone)]
 struct Node {
@@ -178,7 +60,7 @@ struct Node {
 ///
 /// # Example
 /// ```
-/// use cdpr_model::{Aabb, PlannerConfig};
+/// use cdpr_model::Aabb;
 /// use cdpr_plan::*;
 /// use nalgebra::Vector3;
 /// // A ball of radius 0.05 around a sphere of radius 0.2 in the way.
@@ -186,8 +68,8 @@ struct Node {
 /// let world = SphereWorld::new(ws.clone(), vec![(Vector3::repeat(0.5), 0.2)], 0.05, 0.01);
 /// let space = StateSpace::new(ws, Vector3::zeros());
 /// let problem = ProblemDefinition::new(Vector3::new(0.5, 0.5, 0.1), Vector3::new(0.5, 0.5, 0.9), 0.02);
-/// let cfg = PlannerConfig { algorithm: cdpr_model::PlannerAlgorithm::RrtStar, step: 0.05, ..Default::default() };
-/// let mut planner = RrtStar::new(space, world, problem, RrtStarSettings::from_config(&cfg));
+/// let settings = PlannerSettings::default().with_algorithm(PlannerAlgorithm::RrtStar).with_step(0.05);
+/// let mut planner = RrtStar::new(space, world, problem, settings);
 /// let status = planner.solve(&Termination::Iterations(5000).or(Termination::FirstSolution));
 /// assert_eq!(status, PlannerStatus::ExactSolution);
 /// let path = planner.solution().unwrap();
@@ -198,7 +80,8 @@ pub struct RrtStar<C> {
     space: StateSpace,
     checker: C,
     problem: ProblemDefinition,
-    settings: RrtStarSettings,
+    settings: PlannerSettings,
+    apf: ApfParams,
     rng: ChaCha8Rng,
     nodes: Vec<Node>,
     index: NearestIndex,
@@ -217,7 +100,7 @@ impl<C: StateValidityChecker + MotionValidator> RrtStar<C> {
         space: StateSpace,
         checker: C,
         problem: ProblemDefinition,
-        settings: RrtStarSettings,
+        settings: PlannerSettings,
     ) -> Self {
         let d = 3.0;
         let zeta = 4.0 / 3.0 * std::f64::consts::PI;
@@ -226,6 +109,7 @@ impl<C: StateValidityChecker + MotionValidator> RrtStar<C> {
         let range = settings.range.unwrap_or(0.2 * space.max_extent());
         Self {
             rng: ChaCha8Rng::seed_from_u64(settings.seed),
+            apf: settings.apf(),
             space,
             checker,
             problem,
@@ -253,7 +137,7 @@ impl<C: StateValidityChecker + MotionValidator> RrtStar<C> {
     }
 
     /// The settings.
-    pub fn settings(&self) -> &RrtStarSettings {
+    pub fn settings(&self) -> &PlannerSettings {
         &self.settings
     }
 
@@ -371,7 +255,7 @@ impl<C: StateValidityChecker + MotionValidator> RrtStar<C> {
         let x_near = self.nodes[near].p;
         let x_new = {
             let c = self.clearance_of(near);
-            let Some((f, regime)) = self.settings.apf.step_direction(
+            let Some((f, regime)) = self.apf.step_direction(
                 c.distance,
                 &c.direction,
                 &(goal - x_near),
@@ -428,9 +312,9 @@ impl<C: StateValidityChecker + MotionValidator> RrtStar<C> {
     }
 
     fn iterate(&mut self) {
-        let step = match self.settings.variant {
-            Variant::Apf => self.apf_step(),
-            Variant::Uniform => self.uniform_step(),
+        let step = match self.settings.algorithm {
+            PlannerAlgorithm::RrtStarApf => self.apf_step(),
+            PlannerAlgorithm::RrtStar => self.uniform_step(),
         };
         let Some((x_new, checked, radius)) = step else {
             return;
@@ -561,9 +445,6 @@ impl<C: StateValidityChecker + MotionValidator> Planner for RrtStar<C> {
     }
 
     fn name(&self) -> &'static str {
-        match self.settings.variant {
-            Variant::Apf => "rrt_star_apf",
-            Variant::Uniform => "rrt_star",
-        }
+        self.settings.algorithm.name()
     }
 }

@@ -7,12 +7,12 @@ use crate::error::PlanError;
 use crate::path::Path;
 use crate::planner::{Planner, PlannerStats, PlannerStatus};
 use crate::problem::ProblemDefinition;
-use crate::rrt_star::{RrtStar, RrtStarSettings};
+use crate::rrt_star::RrtStar;
+use crate::settings::{PlannerSettings, ShortcutMethod};
 use crate::taut::TautSettings;
 use crate::termination::Termination;
 use crate::validity::{CheckCounts, MotionValidator, StateValidityChecker};
-use cdpr_collide::Collider;
-use cdpr_model::{PlannerAlgorithm, PlannerConfig, Scene, ShortcutMethod};
+use cdpr_model::Scene;
 use std::time::{Duration, Instant};
 
 /// Sampling step of the clearance reported along a path, m (1 mm).
@@ -24,10 +24,10 @@ pub struct PlanReport {
     /// The planner's status.
     pub status: PlannerStatus,
     /// The planner's settings as run.
-    pub config: PlannerConfig,
+    pub settings: PlannerSettings,
     /// The tree's path (to the goal, or the approximate one), if any.
     pub raw_path: Option<Path>,
-    /// The raw path after shortening ([`PlannerConfig::shortcut`]: greedy or taut).
+    /// The raw path after shortening ([`PlannerSettings::shortcut`]: greedy or taut).
     pub path: Option<Path>,
     /// The raw path's length, m (the tree's cost-to-come of its end).
     pub cost: Option<f64>,
@@ -41,31 +41,43 @@ pub struct PlanReport {
     pub elapsed: Duration,
 }
 
-/// The planner for a scene's task, with its settings (`config` overrides the scene's).
+/// The planner for a scene's task with `settings`, checking states with the scene's
+/// exact-box [`CdprChecker`] (valid states keep [`PlannerSettings::x_lower`]) as `wrap`
+/// turns it into the checker planned with: the identity for `cdpr plan`, a checker that
+/// adds conditions of its own for a layer above (the cable-aware planning of
+/// `cdpr-reconfig`).
 ///
 /// # Errors
 /// [`PlanError::Missing`] without a `task` or `workspace`; [`PlanError::Collide`] for a
 /// bad obstacle or platform.
-pub fn planner_for(
+pub fn planner_with<C: StateValidityChecker + MotionValidator>(
     scene: &Scene,
-    config: &PlannerConfig,
-) -> Result<RrtStar<CdprChecker>, PlanError> {
+    settings: &PlannerSettings,
+    wrap: impl FnOnce(CdprChecker) -> C,
+) -> Result<RrtStar<C>, PlanError> {
     let task = scene
         .task
         .as_ref()
         .ok_or(PlanError::Missing { field: "task" })?;
-    let checker = CdprChecker::new(
-        Collider::from_scene(scene)?,
-        space_of(scene)?,
-        config.band[0],
-    );
-    let problem = ProblemDefinition::new(task.start, task.goal, config.goal_radius);
+    let checker = wrap(CdprChecker::from_scene(scene, settings.x_lower())?);
+    let problem = ProblemDefinition::new(task.start, task.goal, settings.goal_radius);
     Ok(RrtStar::new(
         space_of(scene)?,
         checker,
         problem,
-        RrtStarSettings::from_config(config),
+        settings.clone(),
     ))
+}
+
+/// [`planner_with`] the exact-box checker itself.
+///
+/// # Errors
+/// As [`planner_with`].
+pub fn planner_for(
+    scene: &Scene,
+    settings: &PlannerSettings,
+) -> Result<RrtStar<CdprChecker>, PlanError> {
+    planner_with(scene, settings, |checker| checker)
 }
 
 /// `path` shortened by `method`: \[P1\]'s greedy [`Path::shortcut`], or
@@ -73,8 +85,8 @@ pub fn planner_for(
 ///
 /// # Example
 /// ```
-/// use cdpr_model::{Aabb, ShortcutMethod};
-/// use cdpr_plan::{Path, SphereWorld, shorten};
+/// use cdpr_model::Aabb;
+/// use cdpr_plan::{Path, ShortcutMethod, SphereWorld, shorten};
 /// use nalgebra::Vector3;
 /// // Over a ball of radius 0.5 by way of a far corner.
 /// let ws = Aabb::new(Vector3::repeat(-2.0), Vector3::repeat(2.0));
@@ -97,68 +109,87 @@ pub fn shorten<C: StateValidityChecker + MotionValidator + ?Sized>(
     }
 }
 
-/// The termination a planner section asks for: `max_iterations`, and the first solution
+/// The termination the settings ask for: `max_iterations`, and the first solution
 /// unless `anytime`.
-pub fn termination_for(config: &PlannerConfig) -> Termination {
-    let budget = Termination::Iterations(config.max_iterations);
-    if config.anytime {
+///
+/// # Example
+/// ```
+/// use cdpr_plan::{PlannerSettings, Termination, termination_for};
+/// let s = PlannerSettings { max_iterations: 50, ..Default::default() };
+/// assert_eq!(termination_for(&s), Termination::Iterations(50).or(Termination::FirstSolution));
+/// ```
+pub fn termination_for(settings: &PlannerSettings) -> Termination {
+    let budget = Termination::Iterations(settings.max_iterations);
+    if settings.anytime {
         budget
     } else {
         budget.or(Termination::FirstSolution)
     }
 }
 
-/// Plans the scene's task with its planner section, `algorithm` and `seed` overriding it.
+/// Plans the scene's task with `settings` ([`planner_for`], then [`run_planner`]).
 ///
 /// # Errors
-/// As [`planner_for`].
+/// As [`planner_with`].
 ///
 /// # Example
 /// ```
 /// use cdpr_model::Scene;
-/// use cdpr_plan::{PlannerStatus, plan_scene};
-/// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
-/// let report = plan_scene(&scene, None, None).unwrap();
+/// use cdpr_plan::{PlannerSettings, PlannerStatus, plan_scene};
+/// // [P1]'s S1: a 4-cable robot over a cylinder; the straight start → goal segment is free.
+/// let scene = Scene::from_json_str(r#"{
+///   "robot": {"name": "S1", "motion": "translational3", "gravity": [0, 0, 9.81],
+///     "platform": {"mass": 1, "com": [0, 0, 0], "box": [0.2, 0.2, 0.1]},
+///     "cables": [
+///       {"anchor": [0, 0, 0], "attachment": [-0.1, -0.1, -0.05], "t_min": 1, "t_max": 300, "ea": 1e4},
+///       {"anchor": [2, 0, 0], "attachment": [0.1, -0.1, -0.05], "t_min": 1, "t_max": 300, "ea": 1e4},
+///       {"anchor": [2, 1.5, 0], "attachment": [0.1, 0.1, -0.05], "t_min": 1, "t_max": 300, "ea": 1e4},
+///       {"anchor": [0, 1.5, 0], "attachment": [-0.1, 0.1, -0.05], "t_min": 1, "t_max": 300, "ea": 1e4}]},
+///   "obstacles": [{"cylinder": {"a": [0.5, 0.75, 0.5], "b": [1.5, 0.75, 0.5], "radius": 0.25}}],
+///   "workspace": {"min": [0, 0, 0], "max": [2, 1.5, 1.8]},
+///   "task": {"start": [1.4, 0.75, 1.32], "goal": [1.4, 1.115, 1.0]}
+/// }"#).unwrap();
+/// let report = plan_scene(&scene, &PlannerSettings::default()).unwrap();
 /// assert_eq!(report.status, PlannerStatus::ExactSolution);
-/// // SPEC §6: the straight start → goal segment is free, and shortcutting finds it.
+/// // SPEC §6: shortcutting finds the straight segment.
 /// assert_eq!(report.path.unwrap().len(), 2);
 /// ```
-pub fn plan_scene(
-    scene: &Scene,
-    algorithm: Option<PlannerAlgorithm>,
-    seed: Option<u64>,
-) -> Result<PlanReport, PlanError> {
-    let mut config = scene.planner_config();
-    if let Some(a) = algorithm {
-        config.algorithm = a;
-    }
-    if let Some(s) = seed {
-        config.seed = s;
-    }
-    let t0 = Instant::now();
-    let mut planner = planner_for(scene, &config)?;
-    let mut report = run_planner(&mut planner, config, t0);
-    report.checks = planner.checker().counts();
-    Ok(report)
+pub fn plan_scene(scene: &Scene, settings: &PlannerSettings) -> Result<PlanReport, PlanError> {
+    plan_scene_with(scene, settings, |checker| checker)
 }
 
-/// Runs `planner` to the termination `config` asks for ([`termination_for`]), shortens
-/// its path with the planner's own checker ([`shorten`]) and measures it; `started` is when the caller
-/// began (for [`PlanReport::elapsed`]). `checks` is left at zero for the caller to fill:
-/// only it knows its checker's counters. This is [`plan_scene`] for any checker.
+/// [`plan_scene`] with the checker `wrap` makes of the exact-box one (as
+/// [`planner_with`]); the report's time includes building the checker.
+///
+/// # Errors
+/// As [`planner_with`].
+pub fn plan_scene_with<C: StateValidityChecker + MotionValidator>(
+    scene: &Scene,
+    settings: &PlannerSettings,
+    wrap: impl FnOnce(CdprChecker) -> C,
+) -> Result<PlanReport, PlanError> {
+    let t0 = Instant::now();
+    let mut planner = planner_with(scene, settings, wrap)?;
+    Ok(run_planner(&mut planner, t0))
+}
+
+/// Runs `planner` to the termination its settings ask for ([`termination_for`]), shortens
+/// its path with the planner's own checker ([`shorten`]) and measures it; `started` is
+/// when the caller began (for [`PlanReport::elapsed`]). This is [`plan_scene`] for any
+/// planner.
 pub fn run_planner<C: StateValidityChecker + MotionValidator>(
     planner: &mut RrtStar<C>,
-    config: PlannerConfig,
     started: Instant,
 ) -> PlanReport {
-    let status = planner.solve(&termination_for(&config));
+    let settings = planner.settings().clone();
+    let status = planner.solve(&termination_for(&settings));
     let raw_path = match status {
         PlannerStatus::InvalidStart | PlannerStatus::InvalidGoal => None,
         _ => planner.solution(),
     };
     let path = raw_path
         .as_ref()
-        .map(|p| shorten(p, planner.checker(), config.shortcut));
+        .map(|p| shorten(p, planner.checker(), settings.shortcut));
     let elapsed = started.elapsed();
     let cost = raw_path.as_ref().map(Path::length);
     let min_clearance = path
@@ -166,13 +197,13 @@ pub fn run_planner<C: StateValidityChecker + MotionValidator>(
         .map(|p| p.min_clearance(planner.checker(), CLEARANCE_RESOLUTION));
     PlanReport {
         status,
-        config,
+        settings,
         raw_path,
         path,
         cost,
         min_clearance,
         stats: planner.stats().clone(),
-        checks: CheckCounts::default(),
+        checks: planner.checker().counts(),
         elapsed,
     }
 }

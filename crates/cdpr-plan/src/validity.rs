@@ -33,6 +33,11 @@ pub trait StateValidityChecker {
     fn is_valid(&self, p: &Vector3<f64>) -> bool {
         self.in_workspace(p) && self.clearance(p).distance >= self.min_clearance()
     }
+    /// The clearance and motion queries answered so far (zero for a checker that does
+    /// not count them).
+    fn counts(&self) -> CheckCounts {
+        CheckCounts::default()
+    }
 }
 
 /// Whether a straight motion is valid.
@@ -101,11 +106,6 @@ impl SphereWorld {
         }
     }
 
-    /// The queries answered so far.
-    pub fn counts(&self) -> CheckCounts {
-        self.counts.get()
-    }
-
     /// The least clearance of the ball along the segment `[a, b]`, m.
     pub fn segment_clearance(&self, a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
         let d = b - a;
@@ -127,6 +127,10 @@ impl SphereWorld {
 impl StateValidityChecker for SphereWorld {
     fn min_clearance(&self) -> f64 {
         self.min_clearance
+    }
+
+    fn counts(&self) -> CheckCounts {
+        self.counts.get()
     }
 
     fn in_workspace(&self, p: &Vector3<f64>) -> bool {

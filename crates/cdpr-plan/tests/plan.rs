@@ -5,23 +5,41 @@
 
 use cdpr_collide::Collider;
 use cdpr_model::obstacle::{CuboidSpec, Obstacle};
-use cdpr_model::{Aabb, PlannerAlgorithm, PlannerConfig, Pose, Scene, ShortcutMethod};
+use cdpr_model::scene::{parse_section, read_file};
+use cdpr_model::{Aabb, Pose, Scene};
 use cdpr_plan::*;
 use nalgebra::Vector3;
 use std::time::Duration;
 
-fn fixture(name: &str) -> Scene {
+/// A fixture's robot and world, and its `planner` section (each read as
+/// `cdpr_scene::SceneFile` reads them; that crate sits above this one).
+fn fixture(name: &str) -> (Scene, PlannerSettings) {
     let file = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../../fixtures")
         .join(name);
-    Scene::from_file(&file).unwrap()
+    let text = read_file(&file).unwrap();
+    let planner = parse_section(&text, "planner").unwrap().unwrap_or_default();
+    (Scene::from_json_str(&text).unwrap(), planner)
+}
+
+/// [`plan_scene`] with `cfg`, the planner and the seed overridden where given.
+fn plan(
+    scene: &Scene,
+    cfg: &PlannerSettings,
+    algorithm: Option<PlannerAlgorithm>,
+    seed: Option<u64>,
+) -> PlanReport {
+    let mut cfg = cfg.clone();
+    cfg.algorithm = algorithm.unwrap_or(cfg.algorithm);
+    cfg.seed = seed.unwrap_or(cfg.seed);
+    plan_scene(scene, &cfg).unwrap()
 }
 
 /// The independent check: every millimetre along every segment.
-fn verify(scene: &Scene, path: &Path) {
+fn verify(scene: &Scene, cfg: &PlannerSettings, path: &Path) {
     let collider = Collider::from_scene(scene).unwrap();
     let ws = scene.workspace.unwrap();
-    let x_lower = scene.planner_config().band[0];
+    let x_lower = cfg.x_lower();
     let task = scene.task.as_ref().unwrap();
     let orientation = task.euler_deg.map(f64::to_radians);
     assert_eq!(
@@ -51,7 +69,7 @@ fn verify(scene: &Scene, path: &Path) {
 
 fn run(
     scene: &Scene,
-    cfg: &PlannerConfig,
+    cfg: &PlannerSettings,
     termination: &Termination,
 ) -> (PlannerStatus, Option<Path>, PlannerStats) {
     let mut planner = planner_for(scene, cfg).unwrap();
@@ -59,19 +77,19 @@ fn run(
     (status, planner.solution(), planner.stats().clone())
 }
 
-fn first(cfg: &PlannerConfig) -> Termination {
+fn first(cfg: &PlannerSettings) -> Termination {
     termination_for(cfg)
 }
 
 #[test]
 fn s1_as_printed_reaches_the_goal_and_shortcuts_to_the_straight_line() {
-    let scene = fixture("s1_paper.json");
-    let report = plan_scene(&scene, None, None).unwrap();
+    let (scene, cfg) = fixture("s1_paper.json");
+    let report = plan(&scene, &cfg, None, None);
     assert_eq!(report.status, PlannerStatus::ExactSolution);
     let raw = report.raw_path.unwrap();
     let path = report.path.unwrap();
-    verify(&scene, &raw);
-    verify(&scene, &path);
+    verify(&scene, &cfg, &raw);
+    verify(&scene, &cfg, &path);
     let task = scene.task.as_ref().unwrap();
     assert_eq!(path.waypoints, vec![task.start, task.goal]);
     assert!(path.length() <= raw.length() + 1e-12);
@@ -81,10 +99,10 @@ fn s1_as_printed_reaches_the_goal_and_shortcuts_to_the_straight_line() {
 #[test]
 fn s3_and_s4_are_solved_with_the_uniform_share_and_every_path_verified() {
     for name in ["s3_blocked.json", "s4_clutter.json"] {
-        let scene = fixture(name);
+        let (scene, cfg) = fixture(name);
         for seed in [1, 2] {
             for algorithm in [PlannerAlgorithm::RrtStarApf, PlannerAlgorithm::RrtStar] {
-                let report = plan_scene(&scene, Some(algorithm), Some(seed)).unwrap();
+                let report = plan(&scene, &cfg, Some(algorithm), Some(seed));
                 assert_eq!(
                     report.status,
                     PlannerStatus::ExactSolution,
@@ -92,8 +110,8 @@ fn s3_and_s4_are_solved_with_the_uniform_share_and_every_path_verified() {
                 );
                 let raw = report.raw_path.unwrap();
                 let path = report.path.unwrap();
-                verify(&scene, &raw);
-                verify(&scene, &path);
+                verify(&scene, &cfg, &raw);
+                verify(&scene, &cfg, &path);
                 assert_eq!(
                     path.waypoints.last(),
                     Some(&scene.task.as_ref().unwrap().goal)
@@ -105,7 +123,7 @@ fn s3_and_s4_are_solved_with_the_uniform_share_and_every_path_verified() {
                     path.length() > straight,
                     "{name}: the straight line is blocked"
                 );
-                assert!(report.min_clearance.unwrap() >= scene.planner_config().band[0] - 1e-9);
+                assert!(report.min_clearance.unwrap() >= cfg.band[0] - 1e-9);
             }
         }
     }
@@ -115,8 +133,8 @@ fn s3_and_s4_are_solved_with_the_uniform_share_and_every_path_verified() {
 fn rrt_star_apf_as_printed_does_not_get_around_the_cylinder() {
     // SPEC §4 verbatim (uniform_share 0): the free-field step follows the goal alone, so
     // the tree heads straight into the cylinder.
-    let scene = fixture("s3_blocked.json");
-    let mut cfg = scene.planner_config();
+    let (scene, cfg) = fixture("s3_blocked.json");
+    let mut cfg = cfg.clone();
     cfg.uniform_share = 0.0;
     cfg.max_iterations = 1500;
     for seed in 0..3 {
@@ -130,7 +148,7 @@ fn rrt_star_apf_as_printed_does_not_get_around_the_cylinder() {
         assert_eq!(stats.iterations, 1500);
         // The approximate path is still valid.
         let path = path.unwrap();
-        verify(&scene, &path);
+        verify(&scene, &cfg, &path);
         // Head-on, the step (0.015 m) is longer than the band is wide (0.01 m): from the
         // node at ρ = 0.02 (free regime) the goal-ward step lands at ρ = 0.005 < x_lower
         // and is rejected, every time. The tree never grows past three nodes.
@@ -141,7 +159,7 @@ fn rrt_star_apf_as_printed_does_not_get_around_the_cylinder() {
 
 #[test]
 fn the_same_seed_gives_the_same_path_bit_for_bit() {
-    let scene = fixture("s4_clutter.json");
+    let (scene, cfg) = fixture("s4_clutter.json");
     let bits = |p: &Path| -> Vec<[u64; 3]> {
         p.waypoints
             .iter()
@@ -149,9 +167,9 @@ fn the_same_seed_gives_the_same_path_bit_for_bit() {
             .collect()
     };
     for algorithm in [PlannerAlgorithm::RrtStarApf, PlannerAlgorithm::RrtStar] {
-        let a = plan_scene(&scene, Some(algorithm), Some(7)).unwrap();
-        let b = plan_scene(&scene, Some(algorithm), Some(7)).unwrap();
-        let c = plan_scene(&scene, Some(algorithm), Some(8)).unwrap();
+        let a = plan(&scene, &cfg, Some(algorithm), Some(7));
+        let b = plan(&scene, &cfg, Some(algorithm), Some(7));
+        let c = plan(&scene, &cfg, Some(algorithm), Some(8));
         assert_eq!(
             bits(a.raw_path.as_ref().unwrap()),
             bits(b.raw_path.as_ref().unwrap())
@@ -179,7 +197,7 @@ fn with_task(scene: &Scene, start: Vector3<f64>, goal: Vector3<f64>) -> Scene {
 
 #[test]
 fn start_or_goal_in_collision_or_outside_is_reported_before_planning() {
-    let s3 = fixture("s3_blocked.json");
+    let (s3, cfg) = fixture("s3_blocked.json");
     let inside = Vector3::new(1.0, 0.75, 0.5); // the cylinder's axis
     let grazing = Vector3::new(1.0, 0.75, 0.205); // box top 0.045 m above the cylinder: 0.005 < x_lower
     let free = Vector3::new(1.0, 0.75, 1.0);
@@ -194,7 +212,7 @@ fn start_or_goal_in_collision_or_outside_is_reported_before_planning() {
     ] {
         let scene = with_task(&s3, start, goal);
         for algorithm in [PlannerAlgorithm::RrtStarApf, PlannerAlgorithm::RrtStar] {
-            let report = plan_scene(&scene, Some(algorithm), None).unwrap();
+            let report = plan(&scene, &cfg, Some(algorithm), None);
             assert_eq!(report.status, expect);
             assert_eq!(report.stats.iterations, 0);
             assert!(report.path.is_none());
@@ -224,11 +242,11 @@ fn sealed_around(scene: &Scene, c: Vector3<f64>) -> Scene {
 
 #[test]
 fn a_sealed_goal_gives_no_path_within_the_budget_and_no_panic() {
-    let s1 = fixture("s1_paper.json");
+    let (s1, cfg) = fixture("s1_paper.json");
     let goal = Vector3::new(1.4, 0.75, 1.4);
     let scene = sealed_around(&with_task(&s1, Vector3::new(0.3, 0.3, 0.2), goal), goal);
     for algorithm in [PlannerAlgorithm::RrtStarApf, PlannerAlgorithm::RrtStar] {
-        let mut cfg = scene.planner_config();
+        let mut cfg = cfg.clone();
         cfg.algorithm = algorithm;
         cfg.uniform_share = 0.1;
         cfg.max_iterations = 1000;
@@ -239,7 +257,7 @@ fn a_sealed_goal_gives_no_path_within_the_budget_and_no_panic() {
             "{algorithm:?}"
         );
         assert_eq!(stats.iterations, 1000);
-        verify(&scene, &path.unwrap());
+        verify(&scene, &cfg, &path.unwrap());
         // A wall-time budget is respected too.
         let mut planner = planner_for(&scene, &cfg).unwrap();
         let budget = Duration::from_millis(100);
@@ -255,8 +273,8 @@ fn a_sealed_goal_gives_no_path_within_the_budget_and_no_panic() {
 
 #[test]
 fn anytime_mode_reports_a_falling_cost_and_keeps_the_path_valid() {
-    let scene = fixture("s3_blocked.json");
-    let mut cfg = scene.planner_config();
+    let (scene, cfg) = fixture("s3_blocked.json");
+    let mut cfg = cfg.clone();
     cfg.algorithm = PlannerAlgorithm::RrtStar;
     cfg.anytime = true;
     cfg.max_iterations = 1500;
@@ -268,20 +286,20 @@ fn anytime_mode_reports_a_falling_cost_and_keeps_the_path_valid() {
     assert!(h.windows(2).all(|w| w[1].0 > w[0].0 && w[1].1 < w[0].1));
     let path = path.unwrap();
     assert!((path.length() - h.last().unwrap().1).abs() < 1e-9);
-    verify(&scene, &path);
+    verify(&scene, &cfg, &path);
 }
 
 #[test]
 fn shortcutting_never_lengthens_and_keeps_paths_valid() {
-    let scene = fixture("s4_clutter.json");
-    let checker = CdprChecker::from_scene(&scene).unwrap();
+    let (scene, cfg) = fixture("s4_clutter.json");
+    let checker = CdprChecker::from_scene(&scene, cfg.x_lower()).unwrap();
     for seed in 0..3 {
-        let report = plan_scene(&scene, None, Some(seed)).unwrap();
+        let report = plan(&scene, &cfg, None, Some(seed));
         let raw = report.raw_path.unwrap();
         let short = raw.shortcut(&checker);
         assert!(short.length() <= raw.length() + 1e-12);
         assert!(short.len() <= raw.len());
-        verify(&scene, &short);
+        verify(&scene, &cfg, &short);
         // Shortcutting again changes nothing that matters: no longer, still valid.
         let again = short.shortcut(&checker);
         assert!(again.length() <= short.length() + 1e-12);
@@ -293,7 +311,7 @@ fn shortcutting_never_lengthens_and_keeps_paths_valid() {
                 .windows(2)
                 .all(|w| (w[1] - w[0]).norm() <= 0.05 + 1e-12)
         );
-        verify(&scene, &d);
+        verify(&scene, &cfg, &d);
     }
 }
 
@@ -319,19 +337,15 @@ fn sphere_world_paths_verify_against_the_analytic_distance() {
         (PlannerAlgorithm::RrtStar, 0.0),
     ] {
         for seed in 0..4 {
-            let cfg = PlannerConfig {
+            let cfg = PlannerSettings {
                 algorithm,
                 seed,
                 uniform_share: share,
                 step: 0.02,
                 ..Default::default()
             };
-            let mut planner = RrtStar::new(
-                space.clone(),
-                world.clone(),
-                problem.clone(),
-                RrtStarSettings::from_config(&cfg),
-            );
+            let mut planner =
+                RrtStar::new(space.clone(), world.clone(), problem.clone(), cfg.clone());
             let status =
                 planner.solve(&Termination::Iterations(20_000).or(Termination::FirstSolution));
             assert_eq!(
@@ -401,16 +415,16 @@ fn the_s3_shortest_length_is_the_hand_computed_one() {
 
 #[test]
 fn s3_pulled_taut_is_the_shortest_path_to_a_thousandth() {
-    let scene = fixture("s3_blocked.json");
-    assert_eq!(scene.planner_config().shortcut, ShortcutMethod::Taut);
-    let checker = CdprChecker::from_scene(&scene).unwrap();
+    let (scene, cfg) = fixture("s3_blocked.json");
+    assert_eq!(cfg.shortcut, ShortcutMethod::Taut);
+    let checker = CdprChecker::from_scene(&scene, cfg.x_lower()).unwrap();
     let shortest = s3_shortest_length();
     let mut side = 0;
     for seed in 0..6 {
-        let report = plan_scene(&scene, None, Some(seed)).unwrap();
+        let report = plan(&scene, &cfg, None, Some(seed));
         let raw = report.raw_path.unwrap();
         let taut = report.path.unwrap();
-        verify(&scene, &taut);
+        verify(&scene, &cfg, &taut);
         let greedy = raw.shortcut(&checker);
         assert!(taut.length() <= greedy.length() + 1e-12, "seed {seed}");
         // Valid, so never shorter than the shortest path (up to the 1e-9 of verify).
@@ -436,14 +450,14 @@ fn s3_pulled_taut_is_the_shortest_path_to_a_thousandth() {
 
 #[test]
 fn s4_pulled_taut_is_valid_and_never_longer() {
-    let scene = fixture("s4_clutter.json");
-    let checker = CdprChecker::from_scene(&scene).unwrap();
+    let (scene, cfg) = fixture("s4_clutter.json");
+    let checker = CdprChecker::from_scene(&scene, cfg.x_lower()).unwrap();
     let mut gains = Vec::new();
     for seed in 0..4 {
-        let report = plan_scene(&scene, None, Some(seed)).unwrap();
+        let report = plan(&scene, &cfg, None, Some(seed));
         let taut = report.path.unwrap();
         let greedy = report.raw_path.unwrap().shortcut(&checker);
-        verify(&scene, &taut);
+        verify(&scene, &cfg, &taut);
         assert!(taut.length() <= greedy.length() + 1e-12, "seed {seed}");
         gains.push(greedy.length() - taut.length());
     }
@@ -458,18 +472,18 @@ fn s4_pulled_taut_is_valid_and_never_longer() {
 fn s1_reconfigurable_as_printed_hugs_the_band_past_the_cylinder() {
     // SPEC §6: the straight segment grazes the cylinder (−0.002 m), so the band and the
     // field do work; the printed algorithm (uniform_share 0) solves it.
-    let scene = fixture("s1_reconfigurable.json");
-    assert_eq!(scene.planner_config().uniform_share, 0.0);
-    let [x_lower, x_upper] = scene.planner_config().band;
+    let (scene, cfg) = fixture("s1_reconfigurable.json");
+    assert_eq!(cfg.uniform_share, 0.0);
+    let [x_lower, x_upper] = cfg.band;
     for seed in [1, 2, 3] {
-        let report = plan_scene(&scene, None, Some(seed)).unwrap();
+        let report = plan(&scene, &cfg, None, Some(seed));
         assert_eq!(report.status, PlannerStatus::ExactSolution, "seed {seed}");
         let s = &report.stats;
         assert!(s.regimes[1] + s.regimes[2] > 0, "the band acted: {s:?}");
         let raw = report.raw_path.unwrap();
         let path = report.path.unwrap();
-        verify(&scene, &raw);
-        verify(&scene, &path);
+        verify(&scene, &cfg, &raw);
+        verify(&scene, &cfg, &path);
         assert!(path.len() < raw.len());
         let m = report.min_clearance.unwrap();
         assert!(
@@ -513,7 +527,7 @@ fn a_goal_no_edge_reaches_gives_an_approximate_solution_within_the_goal_radius()
         goal,
     };
     let problem = ProblemDefinition::new(Vector3::new(0.1, 0.1, 0.1), goal, 0.05);
-    let cfg = PlannerConfig {
+    let cfg = PlannerSettings {
         algorithm: PlannerAlgorithm::RrtStar,
         goal_bias: 0.2,
         ..Default::default()
@@ -522,7 +536,7 @@ fn a_goal_no_edge_reaches_gives_an_approximate_solution_within_the_goal_radius()
         StateSpace::new(ws, Vector3::zeros()),
         checker,
         problem,
-        RrtStarSettings::from_config(&cfg),
+        cfg.clone(),
     );
     let status = planner.solve(&Termination::Iterations(3000));
     assert_eq!(status, PlannerStatus::ApproximateSolution);

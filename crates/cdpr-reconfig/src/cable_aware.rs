@@ -19,7 +19,7 @@
 
 use cdpr_collide::Collider;
 use cdpr_model::{Load, Pose, Robot};
-use cdpr_plan::{CdprChecker, Clearance, MotionValidator, StateValidityChecker};
+use cdpr_plan::{CdprChecker, CheckCounts, Clearance, MotionValidator, StateValidityChecker};
 use nalgebra::Vector3;
 
 /// The checker: [`CdprChecker`]'s platform test plus the cables' reachability.
@@ -147,6 +147,10 @@ impl CableAwareChecker {
 impl StateValidityChecker for CableAwareChecker {
     fn min_clearance(&self) -> f64 {
         self.inner.min_clearance()
+    }
+
+    fn counts(&self) -> CheckCounts {
+        self.inner.counts()
     }
 
     fn in_workspace(&self, p: &Vector3<f64>) -> bool {

@@ -8,7 +8,8 @@
 //!   ([`SegmentProblem`]);
 //! - [`walk`]: the trigger walk along a discretised path, in \[P1\]'s mode or looking ahead;
 //! - [`pipeline`]: plan, shortcut, discretise, walk: [`run_scene`], as `cdpr run`;
-//! - [`cable_aware`]: beyond \[P1\], a planner checker that keeps every cable reachable.
+//! - [`cable_aware`]: beyond \[P1\], a planner checker that keeps every cable reachable;
+//! - [`settings`]: the scene file's `reconfig` section, [`ReconfigSettings`].
 #![warn(missing_docs)]
 
 pub mod cable_aware;
@@ -16,10 +17,12 @@ pub mod error;
 pub mod pipeline;
 pub mod problem;
 pub mod pso;
+pub mod settings;
 pub mod walk;
 
 pub use error::{ReconfigError, Unsolvable};
-pub use pipeline::{Run, RunError, RunOptions, run_scene};
+pub use pipeline::{Run, RunError, plan_for_run, run_scene};
 pub use problem::{Assessment, Constraint, Margin, Reachable, SegmentProblem};
 pub use pso::{Evaluation, Objective, Parallelism, ParticleSwarm, PsoError, PsoResult, StopReason};
+pub use settings::ReconfigSettings;
 pub use walk::{Context, Mode, Search, Segment, Walk};

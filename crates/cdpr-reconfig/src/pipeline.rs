@@ -3,14 +3,13 @@
 
 use crate::cable_aware::CableAwareChecker;
 use crate::error::ReconfigError;
+use crate::settings::ReconfigSettings;
 use crate::walk::{Context, Mode, Walk};
 use cdpr_collide::Collider;
-use cdpr_model::{PlannerAlgorithm, Pose, Scene};
+use cdpr_model::{Pose, Scene};
 use cdpr_plan::{
-    CdprChecker, PlanError, PlanReport, PlannerStatus, ProblemDefinition, RrtStar, RrtStarSettings,
-    plan_scene, run_planner, space_of,
+    PlanError, PlanReport, PlannerSettings, PlannerStatus, plan_scene, plan_scene_with,
 };
-use std::time::Instant;
 
 /// Why the pipeline stopped.
 #[derive(Debug, thiserror::Error)]
@@ -41,17 +40,6 @@ impl RunError {
     }
 }
 
-/// Settings of one run besides the scene's own.
-#[derive(Debug, Clone, Copy, Default)]
-pub struct RunOptions {
-    /// How anchors are chosen.
-    pub mode: Mode,
-    /// Planner override.
-    pub algorithm: Option<PlannerAlgorithm>,
-    /// Planner seed override.
-    pub seed: Option<u64>,
-}
-
 /// Everything a run produced.
 #[derive(Debug, Clone)]
 pub struct Run {
@@ -63,7 +51,8 @@ pub struct Run {
     pub walk: Walk,
 }
 
-/// Plans, shortcuts, discretises and walks the scene's task.
+/// Plans, shortcuts, discretises and walks the scene's task with the planner's and the
+/// reconfiguration's settings; `mode` says how anchors are chosen.
 ///
 /// # Errors
 /// [`RunError::NoPath`] when the planner finds none; [`RunError::Reconfig`] with
@@ -73,17 +62,19 @@ pub struct Run {
 /// # Example
 /// ```no_run
 /// use cdpr_model::Scene;
-/// use cdpr_reconfig::pipeline::{run_scene, RunOptions};
+/// use cdpr_plan::PlannerSettings;
+/// use cdpr_reconfig::{Mode, ReconfigSettings, run_scene};
 /// let scene = Scene::from_file("fixtures/s1_reconfigurable.json".as_ref()).unwrap();
-/// let run = run_scene(&scene, &RunOptions::default()).unwrap();
+/// let run = run_scene(&scene, &PlannerSettings::default(), &ReconfigSettings::default(), Mode::Paper).unwrap();
 /// assert!(run.walk.reconfigurations >= 1);
 /// ```
-pub fn run_scene(scene: &Scene, options: &RunOptions) -> Result<Run, RunError> {
-    let plan = if scene.reconfig_config().cable_aware_planning {
-        plan_for_cables(scene, options)?
-    } else {
-        plan_scene(scene, options.algorithm, options.seed)?
-    };
+pub fn run_scene(
+    scene: &Scene,
+    planner: &PlannerSettings,
+    reconfig: &ReconfigSettings,
+    mode: Mode,
+) -> Result<Run, RunError> {
+    let plan = plan_for_run(scene, planner, reconfig)?;
     let path = match (&plan.status, &plan.path) {
         (PlannerStatus::ExactSolution, Some(p)) => p.clone(),
         _ => {
@@ -92,14 +83,13 @@ pub fn run_scene(scene: &Scene, options: &RunOptions) -> Result<Run, RunError> {
             });
         }
     };
-    let config = scene.reconfig_config();
     let orientation = scene
         .task
         .as_ref()
         .map(|t| t.start_pose().euler)
         .unwrap_or_default();
     let points: Vec<Pose> = path
-        .discretise(config.segment_length)
+        .discretise(reconfig.segment_length)
         .waypoints
         .iter()
         .map(|p| Pose::new(*p, orientation))
@@ -109,51 +99,36 @@ pub fn run_scene(scene: &Scene, options: &RunOptions) -> Result<Run, RunError> {
         robot: &scene.robot,
         collider: &collider,
         load: &scene.load,
-        config: &config,
-        mode: options.mode,
+        config: reconfig,
+        mode,
     };
     let walk = context.walk(&points)?;
     Ok(Run { plan, points, walk })
 }
 
-/// As [`plan_scene`], with the [`CableAwareChecker`]: the platform's path keeps every
-/// cable within reach of a clear anchor position.
+/// The platform's path [`run_scene`] walks: [`plan_scene`]'s, or with
+/// `reconfig.cable_aware_planning` planned with the [`CableAwareChecker`] around the
+/// exact-box one, so that the path keeps every cable within reach of an anchor position
+/// `d_min + cable_slack` clear of the obstacles.
 ///
 /// # Errors
 /// As [`plan_scene`].
-pub fn plan_for_cables(scene: &Scene, options: &RunOptions) -> Result<PlanReport, RunError> {
-    let mut config = scene.planner_config();
-    if let Some(a) = options.algorithm {
-        config.algorithm = a;
+pub fn plan_for_run(
+    scene: &Scene,
+    planner: &PlannerSettings,
+    reconfig: &ReconfigSettings,
+) -> Result<PlanReport, PlanError> {
+    if !reconfig.cable_aware_planning {
+        return plan_scene(scene, planner);
     }
-    if let Some(s) = options.seed {
-        config.seed = s;
-    }
-    let reconfig = scene.reconfig_config();
-    let task = scene
-        .task
-        .as_ref()
-        .ok_or(PlanError::Missing { field: "task" })?;
-    let t0 = Instant::now();
-    let inner = CdprChecker::new(
-        Collider::from_scene(scene).map_err(PlanError::from)?,
-        space_of(scene)?,
-        config.band[0],
-    );
-    let checker = CableAwareChecker::new(
-        inner,
-        &scene.robot,
-        &scene.load,
-        reconfig.d_min + reconfig.cable_slack,
-        8,
-        reconfig.segment_length,
-    );
-    let problem = ProblemDefinition::new(task.start, task.goal, config.goal_radius);
-    let mut planner = RrtStar::new(
-        space_of(scene)?,
-        checker,
-        problem,
-        RrtStarSettings::from_config(&config),
-    );
-    Ok(run_planner(&mut planner, config, t0))
+    plan_scene_with(scene, planner, |platform| {
+        CableAwareChecker::new(
+            platform,
+            &scene.robot,
+            &scene.load,
+            reconfig.d_min + reconfig.cable_slack,
+            8,
+            reconfig.segment_length,
+        )
+    })
 }

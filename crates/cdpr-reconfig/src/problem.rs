@@ -20,8 +20,9 @@
 //! divided by the cable's range `t_max − t_min` so that every term is of order one.
 //! Pairs of cables tied to the same attachment point are not compared.
 
+use crate::settings::ReconfigSettings;
 use cdpr_collide::{Collider, cable};
-use cdpr_model::{Load, Pose, ReconfigConfig, Robot, StiffnessMeasure, TensionPolicy};
+use cdpr_model::{Load, Pose, Robot, StiffnessMeasure};
 use cdpr_tension::{Method, NullSpace, Policy, distribute};
 use nalgebra::Vector3;
 use serde::Serialize;
@@ -198,7 +199,7 @@ pub struct SegmentProblem<'a> {
     /// The load besides gravity.
     pub load: &'a Load,
     /// Settings (`d_min`, policy, measure…).
-    pub config: &'a ReconfigConfig,
+    pub config: &'a ReconfigSettings,
     /// Index `k` of the segment's first point (for messages).
     pub index: usize,
     /// Point `k`.
@@ -207,21 +208,23 @@ pub struct SegmentProblem<'a> {
     pub to: Pose,
 }
 
-/// The tension policy of the scene file as the tension crate's, with the method that
-/// serves it for redundancy `r`.
-pub fn tension_method(policy: TensionPolicy, r: usize) -> (Method, Policy) {
-    let policy = match policy {
-        TensionPolicy::Centroid => Policy::Centroid,
-        TensionPolicy::MinNorm => Policy::MinNorm,
-        TensionPolicy::MinSum => Policy::MinSum,
-        TensionPolicy::IntervalMidpoint => Policy::IntervalMidpoint,
-    };
-    let method = if r <= 2 && policy != Policy::MinSum {
+/// The method that serves `policy` at redundancy `r`: the feasible set by half-plane
+/// clipping for `r ≤ 2` (min-sum aside), the QP (or LP) otherwise.
+///
+/// # Example
+/// ```
+/// use cdpr_reconfig::problem::tension_method;
+/// use cdpr_tension::{Method, Policy};
+/// assert_eq!(tension_method(Policy::Centroid, 2), Method::Clip);
+/// assert_eq!(tension_method(Policy::MinSum, 1), Method::Qp);
+/// assert_eq!(tension_method(Policy::MinNorm, 3), Method::Qp);
+/// ```
+pub fn tension_method(policy: Policy, r: usize) -> Method {
+    if r <= 2 && policy != Policy::MinSum {
         Method::Clip
     } else {
         Method::Qp
-    };
-    (method, policy)
+    }
 }
 
 /// The least total bound violation `min_λ Σ_i max(0, t_min,i − t_i, t_i − t_max,i)` (N)
@@ -295,11 +298,11 @@ fn tension_margin(robot: &Robot, pose: &Pose, load: &Load) -> (f64, Option<NullS
 fn objective(
     robot: &Robot,
     ns: NullSpace,
-    policy: TensionPolicy,
+    policy: Policy,
     measure: StiffnessMeasure,
 ) -> Option<(f64, Vec<f64>)> {
     let pose = ns.pose;
-    let (method, policy) = tension_method(policy, ns.redundancy());
+    let method = tension_method(policy, ns.redundancy());
     let d = distribute(ns, method, Some(policy)).ok()?;
     let t = d.tensions?;
     let k = robot.stiffness(&pose, &t).ok()?.measure(measure);
@@ -307,11 +310,6 @@ fn objective(
 }
 
 impl SegmentProblem<'_> {
-    /// Least cable–cable distance, m: `reconfig.cable_clearance`, else `d_min`.
-    pub fn cable_clearance(&self) -> f64 {
-        self.config.cable_clearance.unwrap_or(self.config.d_min)
-    }
-
     /// The anchors a decision vector `x` (3 coordinates per cable) stands for.
     pub fn anchors(x: &[f64]) -> Vec<Vector3<f64>> {
         x.chunks(3)
@@ -383,7 +381,7 @@ impl SegmentProblem<'_> {
                         j: pair.j,
                         point,
                     },
-                    margin: pair.segments.distance - self.cable_clearance(),
+                    margin: pair.segments.distance - self.config.cable_pair_clearance(),
                     obstacle: None,
                 });
             }

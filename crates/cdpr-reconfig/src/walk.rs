@@ -10,8 +10,9 @@
 use crate::error::{ReconfigError, Unsolvable};
 use crate::problem::{Assessment, Constraint, Margin, Reachable, SegmentProblem};
 use crate::pso::{Evaluation, Objective, ParticleSwarm};
+use crate::settings::ReconfigSettings;
 use cdpr_collide::Collider;
-use cdpr_model::{Load, Pose, ReconfigConfig, Robot};
+use cdpr_model::{Load, Pose, Robot};
 use nalgebra::Vector3;
 use serde::Serialize;
 
@@ -89,7 +90,7 @@ pub struct Context<'a> {
     /// Load besides gravity.
     pub load: &'a Load,
     /// Settings.
-    pub config: &'a ReconfigConfig,
+    pub config: &'a ReconfigSettings,
     /// The mode.
     pub mode: Mode,
 }
@@ -181,8 +182,8 @@ impl<'a> Context<'a> {
             .map(|n| n.map_or(f64::INFINITY, |n| n.distance()))
             .collect();
         let ns = cdpr_tension::NullSpace::at_pose(robot, to, self.load)?;
-        let (method, policy) =
-            crate::problem::tension_method(self.config.tension_policy, ns.redundancy());
+        let policy = self.config.tension_policy;
+        let method = crate::problem::tension_method(policy, ns.redundancy());
         let tensions = cdpr_tension::distribute(ns, method, Some(policy))?
             .tensions
             .map(|t| t.as_slice().to_vec())

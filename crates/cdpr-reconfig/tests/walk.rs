@@ -4,19 +4,55 @@
 //! recomputed from the reported anchors — and the failures name what cannot be met.
 
 use cdpr_collide::{Collider, cable};
-use cdpr_model::{Pose, ReconfigConfig, Robot, Scene};
+use cdpr_model::scene::{parse_section, read_file};
+use cdpr_model::{Pose, Robot, Scene};
+use cdpr_plan::PlannerSettings;
 use cdpr_reconfig::problem::least_bound_violation;
-use cdpr_reconfig::{Constraint, Context, Mode, ReconfigError, Walk};
+use cdpr_reconfig::{Constraint, Context, Mode, ReconfigError, ReconfigSettings, Walk};
 use cdpr_tension::NullSpace;
 use nalgebra::{DVector, Vector3};
 use proptest::prelude::*;
 use std::path::PathBuf;
 
-fn fixture(name: &str) -> Scene {
+/// A fixture's robot and world with its `planner` and `reconfig` sections (each read as
+/// `cdpr_scene::SceneFile` reads them; that crate sits above this one).
+#[derive(Debug, Clone)]
+struct Fixture {
+    scene: Scene,
+    planner: PlannerSettings,
+    reconfig: ReconfigSettings,
+}
+
+impl std::ops::Deref for Fixture {
+    type Target = Scene;
+    fn deref(&self) -> &Scene {
+        &self.scene
+    }
+}
+
+impl std::ops::DerefMut for Fixture {
+    fn deref_mut(&mut self) -> &mut Scene {
+        &mut self.scene
+    }
+}
+
+fn fixture(name: &str) -> Fixture {
     let file = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("../../fixtures")
         .join(name);
-    Scene::from_file(&file).unwrap()
+    let text = read_file(&file).unwrap();
+    Fixture {
+        scene: Scene::from_json_str(&text).unwrap(),
+        planner: parse_section(&text, "planner").unwrap().unwrap_or_default(),
+        reconfig: parse_section(&text, "reconfig")
+            .unwrap()
+            .unwrap_or_default(),
+    }
+}
+
+/// The whole pipeline on a fixture with its own settings.
+fn run_scene(f: &Fixture, mode: Mode) -> Result<cdpr_reconfig::Run, cdpr_reconfig::RunError> {
+    cdpr_reconfig::run_scene(&f.scene, &f.planner, &f.reconfig, mode)
 }
 
 /// A polyline through `corners`, cut into pieces no longer than `step`.
@@ -34,22 +70,21 @@ fn discretise(corners: &[Vector3<f64>], step: f64) -> Vec<Pose> {
 }
 
 /// S1 with the moved goal, approached from above on the cylinder's +y side.
-fn descent(scene: &Scene) -> Vec<Pose> {
+fn descent(scene: &Fixture) -> Vec<Pose> {
     let goal = scene.task.as_ref().unwrap().goal;
     discretise(
         &[Vector3::new(1.4, 1.2, 0.15), goal],
-        scene.reconfig_config().segment_length,
+        scene.reconfig.segment_length,
     )
 }
 
-fn run(scene: &Scene, path: &[Pose], mode: Mode) -> Result<Walk, ReconfigError> {
+fn run(scene: &Fixture, path: &[Pose], mode: Mode) -> Result<Walk, ReconfigError> {
     let collider = Collider::from_scene(scene).unwrap();
-    let config = scene.reconfig_config();
     Context {
         robot: &scene.robot,
         collider: &collider,
         load: &scene.load,
-        config: &config,
+        config: &scene.reconfig,
         mode,
     }
     .walk(path)
@@ -87,9 +122,9 @@ fn sampled_cable_clearance(
 }
 
 /// Re-verifies a walk as SPEC §5 and issue 6 ask, without the walk's own machinery.
-fn verify(scene: &Scene, path: &[Pose], walk: &Walk) {
+fn verify(scene: &Fixture, path: &[Pose], walk: &Walk) {
     let collider = Collider::from_scene(scene).unwrap();
-    let config: ReconfigConfig = scene.reconfig_config();
+    let config = &scene.reconfig;
     let d_min = config.d_min;
     let reach = scene.robot.reach.as_ref().unwrap();
     let mut previous: Vec<[f64; 3]> = scene
@@ -189,7 +224,7 @@ fn initial_anchors_break_d_min_for_cable_1_at_the_goal() {
         .cables_motion(&scene.robot, &path[n - 2], &path[n - 1])
         .unwrap();
     let d: Vec<f64> = d.iter().map(|x| x.unwrap().distance()).collect();
-    let d_min = scene.reconfig_config().d_min;
+    let d_min = scene.reconfig.d_min;
     assert!(d[0] < 0.0, "cable 1 cuts the cylinder: {d:?}");
     assert!(
         d[1] >= d_min && d[2] >= d_min && d[3] >= d_min,
@@ -296,7 +331,7 @@ fn reach_boxes_shrunk_to_points_cannot_reconfigure() {
     let (segment, violated) = (&u.segment, &u.violated);
     // Which segment fails is the first whose cables meet the cylinder with fixed anchors.
     let collider = Collider::from_scene(&scene).unwrap();
-    let d_min = scene.reconfig_config().d_min;
+    let d_min = scene.reconfig.d_min;
     let first_bad = (0..path.len() - 1)
         .find(|&k| {
             collider
@@ -368,12 +403,12 @@ proptest! {
 }
 
 /// The planned path of a scene, discretised as the pipeline does.
-fn planned_points(scene: &Scene) -> Vec<Pose> {
-    let plan = cdpr_plan::plan_scene(scene, None, None).unwrap();
+fn planned_points(scene: &Fixture) -> Vec<Pose> {
+    let plan = cdpr_plan::plan_scene(scene, &scene.planner).unwrap();
     let orientation = scene.task.as_ref().unwrap().start_pose().euler;
     plan.path
         .unwrap()
-        .discretise(scene.reconfig_config().segment_length)
+        .discretise(scene.reconfig.segment_length)
         .waypoints
         .iter()
         .map(|p| Pose::new(*p, orientation))
@@ -382,9 +417,9 @@ fn planned_points(scene: &Scene) -> Vec<Pose> {
 
 /// The cables whose segment comes closer than D_min to an obstacle at some point of the
 /// path, with the initial anchors (cable numbers from 1).
-fn cables_breaking_d_min(scene: &Scene, points: &[Pose]) -> Vec<usize> {
+fn cables_breaking_d_min(scene: &Fixture, points: &[Pose]) -> Vec<usize> {
     let collider = Collider::from_scene(scene).unwrap();
-    let d_min = scene.reconfig_config().d_min;
+    let d_min = scene.reconfig.d_min;
     (0..scene.robot.cables.len())
         .filter(|&i| {
             points.iter().any(|p| {
@@ -404,7 +439,7 @@ fn on_the_moved_goal_cables_1_and_2_break_d_min_with_the_initial_anchors() {
     assert_eq!(cables_breaking_d_min(&scene, &points), vec![1, 2]);
     // And the pipeline then stops where no anchor in cable 1's box clears the cylinder
     // beside its lower half (the finding s1_story.json works around).
-    let err = cdpr_reconfig::run_scene(&scene, &Default::default()).unwrap_err();
+    let err = run_scene(&scene, Mode::Paper).unwrap_err();
     assert!(err.is_no_solution(), "{err}");
     assert!(err.to_string().contains("cable 1's reach box"), "{err}");
 }
@@ -412,11 +447,7 @@ fn on_the_moved_goal_cables_1_and_2_break_d_min_with_the_initial_anchors() {
 #[test]
 fn the_story_variant_runs_end_to_end_and_every_segment_re_verifies() {
     let scene = fixture("s1_story.json");
-    let options = cdpr_reconfig::RunOptions {
-        mode: Mode::LookAhead { horizon: 40 },
-        ..Default::default()
-    };
-    let run = cdpr_reconfig::run_scene(&scene, &options).unwrap();
+    let run = run_scene(&scene, Mode::LookAhead { horizon: 40 }).unwrap();
     let breaking = cables_breaking_d_min(&scene, &run.points);
     assert!(
         !breaking.is_empty(),
@@ -432,13 +463,9 @@ fn the_story_variant_runs_end_to_end_and_every_segment_re_verifies() {
 #[test]
 fn paper_mode_needs_more_reconfigurations_than_look_ahead_on_the_story_variant() {
     let scene = fixture("s1_story.json");
-    let paper = cdpr_reconfig::run_scene(&scene, &Default::default()).unwrap();
+    let paper = run_scene(&scene, Mode::Paper).unwrap();
     verify(&scene, &paper.points, &paper.walk);
-    let options = cdpr_reconfig::RunOptions {
-        mode: Mode::LookAhead { horizon: 40 },
-        ..Default::default()
-    };
-    let ahead = cdpr_reconfig::run_scene(&scene, &options).unwrap();
+    let ahead = run_scene(&scene, Mode::LookAhead { horizon: 40 }).unwrap();
     assert_eq!(paper.points, ahead.points, "the same plan");
     assert!(
         ahead.walk.reconfigurations < paper.walk.reconfigurations,

@@ -12,7 +12,8 @@ pub struct Args {
 
 /// Runs `cdpr check`.
 pub fn run(args: &Args) -> Result<Output, Failure> {
-    let scene = load_scene(&args.scene.scene)?;
+    let file = load_scene(&args.scene.scene)?;
+    let scene = &file.scene;
     let robot = &scene.robot;
     let kinds: Vec<&str> = scene.obstacles.iter().map(|o| o.kind()).collect();
     let json = json!({

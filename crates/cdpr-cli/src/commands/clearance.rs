@@ -39,8 +39,9 @@ fn text(n: &Option<Nearest>) -> String {
 
 /// Runs `cdpr clearance`.
 pub fn run(args: &Args) -> Result<Output, Failure> {
-    let scene = load_scene(&args.scene.scene)?;
-    let from = args.pose.resolve(&scene)?;
+    let file = load_scene(&args.scene.scene)?;
+    let scene = &file.scene;
+    let from = args.pose.resolve(scene)?;
     let to = args
         .to
         .as_deref()
@@ -52,7 +53,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         robot.kinematics(to).context("--to")?;
     }
     let collider =
-        Collider::from_scene(&scene).with_context(|| args.scene.scene.display().to_string())?;
+        Collider::from_scene(scene).with_context(|| args.scene.scene.display().to_string())?;
     let (platform, cables, margin) = match &to {
         None => (
             collider.platform(&from).context("--pose")?,

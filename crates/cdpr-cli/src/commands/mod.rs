@@ -11,6 +11,7 @@ pub mod wrench;
 
 use anyhow::{anyhow, bail};
 use cdpr_model::{Pose, Scene, SceneError};
+use cdpr_scene::SceneFile;
 use nalgebra::{DMatrix, Vector3};
 use std::path::{Path, PathBuf};
 
@@ -79,8 +80,8 @@ impl PoseArg {
 }
 
 /// Reads and validates a scene file; errors name the file and the JSON path.
-pub fn load_scene(file: &Path) -> anyhow::Result<Scene> {
-    Scene::from_file(file).map_err(|e| match e {
+pub fn load_scene(file: &Path) -> anyhow::Result<SceneFile> {
+    SceneFile::from_file(file).map_err(|e| match e {
         // Its message names the file already.
         SceneError::Io { .. } => anyhow::Error::new(e),
         e => anyhow::Error::new(e).context(format!("{}", file.display())),

@@ -4,8 +4,9 @@
 
 use super::{Failure, Output, SceneArg, load_scene};
 use anyhow::anyhow;
-use cdpr_model::{PlannerAlgorithm, ShortcutMethod};
-use cdpr_plan::{PlannerStatus, plan_scene, to_arrays};
+use cdpr_plan::{
+    PlannerAlgorithm, PlannerSettings, PlannerStatus, ShortcutMethod, plan_scene, to_arrays,
+};
 use serde_json::json;
 
 /// The planner named on the command line.
@@ -15,6 +16,26 @@ pub enum PlannerArg {
     RrtStarApf,
     /// Plain RRT*, the baseline.
     RrtStar,
+}
+
+impl PlannerArg {
+    /// The scene's planner settings with `planner` and `seed` from the command line, where
+    /// given.
+    pub fn override_settings(
+        planner: Option<Self>,
+        settings: &mut PlannerSettings,
+        seed: Option<u64>,
+    ) {
+        if let Some(p) = planner {
+            settings.algorithm = match p {
+                Self::RrtStarApf => PlannerAlgorithm::RrtStarApf,
+                Self::RrtStar => PlannerAlgorithm::RrtStar,
+            };
+        }
+        if let Some(s) = seed {
+            settings.seed = s;
+        }
+    }
 }
 
 /// Arguments of `cdpr plan`.
@@ -44,34 +65,26 @@ pub enum ShortcutArg {
 
 /// Runs `cdpr plan`.
 pub fn run(args: &Args) -> Result<Output, Failure> {
-    let mut scene = load_scene(&args.scene.scene)?;
+    let file = load_scene(&args.scene.scene)?;
+    let mut settings = file.planner_settings();
+    PlannerArg::override_settings(args.planner, &mut settings, args.seed);
     if let Some(method) = args.shortcut {
-        scene.planner.get_or_insert_with(Default::default).shortcut = match method {
+        settings.shortcut = match method {
             ShortcutArg::Greedy => ShortcutMethod::Greedy,
             ShortcutArg::Taut => ShortcutMethod::Taut,
         };
     }
-    let file = args.scene.scene.display();
-    let algorithm = args.planner.map(|p| match p {
-        PlannerArg::RrtStarApf => PlannerAlgorithm::RrtStarApf,
-        PlannerArg::RrtStar => PlannerAlgorithm::RrtStar,
-    });
-    let report = plan_scene(&scene, algorithm, args.seed).map_err(|e| anyhow!("{file}: {e}"))?;
-    let algorithm = match report.config.algorithm {
-        PlannerAlgorithm::RrtStarApf => "rrt_star_apf",
-        PlannerAlgorithm::RrtStar => "rrt_star",
-    };
+    let name = args.scene.scene.display();
+    let report = plan_scene(&file.scene, &settings).map_err(|e| anyhow!("{name}: {e}"))?;
+    let algorithm = report.settings.algorithm.name();
     let raw = report.raw_path.as_ref().map(to_arrays);
     let path = report.path.as_ref().map(to_arrays);
-    let shortcut = match report.config.shortcut {
-        ShortcutMethod::Greedy => "greedy",
-        ShortcutMethod::Taut => "taut",
-    };
+    let shortcut = report.settings.shortcut.name();
     let s = &report.stats;
     let json = json!({
         "status": report.status.name(),
         "planner": algorithm,
-        "seed": report.config.seed,
+        "seed": report.settings.seed,
         "raw_path": raw,
         "path": path,
         "shortcut": shortcut,
@@ -80,7 +93,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         "cost": report.cost,
         "path_length": report.path.as_ref().map(|p| p.length()),
         "min_clearance": report.min_clearance,
-        "x_lower": report.config.band[0],
+        "x_lower": report.settings.x_lower(),
         "elapsed_ms": report.elapsed.as_secs_f64() * 1e3,
         "first_solution_iteration": s.first_solution_iteration,
         "cost_history": s.cost_history,
@@ -91,11 +104,11 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         PlannerStatus::ExactSolution => None,
         PlannerStatus::InvalidStart => Some(format!(
             "the start is invalid: the platform is closer than x_lower = {} m to an obstacle, or outside the workspace",
-            report.config.band[0]
+            report.settings.x_lower()
         )),
         PlannerStatus::InvalidGoal => Some(format!(
             "the goal is invalid: the platform is closer than x_lower = {} m to an obstacle, or outside the workspace",
-            report.config.band[0]
+            report.settings.x_lower()
         )),
         PlannerStatus::ApproximateSolution => Some(
             "a node came within goal_radius of the goal but no valid edge reaches the goal itself"
@@ -114,7 +127,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         "{algorithm} (seed {}): {} after {} iterations, tree of {} nodes, {:.1} ms\n\
          raw path: {} waypoints, length {:.4} m\n\
          shortcut path ({shortcut}): {path} waypoints, length {:.4} m, least clearance {:.4} m (x_lower {})\n",
-        report.config.seed,
+        report.settings.seed,
         report.status.name(),
         s.iterations,
         s.tree_size,
@@ -123,7 +136,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         report.cost.unwrap_or(f64::NAN),
         report.path.as_ref().map_or(f64::NAN, |p| p.length()),
         report.min_clearance.unwrap_or(f64::NAN),
-        report.config.band[0],
+        report.settings.x_lower(),
     );
     Ok(Output { json, human })
 }

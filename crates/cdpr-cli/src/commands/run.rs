@@ -3,9 +3,8 @@
 
 use super::{Failure, Output, SceneArg, load_scene};
 use anyhow::anyhow;
-use cdpr_model::PlannerAlgorithm;
 use cdpr_plan::to_arrays;
-use cdpr_reconfig::{Mode, ReconfigError, RunError, RunOptions, run_scene};
+use cdpr_reconfig::{Mode, ReconfigError, RunError, run_scene};
 use serde_json::json;
 
 /// How anchors are chosen when the trigger fires.
@@ -46,15 +45,9 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
             horizon: args.horizon,
         },
     };
-    let options = RunOptions {
-        mode,
-        algorithm: args.planner.map(|p| match p {
-            super::plan::PlannerArg::RrtStarApf => PlannerAlgorithm::RrtStarApf,
-            super::plan::PlannerArg::RrtStar => PlannerAlgorithm::RrtStar,
-        }),
-        seed: args.seed,
-    };
-    let run = match run_scene(&scene, &options) {
+    let mut planner = scene.planner_settings();
+    super::plan::PlannerArg::override_settings(args.planner, &mut planner, args.seed);
+    let run = match run_scene(&scene.scene, &planner, &scene.reconfig_settings(), mode) {
         Ok(run) => run,
         Err(e) if e.is_no_solution() => {
             let failure = match &e {

@@ -33,8 +33,9 @@ enum CableLengthArg {
 
 /// Runs `cdpr stiffness`.
 pub fn run(args: &Args) -> Result<Output, Failure> {
-    let scene = load_scene(&args.scene.scene)?;
-    let pose = args.pose.resolve(&scene)?;
+    let file = load_scene(&args.scene.scene)?;
+    let scene = &file.scene;
+    let pose = args.pose.resolve(scene)?;
     let robot = &scene.robot;
     let t = parse_tensions(&args.tensions, robot.cable_count())?;
     let length = match args.cable_length {

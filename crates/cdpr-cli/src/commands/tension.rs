@@ -190,8 +190,9 @@ fn human(d: &Distribution, pose: &cdpr_model::Pose) -> String {
 
 /// Runs `cdpr tension`.
 pub fn run(args: &Args) -> Result<Output, Failure> {
-    let scene = load_scene(&args.scene.scene)?;
-    let pose = args.pose.resolve(&scene)?;
+    let file = load_scene(&args.scene.scene)?;
+    let scene = &file.scene;
+    let pose = args.pose.resolve(scene)?;
     let method = Method::from(args.method);
     let ns = match NullSpace::at_pose(&scene.robot, &pose, &scene.load) {
         Ok(ns) => ns,

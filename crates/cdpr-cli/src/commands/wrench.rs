@@ -16,8 +16,9 @@ pub struct Args {
 
 /// Runs `cdpr wrench`.
 pub fn run(args: &Args) -> Result<Output, Failure> {
-    let scene = load_scene(&args.scene.scene)?;
-    let pose = args.pose.resolve(&scene)?;
+    let file = load_scene(&args.scene.scene)?;
+    let scene = &file.scene;
+    let pose = args.pose.resolve(scene)?;
     let robot = &scene.robot;
     let kin = robot.kinematics(&pose).context("--pose")?;
     let j = kin.wrench_matrix(robot.motion).to_dmatrix();

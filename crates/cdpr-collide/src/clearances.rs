@@ -1,0 +1,44 @@
+//! The least distances a cable robot keeps, in one value for every layer that measures
+//! distances against them: the platform to the obstacles (`x_lower`), each cable to the
+//! obstacles (`D_min`), and cable to cable.
+//!
+//! Each threshold has one home in the scene file, which the layer that defines it reads:
+//! `x_lower` is the lower edge of the planner's band (`planner.band[0]`, read by
+//! `cdpr_plan::PlannerSettings::x_lower`), `D_min` is `reconfig.d_min` and the
+//! cable–cable distance `reconfig.cable_clearance` (`D_min` when absent, read by
+//! `cdpr_reconfig::ReconfigSettings::cable_pair_clearance`). `cdpr_scene::SceneFile::clearances`
+//! gathers the three from those homes into a [`Clearances`], for the code that needs
+//! more than one layer's (the reproduction, the workspace analysis); nothing else keeps
+//! a copy.
+
+/// The three clearance thresholds, m.
+///
+/// # Example
+/// ```
+/// use cdpr_collide::Clearances;
+/// let c = Clearances { platform: 0.01, cable: 0.02, cable_pair: 0.02 };
+/// // A cable 0.015 m from an obstacle breaks D_min; the platform at 0.015 m is clear.
+/// assert!(!c.cable_clear(0.015) && c.platform_clear(0.015));
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Clearances {
+    /// `x_lower`: the least signed distance from the platform to any obstacle, m.
+    pub platform: f64,
+    /// `D_min`: the least distance from any cable (segment or swept triangle) to any
+    /// obstacle, m.
+    pub cable: f64,
+    /// The least distance between two cables, m.
+    pub cable_pair: f64,
+}
+
+impl Clearances {
+    /// Whether a platform–obstacle distance `d` (m) keeps `x_lower`: `d ≥ platform`.
+    pub fn platform_clear(&self, d: f64) -> bool {
+        d >= self.platform
+    }
+
+    /// Whether a cable–obstacle distance `d` (m) keeps `D_min`: `d ≥ cable`.
+    pub fn cable_clear(&self, d: f64) -> bool {
+        d >= self.cable
+    }
+}

@@ -1,0 +1,267 @@
+//! The planner's settings (SPEC §4): the scene file's `planner` section, read as it is by
+//! serde and handed as it is to [`RrtStar`](crate::RrtStar) and
+//! [`plan_scene`](crate::plan_scene). Every field has a default (SPEC §7's example
+//! values); distances in metres.
+
+use crate::apf::ApfParams;
+use cdpr_model::ModelError;
+use cdpr_model::check::{check_count, check_finite, check_positive, check_share};
+use serde::{Deserialize, Serialize};
+
+/// The path planner to run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PlannerAlgorithm {
+    /// RRT\* guided by an artificial potential field inside a safe-distance band (\[P1\]):
+    /// goal-ball sampling and the potential-field step.
+    #[default]
+    RrtStarApf,
+    /// Plain RRT\* with uniform sampling and goal bias, steering to within `range`: the
+    /// baseline.
+    RrtStar,
+}
+
+impl PlannerAlgorithm {
+    /// The name in scene files and reports.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_plan::PlannerAlgorithm;
+    /// assert_eq!(PlannerAlgorithm::RrtStarApf.name(), "rrt_star_apf");
+    /// assert_eq!(PlannerAlgorithm::RrtStar.name(), "rrt_star");
+    /// ```
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::RrtStarApf => "rrt_star_apf",
+            Self::RrtStar => "rrt_star",
+        }
+    }
+}
+
+/// How the planner's raw path is shortened before it is used (SPEC §4, `cdpr plan`'s
+/// `path`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ShortcutMethod {
+    /// \[P1\]'s greedy shortcut: from each waypoint to the farthest later one in view.
+    /// The default.
+    #[default]
+    Greedy,
+    /// Beyond \[P1\]: the path pulled taut around the obstacles, to the shortest path in
+    /// its homotopy class at the band's lower edge ([`crate::taut`]).
+    Taut,
+}
+
+impl ShortcutMethod {
+    /// The name in scene files and reports.
+    ///
+    /// # Example
+    /// ```
+    /// assert_eq!(cdpr_plan::ShortcutMethod::Taut.name(), "taut");
+    /// ```
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Greedy => "greedy",
+            Self::Taut => "taut",
+        }
+    }
+}
+
+/// The planners' settings: the scene's `planner` section.
+///
+/// # Example
+/// ```
+/// use cdpr_plan::{PlannerAlgorithm, PlannerSettings};
+/// let s: PlannerSettings = serde_json::from_str(r#"{"step": 0.05, "band": [0.01, 0.03]}"#).unwrap();
+/// assert_eq!((s.step, s.x_lower(), s.algorithm), (0.05, 0.01, PlannerAlgorithm::RrtStarApf));
+/// assert_eq!(s.seed, PlannerSettings::default().seed); // the rest are the defaults
+/// ```
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PlannerSettings {
+    /// Which planner.
+    pub algorithm: PlannerAlgorithm,
+    /// RNG seed.
+    pub seed: u64,
+    /// RRT\*-APF step length `v_step`, m.
+    pub step: f64,
+    /// Goal threshold `r_g`, m.
+    pub goal_radius: f64,
+    /// RRT\*-APF: radius `r_s` of the sampling ball around the goal, m.
+    pub sample_radius: f64,
+    /// Safe band `[x_lower, x_upper]` of platform–obstacle distance, m. Its lower edge is
+    /// the least platform–obstacle distance `x_lower` every layer keeps
+    /// ([`PlannerSettings::x_lower`]).
+    pub band: [f64; 2],
+    /// APF attraction gain η.
+    pub eta: f64,
+    /// APF repulsion gain k.
+    pub k: f64,
+    /// RRT\*-APF neighbourhood radius, m.
+    pub neighbour_radius: f64,
+    /// Iteration budget.
+    pub max_iterations: u64,
+    /// RRT\*-APF only: the share of iterations (0…1) that are plain RRT\* iterations (the
+    /// goal with probability `goal_bias`, else a uniform sample in the workspace; an
+    /// extension of at most `range` toward it) instead of sampling in the goal ball and
+    /// following the potential field. Default 0: the algorithm as printed in \[P1\] (the
+    /// crate's tests show it is not complete on blocked scenes).
+    pub uniform_share: f64,
+    /// RRT\* (and RRT\*-APF's uniform iterations): the probability (0…1) of sampling the
+    /// goal itself. Default 0.05 (OMPL's).
+    pub goal_bias: f64,
+    /// RRT\*: the longest edge, m; also the largest neighbourhood radius. Default none:
+    /// 0.2 × the workspace's diagonal (OMPL's `range`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub range: Option<f64>,
+    /// Keep improving the path until `max_iterations` instead of stopping at the first
+    /// solution (\[P1\] stops). Default false.
+    pub anytime: bool,
+    /// How the raw path is shortened: `greedy` (\[P1\], the default) or `taut`.
+    pub shortcut: ShortcutMethod,
+    /// RRT\*'s rewiring factor `f` in `γ = f·(2·(1 + 1/3)·μ/ζ₃)^(1/3)` (OMPL's default
+    /// 1.1).
+    #[serde(skip)]
+    pub rewire_factor: f64,
+}
+
+impl Default for PlannerSettings {
+    fn default() -> Self {
+        Self {
+            algorithm: PlannerAlgorithm::RrtStarApf,
+            seed: 1,
+            step: 0.015,
+            goal_radius: 0.02,
+            sample_radius: 1.0,
+            band: [0.01, 0.02],
+            eta: 1.0,
+            k: 1.0,
+            neighbour_radius: 0.05,
+            max_iterations: 20_000,
+            uniform_share: 0.0,
+            goal_bias: 0.05,
+            range: None,
+            anytime: false,
+            shortcut: ShortcutMethod::Greedy,
+            rewire_factor: 1.1,
+        }
+    }
+}
+
+impl PlannerSettings {
+    /// The least platform–obstacle distance a valid state keeps, m: the band's lower edge
+    /// `band[0]` (\[P1\]'s `x_lower`).
+    ///
+    /// # Example
+    /// ```
+    /// assert_eq!(cdpr_plan::PlannerSettings::default().x_lower(), 0.01);
+    /// ```
+    pub fn x_lower(&self) -> f64 {
+        self.band[0]
+    }
+
+    /// The potential field's band and gains.
+    ///
+    /// # Example
+    /// ```
+    /// let apf = cdpr_plan::PlannerSettings::default().apf();
+    /// assert_eq!((apf.x_lower, apf.x_upper, apf.eta, apf.k), (0.01, 0.02, 1.0, 1.0));
+    /// ```
+    pub fn apf(&self) -> ApfParams {
+        ApfParams {
+            x_lower: self.band[0],
+            x_upper: self.band[1],
+            eta: self.eta,
+            k: self.k,
+        }
+    }
+
+    /// With planner `algorithm`.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_plan::{PlannerAlgorithm, PlannerSettings};
+    /// let s = PlannerSettings::default().with_algorithm(PlannerAlgorithm::RrtStar).with_seed(7).with_range(0.3);
+    /// assert_eq!((s.algorithm, s.seed, s.range), (PlannerAlgorithm::RrtStar, 7, Some(0.3)));
+    /// assert_eq!(s.goal_bias, 0.05);
+    /// ```
+    pub fn with_algorithm(mut self, algorithm: PlannerAlgorithm) -> Self {
+        self.algorithm = algorithm;
+        self
+    }
+
+    /// With RNG seed `seed`.
+    pub fn with_seed(mut self, seed: u64) -> Self {
+        self.seed = seed;
+        self
+    }
+
+    /// With RRT\*-APF step `v_step` = `step`, m.
+    pub fn with_step(mut self, step: f64) -> Self {
+        self.step = step;
+        self
+    }
+
+    /// With `uniform_share` (0…1) of plain RRT\* iterations in RRT\*-APF.
+    pub fn with_uniform_share(mut self, share: f64) -> Self {
+        self.uniform_share = share;
+        self
+    }
+
+    /// With RRT\*'s longest edge `range`, m.
+    pub fn with_range(mut self, range: f64) -> Self {
+        self.range = Some(range);
+        self
+    }
+
+    /// Checks that lengths and gains are positive, the band is `0 ≤ x_lower < x_upper`,
+    /// the shares `uniform_share`, `goal_bias` lie in `[0, 1]` and the budget is at least
+    /// one iteration.
+    ///
+    /// # Errors
+    /// The first field at fault, by its JSON path (`planner.step`).
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_plan::PlannerSettings;
+    /// assert!(PlannerSettings::default().validate().is_ok());
+    /// let bad = PlannerSettings { band: [0.02, 0.01], ..Default::default() };
+    /// assert!(bad.validate().unwrap_err().to_string().starts_with("planner.band: need 0 <= x_lower < x_upper"));
+    /// ```
+    pub fn validate(&self) -> Result<(), ModelError> {
+        check_positive("planner.step", self.step)?;
+        check_positive("planner.goal_radius", self.goal_radius)?;
+        check_positive("planner.sample_radius", self.sample_radius)?;
+        check_positive("planner.neighbour_radius", self.neighbour_radius)?;
+        check_finite("planner.eta", self.eta)?;
+        check_finite("planner.k", self.k)?;
+        check_finite("planner.band[0]", self.band[0])?;
+        check_finite("planner.band[1]", self.band[1])?;
+        if self.eta < 0.0 || self.k < 0.0 {
+            return Err(ModelError::Invalid {
+                path: if self.eta < 0.0 {
+                    "planner.eta"
+                } else {
+                    "planner.k"
+                }
+                .into(),
+                reason: "APF gains must be >= 0".into(),
+            });
+        }
+        if !(0.0 <= self.band[0] && self.band[0] < self.band[1]) {
+            return Err(ModelError::Invalid {
+                path: "planner.band".into(),
+                reason: format!(
+                    "need 0 <= x_lower < x_upper, got [{}, {}]",
+                    self.band[0], self.band[1]
+                ),
+            });
+        }
+        check_share("planner.uniform_share", self.uniform_share)?;
+        check_share("planner.goal_bias", self.goal_bias)?;
+        if let Some(range) = self.range {
+            check_positive("planner.range", range)?;
+        }
+        check_count("planner.max_iterations", self.max_iterations)
+    }
+}

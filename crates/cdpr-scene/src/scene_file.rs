@@ -1,0 +1,185 @@
+//! [`SceneFile`]: the whole scene document, read in one pass with JSON paths.
+
+use cdpr_collide::Clearances;
+use cdpr_model::obstacle::Obstacle;
+use cdpr_model::scene::{parse_json, read_file};
+use cdpr_model::{Aabb, Load, ModelError, NamedPose, Robot, Scene, SceneError, Task};
+use cdpr_plan::PlannerSettings;
+use cdpr_reconfig::ReconfigSettings;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// A scene file: the robot and its world, and the settings of the layers that have a
+/// section in it.
+///
+/// # Example
+/// ```
+/// use cdpr_scene::SceneFile;
+/// let file = SceneFile::from_json_str(r#"{
+///   "robot": {"name": "three cables", "motion": "translational3", "gravity": [0, 0, -9.81],
+///     "platform": {"mass": 1, "com": [0, 0, 0]},
+///     "cables": [
+///       {"anchor": [0, 0, 2], "attachment": [0, 0, 0], "t_min": 1, "t_max": 100, "ea": 1e4},
+///       {"anchor": [1, 0, 2], "attachment": [0, 0, 0], "t_min": 1, "t_max": 100, "ea": 1e4},
+///       {"anchor": [0, 1, 2], "attachment": [0, 0, 0], "t_min": 1, "t_max": 100, "ea": 1e4}]},
+///   "planner": {"band": [0.01, 0.03]},
+///   "reconfig": {"d_min": 0.025}
+/// }"#).unwrap();
+/// assert_eq!(file.scene.robot.cable_count(), 3);
+/// let c = file.clearances();
+/// assert_eq!((c.platform, c.cable, c.cable_pair), (0.01, 0.025, 0.025));
+///
+/// // A section nobody owns is named, as is a typo inside a section.
+/// let text = r#"{"plannr": {}, "robot": {"name": "x"}}"#;
+/// let e = SceneFile::from_json_str(text).unwrap_err();
+/// assert!(e.to_string().starts_with("plannr: unknown field `plannr`"), "{e}");
+/// ```
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(from = "Document", into = "Document")]
+pub struct SceneFile {
+    /// The robot and its world (`notes`, `robot`, `load`, `obstacles`, `workspace`,
+    /// `task`, `poses`).
+    pub scene: Scene,
+    /// The planner's settings (`planner`), when the file has them.
+    pub planner: Option<PlannerSettings>,
+    /// The reconfiguration's settings (`reconfig`), when the file has them.
+    pub reconfig: Option<ReconfigSettings>,
+}
+
+/// The document as serde reads it: every top-level field listed, so that an unknown one
+/// is rejected with its name and the error paths and line numbers are serde's own (a
+/// flattened [`Scene`] would lose both). The model's fields carry [`Scene`]'s attributes.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Document {
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    notes: Vec<String>,
+    robot: Robot,
+    #[serde(default)]
+    load: Load,
+    #[serde(default)]
+    obstacles: Vec<Obstacle>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    workspace: Option<Aabb>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    task: Option<Task>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    poses: Vec<NamedPose>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    planner: Option<PlannerSettings>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    reconfig: Option<ReconfigSettings>,
+}
+
+impl From<Document> for SceneFile {
+    fn from(d: Document) -> Self {
+        Self {
+            scene: Scene {
+                notes: d.notes,
+                robot: d.robot,
+                load: d.load,
+                obstacles: d.obstacles,
+                workspace: d.workspace,
+                task: d.task,
+                poses: d.poses,
+            },
+            planner: d.planner,
+            reconfig: d.reconfig,
+        }
+    }
+}
+
+impl From<SceneFile> for Document {
+    fn from(f: SceneFile) -> Self {
+        let Scene {
+            notes,
+            robot,
+            load,
+            obstacles,
+            workspace,
+            task,
+            poses,
+        } = f.scene;
+        Self {
+            notes,
+            robot,
+            load,
+            obstacles,
+            workspace,
+            task,
+            poses,
+            planner: f.planner,
+            reconfig: f.reconfig,
+        }
+    }
+}
+
+impl SceneFile {
+    /// Parses and validates a scene document.
+    ///
+    /// # Errors
+    /// [`SceneError::Parse`] with the JSON path for malformed JSON, unknown or missing
+    /// fields and wrong types; [`SceneError::Invalid`] for values that fail
+    /// [`SceneFile::validate`].
+    pub fn from_json_str(text: &str) -> Result<SceneFile, SceneError> {
+        let file: SceneFile = parse_json(text)?;
+        file.validate()?;
+        Ok(file)
+    }
+
+    /// Reads, parses and validates a scene file.
+    ///
+    /// # Errors
+    /// [`SceneError::Io`] when the file cannot be read, otherwise as
+    /// [`SceneFile::from_json_str`].
+    pub fn from_file(file: &Path) -> Result<SceneFile, SceneError> {
+        Self::from_json_str(&read_file(file)?)
+    }
+
+    /// The document as pretty-printed JSON, in the file's field order (parses back to an
+    /// equal document).
+    pub fn to_json_string(&self) -> String {
+        serde_json::to_string_pretty(self).expect("a scene file always serialises")
+    }
+
+    /// Checks every value: the robot and its world ([`Scene::validate`]), then the
+    /// planner's ([`PlannerSettings::validate`]) and the reconfiguration's
+    /// ([`ReconfigSettings::validate`]) settings.
+    ///
+    /// # Errors
+    /// The first problem found, naming its field or pose.
+    pub fn validate(&self) -> Result<(), ModelError> {
+        self.scene.validate()?;
+        if let Some(planner) = &self.planner {
+            planner.validate()?;
+        }
+        if let Some(reconfig) = &self.reconfig {
+            reconfig.validate()?;
+        }
+        Ok(())
+    }
+
+    /// The planner's settings, or the defaults when the file has none.
+    pub fn planner_settings(&self) -> PlannerSettings {
+        self.planner.clone().unwrap_or_default()
+    }
+
+    /// The reconfiguration's settings, or the defaults when the file has none.
+    pub fn reconfig_settings(&self) -> ReconfigSettings {
+        self.reconfig.clone().unwrap_or_default()
+    }
+
+    /// The clearance thresholds, each from its one home in the file: `x_lower` from
+    /// `planner.band[0]` ([`PlannerSettings::x_lower`]), `D_min` from `reconfig.d_min`,
+    /// the cable–cable distance from `reconfig.cable_clearance`
+    /// ([`ReconfigSettings::cable_pair_clearance`]); defaults where the file has no
+    /// section.
+    pub fn clearances(&self) -> Clearances {
+        let reconfig = self.reconfig_settings();
+        Clearances {
+            platform: self.planner_settings().x_lower(),
+            cable: reconfig.d_min,
+            cable_pair: reconfig.cable_pair_clearance(),
+        }
+    }
+}
