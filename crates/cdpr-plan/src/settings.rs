@@ -119,9 +119,10 @@ pub struct PlannerSettings {
     pub anytime: bool,
     /// How the raw path is shortened: `greedy` (\[P1\], the default) or `taut`.
     pub shortcut: ShortcutMethod,
-    /// RRT\*'s rewiring factor `f` in `γ = f·(2·(1 + 1/3)·μ/ζ₃)^(1/3)` (OMPL's default
-    /// 1.1).
-    #[serde(skip)]
+    /// RRT\*: the rewiring factor `f` of the neighbourhood radius
+    /// `min(range, γ·(ln n / n)^(1/3))`, `γ = f·(2·(1 + 1/3)·μ/ζ₃)^(1/3)` (μ the
+    /// workspace's volume, `ζ₃ = 4π/3`); `f > 1` keeps RRT\* asymptotically optimal.
+    /// Default 1.1 (OMPL's).
     pub rewire_factor: f64,
 }
 
@@ -215,8 +216,8 @@ impl PlannerSettings {
     }
 
     /// Checks that lengths and gains are positive, the band is `0 ≤ x_lower < x_upper`,
-    /// the shares `uniform_share`, `goal_bias` lie in `[0, 1]` and the budget is at least
-    /// one iteration.
+    /// the shares `uniform_share`, `goal_bias` lie in `[0, 1]`, the budget is at least
+    /// one iteration and the rewiring factor is positive.
     ///
     /// # Errors
     /// The first field at fault, by its JSON path (`planner.step`).
@@ -262,6 +263,7 @@ impl PlannerSettings {
         if let Some(range) = self.range {
             check_positive("planner.range", range)?;
         }
-        check_count("planner.max_iterations", self.max_iterations)
+        check_count("planner.max_iterations", self.max_iterations)?;
+        check_positive("planner.rewire_factor", self.rewire_factor)
     }
 }

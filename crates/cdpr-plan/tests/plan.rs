@@ -552,3 +552,29 @@ fn a_goal_no_edge_reaches_gives_an_approximate_solution_within_the_goal_radius()
             .all(|e| planner.checker().check_motion(&e[0], &e[1]))
     );
 }
+
+#[test]
+fn the_rewire_factor_scales_the_rrt_star_neighbourhood() {
+    // γ is proportional to the rewiring factor, so is the radius below `range`.
+    let ws = Aabb::new(Vector3::zeros(), Vector3::repeat(1.0));
+    let radius = |f: f64, n: usize| {
+        let settings = PlannerSettings {
+            rewire_factor: f,
+            ..PlannerSettings::default().with_range(10.0)
+        };
+        let planner = RrtStar::new(
+            StateSpace::new(ws, Vector3::zeros()),
+            SphereWorld::new(ws, vec![], 0.0, 0.0),
+            ProblemDefinition::new(Vector3::repeat(0.1), Vector3::repeat(0.9), 0.02),
+            settings,
+        );
+        planner.rrt_star_radius(n)
+    };
+    for n in [10, 1000] {
+        assert!((radius(2.2, n) / radius(1.1, n) - 2.0).abs() < 1e-12);
+    }
+    // By hand for the unit cube: γ = 1.1·(2·(4/3)·1/(4π/3))^(1/3) and n = 1000.
+    let gamma = 1.1 * (2.0 * (4.0 / 3.0) / (4.0 * std::f64::consts::PI / 3.0)).powf(1.0 / 3.0);
+    let expected = gamma * ((1000f64).ln() / 1000.0).powf(1.0 / 3.0);
+    assert!((radius(1.1, 1000) - expected).abs() < 1e-12);
+}

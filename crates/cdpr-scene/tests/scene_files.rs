@@ -159,6 +159,21 @@ fn wrong_values_in_the_settings_are_named_with_their_path() {
 }
 
 #[test]
+fn the_rewire_factor_is_read_from_the_planner_section() {
+    assert_eq!(
+        fixture("s1_paper.json").planner_settings().rewire_factor,
+        1.1
+    );
+    let mut v: Value = serde_json::from_str(&fixture_text("s1_paper.json")).unwrap();
+    v["planner"]["rewire_factor"] = json!(1.5);
+    let file = SceneFile::from_json_str(&v.to_string()).unwrap();
+    assert_eq!(file.planner_settings().rewire_factor, 1.5);
+    v["planner"]["rewire_factor"] = json!(0.0);
+    let e = SceneFile::from_json_str(&v.to_string()).unwrap_err();
+    assert_eq!(e.path().as_deref(), Some("planner.rewire_factor"), "{e}");
+}
+
+#[test]
 fn every_tension_policy_is_read_by_its_scene_name() {
     for (name, policy) in [
         ("centroid", Policy::Centroid),
