@@ -16,9 +16,9 @@
 /// # Example
 /// ```
 /// use cdpr_collide::Clearances;
+/// // [P1]'s x_lower, and D_min for both the cables' kinds of distance.
 /// let c = Clearances { platform: 0.01, cable: 0.02, cable_pair: 0.02 };
-/// // A cable 0.015 m from an obstacle breaks D_min; the platform at 0.015 m is clear.
-/// assert!(!c.cable_clear(0.015) && c.platform_clear(0.015));
+/// assert!(c.platform < c.cable);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Clearances {
@@ -29,16 +29,4 @@ pub struct Clearances {
     pub cable: f64,
     /// The least distance between two cables, m.
     pub cable_pair: f64,
-}
-
-impl Clearances {
-    /// Whether a platform–obstacle distance `d` (m) keeps `x_lower`: `d ≥ platform`.
-    pub fn platform_clear(&self, d: f64) -> bool {
-        d >= self.platform
-    }
-
-    /// Whether a cable–obstacle distance `d` (m) keeps `D_min`: `d ≥ cable`.
-    pub fn cable_clear(&self, d: f64) -> bool {
-        d >= self.cable
-    }
 }

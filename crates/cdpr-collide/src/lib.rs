@@ -26,7 +26,18 @@
 //! ```
 //! use cdpr_collide::Collider;
 //! use cdpr_model::{Pose, Scene};
-//! let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+//! // [P1]'s S1: the 0.2 × 0.2 × 0.1 m platform box above a cylinder (z is depth).
+//! let scene = Scene::from_json_str(r#"{
+//!   "robot": {"name": "S1", "motion": "translational3", "gravity": [0, 0, 9.81],
+//!     "platform": {"mass": 1, "com": [0, 0, 0], "box": [0.2, 0.2, 0.1]},
+//!     "cables": [
+//!       {"anchor": [0, 0, 0], "attachment": [-0.1, -0.1, -0.05], "t_min": 1, "t_max": 300, "ea": 1e4},
+//!       {"anchor": [2, 0, 0], "attachment": [0.1, -0.1, -0.05], "t_min": 1, "t_max": 300, "ea": 1e4},
+//!       {"anchor": [2, 1.5, 0], "attachment": [0.1, 0.1, -0.05], "t_min": 1, "t_max": 300, "ea": 1e4},
+//!       {"anchor": [0, 1.5, 0], "attachment": [-0.1, 0.1, -0.05], "t_min": 1, "t_max": 300, "ea": 1e4}]},
+//!   "obstacles": [{"cylinder": {"a": [0.5, 0.75, 0.5], "b": [1.5, 0.75, 0.5], "radius": 0.25}}],
+//!   "task": {"start": [1.4, 0.75, 1.32], "goal": [1.4, 1.115, 1.0]}
+//! }"#).unwrap();
 //! let collider = Collider::from_scene(&scene).unwrap();
 //! let start = scene.task.as_ref().unwrap().start_pose();
 //! let goal = scene.task.as_ref().unwrap().goal_pose();

@@ -2,7 +2,9 @@
 
 use crate::pose::Pose;
 
-/// What can go wrong when a robot is built, validated or evaluated at a pose.
+/// What can go wrong when a robot is built, validated or evaluated at a pose, or a value
+/// of a scene file is checked (the layers above check their settings sections with
+/// [`crate::check`], so their errors are of this type too).
 ///
 /// Every variant names the field (as a JSON path such as `robot.cables[3].t_min`) or the
 /// pose at fault, so that a message can be acted on without a debugger.

@@ -18,7 +18,16 @@
 //! # Example
 //! ```
 //! use cdpr_model::{Load, Pose, Scene};
-//! let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+//! // [P1]'s S1 robot: four cables from the corners of a 2 × 1.5 m frame (z is depth).
+//! let scene = Scene::from_json_str(r#"{
+//!   "robot": {"name": "S1", "motion": "translational3", "gravity": [0, 0, 9.81],
+//!     "platform": {"mass": 1, "com": [0, 0, 0], "box": [0.2, 0.2, 0.1]},
+//!     "cables": [
+//!       {"anchor": [0, 0, 0], "attachment": [-0.1, -0.1, -0.05], "t_min": 1, "t_max": 300, "ea": 1e4},
+//!       {"anchor": [2, 0, 0], "attachment": [0.1, -0.1, -0.05], "t_min": 1, "t_max": 300, "ea": 1e4},
+//!       {"anchor": [2, 1.5, 0], "attachment": [0.1, 0.1, -0.05], "t_min": 1, "t_max": 300, "ea": 1e4},
+//!       {"anchor": [0, 1.5, 0], "attachment": [-0.1, 0.1, -0.05], "t_min": 1, "t_max": 300, "ea": 1e4}]}
+//! }"#).unwrap();
 //! let robot = &scene.robot;
 //! let pose = Pose::from_position(nalgebra::Vector3::new(1.0, 0.75, 1.0));
 //! let j = robot.wrench_matrix(&pose).unwrap();

@@ -24,7 +24,7 @@
 //! workspace; `x_new` is `x_rand` pulled to within `range` of `x_near`; the edge
 //! `x_near → x_new` must be valid; neighbours within
 //! `min(range, γ·(ln n / n)^(1/3))`, `γ = f·(2·(1 + 1/3)·μ/ζ₃)^(1/3)` (μ the workspace's
-//! volume, `ζ₃ = 4π/3`, `f` = `rewire_factor`, OMPL's 1.1).
+//! volume, `ζ₃ = 4π/3`, `f` = `planner.rewire_factor`, default OMPL's 1.1).
 //!
 //! Everything random comes from one `ChaCha8Rng` seeded with the scene's seed, and every
 //! tie (nearest node, cheapest parent) goes to the smaller node index: the same seed gives
