@@ -1,7 +1,7 @@
-//! The model's part of the scene files: it round-trips through serde, the other layers'
-//! sections are left to them, and every class of bad input is reported with its typed
-//! error and the JSON path of the field at fault. The whole document (with the settings
-//! sections) is tested in `crates/cdpr-scene/tests/scene_files.rs`.
+//! The model's part of the scene files: the other layers' sections are left to them, what
+//! it writes reads back, and every class of bad input is reported with its typed error
+//! and the JSON path of the field at fault. Every fixture's round trip, for the model's
+//! part and the whole document, is in `crates/cdpr-scene/tests/scene_files.rs`.
 
 use cdpr_model::{ModelError, Scene, SceneError};
 use serde_json::{Value, json};
@@ -25,32 +25,6 @@ fn parse_edited(edit: impl FnOnce(&mut Value)) -> SceneError {
     match Scene::from_json_str(&v.to_string()) {
         Ok(_) => panic!("the edited scene should be rejected"),
         Err(e) => e,
-    }
-}
-
-#[test]
-fn every_fixture_round_trips_through_serde() {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fixtures");
-    let mut names: Vec<String> = std::fs::read_dir(&dir)
-        .unwrap()
-        .filter_map(|e| e.ok())
-        .map(|e| e.file_name().to_string_lossy().into_owned())
-        .filter(|n| n.ends_with(".json"))
-        .collect();
-    names.sort();
-    assert!(names.len() >= 6, "{names:?}");
-    for name in &names {
-        let name = name.as_str();
-        let scene = Scene::from_file(&fixture_path(name)).unwrap();
-        assert!(
-            !scene.notes.is_empty(),
-            "{name}: fixtures cite their source"
-        );
-        let text = scene.to_json_string();
-        let back = Scene::from_json_str(&text).unwrap();
-        assert_eq!(back, scene, "{name}");
-        // Serialising again gives the same text: nothing is lost or invented.
-        assert_eq!(back.to_json_string(), text, "{name}");
     }
 }
 
@@ -92,7 +66,8 @@ fn the_other_layers_sections_are_left_to_them() {
         scene,
         Scene::from_file(&fixture_path("s1_paper.json")).unwrap()
     );
-    let written: Value = serde_json::from_str(&scene.to_json_string()).unwrap();
+    let text = scene.to_json_string();
+    let written: Value = serde_json::from_str(&text).unwrap();
     let keys: Vec<&str> = written
         .as_object()
         .unwrap()
@@ -103,6 +78,8 @@ fn the_other_layers_sections_are_left_to_them() {
         keys,
         ["load", "notes", "obstacles", "robot", "task", "workspace"]
     );
+    // And what it writes reads back as it was (every fixture: cdpr-scene's tests).
+    assert_eq!(Scene::from_json_str(&text).unwrap(), scene);
 }
 
 #[test]

@@ -62,10 +62,15 @@ pub struct Run {
 /// # Example
 /// ```no_run
 /// use cdpr_model::Scene;
-/// use cdpr_plan::PlannerSettings;
-/// use cdpr_reconfig::{Mode, ReconfigSettings, run_scene};
-/// let scene = Scene::from_file("fixtures/s1_reconfigurable.json".as_ref()).unwrap();
-/// let run = run_scene(&scene, &PlannerSettings::default(), &ReconfigSettings::default(), Mode::Paper).unwrap();
+/// use cdpr_model::scene::{parse_section, read_file};
+/// use cdpr_reconfig::{Mode, run_scene};
+/// // The robot and its world, and the two sections the run needs (cdpr_scene::SceneFile
+/// // reads all three at once).
+/// let text = read_file("fixtures/s1_story.json".as_ref()).unwrap();
+/// let scene = Scene::from_json_str(&text).unwrap();
+/// let planner = parse_section(&text, "planner").unwrap().unwrap_or_default();
+/// let reconfig = parse_section(&text, "reconfig").unwrap().unwrap_or_default();
+/// let run = run_scene(&scene, &planner, &reconfig, Mode::LookAhead { horizon: 40 }).unwrap();
 /// assert!(run.walk.reconfigurations >= 1);
 /// ```
 pub fn run_scene(

@@ -47,6 +47,7 @@ fn parse_edited(edit: impl FnOnce(&mut Value)) -> SceneError {
 
 #[test]
 fn every_fixture_round_trips_through_serde() {
+    // Both writers: the whole document, and the model's part (`Scene::to_json_string`).
     for name in fixture_names() {
         let file = fixture(&name);
         assert!(
@@ -58,6 +59,13 @@ fn every_fixture_round_trips_through_serde() {
         assert_eq!(back, file, "{name}");
         // Serialising again gives the same text: nothing is lost or invented.
         assert_eq!(back.to_json_string(), text, "{name}");
+        let part = file.scene.to_json_string();
+        let scene = Scene::from_json_str(&part).unwrap();
+        assert_eq!(
+            (&scene, scene.to_json_string()),
+            (&file.scene, part),
+            "{name}"
+        );
     }
 }
 
