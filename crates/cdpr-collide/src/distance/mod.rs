@@ -1,0 +1,190 @@
+//! Signed distances between a [`Body`] and an [`ObstacleShape`], with the closest points
+//! and the unit direction away from the obstacle (the gradient the APF needs), and the
+//! exact segment–segment distance (cable–cable). One module per method:
+//!
+//! - separated shapes (`gjk`): GJK (parry3d's `contact_support_map_support_map`) gives
+//!   the distance and the witness points — exact for polytopes. Spheres and capsules are a
+//!   point or a segment grown by a radius, so they are polytope queries too;
+//! - overlapping shapes (`gjk`, `penetration`): EPA gives the penetration depth `p`,
+//!   reported as `−p`. When GJK or EPA report a deep overlap as a touch (distance 0) or
+//!   EPA fails (a flat overlap), the depth `min_{‖n‖=1} h_obs(n) + h_body(−n)` is searched
+//!   directly (seeded pattern search; never less deep than the truth). EPA depths on a
+//!   cylinder are approximate (1e-6 … 1e-3 m); a point inside a cylinder or a box uses
+//!   parry's exact projection (here);
+//! - cylinders (`cylinder`, `cylinder_rim`): parry's GJK stops within a relative `4.7e-8`
+//!   of the distance on the curved side and slower still at the rim, so the cylinder is
+//!   handled first without it: **side** — `dist(body, axis segment) − r` when the offset
+//!   is normal to the axis (a lower bound everywhere, attained then; exact); **cap** — the
+//!   lowest body point's height above the cap plane when it projects onto the disk
+//!   (exact); **rim** — alternate the nearest rim point (closed form) and the nearest body
+//!   point until the projections on the offset certify the pair within `1e-10` m,
+//!   reporting the lower bound. Only when all three fail does parry's cylinder GJK run,
+//!   followed by the same certificate, a cap check on its witness and a secant search
+//!   along the rim;
+//! - two segments (`segment`): [`segment_distance`], in closed form.
+
+mod cylinder;
+mod cylinder_rim;
+mod gjk;
+mod penetration;
+mod segment;
+
+pub use segment::{SegmentDistance, segment_distance};
+
+use crate::body::Body;
+use crate::convert::na;
+use crate::obstacle::{Kind, ObstacleShape};
+use nalgebra::Vector3;
+use parry3d_f64::math::Vector;
+use parry3d_f64::query::PointQuery;
+
+/// The result of a distance query between a body and an obstacle (metres).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Separation {
+    /// Signed distance: the gap when separated, minus the penetration depth when they
+    /// overlap, m.
+    pub distance: f64,
+    /// The point of the body nearest to the obstacle (deepest when overlapping), world, m.
+    pub body_point: Vector3<f64>,
+    /// The point of the obstacle nearest to the body, world, m.
+    pub obstacle_point: Vector3<f64>,
+    /// Unit vector pointing away from the obstacle: translating the body by `ε·normal`
+    /// changes the distance by `+ε` to first order (`∇ρ` of \[P1\]'s potential field).
+    pub normal: Vector3<f64>,
+}
+
+impl ObstacleShape {
+    /// The signed distance from `body` to this obstacle, with closest points and the
+    /// direction away from the obstacle.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_collide::{Body, ObstacleShape};
+    /// use nalgebra::{Matrix3, Vector3};
+    /// let cyl = ObstacleShape::cylinder(Vector3::new(0.5, 0.75, 0.5), Vector3::new(1.5, 0.75, 0.5), 0.25).unwrap();
+    /// // The S1 platform box, 0.2 × 0.2 × 0.1 m, 0.1 m below the cylinder.
+    /// let platform = Body::cuboid(&Vector3::new(1.0, 0.75, 0.9), &Vector3::new(0.1, 0.1, 0.05), &Matrix3::identity()).unwrap();
+    /// let s = cyl.signed_distance(&platform);
+    /// assert!((s.distance - 0.1).abs() < 1e-12);
+    /// assert!((s.normal - Vector3::z()).norm() < 1e-9);
+    /// // Pushed 0.03 m into it: −0.03.
+    /// let inside = Body::cuboid(&Vector3::new(1.0, 0.75, 0.77), &Vector3::new(0.1, 0.1, 0.05), &Matrix3::identity()).unwrap();
+    /// assert!((cyl.signed_distance(&inside).distance + 0.03).abs() < 1e-6);
+    /// ```
+    pub fn signed_distance(&self, body: &Body) -> Separation {
+        let (sm_body, pose_body) = body.support_map();
+        let (sm_obs, radius) = self.support_map();
+        let exact_point = self.analytic(body);
+        let measured =
+            exact_point.or_else(|| gjk::with_epa(sm_body, &pose_body, sm_obs, &self.pose));
+        let mut sep = match measured {
+            // GJK/EPA sometimes report a deep overlap as a touch (distance 0, e.g. a cable
+            // through a cylinder): search the penetration depth directly then.
+            Some(s) if s.distance.abs() <= penetration::AMBIGUOUS => {
+                let hint = Some(s.normal);
+                let e = penetration::search(sm_body, &pose_body, sm_obs, &self.pose, hint);
+                if e.distance < -penetration::AMBIGUOUS {
+                    e
+                } else {
+                    s
+                }
+            }
+            Some(s) => s,
+            None => penetration::search(sm_body, &pose_body, sm_obs, &self.pose, None),
+        };
+        if let (Kind::Cylinder(cyl), None) = (&self.kind, exact_point) {
+            if sep.distance > 0.0 {
+                if let Some(better) = cylinder::polish(cyl, &self.pose, sm_body, &pose_body, &sep) {
+                    sep = better;
+                }
+            }
+        }
+        if radius > 0.0 {
+            sep.distance -= radius;
+            sep.obstacle_point += sep.normal * radius;
+        }
+        let grown = body.radius();
+        if grown > 0.0 {
+            sep.distance -= grown;
+            sep.body_point -= sep.normal * grown;
+        }
+        sep
+    }
+
+    /// Whether `body` comes closer than `limit` (m) to this obstacle:
+    /// `signed_distance(body).distance < limit`, but answered by GJK with a margin where it
+    /// can be — an overlap or a gap beyond `limit` ends GJK early, without EPA's
+    /// penetration depth or the closest points — so a rejected motion costs about as much
+    /// as an accepted one, and so do closest points found nearer than `limit`; a point, or a
+    /// cylinder's side or cap, is answered in closed form first. Only a gap within 10⁻⁹ m
+    /// of `limit`, or `limit + radii ≤ 0`, goes to [`ObstacleShape::signed_distance`].
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_collide::{Body, ObstacleShape};
+    /// use nalgebra::{Matrix3, Vector3};
+    /// let cyl = ObstacleShape::cylinder(Vector3::new(0.5, 0.75, 0.5), Vector3::new(1.5, 0.75, 0.5), 0.25).unwrap();
+    /// // The S1 platform box 0.1 m below the cylinder.
+    /// let platform = Body::cuboid(&Vector3::new(1.0, 0.75, 0.9), &Vector3::new(0.1, 0.1, 0.05), &Matrix3::identity()).unwrap();
+    /// assert!(cyl.is_closer_than(&platform, 0.11));
+    /// assert!(!cyl.is_closer_than(&platform, 0.09));
+    /// ```
+    pub fn is_closer_than(&self, body: &Body, limit: f64) -> bool {
+        let (sm_body, pose_body) = body.support_map();
+        let (sm_obs, radius) = self.support_map();
+        // The cores' distance is the signed distance plus both radii.
+        let margin = limit + radius + body.radius();
+        // A point, or a cylinder's side or cap: exact in closed form, and cheaper than GJK
+        // on the curved support map near the margin.
+        if let Some(core) = self.analytic(body) {
+            return core.distance < margin;
+        }
+        if margin > 0.0 && margin.is_finite() {
+            if let Some(closer) = gjk::closer_than(sm_body, &pose_body, sm_obs, &self.pose, margin)
+            {
+                return closer;
+            }
+        }
+        self.signed_distance(body).distance < limit
+    }
+
+    /// The cores' separation in closed form where there is one (a point against a box or
+    /// a cylinder; a body against a cylinder's side or cap), before the radii.
+    fn analytic(&self, body: &Body) -> Option<Separation> {
+        body.single_point()
+            .and_then(|p| self.point_projection(p))
+            .or_else(|| match &self.kind {
+                Kind::Cylinder(c) => {
+                    let (sm_body, pose_body) = body.support_map();
+                    cylinder::side_or_cap(c, &self.pose, sm_body, &pose_body)
+                }
+                _ => None,
+            })
+    }
+
+    /// A point against a cylinder or a box: parry's exact point projection, inside too.
+    fn point_projection(&self, p: Vector) -> Option<Separation> {
+        let local = self.pose.inverse_transform_point(p);
+        let proj = match &self.kind {
+            Kind::Cylinder(c) => c.project_local_point(local, false),
+            Kind::Cuboid(c) => c.project_local_point(local, false),
+            _ => return None,
+        };
+        let on_surface = self.pose * proj.point;
+        let (dir, len) = (p - on_surface).normalize_and_length();
+        if len < 1e-15 {
+            return None;
+        }
+        let (distance, normal) = if proj.is_inside {
+            (-len, -dir)
+        } else {
+            (len, dir)
+        };
+        Some(Separation {
+            distance,
+            body_point: na(p),
+            obstacle_point: na(on_surface),
+            normal: na(normal),
+        })
+    }
+}
