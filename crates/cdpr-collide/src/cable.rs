@@ -44,8 +44,8 @@ pub fn attachments(robot: &Robot, pose: &Pose) -> Result<Vec<Vector3<f64>>, Coll
 /// Cable `i`'s segment `[a_i, B_i]` at `pose`.
 ///
 /// # Errors
-/// [`CollideError::NonFinitePose`]; [`CollideError::NonFiniteInput`] for a NaN anchor or
-/// a cable index out of range.
+/// [`CollideError::NonFinitePose`]; [`CollideError::CableIndex`] for a cable index out of
+/// range; [`CollideError::NonFiniteInput`] for a NaN anchor.
 ///
 /// # Example
 /// ```
@@ -64,9 +64,11 @@ pub fn segment(robot: &Robot, i: usize, pose: &Pose) -> Result<Body, CollideErro
     Body::segment(&cable.anchor, &b)
 }
 
+/// Cable `i` of `robot`, or [`CollideError::CableIndex`].
 fn cable_at(robot: &Robot, i: usize) -> Result<&cdpr_model::Cable, CollideError> {
-    robot.cables.get(i).ok_or(CollideError::NonFiniteInput {
-        what: format!("cable {i} (the robot has {})", robot.cables.len()),
+    robot.cables.get(i).ok_or(CollideError::CableIndex {
+        index: i,
+        count: robot.cables.len(),
     })
 }
 
@@ -249,4 +251,35 @@ pub fn platform_interference(
         }
     }
     Ok(if t1 > t0 { (t1 - t0) * d.norm() } else { 0.0 })
+}
+
+#[cfg(test)]
+mod test {
+    use super::*;
+    use cdpr_model::Scene;
+
+    #[test]
+    fn a_cable_index_out_of_range_names_the_index_and_the_count() {
+        let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+        let (robot, pose) = (
+            &scene.robot,
+            Pose::from_array([1.0, 0.75, 1.2, 0.0, 0.0, 0.0]),
+        );
+        let out_of_range = CollideError::CableIndex { index: 4, count: 4 };
+        assert_eq!(segment(robot, 4, &pose).unwrap_err(), out_of_range);
+        let options = SweepOptions::default();
+        assert_eq!(
+            swept_by_platform(robot, 4, &pose, &pose, &options).unwrap_err(),
+            out_of_range
+        );
+        let anchor = Vector3::zeros();
+        let err = swept_by_anchor(robot, 4, &pose, &anchor).unwrap_err();
+        assert_eq!(err, out_of_range);
+        assert_eq!(
+            err.to_string(),
+            "cable index 4 is out of range: the robot has 4 cables"
+        );
+        // The last cable is in range.
+        assert!(segment(robot, 3, &pose).is_ok());
+    }
 }

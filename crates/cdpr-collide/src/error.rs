@@ -78,6 +78,14 @@ pub enum CollideError {
         /// What it is (`anchor of cable 2`).
         what: String,
     },
+    /// A cable index beyond the robot's cables.
+    #[error("cable index {index} is out of range: the robot has {count} cables")]
+    CableIndex {
+        /// The index asked for (from 0).
+        index: usize,
+        /// The number of cables.
+        count: usize,
+    },
     /// The number of anchors differs from the number of cables.
     #[error("expected {expected} anchors (one per cable), got {found}")]
     AnchorCount {
