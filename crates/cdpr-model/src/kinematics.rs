@@ -1,5 +1,6 @@
 //! Inverse kinematics: attachment points in the world, cable vectors, lengths and unit
-//! vectors at a pose (\[P1\] eq. 1).
+//! vectors at a pose (\[P1\] eq. 1). Called as [`Robot::kinematics`] (in `robot.rs`, with
+//! the robot's other methods).
 
 use crate::error::ModelError;
 use crate::pose::Pose;
@@ -40,36 +41,28 @@ pub struct Kinematics {
     pub lengths: DVector<f64>,
 }
 
-impl Robot {
-    /// The cable geometry at `pose`.
-    ///
-    /// # Errors
-    /// [`ModelError::NonFinitePose`] for a NaN or infinite pose,
-    /// [`ModelError::ZeroLengthCable`] when an attachment point coincides with its anchor.
-    pub fn kinematics(&self, pose: &Pose) -> Result<Kinematics, ModelError> {
+impl Kinematics {
+    /// The cable geometry of `robot` at `pose` ([`Robot::kinematics`]).
+    pub(crate) fn at_pose(robot: &Robot, pose: &Pose) -> Result<Self, ModelError> {
         if !pose.is_finite() {
             return Err(ModelError::NonFinitePose { pose: *pose });
         }
-        self.kinematics_with_rotation(&pose.position, &pose.rotation())
+        Self::with_rotation(robot, &pose.position, &pose.rotation())
     }
 
-    /// The cable geometry with the platform at `position` and orientation `rotation` (a
-    /// rotation matrix; used to perturb an orientation by `exp([δθ]×)` without going
-    /// through Euler angles).
-    ///
-    /// # Errors
-    /// As [`Robot::kinematics`].
-    pub fn kinematics_with_rotation(
-        &self,
+    /// The cable geometry of `robot` with the platform at `position` and orientation
+    /// `rotation` ([`Robot::kinematics_with_rotation`]).
+    pub(crate) fn with_rotation(
+        robot: &Robot,
         position: &Vector3<f64>,
         rotation: &Matrix3<f64>,
-    ) -> Result<Kinematics, ModelError> {
-        let m = self.cables.len();
+    ) -> Result<Self, ModelError> {
+        let m = robot.cables.len();
         let mut arms = Matrix3xX::zeros(m);
         let mut attachments = Matrix3xX::zeros(m);
         let mut unit_vectors = Matrix3xX::zeros(m);
         let mut lengths = DVector::zeros(m);
-        for (i, cable) in self.cables.iter().enumerate() {
+        for (i, cable) in robot.cables.iter().enumerate() {
             let r = rotation * cable.attachment;
             let b = position + r;
             let l_vec = cable.anchor - b;
@@ -94,9 +87,7 @@ impl Robot {
             lengths,
         })
     }
-}
 
-impl Kinematics {
     /// Number of cables.
     pub fn cable_count(&self) -> usize {
         self.lengths.len()

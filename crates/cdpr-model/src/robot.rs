@@ -1,8 +1,14 @@
-//! The robot: its cables, its platform and its motion pattern, with validation.
+//! The robot: its cables, its platform and its motion pattern, with validation; and every
+//! method of the robot at a pose (kinematics, wrench matrix, external wrench, stiffness),
+//! each delegating to the module of its concept.
 
 use crate::error::ModelError;
+use crate::kinematics::Kinematics;
 use crate::motion::MotionPattern;
-use nalgebra::Vector3;
+use crate::pose::Pose;
+use crate::stiffness::{CableLength, Stiffness};
+use crate::wrench::{self, Load, WrenchMatrix};
+use nalgebra::{DVector, Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
 /// One cable: where it leaves the frame, where it is tied to the platform, its tension
@@ -253,6 +259,89 @@ impl Robot {
             }
         }
         Ok(())
+    }
+}
+
+/// # The robot at a pose
+///
+/// Every quantity of the robot at one pose, in one place. Each method delegates to the
+/// module that owns the concept (as nalgebra's `Matrix::qr` calls `QR::new`): the cable
+/// geometry to [`crate::kinematics`], the wrench matrix and the external wrench to
+/// [`crate::wrench`], the stiffness to [`crate::stiffness`].
+impl Robot {
+    /// The cable geometry at `pose`.
+    ///
+    /// # Errors
+    /// [`ModelError::NonFinitePose`] for a NaN or infinite pose,
+    /// [`ModelError::ZeroLengthCable`] when an attachment point coincides with its anchor.
+    pub fn kinematics(&self, pose: &Pose) -> Result<Kinematics, ModelError> {
+        Kinematics::at_pose(self, pose)
+    }
+
+    /// The cable geometry with the platform at `position` and orientation `rotation` (a
+    /// rotation matrix; used to perturb an orientation by `exp([δθ]×)` without going
+    /// through Euler angles).
+    ///
+    /// # Errors
+    /// As [`Robot::kinematics`].
+    pub fn kinematics_with_rotation(
+        &self,
+        position: &Vector3<f64>,
+        rotation: &Matrix3<f64>,
+    ) -> Result<Kinematics, ModelError> {
+        Kinematics::with_rotation(self, position, rotation)
+    }
+
+    /// The wrench matrix `J` at `pose`.
+    ///
+    /// # Errors
+    /// As [`Robot::kinematics`].
+    pub fn wrench_matrix(&self, pose: &Pose) -> Result<WrenchMatrix, ModelError> {
+        Ok(self.kinematics(pose)?.wrench_matrix(self.motion))
+    }
+
+    /// The spatial external wrench `w = (m·g + f, (R·c) × m·g + μ)` (6 entries, N and N·m)
+    /// acting on the platform at `pose`: gravity at the centre of mass `c` plus `load`.
+    pub fn spatial_external_wrench(&self, pose: &Pose, load: &Load) -> [f64; 6] {
+        wrench::spatial_external_wrench(self, pose, load)
+    }
+
+    /// The external wrench `w` (`n` entries) in the rows of this robot's motion pattern
+    /// (see [`MotionPattern::spatial_components`]). Equilibrium is `J·t + w = 0`.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_model::{Load, Pose, Scene};
+    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+    /// let w = scene.robot.external_wrench(&Pose::from_array([1.0, 0.75, 1.0, 0.0, 0.0, 0.0]), &Load::default());
+    /// // S1: 1 kg, gravity along +z (z measures depth).
+    /// assert_eq!(w.as_slice(), &[0.0, 0.0, 9.81]);
+    /// ```
+    pub fn external_wrench(&self, pose: &Pose, load: &Load) -> DVector<f64> {
+        wrench::external_wrench(self, pose, load)
+    }
+
+    /// The stiffness at `pose` under tensions `t` (N, one per cable), with
+    /// `k_i = EA_i / l_i` ([`CableLength::Current`]).
+    ///
+    /// # Errors
+    /// As [`Robot::kinematics`]; [`ModelError::Length`] or [`ModelError::NonFinite`] for
+    /// bad tensions.
+    pub fn stiffness(&self, pose: &Pose, t: &DVector<f64>) -> Result<Stiffness, ModelError> {
+        self.stiffness_with(pose, t, CableLength::Current)
+    }
+
+    /// The stiffness at `pose` under tensions `t`, with the spring constants of `length`.
+    ///
+    /// # Errors
+    /// As [`Robot::stiffness`].
+    pub fn stiffness_with(
+        &self,
+        pose: &Pose,
+        t: &DVector<f64>,
+        length: CableLength,
+    ) -> Result<Stiffness, ModelError> {
+        Stiffness::new(self, pose, t, length)
     }
 }
 

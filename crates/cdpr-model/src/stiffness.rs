@@ -27,6 +27,8 @@
 //! `K₂` (the cable or "inherent" stiffness) is symmetric positive semi-definite. The
 //! 3-DOF patterns keep the rows and columns of their components
 //! ([`MotionPattern::spatial_components`]).
+//!
+//! Called as [`Robot::stiffness`] (in `robot.rs`, with the robot's other methods).
 
 use crate::error::ModelError;
 use crate::kinematics::Kinematics;
@@ -142,43 +144,32 @@ pub fn spatial_stiffness(kin: &Kinematics, t: &[f64], k: &[f64]) -> (Matrix6<f64
     (k1, k2)
 }
 
-impl Robot {
-    /// The cable spring constants `k_i` (N/m) at `kin` for tensions `t`.
-    fn spring_constants(&self, kin: &Kinematics, t: &[f64], length: CableLength) -> Vec<f64> {
-        self.cables
-            .iter()
-            .enumerate()
-            .map(|(i, c)| match length {
-                CableLength::Current => c.ea / kin.lengths[i],
-                CableLength::Unstretched => (c.ea + t[i]) / kin.lengths[i],
-            })
-            .collect()
-    }
+/// The cable spring constants `k_i` (N/m) of `robot` at `kin` for tensions `t`.
+fn spring_constants(robot: &Robot, kin: &Kinematics, t: &[f64], length: CableLength) -> Vec<f64> {
+    robot
+        .cables
+        .iter()
+        .enumerate()
+        .map(|(i, c)| match length {
+            CableLength::Current => c.ea / kin.lengths[i],
+            CableLength::Unstretched => (c.ea + t[i]) / kin.lengths[i],
+        })
+        .collect()
+}
 
-    /// The stiffness at `pose` under tensions `t` (N, one per cable), with
-    /// `k_i = EA_i / l_i` ([`CableLength::Current`]).
-    ///
-    /// # Errors
-    /// As [`Robot::kinematics`]; [`ModelError::Length`] or [`ModelError::NonFinite`] for
-    /// bad tensions.
-    pub fn stiffness(&self, pose: &Pose, t: &DVector<f64>) -> Result<Stiffness, ModelError> {
-        self.stiffness_with(pose, t, CableLength::Current)
-    }
-
-    /// The stiffness at `pose` under tensions `t`, with the spring constants of `length`.
-    ///
-    /// # Errors
-    /// As [`Robot::stiffness`].
-    pub fn stiffness_with(
-        &self,
+impl Stiffness {
+    /// The stiffness of `robot` at `pose` under tensions `t`, with the spring constants of
+    /// `length` ([`Robot::stiffness_with`]).
+    pub(crate) fn new(
+        robot: &Robot,
         pose: &Pose,
         t: &DVector<f64>,
         length: CableLength,
-    ) -> Result<Stiffness, ModelError> {
-        if t.len() != self.cables.len() {
+    ) -> Result<Self, ModelError> {
+        if t.len() != robot.cables.len() {
             return Err(ModelError::Length {
                 path: "tensions".into(),
-                expected: self.cables.len(),
+                expected: robot.cables.len(),
                 found: t.len(),
             });
         }
@@ -188,23 +179,21 @@ impl Robot {
                 value: t[i],
             });
         }
-        let kin = self.kinematics(pose)?;
-        let k = self.spring_constants(&kin, t.as_slice(), length);
+        let kin = robot.kinematics(pose)?;
+        let k = spring_constants(robot, &kin, t.as_slice(), length);
         let (k1, k2) = spatial_stiffness(&kin, t.as_slice(), &k);
-        let rows = self.motion.spatial_components();
+        let rows = robot.motion.spatial_components();
         let select = |m: &Matrix6<f64>| {
             DMatrix::from_fn(rows.len(), rows.len(), |a, b| m[(rows[a], rows[b])])
         };
         Ok(Stiffness {
-            motion: self.motion,
+            motion: robot.motion,
             pose: *pose,
             k1: select(&k1),
             k2: select(&k2),
         })
     }
-}
 
-impl Stiffness {
     /// `K = K₁ + K₂`.
     pub fn total(&self) -> DMatrix<f64> {
         &self.k1 + &self.k2

@@ -1,7 +1,9 @@
 //! The wrench (structure) matrix `J` and the external wrench `w` (gravity and load).
 //!
 //! Equilibrium of the platform is `J·t + w = 0` (\[P2\] eq. 4), where `t` are the cable
-//! tensions and `w` the external wrench acting on the platform, gravity included.
+//! tensions and `w` the external wrench acting on the platform, gravity included. Called
+//! as [`Robot::wrench_matrix`] and [`Robot::external_wrench`] (in `robot.rs`, with the
+//! robot's other methods).
 
 use crate::error::ModelError;
 use crate::kinematics::Kinematics;
@@ -146,39 +148,20 @@ impl Kinematics {
     }
 }
 
-impl Robot {
-    /// The wrench matrix `J` at `pose`.
-    ///
-    /// # Errors
-    /// As [`Robot::kinematics`].
-    pub fn wrench_matrix(&self, pose: &Pose) -> Result<WrenchMatrix, ModelError> {
-        Ok(self.kinematics(pose)?.wrench_matrix(self.motion))
-    }
+/// The spatial external wrench `w = (m·g + f, (R·c) × m·g + μ)` on `robot`'s platform at
+/// `pose` ([`Robot::spatial_external_wrench`]).
+pub(crate) fn spatial_external_wrench(robot: &Robot, pose: &Pose, load: &Load) -> [f64; 6] {
+    let weight = robot.gravity * robot.platform.mass;
+    let lever = pose.rotation() * robot.platform.com;
+    let f = weight + load.force;
+    let mu = lever.cross(&weight) + load.moment;
+    [f.x, f.y, f.z, mu.x, mu.y, mu.z]
+}
 
-    /// The spatial external wrench `w = (m·g + f, (R·c) × m·g + μ)` (6 entries, N and N·m)
-    /// acting on the platform at `pose`: gravity at the centre of mass `c` plus `load`.
-    pub fn spatial_external_wrench(&self, pose: &Pose, load: &Load) -> [f64; 6] {
-        let weight = self.gravity * self.platform.mass;
-        let lever = pose.rotation() * self.platform.com;
-        let f = weight + load.force;
-        let mu = lever.cross(&weight) + load.moment;
-        [f.x, f.y, f.z, mu.x, mu.y, mu.z]
-    }
-
-    /// The external wrench `w` (`n` entries) in the rows of this robot's motion pattern
-    /// (see [`MotionPattern::spatial_components`]). Equilibrium is `J·t + w = 0`.
-    ///
-    /// # Example
-    /// ```
-    /// use cdpr_model::{Load, Pose, Scene};
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
-    /// let w = scene.robot.external_wrench(&Pose::from_array([1.0, 0.75, 1.0, 0.0, 0.0, 0.0]), &Load::default());
-    /// // S1: 1 kg, gravity along +z (z measures depth).
-    /// assert_eq!(w.as_slice(), &[0.0, 0.0, 9.81]);
-    /// ```
-    pub fn external_wrench(&self, pose: &Pose, load: &Load) -> DVector<f64> {
-        let full = self.spatial_external_wrench(pose, load);
-        let rows = self.motion.spatial_components();
-        DVector::from_iterator(rows.len(), rows.iter().map(|&k| full[k]))
-    }
+/// The rows of [`spatial_external_wrench`] that `robot`'s motion pattern keeps
+/// ([`Robot::external_wrench`]).
+pub(crate) fn external_wrench(robot: &Robot, pose: &Pose, load: &Load) -> DVector<f64> {
+    let full = spatial_external_wrench(robot, pose, load);
+    let rows = robot.motion.spatial_components();
+    DVector::from_iterator(rows.len(), rows.iter().map(|&k| full[k]))
 }
