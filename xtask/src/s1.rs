@@ -11,6 +11,7 @@ use anyhow::{Result, anyhow};
 use cdpr_collide::{Body, Collider, cable};
 use cdpr_model::{Obstacle, Pose, Robot, Scene};
 use cdpr_plan::{Path, plan_scene};
+use cdpr_reconfig::reach::lattice;
 use cdpr_reconfig::{Context, Mode, ReconfigError, Walk};
 use cdpr_tension::polygon::graham_scan;
 use nalgebra::Vector3;
@@ -131,8 +132,8 @@ fn cable_distance(collider: &Collider, robot: &Robot, i: usize, pose: &Pose) -> 
         .map_or(f64::INFINITY, |n| n.distance())
 }
 
-/// The best static clearance of cable `i` over an `n × n` lattice of its reach box, with
-/// the platform at `p`.
+/// The best static clearance of cable `i` over the `n`-per-axis [`lattice`] of its reach
+/// box, with the platform at `p`.
 fn best_cable_clearance(
     collider: &Collider,
     robot: &Robot,
@@ -144,21 +145,11 @@ fn best_cable_clearance(
         return cable_distance(collider, robot, i, &Pose::from_position(*p));
     };
     let b = p + robot.cables[i].attachment;
-    let mut best = f64::NEG_INFINITY;
-    for a in 0..n {
-        for c in 0..n {
-            let f = |k: usize, j: usize| {
-                reach.min[k] + (reach.max[k] - reach.min[k]) * j as f64 / (n - 1) as f64
-            };
-            let anchor = Vector3::new(f(0, a), f(1, c), reach.min.z);
-            if let Ok(body) = Body::segment(&anchor, &b)
-                && let Some(near) = collider.obstacles.nearest(&body)
-            {
-                best = best.max(near.distance());
-            }
-        }
-    }
-    best
+    lattice(&reach, n)
+        .iter()
+        .filter_map(|anchor| Body::segment(anchor, &b).ok())
+        .filter_map(|body| collider.obstacles.nearest(&body))
+        .fold(f64::NEG_INFINITY, |best, near| best.max(near.distance()))
 }
 
 /// Runs one S1 fixture (`tag` names its figures) and writes its figures into `out`.

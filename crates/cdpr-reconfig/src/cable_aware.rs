@@ -12,11 +12,12 @@
 //! anchor) must also be able to hold the platform there (feasible tensions).
 //!
 //! The cable test is a necessary condition checked on a grid: for cable `i` at platform position
-//! `p`, some anchor of a `grid × grid` lattice over its reach box (one point per flat axis)
+//! `p`, some anchor of a `grid × grid` [`lattice`] over its reach box (one point per flat axis)
 //! gives the cable segment a clearance `≥ D_min + slack`. Motions are cut into pieces of
 //! at most `resolution` metres, and on each piece one anchor per cable must keep the
 //! triangle the cable sweeps clear, as the walk's segments need.
 
+use crate::reach::lattice;
 use cdpr_collide::Collider;
 use cdpr_model::{Load, Pose, Robot};
 use cdpr_plan::{CdprChecker, Clearance, MotionValidator, StateValidityChecker};
@@ -46,7 +47,6 @@ impl CableAwareChecker {
         grid: usize,
         resolution: f64,
     ) -> Self {
-        let grid = grid.max(1);
         let candidates = robot
             .cables
             .iter()
@@ -54,24 +54,7 @@ impl CableAwareChecker {
             .map(|(i, c)| match &robot.reach {
                 None => vec![c.anchor],
                 Some(reach) => {
-                    let b = &reach[i];
-                    let steps = |k: usize| if b.max[k] > b.min[k] { grid } else { 1 };
-                    let at = |k: usize, j: usize, n: usize| {
-                        if n == 1 {
-                            b.min[k]
-                        } else {
-                            b.min[k] + (b.max[k] - b.min[k]) * j as f64 / (n - 1) as f64
-                        }
-                    };
-                    let (nx, ny, nz) = (steps(0), steps(1), steps(2));
-                    let mut v = Vec::with_capacity(nx * ny * nz);
-                    for jx in 0..nx {
-                        for jy in 0..ny {
-                            for jz in 0..nz {
-                                v.push(Vector3::new(at(0, jx, nx), at(1, jy, ny), at(2, jz, nz)));
-                            }
-                        }
-                    }
+                    let mut v = lattice(&reach[i], grid);
                     // Nearest to the current anchor first: the anchors move least.
                     v.sort_by(|p, q| (p - c.anchor).norm().total_cmp(&(q - c.anchor).norm()));
                     v.insert(0, c.anchor);

@@ -8,7 +8,8 @@
 //!   ([`SegmentProblem`]);
 //! - [`walk`]: the trigger walk along a discretised path, in \[P1\]'s mode or looking ahead;
 //! - [`pipeline`]: plan, shortcut, discretise, walk: [`run_scene`], as `cdpr run`;
-//! - [`cable_aware`]: beyond \[P1\], a planner checker that keeps every cable reachable.
+//! - [`cable_aware`]: beyond \[P1\], a planner checker that keeps every cable reachable;
+//! - [`reach`]: the lattice of candidate anchors over a reach box.
 #![warn(missing_docs)]
 
 pub mod cable_aware;
@@ -16,6 +17,7 @@ pub mod error;
 pub mod pipeline;
 pub mod problem;
 pub mod pso;
+pub mod reach;
 pub mod walk;
 
 pub use error::{ReconfigError, Unsolvable};
