@@ -9,7 +9,7 @@
 
 use crate::error::{ReconfigError, Unsolvable};
 use crate::problem::{Assessment, Constraint, Margin, Reachable, SegmentProblem};
-use crate::pso::{Evaluation, Objective, ParticleSwarm};
+use crate::pso::{Evaluation, Objective, ParticleSwarm, PsoError};
 use cdpr_collide::Collider;
 use cdpr_model::{Load, Pose, ReconfigConfig, Robot};
 use nalgebra::Vector3;
@@ -227,13 +227,8 @@ impl<'a> Context<'a> {
             if clearance(&[current.x, current.y, current.z]).0 >= d_min {
                 continue;
             }
-            let own = bounds[3 * i..3 * i + 3].to_vec();
-            let found = ParticleSwarm::new(own, 20)
-                .with_max_iterations(60)
-                .with_seed(self.config.seed)
-                .with_initial_positions(vec![vec![current.x, current.y, current.z]])
-                .minimize(&|x: &[f64]| Evaluation::feasible(-clearance(x).0.min(1.0)))?;
-            let (best_clearance, obstacle) = clearance(&found.position);
+            let (best_clearance, obstacle) =
+                self.best_clearance_in_box(&bounds, i, &current, &clearance)?;
             if best_clearance < d_min {
                 reachable.push(Reachable {
                     constraint: Constraint::CableAtPoint {
@@ -265,6 +260,31 @@ impl<'a> Context<'a> {
             violated,
             reachable,
         })))
+    }
+
+    /// The best `clearance` (m, and the obstacle it is measured to) that cable `cable`'s
+    /// anchor alone reaches over its own box in `bounds` (the segment's search box), from
+    /// `start`: a 20-particle swarm of 60 iterations maximises `min(clearance, cap)`, `cap
+    /// = max(D_min, 1 m)` (clear is clear: the search need not go further), and `clearance`
+    /// is evaluated again where it ends.
+    fn best_clearance_in_box<C>(
+        &self,
+        bounds: &[(f64, f64)],
+        cable: usize,
+        start: &Vector3<f64>,
+        clearance: &C,
+    ) -> Result<(f64, Option<usize>), PsoError>
+    where
+        C: Fn(&[f64]) -> (f64, Option<usize>) + Sync,
+    {
+        let cap = self.config.d_min.max(1.0);
+        let own = bounds[3 * cable..3 * cable + 3].to_vec();
+        let found = ParticleSwarm::new(own, 20)
+            .with_max_iterations(60)
+            .with_seed(self.config.seed)
+            .with_initial_positions(vec![vec![start.x, start.y, start.z]])
+            .minimize(&|x: &[f64]| Evaluation::feasible(-clearance(x).0.min(cap)))?;
+        Ok(clearance(&found.position))
     }
 
     /// Runs the swarm for the segment of `problem`; the chosen anchors and the search.
@@ -338,16 +358,8 @@ impl<'a> Context<'a> {
                         (n.margin + self.config.d_min, n.obstacle)
                     })
             };
-            let objective = |x: &[f64]| Evaluation::feasible(-clearance(x).0);
-            let own = bounds[3 * cable..3 * cable + 3].to_vec();
-            let start = vec![best[cable].x, best[cable].y, best[cable].z];
-            let found = ParticleSwarm::new(own, 20)
-                .with_max_iterations(60)
-                .with_seed(self.config.seed)
-                .with_initial_positions(vec![start])
-                .minimize(&objective);
-            if let Ok(r) = found {
-                let (best_clearance, obstacle) = clearance(&r.position);
+            let found = self.best_clearance_in_box(&bounds, cable, &best[cable], &clearance);
+            if let Ok((best_clearance, obstacle)) = found {
                 if best_clearance >= self.config.d_min {
                     // This cable alone can be cleared; it is the combination that fails.
                     continue;
