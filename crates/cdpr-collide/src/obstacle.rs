@@ -326,6 +326,51 @@ impl ObstacleShape {
         }
     }
 
+    /// The outline of the obstacle's orthogonal projection on the plane spanned by the
+    /// orthonormal `e_u`, `e_v`, in those coordinates (m): for `samples` angles
+    /// `θ_k = 2πk / samples` (at least 3), the support point `s_k` in the direction
+    /// `cos θ_k·e_u + sin θ_k·e_v` projected, `(e_u·s_k, e_v·s_k)`, counter-clockwise, with
+    /// repeated points dropped. The projection of a convex body is convex and its support
+    /// function is the body's restricted to the plane, so every point lies on the
+    /// projection's boundary: the vertices of a polytope's shadow (those whose normal cone
+    /// holds a sampled direction), points on the curve of a round one.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_collide::ObstacleShape;
+    /// use nalgebra::{Matrix3, Vector3};
+    /// let (x, y) = (Vector3::x(), Vector3::y());
+    /// let b = ObstacleShape::cuboid(Vector3::zeros(), Vector3::new(1.0, 2.0, 3.0), Matrix3::identity()).unwrap();
+    /// // Seen from above, the box is its 2 × 4 rectangle, counter-clockwise.
+    /// assert_eq!(b.projected_outline(&x, &y, 8), vec![[1.0, 2.0], [-1.0, 2.0], [-1.0, -2.0], [1.0, -2.0]]);
+    /// // A sphere's shadow is its great circle.
+    /// let s = ObstacleShape::sphere(Vector3::new(1.0, 0.0, 5.0), 0.5).unwrap();
+    /// let circle = s.projected_outline(&x, &y, 72);
+    /// assert_eq!(circle.len(), 72);
+    /// assert!(circle.iter().all(|p| ((p[0] - 1.0).hypot(p[1]) - 0.5).abs() < 1e-15));
+    /// ```
+    pub fn projected_outline(
+        &self,
+        e_u: &Vector3<f64>,
+        e_v: &Vector3<f64>,
+        samples: usize,
+    ) -> Vec<[f64; 2]> {
+        let n = samples.max(3);
+        let mut outline: Vec<[f64; 2]> = Vec::with_capacity(n);
+        for k in 0..n {
+            let t = k as f64 * std::f64::consts::TAU / n as f64;
+            let s = self.support(&(e_u * t.cos() + e_v * t.sin()));
+            let p = [e_u.dot(&s), e_v.dot(&s)];
+            if outline.last() != Some(&p) {
+                outline.push(p);
+            }
+        }
+        if outline.len() > 1 && outline.first() == outline.last() {
+            outline.pop();
+        }
+        outline
+    }
+
     pub(crate) fn parry_aabb(&self) -> &Aabb {
         &self.aabb
     }
@@ -479,16 +524,49 @@ mod test {
         ));
     }
 
-    #[test]
-    fn cylinder_is_placed_along_its_axis() {
-        let c = ObstacleShape::cylinder(
+    /// The S1 cylinder: along x from 0.5 to 1.5 m at (y, z) = (0.75, 0.5), radius 0.25 m.
+    fn s1_cylinder() -> ObstacleShape {
+        ObstacleShape::cylinder(
             Vector3::new(0.5, 0.75, 0.5),
             Vector3::new(1.5, 0.75, 0.5),
             0.25,
         )
-        .unwrap();
+        .unwrap()
+    }
+
+    #[test]
+    fn cylinder_is_placed_along_its_axis() {
+        let c = s1_cylinder();
         let aabb = c.aabb();
         assert!((aabb.min - Vector3::new(0.5, 0.5, 0.25)).norm() < 1e-12);
         assert!((aabb.max - Vector3::new(1.5, 1.0, 0.75)).norm() < 1e-12);
+    }
+
+    #[test]
+    fn a_cylinder_projects_to_its_rectangle_and_its_circle() {
+        // The S1 cylinder along x: a 1 × 0.5 m rectangle in x–z, a circle in y–z.
+        let c = s1_cylinder();
+        let side = c.projected_outline(&Vector3::x(), &Vector3::z(), 72);
+        let on_edge = |v: f64, lo: f64, hi: f64| (v - lo).abs() < 1e-12 || (v - hi).abs() < 1e-12;
+        for p in &side {
+            let inside = (0.5 - 1e-12..=1.5 + 1e-12).contains(&p[0])
+                && (0.25 - 1e-12..=0.75 + 1e-12).contains(&p[1]);
+            assert!(
+                inside && (on_edge(p[0], 0.5, 1.5) || on_edge(p[1], 0.25, 0.75)),
+                "{p:?}"
+            );
+        }
+        for corner in [[0.5, 0.25], [1.5, 0.25], [1.5, 0.75], [0.5, 0.75]] {
+            let near = |p: &[f64; 2]| (p[0] - corner[0]).hypot(p[1] - corner[1]) < 1e-12;
+            assert!(side.iter().any(near), "{corner:?} in {side:?}");
+        }
+        let end = c.projected_outline(&Vector3::y(), &Vector3::z(), 72);
+        assert_eq!(end.len(), 72);
+        for p in &end {
+            assert!(
+                ((p[0] - 0.75).hypot(p[1] - 0.5) - 0.25).abs() < 1e-12,
+                "{p:?}"
+            );
+        }
     }
 }
