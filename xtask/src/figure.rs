@@ -49,6 +49,11 @@ impl Series {
     }
 }
 
+/// The waypoints of `path` projected on the world axes `(u, v)`, for plotting.
+pub fn projected(path: &cdpr_plan::Path, u: usize, v: usize) -> Vec<(f64, f64)> {
+    path.waypoints.iter().map(|p| (p[u], p[v])).collect()
+}
+
 /// A 2-D plot.
 #[derive(Debug, Clone)]
 pub struct Figure {

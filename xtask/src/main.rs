@@ -7,6 +7,7 @@
 mod bench;
 mod claims;
 mod figure;
+mod measure;
 mod reproduce;
 mod s1;
 mod s2;

@@ -9,6 +9,17 @@ use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
+/// What one scenario produced.
+#[derive(Debug)]
+pub struct Output {
+    /// Claims rows.
+    pub claims: Vec<Claim>,
+    /// Figure file names (relative to the output folder).
+    pub figures: Vec<String>,
+    /// Numbers for `report.json`.
+    pub tables: serde_json::Value,
+}
+
 /// Options of `reproduce`.
 #[derive(Debug)]
 pub struct Options {

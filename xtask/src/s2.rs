@@ -5,6 +5,7 @@
 
 use crate::claims::{Claim, Verdict};
 use crate::figure::{Figure, HeatMap, Series, Style, write_heat_maps};
+use crate::reproduce::Output;
 use anyhow::{Context, Result, anyhow};
 use cdpr_model::{Scene, StiffnessMeasure};
 use cdpr_tension::centroid::paper_angles;
@@ -14,17 +15,6 @@ use nalgebra::DVector;
 use std::path::Path;
 
 const SCENARIO: &str = "S2 — [P2] IPAnema 1 stand-in";
-
-/// What the S2 reproduction produced.
-#[derive(Debug)]
-pub struct Output {
-    /// Claims rows.
-    pub claims: Vec<Claim>,
-    /// Figure file names (relative to the output folder).
-    pub figures: Vec<String>,
-    /// Table III and the polygon, for `report.json`.
-    pub tables: serde_json::Value,
-}
 
 /// Flips null-space columns so that each sums to ≥ 0: then increasing λ_k raises the
 /// cables' tensions on the whole, the convention under which \[P2\] reads its Fig. 13.

@@ -11,8 +11,9 @@
 //! points (Graham's scan).
 
 use crate::claims::{Claim, Verdict};
-use crate::figure::{Figure, Legend, Series, Style};
-use crate::s1::{Output, along, platform_clearance, projected};
+use crate::figure::{Figure, Legend, Series, Style, projected};
+use crate::measure::{along, least, platform_clearance};
+use crate::reproduce::Output;
 use anyhow::{Result, anyhow};
 use cdpr_collide::Collider;
 use cdpr_model::{Obstacle, Pose, Scene, ShortcutMethod};
@@ -161,7 +162,6 @@ pub fn run(fixtures: &FsPath, out: &FsPath, quick: bool) -> Result<Output> {
     let clearance = |p: &Vector3<f64>| platform_clearance(&collider, &Pose::new(*p, orientation));
     let greedy_clear = along(&greedy.waypoints, step, clearance);
     let taut_clear = along(&taut.waypoints, step, clearance);
-    let least = |v: &[(f64, f64)]| v.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
     let taut_least = least(&taut_clear);
     Figure::new(
         "S3: platform–cylinder distance along the paths",
