@@ -2,6 +2,10 @@
 //! rust-analyzer's `xtask/src/tidy.rs`). Each is a function returning the problems it
 //! found, run by `cargo xtask tidy` and, as tests, by `cargo test --workspace`.
 
+mod layers;
+
+pub use layers::{layers_depend_only_downwards, layers_match_the_diagram};
+
 use std::fs;
 use std::path::{Path, PathBuf};
 
@@ -29,8 +33,34 @@ pub fn check_all(root: &Path) -> Vec<String> {
     problems.extend(every_module_has_docs(root));
     problems.extend(ci_runs_the_readme_test_command(root));
     problems.extend(layers_depend_only_downwards(root));
+    problems.extend(layers_match_the_diagram(root));
+    problems.extend(source_files_are_short(root));
     problems.extend(readme_claims_match_the_snapshot(root));
     problems
+}
+
+/// The most lines a source file under `crates/*/src` may have, inline tests included.
+pub const MAX_LINES: usize = 600;
+
+/// No source file under `crates/*/src` has more than [`MAX_LINES`] lines.
+pub fn source_files_are_short(root: &Path) -> Vec<String> {
+    let mut files = Vec::new();
+    for c in crate_names(root) {
+        rust_files(&root.join("crates").join(c).join("src"), &mut files);
+    }
+    files.sort();
+    files
+        .into_iter()
+        .filter_map(|f| {
+            let lines = fs::read_to_string(&f).ok()?.lines().count();
+            (lines > MAX_LINES).then(|| {
+                format!(
+                    "{} has {lines} lines (at most {MAX_LINES}): split it by concept",
+                    f.strip_prefix(root).unwrap_or(&f).display()
+                )
+            })
+        })
+        .collect()
 }
 
 /// The claims tables in README.md (between `<!-- claims:start -->` and `<!-- claims:end
@@ -53,48 +83,6 @@ pub fn readme_claims_match_the_snapshot(root: &Path) -> Vec<String> {
         (_, None) => vec!["docs/reproduction/report.md has no claims tables".into()],
         _ => vec!["README.md's claims differ from docs/reproduction/report.md: copy them again after `cargo xtask reproduce --out docs/reproduction`".into()],
     }
-}
-
-/// The layers, lowest first; a crate may depend only on crates before it.
-pub const LAYERS: &[&str] = &[
-    "cdpr-model",
-    "cdpr-tension",
-    "cdpr-collide",
-    "cdpr-plan",
-    "cdpr-reconfig",
-    "cdpr-cli",
-];
-
-/// Every crate under `crates/` is a known layer and names in its `[dependencies]` only
-/// layers below it.
-pub fn layers_depend_only_downwards(root: &Path) -> Vec<String> {
-    let mut problems = Vec::new();
-    for c in crate_names(root) {
-        let Some(rank) = LAYERS.iter().position(|l| *l == c) else {
-            problems.push(format!(
-                "crates/{c} is not in tidy::LAYERS: place it in the layering"
-            ));
-            continue;
-        };
-        let manifest =
-            fs::read_to_string(root.join("crates").join(&c).join("Cargo.toml")).unwrap_or_default();
-        let deps = manifest
-            .split("\n[")
-            .find(|section| section.starts_with("dependencies]"))
-            .unwrap_or("");
-        for (other_rank, other) in LAYERS.iter().enumerate() {
-            let named = deps.lines().any(|l| {
-                l.trim_start().starts_with(&format!("{other}."))
-                    || l.trim_start().starts_with(&format!("{other} "))
-            });
-            if named && other_rank >= rank {
-                problems.push(format!(
-                    "crates/{c} depends on {other}, which is not below it"
-                ));
-            }
-        }
-    }
-    problems
 }
 
 /// The crates under `crates/` (directory names).
@@ -162,13 +150,14 @@ fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
     }
 }
 
-/// Every source file of every crate (and of xtask and benches) opens with `//!` docs.
+/// Every source file of every workspace member (its `src/`, or its folder when it has
+/// none, as `benches/`) opens with `//!` docs.
 pub fn every_module_has_docs(root: &Path) -> Vec<String> {
     let mut files = Vec::new();
-    for c in crate_names(root) {
-        rust_files(&root.join("crates").join(c).join("src"), &mut files);
+    for m in layers::members(root) {
+        let src = m.dir.join("src");
+        rust_files(if src.is_dir() { &src } else { &m.dir }, &mut files);
     }
-    rust_files(&root.join("xtask/src"), &mut files);
     files.sort();
     files
         .into_iter()
@@ -206,11 +195,18 @@ pub fn ci_runs_the_readme_test_command(root: &Path) -> Vec<String> {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
-    fn assert_clean(problems: Vec<String>) {
+    pub(crate) fn assert_clean(problems: Vec<String>) {
         assert!(problems.is_empty(), "{}", problems.join("\n"));
+    }
+
+    /// Writes `text` to `root/rel`, creating the folders.
+    pub(crate) fn write(root: &Path, rel: &str, text: &str) {
+        let path = root.join(rel);
+        fs::create_dir_all(path.parent().expect("a file in a folder")).unwrap();
+        fs::write(path, text).unwrap();
     }
 
     #[test]
@@ -239,22 +235,120 @@ mod tests {
     }
 
     #[test]
-    fn layers_depend_only_on_layers_below() {
-        assert_clean(layers_depend_only_downwards(&repo_root()));
+    fn crate_sources_are_at_most_600_lines() {
+        assert_clean(source_files_are_short(&repo_root()));
     }
 
     #[test]
     fn the_architecture_check_sees_a_missing_crate() {
         // The check itself can fail: a scratch repository with an undocumented crate.
-        let dir = std::env::temp_dir().join(format!("cdpr-tidy-{}", std::process::id()));
-        fs::create_dir_all(dir.join("crates/cdpr-ghost")).unwrap();
-        fs::create_dir_all(dir.join("docs")).unwrap();
-        fs::write(dir.join("crates/cdpr-ghost/Cargo.toml"), "").unwrap();
-        fs::write(dir.join("docs/ARCHITECTURE.md"), "### `crates/cdpr-gone`\n").unwrap();
+        let dir = scratch_dir("tidy-architecture");
+        write(&dir, "crates/cdpr-ghost/Cargo.toml", "");
+        write(&dir, "docs/ARCHITECTURE.md", "### `crates/cdpr-gone`\n");
         let problems = architecture_names_every_crate(&dir);
         fs::remove_dir_all(&dir).ok();
         assert_eq!(problems.len(), 2, "{problems:?}");
         assert!(problems[0].contains("cdpr-ghost"));
         assert!(problems[1].contains("cdpr-gone"));
+    }
+
+    #[test]
+    fn the_length_check_sees_a_long_file() {
+        let dir = scratch_dir("tidy-length");
+        let lines = |n: usize| "//! x\n".repeat(n);
+        write(&dir, "crates/cdpr-x/Cargo.toml", "");
+        write(&dir, "crates/cdpr-x/src/lib.rs", &lines(MAX_LINES));
+        write(
+            &dir,
+            "crates/cdpr-x/src/deep/long.rs",
+            &lines(MAX_LINES + 1),
+        );
+        // Only crates' sources count.
+        write(&dir, "xtask/src/main.rs", &lines(MAX_LINES + 1));
+        let problems = source_files_are_short(&dir);
+        fs::remove_dir_all(&dir).ok();
+        assert_eq!(problems.len(), 1, "{problems:?}");
+        assert!(problems[0].starts_with("crates/cdpr-x/src/deep/long.rs has 601 lines"));
+    }
+
+    #[test]
+    fn the_docs_checks_see_a_missing_lint_and_a_module_without_docs() {
+        let dir = scratch_dir("tidy-docs");
+        write(
+            &dir,
+            "Cargo.toml",
+            "[workspace]\nmembers = [\"crates/*\", \"benches\"]\n",
+        );
+        write(
+            &dir,
+            "crates/cdpr-x/Cargo.toml",
+            "[package]\nname = \"cdpr-x\"\n",
+        );
+        write(
+            &dir,
+            "crates/cdpr-x/src/lib.rs",
+            "//! Docs.\n#![warn(missing_docs)]\n",
+        );
+        write(
+            &dir,
+            "crates/cdpr-y/Cargo.toml",
+            "[package]\nname = \"cdpr-y\"\n",
+        );
+        write(&dir, "crates/cdpr-y/src/lib.rs", "//! Docs, no lint.\n");
+        write(&dir, "crates/cdpr-y/src/inner/bare.rs", "fn f() {}\n");
+        write(
+            &dir,
+            "benches/Cargo.toml",
+            "[package]\nname = \"cdpr-benches\"\n",
+        );
+        write(&dir, "benches/speed.rs", "use x;\n");
+        let lint = library_crates_warn_missing_docs(&dir);
+        let docs = every_module_has_docs(&dir);
+        fs::remove_dir_all(&dir).ok();
+        assert_eq!(
+            lint,
+            ["crates/cdpr-y/src/lib.rs lacks #![warn(missing_docs)]"]
+        );
+        assert_eq!(
+            docs,
+            [
+                "benches/speed.rs does not start with //! module docs",
+                "crates/cdpr-y/src/inner/bare.rs does not start with //! module docs",
+            ]
+        );
+    }
+
+    #[test]
+    fn the_ci_check_sees_a_missing_command() {
+        let dir = scratch_dir("tidy-ci");
+        write(
+            &dir,
+            ".ci/run",
+            "cargo fmt --all --check\ncargo test --workspace\n",
+        );
+        write(&dir, "README.md", "cargo test\n");
+        let problems = ci_runs_the_readme_test_command(&dir);
+        fs::remove_dir_all(&dir).ok();
+        assert_eq!(problems.len(), 2, "{problems:?}");
+        assert!(problems[0].contains("cargo clippy --workspace --all-targets -- -D warnings"));
+        assert!(problems[1].contains("README.md does not give the test command"));
+    }
+
+    #[test]
+    fn the_readme_check_sees_stale_claims() {
+        let dir = scratch_dir("tidy-readme");
+        let report = "# R\n\n## S1\n\n| a | b |\n\n## Figures\n";
+        write(&dir, "docs/reproduction/report.md", report);
+        let readme = |table: &str| {
+            format!("# cdpr\n<!-- claims:start -->\n### S1\n\n{table}\n<!-- claims:end -->\n")
+        };
+        write(&dir, "README.md", &readme("| a | b |"));
+        let same = readme_claims_match_the_snapshot(&dir);
+        write(&dir, "README.md", &readme("| a | c |"));
+        let stale = readme_claims_match_the_snapshot(&dir);
+        fs::remove_dir_all(&dir).ok();
+        assert_clean(same);
+        assert_eq!(stale.len(), 1, "{stale:?}");
+        assert!(stale[0].contains("differ"), "{stale:?}");
     }
 }
