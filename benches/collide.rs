@@ -6,7 +6,9 @@
 //! `benches/peers/collision.py` reads to time coal (and python-fcl) on the same queries.
 
 use cdpr_benches::fixture;
-use cdpr_collide::{Body, ObstacleSet, ObstacleShape, PlatformShape, SweepOptions, cable};
+use cdpr_collide::{
+    Body, CollideError, ObstacleSet, ObstacleShape, PlatformShape, SweepOptions, cable,
+};
 use cdpr_model::Pose;
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use nalgebra::{Matrix3, Rotation3, Vector3};
@@ -87,20 +89,18 @@ fn collide(c: &mut Criterion) {
         let e = r * Vector3::z() * 0.15;
         (t - e, t + e)
     };
-    let cylinders: Vec<ObstacleShape> = poses
-        .iter()
-        .map(|p| {
-            let (a, b) = axis_ends(p);
-            ObstacleShape::cylinder(a, b, 0.05).unwrap()
-        })
-        .collect();
-    let capsules: Vec<ObstacleShape> = poses
-        .iter()
-        .map(|p| {
-            let (a, b) = axis_ends(p);
-            ObstacleShape::capsule(a, b, 0.05).unwrap()
-        })
-        .collect();
+    type AxisShape = fn(Vector3<f64>, Vector3<f64>, f64) -> Result<ObstacleShape, CollideError>;
+    let along_axes = |shape: AxisShape| -> Vec<ObstacleShape> {
+        poses
+            .iter()
+            .map(|p| {
+                let (a, b) = axis_ends(p);
+                shape(a, b, 0.05).unwrap()
+            })
+            .collect()
+    };
+    let cylinders = along_axes(ObstacleShape::cylinder);
+    let capsules = along_axes(ObstacleShape::capsule);
     let hulls: Vec<ObstacleShape> = poses
         .iter()
         .map(|(t, r)| {

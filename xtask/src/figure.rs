@@ -49,6 +49,26 @@ impl Series {
     }
 }
 
+/// The ranges `((x_min, x_max), (y_min, y_max))` of the finite points among `points`
+/// (`(+∞, −∞)` on an axis without any).
+pub fn extent(points: impl IntoIterator<Item = (f64, f64)>) -> ((f64, f64), (f64, f64)) {
+    let (mut x0, mut x1, mut y0, mut y1) = (
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    );
+    for (x, y) in points {
+        if x.is_finite() && y.is_finite() {
+            x0 = x0.min(x);
+            x1 = x1.max(x);
+            y0 = y0.min(y);
+            y1 = y1.max(y);
+        }
+    }
+    ((x0, x1), (y0, y1))
+}
+
 /// The waypoints of `path` projected on the world axes `(u, v)`, for plotting.
 pub fn projected(path: &cdpr_plan::Path, u: usize, v: usize) -> Vec<(f64, f64)> {
     path.waypoints.iter().map(|p| (p[u], p[v])).collect()
@@ -160,21 +180,8 @@ impl Figure {
 
     /// Axis ranges covering every point and reference line.
     fn ranges(&self) -> ((f64, f64), (f64, f64)) {
-        let pts = self.series.iter().flat_map(|s| s.points.iter());
-        let (mut x0, mut x1, mut y0, mut y1) = (
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-        );
-        for &(x, y) in pts {
-            if x.is_finite() && y.is_finite() {
-                x0 = x0.min(x);
-                x1 = x1.max(x);
-                y0 = y0.min(y);
-                y1 = y1.max(y);
-            }
-        }
+        let pts = self.series.iter().flat_map(|s| s.points.iter().copied());
+        let ((x0, x1), (mut y0, mut y1)) = extent(pts);
         for (y, _) in &self.hlines {
             y0 = y0.min(*y);
             y1 = y1.max(*y);
@@ -356,22 +363,8 @@ pub fn write_heat_maps(
         } else {
             padded(vmin, vmax)
         };
-        let xs = panel
-            .cells
-            .iter()
-            .map(|c| c.0)
-            .chain(panel.outline.iter().map(|p| p.0));
-        let ys = panel
-            .cells
-            .iter()
-            .map(|c| c.1)
-            .chain(panel.outline.iter().map(|p| p.1));
-        let (x0, x1) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-            (a.min(v), b.max(v))
-        });
-        let (y0, y1) = ys.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-            (a.min(v), b.max(v))
-        });
+        let points = panel.cells.iter().map(|c| (c.0, c.1));
+        let ((x0, x1), (y0, y1)) = extent(points.chain(panel.outline.iter().copied()));
         let (x0, x1) = padded(x0, x1);
         let (y0, y1) = padded(y0, y1);
         let mut chart = ChartBuilder::on(&left)
@@ -479,6 +472,22 @@ mod tests {
         for text in ["x (m)", "y (m²)", "y = x²", "limit", "a parabola"] {
             assert!(svg.contains(text), "missing {text}");
         }
+    }
+
+    #[test]
+    fn the_extent_skips_points_that_are_not_finite() {
+        let pts = [
+            (1.0, -2.0),
+            (f64::NAN, 9.0),
+            (-3.0, 0.5),
+            (4.0, f64::INFINITY),
+        ];
+        assert_eq!(extent(pts), ((-3.0, 1.0), (-2.0, 0.5)));
+        let empty = (
+            (f64::INFINITY, f64::NEG_INFINITY),
+            (f64::INFINITY, f64::NEG_INFINITY),
+        );
+        assert_eq!(extent([]), empty);
     }
 
     #[test]

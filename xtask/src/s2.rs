@@ -4,7 +4,7 @@
 //! over the CTFR (Fig. 14) and their extremes (Table III).
 
 use crate::claims::{Claim, Verdict};
-use crate::figure::{Figure, HeatMap, Series, Style, write_heat_maps};
+use crate::figure::{Figure, HeatMap, Series, Style, extent, write_heat_maps};
 use crate::reproduce::Output;
 use anyhow::{Context, Result, anyhow};
 use cdpr_model::{Scene, StiffnessMeasure};
@@ -42,18 +42,7 @@ fn vertex_gap(a: &Polygon, b: &Polygon) -> f64 {
 
 /// Grid cells over the polygon's bounding box whose centres lie inside it.
 fn grid(poly: &Polygon, n: usize) -> (Vec<[f64; 2]>, (f64, f64)) {
-    let (mut x0, mut x1, mut y0, mut y1) = (
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-    );
-    for v in &poly.vertices {
-        x0 = x0.min(v[0]);
-        x1 = x1.max(v[0]);
-        y0 = y0.min(v[1]);
-        y1 = y1.max(v[1]);
-    }
+    let ((x0, x1), (y0, y1)) = extent(poly.vertices.iter().map(|v| (v[0], v[1])));
     let (dx, dy) = ((x1 - x0) / n as f64, (y1 - y0) / n as f64);
     let mut cells = Vec::new();
     for i in 0..n {
@@ -249,17 +238,19 @@ pub fn run(fixtures: &Path, out: &Path, quick: bool, tick: &dyn Fn(&str)) -> Res
     if grid_samples.is_empty() {
         return Err(anyhow!("no grid cell inside the S2 polygon"));
     }
+    // A quantity over the CTFR, outlined.
+    let over_ctfr = |title: String, value: &dyn Fn(&Sample) -> f64| HeatMap {
+        title,
+        cells: grid_samples
+            .iter()
+            .map(|s| (s.lambda[0], s.lambda[1], value(s)))
+            .collect(),
+        cell,
+        outline: outline.clone(),
+        closed: true,
+    };
     let tension_maps: Vec<HeatMap> = (0..robot.cable_count())
-        .map(|i| HeatMap {
-            title: format!("cable {} tension", i + 1),
-            cells: grid_samples
-                .iter()
-                .map(|s| (s.lambda[0], s.lambda[1], s.t[i]))
-                .collect(),
-            cell,
-            outline: outline.clone(),
-            closed: true,
-        })
+        .map(|i| over_ctfr(format!("cable {} tension", i + 1), &|s| s.t[i]))
         .collect();
     write_heat_maps(
         &out.join("p2_fig13_tension_surfaces.svg"),
@@ -276,15 +267,9 @@ pub fn run(fixtures: &Path, out: &Path, quick: bool, tick: &dyn Fn(&str)) -> Res
     let names = ["δx", "δy", "δz", "δθx", "δθy", "δθz"];
     let units = ["mm", "mm", "mm", "mrad", "mrad", "mrad"];
     let pose_maps: Vec<HeatMap> = (0..6)
-        .map(|c| HeatMap {
-            title: format!("{} under the load ({})", names[c], units[c]),
-            cells: grid_samples
-                .iter()
-                .map(|s| (s.lambda[0], s.lambda[1], s.ds[c] * 1e3))
-                .collect(),
-            cell,
-            outline: outline.clone(),
-            closed: true,
+        .map(|c| {
+            let title = format!("{} under the load ({})", names[c], units[c]);
+            over_ctfr(title, &|s| s.ds[c] * 1e3)
         })
         .collect();
     write_heat_maps(
