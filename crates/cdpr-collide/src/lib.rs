@@ -4,12 +4,13 @@
 //!
 //! - [`ObstacleShape`]: cylinder (axis end points and radius), oriented box, sphere,
 //!   capsule and convex hull, built from the scene file's [`cdpr_model::Obstacle`]s with
-//!   errors naming the field (`obstacles[2].cylinder.radius`);
+//!   errors naming the field (`obstacles[2].cylinder.radius`), with their support points
+//!   and the outline of their shadow on a plane;
 //! - [`ObstacleSet`]: the obstacles under a BVH broad phase;
 //! - [`Body`]: what distances are measured from — a point, a cable segment, a triangle,
 //!   the platform box at a pose, a hull of points;
 //! - [`Separation`]: the signed distance (negative when overlapping), the closest points
-//!   and the unit direction away from the obstacle;
+//!   and the unit direction away from the obstacle, one module per method in [`distance`];
 //! - [`PlatformShape`] and [`SweptBody`]: the platform at a pose and swept between two
 //!   poses (exact for a translation, conservative with a documented margin for a rotation,
 //!   see [`swept`]);
