@@ -10,6 +10,7 @@
 //! - [`pipeline`]: plan, shortcut, discretise, walk: [`run_scene`], as `cdpr run`;
 //! - [`cable_aware`]: beyond \[P1\], a planner checker that keeps every cable reachable;
 //! - [`settings`]: the scene file's `reconfig` section, [`ReconfigSettings`].
+//! - [`reach`]: the lattice of candidate anchors over a reach box.
 #![warn(missing_docs)]
 
 pub mod cable_aware;
@@ -18,6 +19,7 @@ pub mod pipeline;
 pub mod problem;
 pub mod pso;
 pub mod settings;
+pub mod reach;
 pub mod walk;
 
 pub use error::{ReconfigError, Unsolvable};
