@@ -58,6 +58,7 @@ pub fn readme_claims_match_the_snapshot(root: &Path) -> Vec<String> {
 /// The layers, lowest first; a crate may depend only on crates before it.
 pub const LAYERS: &[&str] = &[
     "cdpr-model",
+    "cdpr-import",
     "cdpr-tension",
     "cdpr-collide",
     "cdpr-plan",
