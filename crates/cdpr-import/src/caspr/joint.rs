@@ -239,7 +239,8 @@ pub fn euler_from_rotation(r: &Matrix3<f64>) -> Vector3<f64> {
     let m22 = r[(2, 1)] * sa + r[(2, 2)] * ca;
     let gamma = (-m01).atan2(m11);
     let beta = (-m20).atan2(m22);
-    Vector3::new(alpha, beta, gamma)
+    // `+ 0.0` turns −0 (from atan2(−0, 1) at the identity) into 0.
+    Vector3::new(alpha + 0.0, beta + 0.0, gamma + 0.0)
 }
 
 #[cfg(test)]
