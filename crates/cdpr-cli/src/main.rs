@@ -1,7 +1,7 @@
 //! `cdpr`: the command-line face of the cdpr library.
 //!
-//! Every subcommand reads a scene file, prints a human summary, and with `--json` one JSON
-//! object on stdout instead. Exit status: 0 on success, 1 when the task has no solution
+//! Every subcommand reads a scene file (`import` writes one from another tool's model),
+//! prints a human summary, and with `--json` one JSON object on stdout instead. Exit status: 0 on success, 1 when the task has no solution
 //! (the reason on stderr and in the JSON `status`), 2 for bad input (the file, the JSON
 //! path or argument, and what is wrong).
 
@@ -38,6 +38,8 @@ enum Command {
     Plan(commands::plan::Args),
     /// Plan, discretise, walk the path and reconfigure the anchors where needed.
     Run(commands::run::Args),
+    /// Import another tool's robot model as a scene file (CASPR's XML).
+    Import(commands::import::Args),
 }
 
 fn main() -> ExitCode {
@@ -50,6 +52,7 @@ fn main() -> ExitCode {
         Command::Clearance(args) => commands::clearance::run(&args),
         Command::Plan(args) => commands::plan::run(&args),
         Command::Run(args) => commands::run::run(&args),
+        Command::Import(args) => commands::import::run(&args),
     };
     finish(result, cli.json)
 }

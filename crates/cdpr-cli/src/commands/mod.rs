@@ -3,6 +3,7 @@
 
 pub mod check;
 pub mod clearance;
+pub mod import;
 pub mod plan;
 pub mod run;
 pub mod stiffness;
