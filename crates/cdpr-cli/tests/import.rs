@@ -279,3 +279,43 @@ fn bad_model_files_exit_2_naming_the_file_and_line() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn the_readme_section_on_bringing_a_robot_is_what_the_binary_does() {
+    let readme = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../README.md"),
+    )
+    .unwrap();
+    let dir = scratch("readme");
+    // The import and check lines it shows are what the binary prints.
+    let out_file = dir.join("ipanema1.json").display().to_string();
+    let bodies = fixture("caspr/IPAnema_1/IPAnema_1_bodies.xml");
+    let cables = fixture("caspr/IPAnema_1/IPAnema_1_cables.xml");
+    for args in [
+        vec!["import", "caspr", &bodies, &cables, "-o", &out_file],
+        vec!["check", &out_file],
+    ] {
+        let out = cdpr(&args);
+        assert!(out.status.success(), "{}", stderr(&out));
+        let text = String::from_utf8_lossy(&out.stdout).replace(&out_file, "ipanema1.json");
+        for line in text.lines() {
+            assert!(
+                readme.contains(line),
+                "README lacks `{line}` of `cdpr {}`",
+                args.join(" ")
+            );
+        }
+    }
+    // Its hand-written scene is valid and holds its weight at its named pose.
+    let start = readme.find("```json\n").expect("a JSON example") + "```json\n".len();
+    let end = start + readme[start..].find("```").unwrap();
+    let scene = dir.join("hand.json");
+    std::fs::write(&scene, &readme[start..end]).unwrap();
+    let scene = scene.display().to_string();
+    assert_eq!(json_of(&cdpr(&["check", &scene, "--json"]))["status"], "ok");
+    assert_eq!(
+        json_of(&cdpr(&["tension", &scene, "--json"]))["feasible"],
+        true
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
