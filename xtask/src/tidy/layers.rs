@@ -13,7 +13,7 @@ use std::path::{Path, PathBuf};
 /// crates in tiers before its own.
 pub const LAYERS: &[&[&str]] = &[
     &["cdpr-model"],
-    &["cdpr-tension"],
+    &["cdpr-tension", "cdpr-import"],
     &["cdpr-collide"],
     &["cdpr-plan"],
     &["cdpr-reconfig"],
