@@ -3,6 +3,7 @@
 
 pub mod check;
 pub mod clearance;
+pub mod fingerprint;
 pub mod plan;
 pub mod run;
 pub mod stiffness;

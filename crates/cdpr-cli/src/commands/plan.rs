@@ -45,6 +45,7 @@ pub enum ShortcutArg {
 /// Runs `cdpr plan`.
 pub fn run(args: &Args) -> Result<Output, Failure> {
     let mut scene = load_scene(&args.scene.scene)?;
+    let fingerprint = super::fingerprint::scene_fingerprint(&scene);
     if let Some(method) = args.shortcut {
         scene.planner.get_or_insert_with(Default::default).shortcut = match method {
             ShortcutArg::Greedy => ShortcutMethod::Greedy,
@@ -86,6 +87,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         "cost_history": s.cost_history,
         "validity_checks": report.checks.clearance,
         "motion_checks": report.checks.motion,
+        "scene_fingerprint": fingerprint,
     });
     let reason = match report.status {
         PlannerStatus::ExactSolution => None,

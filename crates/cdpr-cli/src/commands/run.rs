@@ -39,6 +39,7 @@ pub struct Args {
 /// Runs `cdpr run`.
 pub fn run(args: &Args) -> Result<Output, Failure> {
     let scene = load_scene(&args.scene.scene)?;
+    let fingerprint = super::fingerprint::scene_fingerprint(&scene);
     let file = args.scene.scene.display();
     let mode = match args.mode {
         ModeArg::Paper => Mode::Paper,
@@ -88,6 +89,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         "reconfigurations": walk.reconfigurations,
         "final_anchors": walk.final_anchors,
         "segments": walk.segments,
+        "scene_fingerprint": fingerprint,
     });
     let mut human = format!(
         "{file}: ok\n  path: {} waypoints after shortcutting, {} points\n  reconfigurations: {} ({:?} mode)\n",
