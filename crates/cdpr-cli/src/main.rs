@@ -38,6 +38,8 @@ enum Command {
     Plan(commands::plan::Args),
     /// Plan, discretise, walk the path and reconfigure the anchors where needed.
     Run(commands::run::Args),
+    /// Write one self-contained HTML page showing the robot, cables, path and reconfigurations in 3-D.
+    View(commands::view::Args),
 }
 
 fn main() -> ExitCode {
@@ -50,6 +52,7 @@ fn main() -> ExitCode {
         Command::Clearance(args) => commands::clearance::run(&args),
         Command::Plan(args) => commands::plan::run(&args),
         Command::Run(args) => commands::run::run(&args),
+        Command::View(args) => commands::view::run(&args),
     };
     finish(result, cli.json)
 }

@@ -8,6 +8,7 @@ pub mod plan;
 pub mod run;
 pub mod stiffness;
 pub mod tension;
+pub mod view;
 pub mod wrench;
 
 use anyhow::{anyhow, bail};
