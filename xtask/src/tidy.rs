@@ -258,3 +258,135 @@ mod tests {
         assert!(problems[1].contains("cdpr-gone"));
     }
 }
+
+/// The three.js bundle `cdpr view` embeds (`crates/cdpr-cli/src/view/three.min.js`) is
+/// what `crates/cdpr-cli/viewer/package-lock.json` pins: its banner names the lock's
+/// three and esbuild versions, its code carries that three revision, package.json pins
+/// exact versions, and the licence is beside it. Where node and the locked packages are
+/// installed (`npm ci` in `crates/cdpr-cli/viewer`), the bundle is also rebuilt in memory
+/// and must be byte for byte the committed one (`node build.mjs --check`).
+pub fn viewer_bundle_matches_the_lock(root: &Path) -> Vec<String> {
+    let viewer = root.join("crates/cdpr-cli/viewer");
+    let read = |p: PathBuf| fs::read_to_string(&p).map_err(|e| format!("{}: {e}", p.display()));
+    let parse = |p: PathBuf| {
+        read(p.clone()).and_then(|t| {
+            serde_json::from_str::<serde_json::Value>(&t)
+                .map_err(|e| format!("{}: {e}", p.display()))
+        })
+    };
+    let (lock, package, bundle, licence) = match (
+        parse(viewer.join("package-lock.json")),
+        parse(viewer.join("package.json")),
+        read(root.join("crates/cdpr-cli/src/view/three.min.js")),
+        read(root.join("crates/cdpr-cli/src/view/three-LICENSE")),
+    ) {
+        (Ok(l), Ok(p), Ok(b), Ok(c)) => (l, p, b, c),
+        (l, p, b, c) => {
+            return [l.err(), p.err(), b.err(), c.err()]
+                .into_iter()
+                .flatten()
+                .collect();
+        }
+    };
+    let mut problems = Vec::new();
+    let locked = |name: &str| {
+        lock["packages"][format!("node_modules/{name}")]["version"]
+            .as_str()
+            .unwrap_or("")
+            .to_string()
+    };
+    for name in ["three", "esbuild", "playwright-core"] {
+        let pinned = package["devDependencies"][name].as_str().unwrap_or("");
+        if pinned != locked(name) {
+            problems.push(format!(
+                "viewer/package.json pins {name} `{pinned}`, the lock file has `{}` (pin exact versions)",
+                locked(name)
+            ));
+        }
+    }
+    let banner = bundle.lines().next().unwrap_or("");
+    for name in ["three", "esbuild"] {
+        let want = format!("{name}@{} ", locked(name));
+        if !banner.contains(&want) {
+            problems.push(format!(
+                "src/view/three.min.js's banner does not name {want}from the lock file: rebuild with `npm ci && npm run build` in crates/cdpr-cli/viewer"
+            ));
+        }
+    }
+    let revision = locked("three").split('.').nth(1).unwrap_or("?").to_string();
+    if !bundle.contains(&format!("revision:\"{revision}\"")) {
+        problems.push(format!(
+            "src/view/three.min.js does not carry three.js revision {revision}"
+        ));
+    }
+    if !licence.starts_with("The MIT License") {
+        problems.push("src/view/three-LICENSE is not three.js's MIT licence".into());
+    }
+    let installed = fs::read_to_string(viewer.join("node_modules/three/package.json"))
+        .ok()
+        .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
+        .and_then(|v| v["version"].as_str().map(String::from));
+    let node = std::process::Command::new("node")
+        .arg("--version")
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if node && installed.as_deref() == Some(locked("three").as_str()) {
+        match std::process::Command::new("node")
+            .args(["build.mjs", "--check"])
+            .current_dir(&viewer)
+            .output()
+        {
+            Ok(o) if o.status.success() => {}
+            Ok(o) => problems.push(format!(
+                "viewer/build.mjs --check: {}",
+                String::from_utf8_lossy(&o.stderr).trim()
+            )),
+            Err(e) => problems.push(format!("viewer/build.mjs --check: {e}")),
+        }
+    } else {
+        eprintln!(
+            "note: the three.js bundle was checked against the lock file's versions only; \
+             `npm ci` in crates/cdpr-cli/viewer (with node) also rebuilds and compares it"
+        );
+    }
+    problems
+}
+
+#[cfg(test)]
+mod viewer_bundle_tests {
+    use super::*;
+
+    #[test]
+    fn the_viewer_bundle_is_what_the_lock_file_pins() {
+        let problems = viewer_bundle_matches_the_lock(&repo_root());
+        assert!(problems.is_empty(), "{}", problems.join("\n"));
+    }
+
+    #[test]
+    fn the_bundle_check_sees_a_bundle_of_another_version() {
+        let dir = scratch_dir("bundle-check");
+        let viewer = dir.join("crates/cdpr-cli/viewer");
+        let view = dir.join("crates/cdpr-cli/src/view");
+        fs::create_dir_all(&viewer).unwrap();
+        fs::create_dir_all(&view).unwrap();
+        let root = repo_root();
+        for f in ["package.json", "package-lock.json"] {
+            fs::copy(root.join("crates/cdpr-cli/viewer").join(f), viewer.join(f)).unwrap();
+        }
+        fs::copy(
+            root.join("crates/cdpr-cli/src/view/three-LICENSE"),
+            view.join("three-LICENSE"),
+        )
+        .unwrap();
+        fs::write(
+            view.join("three.min.js"),
+            "/*! three@0.150.0 (MIT) bundled by esbuild@0.1.0 */\nvar a={revision:\"150\"};\n",
+        )
+        .unwrap();
+        let problems = viewer_bundle_matches_the_lock(&dir);
+        fs::remove_dir_all(&dir).ok();
+        assert_eq!(problems.len(), 3, "{problems:?}");
+        assert!(problems[0].contains("three@"), "{problems:?}");
+        assert!(problems[2].contains("revision"), "{problems:?}");
+    }
+}
