@@ -30,6 +30,7 @@ pub fn check_all(root: &Path) -> Vec<String> {
     problems.extend(ci_runs_the_readme_test_command(root));
     problems.extend(layers_depend_only_downwards(root));
     problems.extend(readme_claims_match_the_snapshot(root));
+    problems.extend(viewer_bundle_matches_the_lock(root));
     problems
 }
 
