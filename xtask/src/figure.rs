@@ -1,10 +1,28 @@
-//! SVG figures (plotters): line and point plots with labelled axes, units and a legend,
-//! and panels of heat maps with a colour bar.
+//! SVG figures (plotters) in one style ([`style`]): line and point plots with a title
+//! that says what is shown, labelled axes with units, ticks written to the data's
+//! precision, a light grid at the labelled ticks only, and a legend placed where it covers
+//! no data (else beside the axes); and panels of heat maps with a colour bar ([`heat`]).
+//! [`texts_outside_view_box`] checks that no text of a written figure is cut off.
+
+mod heat;
+mod legend;
+pub mod style;
+
+pub use heat::{HeatMap, clip_convex, write_heat_maps};
+pub use style::texts_outside_view_box;
 
 use anyhow::{Context, Result, anyhow};
+use legend::{CORNERS, Entry, Rect, Sample};
 use plotters::coord::Shift;
+use plotters::coord::cartesian::Cartesian2d;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::path::Path;
+use style::{
+    AXIS, AXIS_SIZE, FONT, GRID, LEGEND_SIZE, TICK_SIZE, TITLE_SIZE, color, decimals, pixels,
+    text_width, tick_label, ticks,
+};
 
 /// How a series is drawn.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -22,7 +40,7 @@ pub enum Style {
 /// One labelled series of `(x, y)` points.
 #[derive(Debug, Clone)]
 pub struct Series {
-    /// Legend entry.
+    /// Legend entry (none when empty).
     pub label: String,
     /// The points.
     pub points: Vec<(f64, f64)>,
@@ -52,7 +70,7 @@ impl Series {
 /// A 2-D plot.
 #[derive(Debug, Clone)]
 pub struct Figure {
-    /// Caption.
+    /// Caption: what is shown.
     pub title: String,
     /// X-axis label with its unit, e.g. `"λ₁ (N)"`.
     pub x_label: String,
@@ -64,11 +82,12 @@ pub struct Figure {
     pub hlines: Vec<(f64, String)>,
     /// Same scale on both axes (for geometry).
     pub equal_aspect: bool,
-    /// Where the legend goes.
+    /// The corner the legend is tried in first.
     pub legend: Legend,
 }
 
-/// A legend corner.
+/// The corner of the axes the legend is tried in first; it goes to the first corner
+/// where it covers no data, or beside the axes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Legend {
     /// Upper right (default).
@@ -80,38 +99,31 @@ pub enum Legend {
 }
 
 impl Legend {
-    fn position(self) -> SeriesLabelPosition {
-        match self {
-            Self::UpperRight => SeriesLabelPosition::UpperRight,
-            Self::LowerLeft => SeriesLabelPosition::LowerLeft,
-            Self::UpperLeft => SeriesLabelPosition::UpperLeft,
-        }
+    /// The corners in the order they are tried.
+    fn order(self) -> Vec<(f64, f64)> {
+        let first = match self {
+            Self::UpperRight => (1.0, 0.0),
+            Self::LowerLeft => (0.0, 1.0),
+            Self::UpperLeft => (0.0, 0.0),
+        };
+        std::iter::once(first)
+            .chain(CORNERS.into_iter().filter(|&c| c != first))
+            .collect()
     }
 }
 
-const COLORS: [RGBColor; 10] = [
-    RGBColor(31, 119, 180),
-    RGBColor(255, 127, 14),
-    RGBColor(44, 160, 44),
-    RGBColor(214, 39, 40),
-    RGBColor(148, 103, 189),
-    RGBColor(140, 86, 75),
-    RGBColor(227, 119, 194),
-    RGBColor(127, 127, 127),
-    RGBColor(188, 189, 34),
-    RGBColor(23, 190, 207),
-];
-
-fn color(i: usize) -> RGBColor {
-    COLORS[i % COLORS.len()]
-}
+/// The picture's size, px.
+const SIZE: (u32, u32) = (800, 600);
+/// Tick labels asked for on each axis (plotters picks round steps up to this many).
+const X_TICKS: usize = 8;
+const Y_TICKS: usize = 7;
 
 fn err<E: std::fmt::Debug>(e: E) -> anyhow::Error {
     anyhow!("plotting: {e:?}")
 }
 
 /// `[lo, hi]` padded by 5 % (or by 1 when flat).
-fn padded(lo: f64, hi: f64) -> (f64, f64) {
+pub(crate) fn padded(lo: f64, hi: f64) -> (f64, f64) {
     if !(lo.is_finite() && hi.is_finite()) {
         return (0.0, 1.0);
     }
@@ -121,6 +133,47 @@ fn padded(lo: f64, hi: f64) -> (f64, f64) {
     } else {
         (lo - 0.05 * span, hi + 0.05 * span)
     }
+}
+
+/// A caption font size that fits `text` into `width` px (the title size, or smaller).
+pub(crate) fn fitting(text: &str, size: f64, width: f64) -> f64 {
+    let natural = text_width(text, pixels(size));
+    if natural <= width {
+        size
+    } else {
+        (size * width / natural).floor()
+    }
+}
+
+type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+/// The x and y ranges of a plot.
+type Ranges = ((f64, f64), (f64, f64));
+
+/// Draws the grid, the axes, their titles and the tick labels in the figures' style.
+pub(crate) fn draw_mesh<DB: DrawingBackend>(
+    chart: &mut Chart<'_, DB>,
+    (x, y): Ranges,
+    (x_desc, y_desc): (&str, &str),
+    (nx, ny): (usize, usize),
+) -> Result<()> {
+    let (dx, dy) = (decimals(&ticks(x, nx)), decimals(&ticks(y, ny)));
+    let fx = move |v: &f64| tick_label(*v, dx);
+    let fy = move |v: &f64| tick_label(*v, dy);
+    chart
+        .configure_mesh()
+        .x_labels(nx)
+        .y_labels(ny)
+        .x_label_formatter(&fx)
+        .y_label_formatter(&fy)
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .label_style((FONT, TICK_SIZE))
+        .axis_desc_style((FONT, AXIS_SIZE))
+        .bold_line_style(GRID.stroke_width(1))
+        .max_light_lines(0)
+        .axis_style(AXIS.stroke_width(1))
+        .draw()
+        .map_err(err)
 }
 
 impl Figure {
@@ -153,8 +206,9 @@ impl Figure {
         self
     }
 
-    /// Axis ranges covering every point and reference line.
-    fn ranges(&self) -> ((f64, f64), (f64, f64)) {
+    /// Axis ranges covering every point and reference line; with `equal_aspect`, one
+    /// metre is as long on both axes of a `(w, h)` px plotting area.
+    fn ranges(&self, (w, h): (f64, f64)) -> Ranges {
         let pts = self.series.iter().flat_map(|s| s.points.iter());
         let (mut x0, mut x1, mut y0, mut y1) = (
             f64::INFINITY,
@@ -175,53 +229,163 @@ impl Figure {
             y1 = y1.max(*y);
         }
         let (mut xr, mut yr) = (padded(x0, x1), padded(y0, y1));
-        if self.equal_aspect {
-            let (w, h) = (xr.1 - xr.0, yr.1 - yr.0);
-            // Plot area is about 4:3; grow the shorter side.
-            if w / h < 4.0 / 3.0 {
-                let grow = (h * 4.0 / 3.0 - w) / 2.0;
+        if self.equal_aspect && w > 0.0 && h > 0.0 {
+            let (dx, dy) = (xr.1 - xr.0, yr.1 - yr.0);
+            if dx / dy < w / h {
+                let grow = (dy * w / h - dx) / 2.0;
                 xr = (xr.0 - grow, xr.1 + grow);
             } else {
-                let grow = (w * 3.0 / 4.0 - h) / 2.0;
+                let grow = (dx * h / w - dy) / 2.0;
                 yr = (yr.0 - grow, yr.1 + grow);
             }
         }
         (xr, yr)
     }
 
-    /// Writes the figure as an SVG file of 800 × 600 pixels.
+    /// The legend's entries: every labelled series, then the reference lines.
+    fn entries(&self) -> Vec<Entry> {
+        let mut entries: Vec<Entry> = self
+            .series
+            .iter()
+            .filter(|s| !s.label.is_empty())
+            .map(|s| Entry {
+                label: s.label.clone(),
+                sample: match s.style {
+                    Style::Points => Sample::Point,
+                    Style::Dashed => Sample::Dashed,
+                    Style::Line | Style::Closed => Sample::Line,
+                },
+                color: s.color,
+                width: 2,
+            })
+            .collect();
+        for (i, (_, label)) in self.hlines.iter().enumerate() {
+            entries.push(Entry {
+                label: label.clone(),
+                sample: Sample::Dashed,
+                color: 7 + i,
+                width: 1,
+            });
+        }
+        entries
+    }
+
+    fn build<'a, DB: DrawingBackend>(
+        &self,
+        area: &'a DrawingArea<DB, Shift>,
+        (x, y): Ranges,
+    ) -> Result<Chart<'a, DB>> {
+        ChartBuilder::on(area)
+            .margin(15)
+            .margin_top(6)
+            .margin_right(25)
+            .x_label_area_size(52)
+            .y_label_area_size(78)
+            .build_cartesian_2d(x.0..x.1, y.0..y.1)
+            .map_err(err)
+    }
+
+    /// The plotting area (px) and the axis ranges.
+    fn layout(&self) -> Result<(Rect, Ranges)> {
+        let mut scratch = String::new();
+        let root = SVGBackend::with_string(&mut scratch, SIZE).into_drawing_area();
+        let (_, body) = root.split_vertically(TITLE_HEIGHT);
+        let (plot, _) = body.split_horizontally(SIZE.0);
+        let chart = self.build(&plot, ((0.0, 1.0), (0.0, 1.0)))?;
+        let (xs, ys) = chart.plotting_area().get_pixel_range();
+        let rect = (
+            f64::from(xs.start),
+            f64::from(ys.start),
+            f64::from(xs.end),
+            f64::from(ys.end),
+        );
+        let ranges = self.ranges((rect.2 - rect.0, rect.3 - rect.1));
+        Ok((rect, ranges))
+    }
+
+    /// The data's pixels in a plotting area `rect` showing `ranges`.
+    fn data_pixels(&self, rect: Rect, ((x0, x1), (y0, y1)): Ranges) -> Vec<(f64, f64)> {
+        let to_px = |&(x, y): &(f64, f64)| {
+            (
+                rect.0 + (x - x0) / (x1 - x0) * (rect.2 - rect.0),
+                rect.3 - (y - y0) / (y1 - y0) * (rect.3 - rect.1),
+            )
+        };
+        let mut out = Vec::new();
+        for s in &self.series {
+            let px: Vec<(f64, f64)> = s
+                .points
+                .iter()
+                .filter(|p| p.0.is_finite() && p.1.is_finite())
+                .map(to_px)
+                .collect();
+            if s.style == Style::Points {
+                out.extend(px);
+            } else {
+                legend::densify(&px, s.style == Style::Closed, &mut out);
+            }
+        }
+        for (y, _) in &self.hlines {
+            legend::densify(&[to_px(&(x0, *y)), to_px(&(x1, *y))], false, &mut out);
+        }
+        out
+    }
+
+    /// Writes the figure as an SVG file: axes of 800 × 600 pixels, the legend in the
+    /// first corner of the axes where it covers no data, else beside them (the picture
+    /// then wider by the legend's width).
     pub fn write_svg(&self, file: &Path) -> Result<()> {
-        let root = SVGBackend::new(file, (800, 600)).into_drawing_area();
-        self.draw(&root)?;
+        let entries = self.entries();
+        let size = legend::size(&entries);
+        let (rect, ranges) = self.layout()?;
+        let mut width = SIZE.0;
+        let mut place = None;
+        if !entries.is_empty() {
+            place = legend::free_corner(
+                rect,
+                size,
+                &self.data_pixels(rect, ranges),
+                &self.legend.order(),
+            );
+            if place.is_none() {
+                let left = rect.2 + 16.0;
+                width = (left + size.0 + 12.0).ceil() as u32;
+                place = Some((left, rect.1, left + size.0, rect.1 + size.1));
+            }
+        }
+        let root = SVGBackend::new(file, (width, SIZE.1)).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        draw_title(&root, &self.title)?;
+        let (_, body) = root.split_vertically(TITLE_HEIGHT);
+        let (plot_area, _) = body.split_horizontally(SIZE.0);
+        let mut chart = self.build(&plot_area, ranges)?;
+        draw_mesh(
+            &mut chart,
+            ranges,
+            (&self.x_label, &self.y_label),
+            (X_TICKS, Y_TICKS),
+        )?;
+        self.draw_series(&mut chart, ranges)?;
+        if let Some(place) = place {
+            draw_legend(&root, place, &entries)?;
+        }
         root.present()
             .map_err(err)
             .with_context(|| file.display().to_string())
     }
 
-    fn draw(&self, area: &DrawingArea<SVGBackend<'_>, Shift>) -> Result<()> {
-        area.fill(&WHITE).map_err(err)?;
-        let ((x0, x1), (y0, y1)) = self.ranges();
-        let mut chart = ChartBuilder::on(area)
-            .caption(&self.title, ("sans-serif", 17))
-            .margin(15)
-            .x_label_area_size(45)
-            .y_label_area_size(70)
-            .build_cartesian_2d(x0..x1, y0..y1)
-            .map_err(err)?;
-        chart
-            .configure_mesh()
-            .x_desc(&self.x_label)
-            .y_desc(&self.y_label)
-            .axis_desc_style(("sans-serif", 16))
-            .draw()
-            .map_err(err)?;
+    fn draw_series<DB: DrawingBackend>(
+        &self,
+        chart: &mut Chart<'_, DB>,
+        ((x0, x1), _): Ranges,
+    ) -> Result<()> {
         for s in &self.series {
             let c = color(s.color);
             let mut pts = s.points.clone();
             if s.style == Style::Closed && !pts.is_empty() {
                 pts.push(pts[0]);
             }
-            let drawn = match s.style {
+            match s.style {
                 Style::Line | Style::Closed => {
                     chart.draw_series(LineSeries::new(pts, c.stroke_width(2)))
                 }
@@ -229,239 +393,102 @@ impl Figure {
                     chart.draw_series(DashedLineSeries::new(pts, 6, 4, c.stroke_width(2)))
                 }
                 Style::Points => {
-                    chart.draw_series(pts.into_iter().map(|p| Circle::new(p, 3, c.filled())))
+                    chart.draw_series(pts.into_iter().map(|p| Circle::new(p, 4, c.filled())))
                 }
             }
             .map_err(err)?;
-            if !s.label.is_empty() {
-                let drawn = drawn.label(s.label.clone());
-                match s.style {
-                    Style::Points => {
-                        drawn.legend(move |(x, y)| Circle::new((x + 10, y), 3, c.filled()));
-                    }
-                    Style::Dashed => {
-                        drawn.legend(move |(x, y)| dashes((x, y), c.stroke_width(2)));
-                    }
-                    Style::Line | Style::Closed => {
-                        drawn.legend(move |(x, y)| {
-                            PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2))
-                        });
-                    }
-                }
-            }
         }
-        for (i, (y, label)) in self.hlines.iter().enumerate() {
-            let c = color(7 + i);
+        for (i, (y, _)) in self.hlines.iter().enumerate() {
             chart
                 .draw_series(DashedLineSeries::new(
                     vec![(x0, *y), (x1, *y)],
                     6,
                     4,
-                    c.stroke_width(1),
+                    color(7 + i).stroke_width(1),
                 ))
-                .map_err(err)?
-                .label(label.clone())
-                .legend(move |(x, y)| dashes((x, y), c.stroke_width(1)));
+                .map_err(err)?;
         }
-        chart
-            .configure_series_labels()
-            .position(self.legend.position())
-            .border_style(BLACK)
-            .background_style(WHITE.mix(0.85))
-            .label_font(("sans-serif", 13))
-            .draw()
-            .map_err(err)?;
         Ok(())
     }
 }
 
-/// One heat map: values on a regular grid of cells (NaN cells are left blank), with an
-/// outline drawn on top.
-#[derive(Debug, Clone)]
-pub struct HeatMap {
-    /// Panel caption.
-    pub title: String,
-    /// Cell centres and values `(x, y, v)`.
-    pub cells: Vec<(f64, f64, f64)>,
-    /// Cell size `(dx, dy)`.
-    pub cell: (f64, f64),
-    /// Outline, e.g. the tension polygon or a path.
-    pub outline: Vec<(f64, f64)>,
-    /// Whether the outline is a closed polygon (else an open polyline).
-    pub closed: bool,
-}
+/// The height of the title's strip, px.
+const TITLE_HEIGHT: u32 = 40;
 
-/// A viridis-like colour for `t ∈ [0, 1]`.
-fn colormap(t: f64) -> RGBColor {
-    const STOPS: [(f64, f64, f64); 5] = [
-        (68.0, 1.0, 84.0),
-        (59.0, 82.0, 139.0),
-        (33.0, 145.0, 140.0),
-        (94.0, 201.0, 98.0),
-        (253.0, 231.0, 37.0),
-    ];
-    let t = t.clamp(0.0, 1.0) * 4.0;
-    let i = (t.floor() as usize).min(3);
-    let f = t - i as f64;
-    let (a, b) = (STOPS[i], STOPS[i + 1]);
-    let mix = |p: f64, q: f64| (p + (q - p) * f).round() as u8;
-    RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
-}
-
-/// Writes `panels` in a grid of `columns`, each with its own colour bar labelled
-/// `value_label`, to an SVG file.
-pub fn write_heat_maps(
-    file: &Path,
-    title: &str,
-    panels: &[HeatMap],
-    columns: usize,
-    x_label: &str,
-    y_label: &str,
-    value_label: &str,
-) -> Result<()> {
-    let rows = panels.len().div_ceil(columns.max(1));
-    let (pw, ph) = if panels.len() == 1 {
-        (640u32, 480u32)
-    } else {
-        (440u32, 340u32)
-    };
-    let root =
-        SVGBackend::new(file, (pw * columns as u32, ph * rows as u32 + 40)).into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
-    let (head, body) = root.split_vertically(40);
-    head.draw_text(
+/// The title, centred over the whole picture, smaller when it would not fit.
+fn draw_title<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, title: &str) -> Result<()> {
+    let width = f64::from(area.dim_in_pixel().0);
+    let font = (FONT, fitting(title, TITLE_SIZE, width - 30.0))
+        .into_font()
+        .color(&BLACK)
+        .pos(Pos::new(HPos::Center, VPos::Center));
+    area.draw_text(
         title,
-        &("sans-serif", 20).into_font().color(&BLACK),
-        (10, 10),
+        &font,
+        ((width / 2.0) as i32, (TITLE_HEIGHT / 2) as i32 + 4),
     )
-    .map_err(err)?;
-    let areas = body.split_evenly((rows, columns));
-    for (panel, area) in panels.iter().zip(areas.iter()) {
-        let (left, bar) = area.split_horizontally(pw - 100);
-        let finite: Vec<f64> = panel
-            .cells
-            .iter()
-            .map(|c| c.2)
-            .filter(|v| v.is_finite())
-            .collect();
-        let vmin = finite.iter().copied().fold(f64::INFINITY, f64::min);
-        let vmax = finite.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-        let (vlo, vhi) = if vmax - vmin > 1e-12 * vmax.abs().max(1.0) {
-            (vmin, vmax)
-        } else {
-            padded(vmin, vmax)
-        };
-        let xs = panel
-            .cells
-            .iter()
-            .map(|c| c.0)
-            .chain(panel.outline.iter().map(|p| p.0));
-        let ys = panel
-            .cells
-            .iter()
-            .map(|c| c.1)
-            .chain(panel.outline.iter().map(|p| p.1));
-        let (x0, x1) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-            (a.min(v), b.max(v))
-        });
-        let (y0, y1) = ys.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-            (a.min(v), b.max(v))
-        });
-        let (x0, x1) = padded(x0, x1);
-        let (y0, y1) = padded(y0, y1);
-        let mut chart = ChartBuilder::on(&left)
-            .caption(&panel.title, ("sans-serif", 15))
-            .margin(8)
-            .x_label_area_size(35)
-            .y_label_area_size(55)
-            .build_cartesian_2d(x0..x1, y0..y1)
-            .map_err(err)?;
-        chart
-            .configure_mesh()
-            .x_desc(x_label)
-            .y_desc(y_label)
-            .x_labels(5)
-            .y_labels(5)
-            .draw()
-            .map_err(err)?;
-        let (dx, dy) = (panel.cell.0 / 2.0, panel.cell.1 / 2.0);
-        chart
-            .draw_series(
-                panel
-                    .cells
-                    .iter()
-                    .filter(|c| c.2.is_finite())
-                    .map(|&(x, y, v)| {
-                        let c = colormap((v - vlo) / (vhi - vlo));
-                        Rectangle::new([(x - dx, y - dy), (x + dx, y + dy)], c.filled())
-                    }),
-            )
-            .map_err(err)?;
-        if !panel.outline.is_empty() {
-            let mut o = panel.outline.clone();
-            if panel.closed {
-                o.push(o[0]);
-            }
-            chart
-                .draw_series(LineSeries::new(o, BLACK.stroke_width(2)))
-                .map_err(err)?;
-        }
-        let mut cbar = ChartBuilder::on(&bar)
-            .margin_top(30)
-            .margin_bottom(43)
-            .margin_left(4)
-            .set_label_area_size(LabelAreaPosition::Right, 70)
-            .build_cartesian_2d(0.0..1.0, vlo..vhi)
-            .map_err(err)?;
-        cbar.configure_mesh()
-            .disable_x_mesh()
-            .disable_x_axis()
-            .y_desc(value_label)
-            .y_labels(5)
-            .y_label_style(("sans-serif", 12))
-            .axis_desc_style(("sans-serif", 12))
-            .draw()
-            .map_err(err)?;
-        let steps = 64;
-        cbar.draw_series((0..steps).map(|k| {
-            let a = vlo + (vhi - vlo) * k as f64 / steps as f64;
-            let b = vlo + (vhi - vlo) * (k + 1) as f64 / steps as f64;
-            Rectangle::new(
-                [(0.0, a), (1.0, b)],
-                colormap((k as f64 + 0.5) / steps as f64).filled(),
-            )
-        }))
-        .map_err(err)?;
-    }
-    root.present()
-        .map_err(err)
-        .with_context(|| file.display().to_string())
+    .map_err(err)
 }
 
-/// A legend sample for a dashed series: two 6-pixel dashes with a 4-pixel gap, as the
-/// series is drawn.
-fn dashes<'a, DB: DrawingBackend + 'a>(
-    (x, y): (i32, i32),
-    style: ShapeStyle,
-) -> impl IntoDynElement<'a, DB, (i32, i32)> + 'a {
-    EmptyElement::at((x, y))
-        + PathElement::new(vec![(0, 0), (6, 0)], style)
-        + PathElement::new(vec![(10, 0), (16, 0)], style)
+/// Draws the legend box `rect` (px) with its entries.
+fn draw_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    rect: Rect,
+    entries: &[Entry],
+) -> Result<()> {
+    let px = |v: f64| v.round() as i32;
+    let (l, t, r, b) = rect;
+    area.draw(&Rectangle::new(
+        [(px(l), px(t)), (px(r), px(b))],
+        WHITE.mix(0.92).filled(),
+    ))
+    .map_err(err)?;
+    area.draw(&Rectangle::new(
+        [(px(l), px(t)), (px(r), px(b))],
+        RGBColor(170, 170, 170).stroke_width(1),
+    ))
+    .map_err(err)?;
+    let font = (FONT, LEGEND_SIZE)
+        .into_font()
+        .color(&BLACK)
+        .pos(Pos::new(HPos::Left, VPos::Center));
+    for (k, e) in entries.iter().enumerate() {
+        let y = px(t + 8.0 + legend::row_height() * (k as f64 + 0.5));
+        let x0 = px(l + 8.0);
+        let c = color(e.color);
+        let style = c.stroke_width(e.width);
+        match e.sample {
+            Sample::Line => area.draw(&PathElement::new(vec![(x0, y), (x0 + 22, y)], style)),
+            Sample::Dashed => area
+                .draw(&PathElement::new(vec![(x0, y), (x0 + 6, y)], style))
+                .and_then(|_| {
+                    area.draw(&PathElement::new(vec![(x0 + 10, y), (x0 + 16, y)], style))
+                }),
+            Sample::Point => area.draw(&Circle::new((x0 + 11, y), 4, c.filled())),
+        }
+        .map_err(err)?;
+        area.draw_text(&e.label, &font, (x0 + 28, y)).map_err(err)?;
+    }
+    Ok(())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
+    fn scratch(name: &str) -> std::path::PathBuf {
+        crate::tidy::scratch_dir("figure").join(name)
+    }
+
     #[test]
-    fn a_figure_is_valid_svg_with_axis_labels_and_legend() {
-        let dir = std::env::temp_dir().join(format!("cdpr-figure-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let file = dir.join("f.svg");
+    fn a_figure_is_valid_svg_with_axis_labels_legend_and_whole_number_ticks() {
+        let file = scratch("f.svg");
         Figure::new("a parabola", "x (m)", "y (m²)")
             .with(Series::new(
                 "y = x²",
-                (0..10).map(|i| (i as f64, (i * i) as f64)).collect(),
+                (0..10)
+                    .map(|i| (i as f64 * 100.0, (i * i) as f64))
+                    .collect(),
                 Style::Line,
                 0,
             ))
@@ -469,17 +496,129 @@ mod tests {
             .write_svg(&file)
             .unwrap();
         let svg = std::fs::read_to_string(&file).unwrap();
-        std::fs::remove_dir_all(&dir).ok();
         assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
-        for text in ["x (m)", "y (m²)", "y = x²", "limit", "a parabola"] {
+        for text in [
+            "x (m)",
+            "y (m²)",
+            "y = x²",
+            "limit",
+            "a parabola",
+            "\n800\n</text>",
+        ] {
             assert!(svg.contains(text), "missing {text}");
         }
+        assert!(!svg.contains(".0\n</text>"), "a tick label ends in .0");
+        assert!(
+            texts_outside_view_box(&svg).is_empty(),
+            "{:?}",
+            texts_outside_view_box(&svg)
+        );
     }
 
     #[test]
-    fn colormap_ends() {
-        assert_eq!(colormap(0.0), RGBColor(68, 1, 84));
-        assert_eq!(colormap(1.0), RGBColor(253, 231, 37));
-        assert_eq!(colormap(2.0), colormap(1.0));
+    fn the_legend_covers_no_data_and_moves_out_when_every_corner_is_taken() {
+        // A plot whose data fill the axes: the legend must go beside them.
+        let dense: Vec<(f64, f64)> = (0..=40)
+            .flat_map(|i| (0..=30).map(move |j| (i as f64, j as f64)))
+            .collect();
+        let fig = Figure::new("data everywhere", "x (m)", "y (m)").with(Series::new(
+            "a grid of points",
+            dense,
+            Style::Points,
+            0,
+        ));
+        let (rect, ranges) = fig.layout().unwrap();
+        let size = legend::size(&fig.entries());
+        assert!(
+            legend::free_corner(
+                rect,
+                size,
+                &fig.data_pixels(rect, ranges),
+                &fig.legend.order()
+            )
+            .is_none()
+        );
+        let file = scratch("dense.svg");
+        fig.write_svg(&file).unwrap();
+        let svg = std::fs::read_to_string(&file).unwrap();
+        let at = svg.find("a grid of points").unwrap();
+        let tag = &svg[svg[..at].rfind("<text").unwrap()..at];
+        let x: f64 = tag
+            .split("x=\"")
+            .nth(1)
+            .unwrap()
+            .split('"')
+            .next()
+            .unwrap()
+            .parse()
+            .unwrap();
+        let (plot_right, _) = (rect.2, rect.3);
+        assert!(x > plot_right - size.0, "legend text at x = {x}");
+        assert!(
+            texts_outside_view_box(&svg).is_empty(),
+            "{:?}",
+            texts_outside_view_box(&svg)
+        );
+        // A single line along the top: the legend goes below it, inside.
+        let fig = Figure::new("a line at the top", "x (m)", "y (m)").with(Series::new(
+            "top",
+            vec![(0.0, 1.0), (1.0, 1.0), (1.0, 0.0)],
+            Style::Line,
+            0,
+        ));
+        let (rect, ranges) = fig.layout().unwrap();
+        let place = legend::free_corner(
+            rect,
+            legend::size(&fig.entries()),
+            &fig.data_pixels(rect, ranges),
+            &fig.legend.order(),
+        )
+        .unwrap();
+        assert!(
+            place.1 > rect.1 + 20.0 && place.2 < rect.2,
+            "{place:?} in {rect:?}"
+        );
+    }
+
+    #[test]
+    fn equal_aspect_gives_a_metre_the_same_length_on_both_axes() {
+        let fig = Figure {
+            equal_aspect: true,
+            ..Figure::new("a square", "x (m)", "y (m)").with(Series::new(
+                "",
+                vec![(0.0, 0.0), (1.0, 2.0)],
+                Style::Line,
+                0,
+            ))
+        };
+        let (rect, ((x0, x1), (y0, y1))) = fig.layout().unwrap();
+        let (w, h) = (rect.2 - rect.0, rect.3 - rect.1);
+        assert!(((x1 - x0) / w - (y1 - y0) / h).abs() < 1e-12);
+    }
+}
+
+#[cfg(test)]
+mod snapshot_tests {
+    use super::texts_outside_view_box;
+
+    #[test]
+    fn no_text_of_the_committed_figures_is_cut_off() {
+        // docs/reproduction holds what `cargo xtask reproduce` writes (the README shows
+        // it); `reproduce` runs the same check on every figure it writes.
+        let dir = crate::tidy::repo_root().join("docs/reproduction");
+        let mut figures = 0;
+        let mut problems = Vec::new();
+        for entry in std::fs::read_dir(&dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.extension().is_some_and(|e| e == "svg") {
+                figures += 1;
+                let svg = std::fs::read_to_string(&path).unwrap();
+                for p in texts_outside_view_box(&svg) {
+                    problems.push(format!("{}: {p}", path.display()));
+                }
+            }
+        }
+        assert!(figures >= 10, "{figures} figures in {}", dir.display());
+        assert!(problems.is_empty(), "{}", problems.join("\n"));
     }
 }

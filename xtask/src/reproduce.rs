@@ -3,6 +3,7 @@
 //! (or `DIR`), and fails when a claim that should hold does not.
 
 use crate::claims::{Claim, write_reports};
+use crate::figure::texts_outside_view_box;
 use crate::{s1, s2, s3};
 use anyhow::{Context, Result, bail};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -77,7 +78,7 @@ pub fn run(root: &Path, opts: &Options) -> Result<Vec<Claim>> {
         &fixtures,
         "s1_reconfigurable.json",
         "moved",
-        "S1 — moved goal (SPEC 6)",
+        "S1 — moved goal",
         &opts.out,
         opts.quick,
     )?;
@@ -120,5 +121,17 @@ pub fn run(root: &Path, opts: &Options) -> Result<Vec<Claim>> {
     }
     bar.finish_and_clear();
     write_reports(&opts.out, &claims, &figures, tables)?;
+    let clipped: Vec<String> = figures
+        .iter()
+        .flat_map(|f| {
+            let svg = std::fs::read_to_string(opts.out.join(f)).unwrap_or_default();
+            texts_outside_view_box(&svg)
+                .into_iter()
+                .map(move |p| format!("{f}: {p}"))
+        })
+        .collect();
+    if !clipped.is_empty() {
+        bail!("text cut off in the figures:\n{}", clipped.join("\n"));
+    }
     Ok(claims)
 }

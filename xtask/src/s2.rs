@@ -4,7 +4,7 @@
 //! over the CTFR (Fig. 14) and their extremes (Table III).
 
 use crate::claims::{Claim, Verdict};
-use crate::figure::{Figure, HeatMap, Series, Style, write_heat_maps};
+use crate::figure::{Figure, HeatMap, Series, Style, clip_convex, write_heat_maps};
 use anyhow::{Context, Result, anyhow};
 use cdpr_model::{Scene, StiffnessMeasure};
 use cdpr_tension::centroid::paper_angles;
@@ -50,8 +50,19 @@ fn vertex_gap(a: &Polygon, b: &Polygon) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// Grid cells over the polygon's bounding box whose centres lie inside it.
-fn grid(poly: &Polygon, n: usize) -> (Vec<[f64; 2]>, (f64, f64)) {
+/// One cell of an `n × n` grid over the polygon's bounding box that meets the polygon.
+struct Cell {
+    /// Its centre: where the figure draws it.
+    centre: [f64; 2],
+    /// Where its value is taken: the centre when inside, else the centroid of the part
+    /// of the cell inside the polygon (inside, the polygon being convex).
+    sample: [f64; 2],
+    /// Whether the centre lies inside (the claims use these cells only).
+    inside: bool,
+}
+
+/// The grid's cells that meet the polygon, and the cell size.
+fn grid(poly: &Polygon, n: usize) -> (Vec<Cell>, (f64, f64)) {
     let (mut x0, mut x1, mut y0, mut y1) = (
         f64::INFINITY,
         f64::NEG_INFINITY,
@@ -64,13 +75,38 @@ fn grid(poly: &Polygon, n: usize) -> (Vec<[f64; 2]>, (f64, f64)) {
         y0 = y0.min(v[1]);
         y1 = y1.max(v[1]);
     }
+    let outline: Vec<(f64, f64)> = poly.vertices.iter().map(|v| (v[0], v[1])).collect();
     let (dx, dy) = ((x1 - x0) / n as f64, (y1 - y0) / n as f64);
     let mut cells = Vec::new();
     for i in 0..n {
         for j in 0..n {
             let p = [x0 + (i as f64 + 0.5) * dx, y0 + (j as f64 + 0.5) * dy];
             if poly.contains(p, 0.0) {
-                cells.push(p);
+                cells.push(Cell {
+                    centre: p,
+                    sample: p,
+                    inside: true,
+                });
+                continue;
+            }
+            let (hx, hy) = (dx / 2.0, dy / 2.0);
+            let square = [
+                (p[0] - hx, p[1] - hy),
+                (p[0] + hx, p[1] - hy),
+                (p[0] + hx, p[1] + hy),
+                (p[0] - hx, p[1] + hy),
+            ];
+            let part = clip_convex(&square, &outline);
+            if part.len() >= 3 {
+                let k = part.len() as f64;
+                let c = part
+                    .iter()
+                    .fold((0.0, 0.0), |a, q| (a.0 + q.0 / k, a.1 + q.1 / k));
+                cells.push(Cell {
+                    centre: p,
+                    sample: [c.0, c.1],
+                    inside: false,
+                });
             }
         }
     }
@@ -242,19 +278,26 @@ pub fn run(fixtures: &Path, out: &Path, quick: bool, tick: &dyn Fn(&str)) -> Res
         k2: f64,
     }
     let mut grid_samples = Vec::with_capacity(cells.len());
-    for lambda in &cells {
+    let mut edge_samples = Vec::new();
+    for c in &cells {
+        let lambda = &c.sample;
         let t = ns.tensions(lambda)?;
         let k = robot.stiffness(&pose, &t)?;
         let ds = k.pose_change(&delta_w)?;
         let k1 = k.k1.norm();
         let k2 = k.k2.norm();
-        grid_samples.push(Sample {
-            lambda: *lambda,
+        let sample = Sample {
+            lambda: c.centre,
             t,
             ds,
             k1,
             k2,
-        });
+        };
+        if c.inside {
+            grid_samples.push(sample);
+        } else {
+            edge_samples.push(sample);
+        }
     }
     if grid_samples.is_empty() {
         return Err(anyhow!("no grid cell inside the S2 polygon"));
@@ -264,6 +307,7 @@ pub fn run(fixtures: &Path, out: &Path, quick: bool, tick: &dyn Fn(&str)) -> Res
             title: format!("cable {} tension", i + 1),
             cells: grid_samples
                 .iter()
+                .chain(&edge_samples)
                 .map(|s| (s.lambda[0], s.lambda[1], s.t[i]))
                 .collect(),
             cell,
@@ -290,6 +334,7 @@ pub fn run(fixtures: &Path, out: &Path, quick: bool, tick: &dyn Fn(&str)) -> Res
             title: format!("{} under the load ({})", names[c], units[c]),
             cells: grid_samples
                 .iter()
+                .chain(&edge_samples)
                 .map(|s| (s.lambda[0], s.lambda[1], s.ds[c] * 1e3))
                 .collect(),
             cell,
