@@ -303,7 +303,7 @@
     camera.setViewOffset(w, h, (free.right - free.left) / 2, 0, w, h);
     const tanV = Math.tan(THREE.MathUtils.degToRad(camera.fov / 2));
     const tanH = tanV * width / h;
-    const radius = 0.45 * size;
+    const radius = 0.5 * size;
     home.position.copy(centre).addScaledVector(viewDirection, radius / Math.min(tanV, tanH));
   }
   function resetView() {
@@ -390,9 +390,9 @@
           el('span', { class: 'hi', text: sig(range[1]) })]
         : [el('span', { text: 'no feasible tensions on the path' })]),
     ]);
-    legend.append(tension,
-      item(line(COLOURS.tooClose), 'cable closer than D_min = ' + data.d_min + ' m'),
-      item(line(COLOURS.noTension), 'no feasible tensions at this pose'));
+    legend.append(tension);
+    if (data.obstacles.length) legend.append(item(line(COLOURS.tooClose), 'cable closer than D_min = ' + data.d_min + ' m'));
+    if (tl.tensions.some((t) => t === null)) legend.append(item(line(COLOURS.noTension), 'no feasible tensions at this pose'));
     for (const p of data.paths) legend.append(item(line(pathColour(p), p.kind === 'raw'), p.label));
     if (data.path_points.length) legend.append(item(dot(COLOURS.points), (data.source === 'run' ? 'run points' : 'waypoints')));
     if (data.task) legend.append(item(dot(COLOURS.start), 'start'), item(dot(COLOURS.goal), 'goal'));
