@@ -30,10 +30,11 @@ mkdirSync(out, { recursive: true });
 const FLAGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
   '--disable-background-networking', '--disable-component-update', '--disable-sync'];
 const VIEWPORT = { width: 1280, height: 800 };
-// A blank canvas has no variance; the least drawn page seen here has a luminance standard
-// deviation above 20 and more than 3 % of its pixels off the background.
+// A blank canvas has no variance and no pixel off the background; the least drawn page
+// seen here (the IPAnema 1 stand-in: thin cables, no obstacle) has a luminance standard
+// deviation of 13.7 and 1.3 % of its pixels off the background.
 const MIN_STD = 6;
-const MIN_DRAWN = 0.01;
+const MIN_DRAWN = 0.005;
 // Moving the platform from start to goal changes at least this share of the pixels.
 const MIN_CHANGED = 0.001;
 
