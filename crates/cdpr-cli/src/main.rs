@@ -40,6 +40,8 @@ enum Command {
     Run(commands::run::Args),
     /// Import another tool's robot model as a scene file (CASPR's XML).
     Import(commands::import::Args),
+    /// Write one self-contained HTML page showing the robot, cables, path and reconfigurations in 3-D.
+    View(commands::view::Args),
 }
 
 fn main() -> ExitCode {
@@ -53,6 +55,7 @@ fn main() -> ExitCode {
         Command::Plan(args) => commands::plan::run(&args),
         Command::Run(args) => commands::run::run(&args),
         Command::Import(args) => commands::import::run(&args),
+        Command::View(args) => commands::view::run(&args),
     };
     finish(result, cli.json)
 }

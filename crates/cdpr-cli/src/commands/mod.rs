@@ -3,11 +3,13 @@
 
 pub mod check;
 pub mod clearance;
+pub mod fingerprint;
 pub mod import;
 pub mod plan;
 pub mod run;
 pub mod stiffness;
 pub mod tension;
+pub mod view;
 pub mod wrench;
 
 use anyhow::{anyhow, bail};

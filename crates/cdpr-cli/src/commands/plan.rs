@@ -66,6 +66,7 @@ pub enum ShortcutArg {
 /// Runs `cdpr plan`.
 pub fn run(args: &Args) -> Result<Output, Failure> {
     let file = load_scene(&args.scene.scene)?;
+    let fingerprint = super::fingerprint::scene_fingerprint(&file);
     let mut settings = file.planner_settings();
     PlannerArg::override_settings(args.planner, &mut settings, args.seed);
     if let Some(method) = args.shortcut {
@@ -99,6 +100,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         "cost_history": s.cost_history,
         "validity_checks": report.checks.clearance,
         "motion_checks": report.checks.motion,
+        "scene_fingerprint": fingerprint,
     });
     let reason = match report.status {
         PlannerStatus::ExactSolution => None,
