@@ -32,14 +32,8 @@ impl NullSpace {
         let r = self.redundancy();
         let m = self.cable_count();
         let tol = INSIDE_TOLERANCE * self.scale();
-        let mut lambda = [0.0f64; 8];
-        let mut heap = Vec::new();
-        let lambda: &mut [f64] = if r <= lambda.len() {
-            &mut lambda[..r]
-        } else {
-            heap.resize(r, 0.0);
-            &mut heap
-        };
+        let mut scratch = Scratch::<f64, 8>::new(0.0);
+        let lambda = scratch.slice(r);
         for (k, l) in lambda.iter_mut().enumerate() {
             let col = self.basis.column(k);
             *l = (0..m)
@@ -112,14 +106,8 @@ fn by_elimination<const N: usize>(
     let m = j.ncols();
     // Column-major [J | −w]: one `[f64; N]` per cable (and one for −w), on the stack when
     // small; row operations then run down whole columns.
-    let mut stack = [[0.0f64; N]; 17];
-    let mut heap = Vec::new();
-    let cols: &mut [[f64; N]] = if m < stack.len() {
-        &mut stack[..m + 1]
-    } else {
-        heap.resize(m + 1, [0.0f64; N]);
-        &mut heap
-    };
+    let mut cols_scratch = Scratch::<[f64; N], 17>::new([0.0; N]);
+    let cols = cols_scratch.slice(m + 1);
     // max |J_ij| through the bits: for finite non-negative floats the integer order is
     // the numeric order, and an integer max is a branch-free select.
     let mut max_bits = 0u64;
@@ -138,14 +126,8 @@ fn by_elimination<const N: usize>(
     }
     let threshold = 1e-4 * max_abs;
     let mut basic = [usize::MAX; N];
-    let mut is_basic_stack = [false; 32];
-    let mut is_basic_heap = Vec::new();
-    let is_basic: &mut [bool] = if m <= is_basic_stack.len() {
-        &mut is_basic_stack[..m]
-    } else {
-        is_basic_heap.resize(m, false);
-        &mut is_basic_heap
-    };
+    let mut is_basic_scratch = Scratch::<bool, 32>::new(false);
+    let is_basic = is_basic_scratch.slice(m);
     let mut k = 0;
     for c in 0..m {
         if k == N {
@@ -187,14 +169,8 @@ fn by_elimination<const N: usize>(
     }
     // Row k now reads t_{basic[k]} + Σ_f cols[f][k]·t_f = cols[m][k] over the free cables f.
     let r = m - N;
-    let mut free_stack = [0usize; 32];
-    let mut free_heap = Vec::new();
-    let free: &mut [usize] = if r <= free_stack.len() {
-        &mut free_stack[..r]
-    } else {
-        free_heap.resize(r, 0);
-        &mut free_heap
-    };
+    let mut free_scratch = Scratch::<usize, 32>::new(0);
+    let free = free_scratch.slice(r);
     let mut q = 0;
     for (c, &b) in is_basic.iter().enumerate() {
         if !b {
@@ -222,8 +198,8 @@ fn by_elimination<const N: usize>(
         0.5 * (lo + hi)
     };
     let need = r * r + 3 * r;
-    let mut scratch = Scratch::<96>::new();
-    let buf = scratch.zeros(need);
+    let mut scratch = Scratch::<f64, 96>::new(0.0);
+    let buf = scratch.slice(need);
     let (g, rest) = buf.split_at_mut(r * r);
     let (rhs, rest) = rest.split_at_mut(r);
     let (lambda, row_buf) = rest.split_at_mut(r);

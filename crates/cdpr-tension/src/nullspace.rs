@@ -366,8 +366,8 @@ fn factor_matrix<const N: usize>(
         }
     }
     // Jᵀ column-major (m × N): column k of Jᵀ is row k of J; on the stack when small.
-    let mut scratch = Scratch::<96>::new();
-    let a = scratch.zeros(m * N);
+    let mut scratch = Scratch::<f64, 96>::new(0.0);
+    let a = scratch.slice(m * N);
     for (i, col) in js.chunks_exact(N).enumerate() {
         for (k, &v) in col.iter().enumerate() {
             a[k * m + i] = v;
@@ -452,14 +452,8 @@ fn factor_m<const N: usize, const M: usize>(
     let m = if M == 0 { m_dyn } else { M };
     debug_assert_eq!(m, m_dyn);
     let a = &mut a[..m * N];
-    let mut orig_stack = [0.0f64; 96];
-    let mut orig_heap = Vec::new();
-    let orig: &mut [f64] = if m * N <= orig_stack.len() {
-        &mut orig_stack[..m * N]
-    } else {
-        orig_heap.resize(m * N, 0.0);
-        &mut orig_heap
-    };
+    let mut orig_scratch = Scratch::<f64, 96>::new(0.0);
+    let orig = orig_scratch.slice(m * N);
     orig.copy_from_slice(a);
     let mut perm = [0usize; N];
     for (k, p) in perm.iter_mut().enumerate() {

@@ -132,8 +132,8 @@ pub(crate) fn project(
     // Scratch on the stack for small r: J (r × r, column-major) starts as the identity,
     // R (upper triangular) empty, and the vectors d, z, r of step 2.
     let need = 2 * r * r + 3 * r;
-    let mut scratch = Scratch::<64>::new();
-    let buf = scratch.zeros(need);
+    let mut scratch = Scratch::<f64, 64>::new(0.0);
+    let buf = scratch.slice(need);
     let (jm, rest) = buf.split_at_mut(r * r);
     let (rm, rest) = rest.split_at_mut(r * r);
     let (d, rest) = rest.split_at_mut(r);
