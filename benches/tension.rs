@@ -6,43 +6,34 @@
 //! `cargo run -p cdpr-tension --example s2_qp_problem`).
 
 use cdpr_benches::s2;
-use cdpr_tension::halfplane::HalfPlanes;
-use cdpr_tension::polygon::{clip, cui};
-use cdpr_tension::{Method, NullSpace, Policy, distribute_at, is_wrench_feasible};
+use cdpr_tension::polygon::{clip, pairwise_hull};
+use cdpr_tension::{Method, Policy, TensionProblem, is_wrench_feasible};
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 
 fn tension(c: &mut Criterion) {
     let (scene, pose) = s2();
     let (robot, load) = (&scene.robot, &scene.load);
-    let ns = NullSpace::at_pose(robot, &pose, load).unwrap();
-    let j = ns.wrench_matrix.clone();
-    let w = ns.wrench.clone();
-    let (t_min, t_max) = (ns.t_min.clone(), ns.t_max.clone());
+    let ns = TensionProblem::at_pose(robot, &pose, load).unwrap();
+    let j = ns.wrench_matrix().clone();
+    let w = ns.wrench().clone();
+    let (t_min, t_max) = (ns.t_min().clone(), ns.t_max().clone());
     let zeros = vec![0.0; ns.cable_count()];
     let mut group = c.benchmark_group("tension/s2");
     group.bench_function("full_distribution_clip_centroid", |b| {
         b.iter(|| {
-            distribute_at(
-                robot,
-                black_box(&pose),
-                load,
-                Method::Clip,
-                Some(Policy::Centroid),
-            )
-            .unwrap()
+            TensionProblem::at_pose(robot, black_box(&pose), load)
+                .unwrap()
+                .distribute(Method::Clip, Some(Policy::Centroid))
+                .unwrap()
         })
     });
-    group.bench_function("full_distribution_cui_centroid", |b| {
+    group.bench_function("full_distribution_pairwise_centroid", |b| {
         b.iter(|| {
-            distribute_at(
-                robot,
-                black_box(&pose),
-                load,
-                Method::Cui,
-                Some(Policy::Centroid),
-            )
-            .unwrap()
+            TensionProblem::at_pose(robot, black_box(&pose), load)
+                .unwrap()
+                .distribute(Method::PairwiseHull, Some(Policy::Centroid))
+                .unwrap()
         })
     });
     group.bench_function("feasibility", |b| {
@@ -53,7 +44,7 @@ fn tension(c: &mut Criterion) {
     });
     group.bench_function("feasibility_via_null_space", |b| {
         b.iter(|| {
-            NullSpace::at_pose(robot, black_box(&pose), load)
+            TensionProblem::at_pose(robot, black_box(&pose), load)
                 .unwrap()
                 .is_feasible()
         })
@@ -65,23 +56,23 @@ fn tension(c: &mut Criterion) {
         })
     });
     group.bench_function("null_space_only", |b| {
-        b.iter(|| NullSpace::at_pose(robot, black_box(&pose), load).unwrap())
+        b.iter(|| TensionProblem::at_pose(robot, black_box(&pose), load).unwrap())
     });
     group.bench_function("polygon_clip_from_null_space", |b| {
         b.iter(|| {
-            let p = clip(&HalfPlanes::from_null_space(black_box(&ns)).unwrap());
+            let p = clip(&black_box(&ns).half_planes().unwrap());
             p.centroid()
         })
     });
-    group.bench_function("polygon_cui_from_null_space", |b| {
+    group.bench_function("polygon_pairwise_from_null_space", |b| {
         b.iter(|| {
-            let p = cui(&HalfPlanes::from_null_space(black_box(&ns)).unwrap());
+            let p = pairwise_hull(&black_box(&ns).half_planes().unwrap());
             p.centroid()
         })
     });
     group.bench_function("qp_min_norm_from_j_w", |b| {
         b.iter(|| {
-            let ns = NullSpace::new(
+            let ns = TensionProblem::new(
                 &j,
                 black_box(w.as_slice()),
                 t_min.as_slice(),
@@ -94,7 +85,7 @@ fn tension(c: &mut Criterion) {
     });
     group.bench_function("closed_form", |b| {
         b.iter(|| {
-            NullSpace::at_pose(robot, black_box(&pose), load)
+            TensionProblem::at_pose(robot, black_box(&pose), load)
                 .unwrap()
                 .closed_form()
         })

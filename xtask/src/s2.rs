@@ -7,9 +7,8 @@ use crate::claims::{Claim, Verdict};
 use crate::figure::{Figure, HeatMap, Series, Style, write_heat_maps};
 use anyhow::{Context, Result, anyhow};
 use cdpr_model::{Scene, StiffnessMeasure};
-use cdpr_tension::centroid::paper_angles;
-use cdpr_tension::polygon::{clip, cui};
-use cdpr_tension::{HalfPlanes, NullSpace, Polygon};
+use cdpr_tension::polygon::{clip, pairwise_hull, paper_angles};
+use cdpr_tension::{Polygon, TensionProblem};
 use nalgebra::DVector;
 use std::path::Path;
 
@@ -24,18 +23,6 @@ pub struct Output {
     pub figures: Vec<String>,
     /// Table III and the polygon, for `report.json`.
     pub tables: serde_json::Value,
-}
-
-/// Flips null-space columns so that each sums to ≥ 0: then increasing λ_k raises the
-/// cables' tensions on the whole, the convention under which \[P2\] reads its Fig. 13.
-fn orient(mut ns: NullSpace) -> NullSpace {
-    for k in 0..ns.basis.ncols() {
-        if ns.basis.column(k).sum() < 0.0 {
-            let mut c = ns.basis.column_mut(k);
-            c.neg_mut();
-        }
-    }
-    ns
 }
 
 /// The largest distance between corresponding vertices, or ∞ if the counts differ.
@@ -84,10 +71,11 @@ pub fn run(fixtures: &Path, out: &Path, quick: bool, tick: &dyn Fn(&str)) -> Res
     let pose = scene
         .default_pose()
         .ok_or_else(|| anyhow!("s2_ipanema1.json names no analysis pose"))?;
-    let ns = orient(NullSpace::at_pose(robot, &pose, &scene.load)?);
-    let planes = HalfPlanes::from_null_space(&ns)?;
+    // Each null-space column summing to ≥ 0: the convention of [P2]'s Fig. 13.
+    let ns = TensionProblem::at_pose(robot, &pose, &scene.load)?.with_rising_basis();
+    let planes = ns.half_planes()?;
     let poly = clip(&planes);
-    let poly_cui = cui(&planes);
+    let poly_pairwise = pairwise_hull(&planes);
     let mut claims = Vec::new();
     let mut figures = Vec::new();
     tick("S2: tension polygon");
@@ -109,10 +97,10 @@ pub fn run(fixtures: &Path, out: &Path, quick: bool, tick: &dyn Fn(&str)) -> Res
         .vertices
         .iter()
         .fold(1.0f64, |m, v| m.max(v[0].abs()).max(v[1].abs()));
-    let gap = vertex_gap(&poly, &poly_cui);
+    let gap = vertex_gap(&poly, &poly_pairwise);
     claims.push(Claim::new(
         SCENARIO,
-        "s2_cui_equals_clip",
+        "s2_pairwise_equals_clip",
         "[P2]'s method (pairwise intersections + Graham scan) gives the same polygon as half-plane clipping",
         "(method of §IV-A)",
         format!("largest vertex gap {gap:.2e} N over {} vertices", poly.vertices.len()),

@@ -36,15 +36,28 @@ fn s2_prints_every_key_with_the_right_shapes() {
 }
 
 #[test]
-fn cui_and_clip_print_the_same_polygon() {
+fn pairwise_and_clip_print_the_same_polygon() {
     let s2 = fixture("s2_ipanema1.json");
-    let a = json(&cdpr(&["tension", &s2, "--method", "cui", "--json"]));
+    let a = json(&cdpr(&["tension", &s2, "--method", "pairwise", "--json"]));
     let b = json(&cdpr(&["tension", &s2, "--method", "clip", "--json"]));
+    assert_eq!(
+        (a["method"].as_str(), b["method"].as_str()),
+        (Some("pairwise"), Some("clip"))
+    );
     let (pa, pb) = (points(&a["polygon"]), points(&b["polygon"]));
     assert_eq!(pa.len(), pb.len());
     for (p, q) in pa.iter().zip(&pb) {
         assert!((p[0] - q[0]).abs() < 1e-6 && (p[1] - q[1]).abs() < 1e-6);
     }
+}
+
+#[test]
+fn old_method_name_cui_still_selects_the_pairwise_hull() {
+    let s2 = fixture("s2_ipanema1.json");
+    let old = json(&cdpr(&["tension", &s2, "--method", "cui", "--json"]));
+    let new = json(&cdpr(&["tension", &s2, "--method", "pairwise", "--json"]));
+    assert_eq!(old["method"].as_str(), Some("pairwise"));
+    assert_eq!(old, new);
 }
 
 #[test]

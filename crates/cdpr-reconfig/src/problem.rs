@@ -22,7 +22,7 @@
 
 use cdpr_collide::{Collider, cable};
 use cdpr_model::{Load, Pose, ReconfigConfig, Robot, StiffnessMeasure, TensionPolicy};
-use cdpr_tension::{Method, NullSpace, Policy, distribute};
+use cdpr_tension::{Method, Policy, TensionProblem};
 use nalgebra::Vector3;
 use serde::Serialize;
 
@@ -232,7 +232,7 @@ pub fn tension_method(policy: TensionPolicy, r: usize) -> (Method, Policy) {
 /// # Example
 /// ```
 /// use cdpr_reconfig::problem::least_bound_violation;
-/// use cdpr_tension::NullSpace;
+/// use cdpr_tension::TensionProblem;
 /// use cdpr_model::{Pose, WrenchMatrix};
 /// use nalgebra::{Matrix3xX, DVector};
 /// // Two opposed cables along x and two holding 9.81 N along y and z.
@@ -242,22 +242,19 @@ pub fn tension_method(policy: TensionPolicy, r: usize) -> (Method, Policy) {
 /// ]);
 /// let w = DVector::from_column_slice(&[0.0, -5.0, -9.81]);
 /// // t₃ must be 5 N and t₄ 9.81 N; with t_max = 4 N the least violation is 1 + 5.81 N.
-/// let ns = NullSpace::new(&WrenchMatrix::Three(j), w.as_slice(), &[1.0; 4], &[4.0; 4], Pose::from_array([0.0; 6])).unwrap();
+/// let ns = TensionProblem::new(&WrenchMatrix::Three(j), w.as_slice(), &[1.0; 4], &[4.0; 4], Pose::from_array([0.0; 6])).unwrap();
 /// assert!((least_bound_violation(&ns) - 6.81).abs() < 1e-9);
 /// ```
-pub fn least_bound_violation(ns: &NullSpace) -> f64 {
+pub fn least_bound_violation(ns: &TensionProblem) -> f64 {
     let m = ns.cable_count();
     let r = ns.redundancy();
+    let (t_p, basis) = (ns.null_space().t_particular(), ns.null_space().basis());
+    let (t_min, t_max) = (ns.t_min(), ns.t_max());
     let total = |lambda: f64| -> f64 {
         (0..m)
             .map(|i| {
-                let t = ns.t_particular[i]
-                    + if r == 1 {
-                        ns.basis[(i, 0)] * lambda
-                    } else {
-                        0.0
-                    };
-                (ns.t_min[i] - t).max(0.0) + (t - ns.t_max[i]).max(0.0)
+                let t = t_p[i] + if r == 1 { basis[(i, 0)] * lambda } else { 0.0 };
+                (t_min[i] - t).max(0.0) + (t - t_max[i]).max(0.0)
             })
             .sum()
     };
@@ -266,10 +263,10 @@ pub fn least_bound_violation(ns: &NullSpace) -> f64 {
     }
     let mut best = total(0.0);
     for i in 0..m {
-        let n = ns.basis[(i, 0)];
+        let n = basis[(i, 0)];
         if n.abs() > 1e-14 {
-            for bound in [ns.t_min[i], ns.t_max[i]] {
-                best = best.min(total((bound - ns.t_particular[i]) / n));
+            for bound in [t_min[i], t_max[i]] {
+                best = best.min(total((bound - t_p[i]) / n));
             }
         }
     }
@@ -278,8 +275,8 @@ pub fn least_bound_violation(ns: &NullSpace) -> f64 {
 
 /// The tension margin at `pose`: 0 when feasible, else minus the least violation (N).
 /// A rank-deficient wrench matrix counts as infinitely infeasible.
-fn tension_margin(robot: &Robot, pose: &Pose, load: &Load) -> (f64, Option<NullSpace>) {
-    match NullSpace::at_pose(robot, pose, load) {
+fn tension_margin(robot: &Robot, pose: &Pose, load: &Load) -> (f64, Option<TensionProblem>) {
+    match TensionProblem::at_pose(robot, pose, load) {
         Ok(ns) => {
             if ns.is_feasible() {
                 (0.0, Some(ns))
@@ -291,16 +288,16 @@ fn tension_margin(robot: &Robot, pose: &Pose, load: &Load) -> (f64, Option<NullS
     }
 }
 
-/// `Σt / ‖K‖` with the configured policy and measure at the null space's pose.
+/// `Σt / ‖K‖` with the configured policy and measure at the problem's pose.
 fn objective(
     robot: &Robot,
-    ns: NullSpace,
+    ns: TensionProblem,
     policy: TensionPolicy,
     measure: StiffnessMeasure,
 ) -> Option<(f64, Vec<f64>)> {
-    let pose = ns.pose;
+    let pose = ns.pose();
     let (method, policy) = tension_method(policy, ns.redundancy());
-    let d = distribute(ns, method, Some(policy)).ok()?;
+    let d = ns.distribute(method, Some(policy)).ok()?;
     let t = d.tensions?;
     let k = robot.stiffness(&pose, &t).ok()?.measure(measure);
     (k > 0.0 && k.is_finite()).then(|| (t.sum() / k, t.as_slice().to_vec()))

@@ -180,10 +180,11 @@ impl<'a> Context<'a> {
             .into_iter()
             .map(|n| n.map_or(f64::INFINITY, |n| n.distance()))
             .collect();
-        let ns = cdpr_tension::NullSpace::at_pose(robot, to, self.load)?;
+        let ns = cdpr_tension::TensionProblem::at_pose(robot, to, self.load)?;
         let (method, policy) =
             crate::problem::tension_method(self.config.tension_policy, ns.redundancy());
-        let tensions = cdpr_tension::distribute(ns, method, Some(policy))?
+        let tensions = ns
+            .distribute(method, Some(policy))?
             .tensions
             .map(|t| t.as_slice().to_vec())
             .unwrap_or_default();

@@ -7,7 +7,7 @@ use cdpr_collide::{Collider, cable};
 use cdpr_model::{Pose, ReconfigConfig, Robot, Scene};
 use cdpr_reconfig::problem::least_bound_violation;
 use cdpr_reconfig::{Constraint, Context, Mode, ReconfigError, Walk};
-use cdpr_tension::NullSpace;
+use cdpr_tension::TensionProblem;
 use nalgebra::{DVector, Vector3};
 use proptest::prelude::*;
 use std::path::PathBuf;
@@ -345,12 +345,12 @@ proptest! {
         for c in &mut robot.cables {
             c.t_max = t_max;
         }
-        let ns = NullSpace::at_pose(&robot, &pose, &scene.load).unwrap();
+        let ns = TensionProblem::at_pose(&robot, &pose, &scene.load).unwrap();
         let exact = least_bound_violation(&ns);
         let total = |l: f64| -> f64 {
             (0..4).map(|i| {
-                let t = ns.t_particular[i] + ns.basis[(i, 0)] * l;
-                (ns.t_min[i] - t).max(0.0) + (t - ns.t_max[i]).max(0.0)
+                let t = ns.null_space().t_particular()[i] + ns.null_space().basis()[(i, 0)] * l;
+                (ns.t_min()[i] - t).max(0.0) + (t - ns.t_max()[i]).max(0.0)
             }).sum()
         };
         let mut scan = f64::INFINITY;

@@ -7,23 +7,23 @@
 //! default).
 
 use cdpr_model::Scene;
-use cdpr_tension::NullSpace;
+use cdpr_tension::TensionProblem;
 use std::path::PathBuf;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let file = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/s2_ipanema1.json");
     let scene = Scene::from_file(&file)?;
     let pose = scene.default_pose().ok_or("S2 names no pose")?;
-    let ns = NullSpace::at_pose(&scene.robot, &pose, &scene.load)?;
+    let ns = TensionProblem::at_pose(&scene.robot, &pose, &scene.load)?;
     let m = ns.cable_count();
     let (t, _) = ns.qp(&vec![0.0; m])?.ok_or("S2 is infeasible")?;
     let doc = serde_json::json!({
         "problem": "min |t|^2 s.t. J t + w = 0, t_min <= t <= t_max (S2 at [P2]'s pose and load)",
         "pose": pose.to_array(),
-        "j": ns.wrench_matrix.rows(),
-        "w": ns.wrench.as_slice(),
-        "t_min": ns.t_min.as_slice(),
-        "t_max": ns.t_max.as_slice(),
+        "j": ns.wrench_matrix().rows(),
+        "w": ns.wrench().as_slice(),
+        "t_min": ns.t_min().as_slice(),
+        "t_max": ns.t_max().as_slice(),
         "t": t.as_slice(),
     });
     let text = serde_json::to_string_pretty(&doc)?;

@@ -6,7 +6,7 @@
 //! `[−1, 1] × [−0.75, 0.75] × [0.5, 1.5]` m, each Euler angle in ±10°, [P2]'s load.
 
 use cdpr_model::{Pose, Scene};
-use cdpr_tension::{Method, Policy, distribute_at, is_wrench_feasible};
+use cdpr_tension::{Method, Policy, TensionProblem, is_wrench_feasible};
 use rayon::prelude::*;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -52,7 +52,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         (0..n)
             .into_par_iter()
             .map(|k| {
-                distribute_at(robot, &pose(k), load, Method::Clip, Some(Policy::Centroid))
+                TensionProblem::at_pose(robot, &pose(k), load)
+                    .and_then(|p| p.distribute(Method::Clip, Some(Policy::Centroid)))
                     .map(|d| d.feasible as u64)
                     .unwrap_or(0)
             })

@@ -127,6 +127,16 @@ pub enum TensionError {
         /// The policy.
         policy: &'static str,
     },
+    /// A method or policy name that is not one of ours.
+    #[error("unknown {kind} `{name}` (expected one of: {expected})")]
+    UnknownName {
+        /// `"method"` or `"policy"`.
+        kind: &'static str,
+        /// The name given.
+        name: String,
+        /// The names known, comma-separated.
+        expected: String,
+    },
     /// The robot could not be evaluated at the pose.
     #[error(transparent)]
     Model(#[from] ModelError),

@@ -1,7 +1,7 @@
 //! The feasibility query: do tensions within the bounds balance the wrench? The inner
 //! loop of workspace maps and of the reconfiguration search, so it builds no polygon.
 //!
-//! - [`NullSpace::is_feasible`] works on a null space already built: the closed-form
+//! - [`TensionProblem::is_feasible`] works on a problem already built: the closed-form
 //!   point `λ_m = Nᵀ·t_m`, `t_m = (t_min + t_max)/2`, is tried first (at a well-inside
 //!   pose it already satisfies every bound); otherwise the dual active-set method of
 //!   [`crate::qp`] runs from there and stops at a feasible point or at a proof that there
@@ -10,23 +10,31 @@
 //!   Gauss–Jordan reduction of `[J | −w]` is a fraction of the QR's cost.
 
 use crate::error::TensionError;
-use crate::halfplane::INSIDE_TOLERANCE;
-use crate::nullspace::{NullSpace, fmax};
+use crate::num::fmax;
+use crate::problem::{INSIDE_TOLERANCE, TensionProblem};
 use crate::qp::{Inequalities, project};
 use crate::scratch::Scratch;
 use cdpr_model::{Pose, Robot, WrenchMatrix};
 use nalgebra::{Const, Dyn, OMatrix};
 
-impl NullSpace {
-    /// Whether some `t` with `t_min ≤ t ≤ t_max` (within `1e-12·scale`) has `J·t + w = 0`.
+impl TensionProblem {
+    /// Whether some `t` with `t_min ≤ t ≤ t_max` (within `1e-12·scale`, N) has
+    /// `J·t + w = 0`.
     ///
     /// # Example
     /// ```
-    /// use cdpr_model::Scene;
-    /// use cdpr_tension::NullSpace;
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
-    /// let pose = scene.default_pose().unwrap();
-    /// assert!(NullSpace::at_pose(&scene.robot, &pose, &scene.load).unwrap().is_feasible());
+    /// use cdpr_model::{Pose, WrenchMatrix};
+    /// use cdpr_tension::TensionProblem;
+    /// use nalgebra::Matrix3xX;
+    /// // Cables along +x, −x, +y, +z holding w = (0, −5, −9.81) N.
+    /// let j = WrenchMatrix::Three(Matrix3xX::from_column_slice(&[
+    ///     1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0,
+    /// ]));
+    /// let pose = Pose::from_array([0.0; 6]);
+    /// let w = [0.0, -5.0, -9.81];
+    /// assert!(TensionProblem::new(&j, &w, &[1.0; 4], &[100.0; 4], pose).unwrap().is_feasible());
+    /// // Cable 4 must carry 9.81 N: t_max = 9 N is too little.
+    /// assert!(!TensionProblem::new(&j, &w, &[1.0; 4], &[9.0; 4], pose).unwrap().is_feasible());
     /// ```
     pub fn is_feasible(&self) -> bool {
         let r = self.redundancy();
@@ -35,20 +43,20 @@ impl NullSpace {
         let mut scratch = Scratch::<f64, 8>::new(0.0);
         let lambda = scratch.slice(r);
         for (k, l) in lambda.iter_mut().enumerate() {
-            let col = self.basis.column(k);
+            let col = self.basis().column(k);
             *l = (0..m)
                 .map(|i| col[i] * 0.5 * (self.t_min[i] + self.t_max[i]))
                 .sum();
         }
         let inside = (0..m).all(|i| {
-            let v: f64 = (0..r).map(|k| self.basis[(i, k)] * lambda[k]).sum();
+            let v: f64 = (0..r).map(|k| self.basis()[(i, k)] * lambda[k]).sum();
             let (lo, hi) = self.row_bounds(i);
             v >= lo - tol && v <= hi + tol
         });
         if inside {
             return true;
         }
-        let ineq = Inequalities::from_null_space(self);
+        let ineq = Inequalities::from_problem(self);
         // A stalled dual method (never seen) counts as "no tensions found".
         !ineq.violated_constant && matches!(project(&ineq, lambda), Ok(Some(_)))
     }
@@ -64,21 +72,33 @@ impl NullSpace {
 /// feasible set is the box `t_min,F ≤ t_F ≤ t_max,F` cut by the `2n` bounds of `t_B`. The
 /// closed-form point (nearest to the bounds' middle) is tried first, then the dual
 /// active-set method decides. When no
-/// well-conditioned basis is found it falls back to [`NullSpace::is_feasible`].
+/// well-conditioned basis is found it falls back to [`TensionProblem::is_feasible`].
 ///
 /// # Errors
-/// As [`NullSpace::new`] (a rank-deficient wrench matrix is an error, not `false`).
+/// As [`TensionProblem::new`] (a rank-deficient wrench matrix is an error, not `false`).
 ///
 /// # Example
 /// ```
-/// use cdpr_model::Scene;
+/// use cdpr_model::{Cable, Load, MotionPattern, Platform, Pose, Robot};
 /// use cdpr_tension::is_wrench_feasible;
-/// let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
-/// let pose = scene.default_pose().unwrap();
-/// let w = scene.robot.external_wrench(&pose, &scene.load);
-/// assert!(is_wrench_feasible(&scene.robot, &pose, w.as_slice()).unwrap());
-/// // Ten times \[P2\]'s load is too much for 1000 N cables.
-/// assert!(!is_wrench_feasible(&scene.robot, &pose, (w * 10.0).as_slice()).unwrap());
+/// use nalgebra::Vector3;
+/// // A 1 kg point hanging from four cables at the top corners of a 2 × 2 × 2 m frame.
+/// let cable = |x: f64, y: f64| Cable {
+///     anchor: Vector3::new(x, y, 2.0), attachment: Vector3::zeros(),
+///     t_min: 1.0, t_max: 100.0, ea: 1e5,
+/// };
+/// let robot = Robot {
+///     name: "hanging point".into(), motion: MotionPattern::Translational3,
+///     gravity: Vector3::new(0.0, 0.0, -9.81),
+///     platform: Platform { mass: 1.0, com: Vector3::zeros(), box_size: None },
+///     cables: vec![cable(1.0, 1.0), cable(-1.0, 1.0), cable(-1.0, -1.0), cable(1.0, -1.0)],
+///     reach: None,
+/// };
+/// let pose = Pose::from_position(Vector3::new(0.0, 0.0, 1.0));
+/// let w = robot.external_wrench(&pose, &Load::default());
+/// assert!(is_wrench_feasible(&robot, &pose, w.as_slice()).unwrap());
+/// // Cables can only pull: an upward push of 20 N cannot be balanced.
+/// assert!(!is_wrench_feasible(&robot, &pose, &[0.0, 0.0, 20.0]).unwrap());
 /// ```
 pub fn is_wrench_feasible(robot: &Robot, pose: &Pose, w: &[f64]) -> Result<bool, TensionError> {
     let j = robot.wrench_matrix(pose)?;
@@ -93,7 +113,7 @@ pub fn is_wrench_feasible(robot: &Robot, pose: &Pose, w: &[f64]) -> Result<bool,
             return Ok(answer);
         }
     }
-    Ok(NullSpace::with_robot_bounds(robot, &j, w, pose)?.is_feasible())
+    Ok(TensionProblem::with_robot_bounds(robot, &j, w, pose)?.is_feasible())
 }
 
 /// See [`is_wrench_feasible`]; `None` when no well-conditioned basis exists.

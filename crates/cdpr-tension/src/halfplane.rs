@@ -2,26 +2,8 @@
 //! half-planes `a·λ ≤ b` with unit normals (\[P2\] eq. 29).
 
 use crate::error::TensionError;
-use crate::nullspace::{NullSpace, fmax};
-use serde::Serialize;
-
-/// Relative tolerance (times [`HalfPlanes::scale`]) within which a point counts as inside
-/// a half-plane.
-pub const INSIDE_TOLERANCE: f64 = 1e-12;
-
-/// Relative distance (times [`HalfPlanes::scale`]) below which two vertices are one, and a
-/// vertex that close to the line through its neighbours is dropped.
-pub const MERGE_TOLERANCE: f64 = 1e-10;
-
-/// Which bound of a cable.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Bound {
-    /// `t_i = t_min,i`.
-    Min,
-    /// `t_i = t_max,i`.
-    Max,
-}
+use crate::num::fmax;
+use crate::problem::{Bound, INSIDE_TOLERANCE, TensionProblem};
 
 /// One bound of one cable, as a half-plane `normal·λ ≤ offset` in λ-space with
 /// `‖normal‖ = 1` (so `normal·λ − offset` is a signed distance, N).
@@ -42,7 +24,7 @@ impl HalfPlane {
     ///
     /// # Example
     /// ```
-    /// use cdpr_tension::halfplane::{Bound, HalfPlane};
+    /// use cdpr_tension::{Bound, HalfPlane};
     /// let h = HalfPlane { normal: [1.0, 0.0], offset: 2.0, cable: 0, bound: Bound::Max };
     /// assert_eq!(h.distance([3.5, 7.0]), 1.5);
     /// ```
@@ -54,7 +36,7 @@ impl HalfPlane {
 /// The `2m` half-planes of a redundancy-2 robot, with a radius that bounds the feasible
 /// set and the scale that tolerances are relative to.
 ///
-/// Built from a [`NullSpace`] ([`HalfPlanes::from_null_space`]) or by hand
+/// Built from a [`TensionProblem`] ([`TensionProblem::half_planes`]) or by hand
 /// ([`HalfPlanes::new`]) for tests of the geometry.
 #[derive(Debug, Clone, PartialEq)]
 pub struct HalfPlanes {
@@ -62,7 +44,8 @@ pub struct HalfPlanes {
     pub planes: Vec<HalfPlane>,
     /// Every feasible λ has `‖λ‖ ≤ radius`, N.
     pub radius: f64,
-    /// Scale of the problem, N (tolerances are relative to it).
+    /// Scale of the problem, N (tolerances are relative to it; see
+    /// [`TensionProblem::scale`]).
     pub scale: f64,
     /// A bound with a zero normal that is violated: the set is empty whatever λ.
     pub violated_constant: Option<(usize, Bound)>,
@@ -74,7 +57,7 @@ impl HalfPlanes {
     ///
     /// # Example
     /// ```
-    /// use cdpr_tension::halfplane::{Bound, HalfPlane, HalfPlanes};
+    /// use cdpr_tension::{Bound, HalfPlane, HalfPlanes};
     /// let h = |nx: f64, ny: f64, b: f64| HalfPlane { normal: [nx, ny], offset: b, cable: 0, bound: Bound::Max };
     /// let square = HalfPlanes::new(vec![h(1.0, 0.0, 1.0), h(-1.0, 0.0, 0.0), h(0.0, 1.0, 1.0), h(0.0, -1.0, 0.0)], 2.0);
     /// assert!(square.contains([0.5, 0.5]));
@@ -89,29 +72,65 @@ impl HalfPlanes {
         }
     }
 
+    /// Tolerance for "inside", N: `INSIDE_TOLERANCE · scale`.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_tension::HalfPlanes;
+    /// assert_eq!(HalfPlanes::new(vec![], 1000.0).tolerance(), 1e-9);
+    /// ```
+    pub fn tolerance(&self) -> f64 {
+        INSIDE_TOLERANCE * self.scale
+    }
+
+    /// Whether `λ` satisfies every half-plane within [`HalfPlanes::tolerance`].
+    pub fn contains(&self, p: [f64; 2]) -> bool {
+        let tol = self.tolerance();
+        self.violated_constant.is_none() && self.planes.iter().all(|h| h.distance(p) <= tol)
+    }
+}
+
+impl TensionProblem {
     /// The half-planes `−N_i·λ ≤ −(t_min,i − t_p,i)` and `N_i·λ ≤ t_max,i − t_p,i`, each
     /// divided by `‖N_i‖`; `radius = sqrt(Σ_i max(lo_i², hi_i²))` because `‖λ‖ = ‖N·λ‖`.
     ///
     /// # Errors
     /// [`TensionError::Redundancy`] unless `r = 2`.
-    pub fn from_null_space(ns: &NullSpace) -> Result<Self, TensionError> {
-        if ns.redundancy() != 2 {
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_model::{Pose, WrenchMatrix};
+    /// use cdpr_tension::TensionProblem;
+    /// use nalgebra::Matrix3xX;
+    /// // Cables along +x, −x, +y, −y and +z: a redundancy-2 point mass, 1 ≤ t ≤ 100 N.
+    /// let j = WrenchMatrix::Three(Matrix3xX::from_column_slice(&[
+    ///     1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0,
+    /// ]));
+    /// let p = TensionProblem::new(&j, &[0.0, 0.0, -9.81], &[1.0; 5], &[100.0; 5], Pose::from_array([0.0; 6])).unwrap();
+    /// let h = p.half_planes().unwrap();
+    /// // Cable 5 carries the weight whatever λ: only the four others bound λ.
+    /// assert_eq!(h.planes.len(), 8);
+    /// // λ = 0 is t = t_p, whose four horizontal tensions are 0 N < t_min.
+    /// assert!(!h.contains([0.0, 0.0]));
+    /// ```
+    pub fn half_planes(&self) -> Result<HalfPlanes, TensionError> {
+        if self.redundancy() != 2 {
             return Err(TensionError::Redundancy {
                 what: "the tension polygon",
                 needed: "r = 2",
-                found: ns.redundancy(),
+                found: self.redundancy(),
             });
         }
-        let m = ns.cable_count();
-        let scale = ns.scale();
+        let m = self.cable_count();
+        let scale = self.scale();
         let mut planes = Vec::with_capacity(2 * m);
         let mut radius2 = 0.0;
         let mut violated_constant = None;
         for i in 0..m {
-            let (lo, hi) = ns.row_bounds(i);
+            let (lo, hi) = self.row_bounds(i);
             let big = fmax(lo.abs(), hi.abs());
             radius2 += big * big;
-            let (nx, ny) = (ns.basis[(i, 0)], ns.basis[(i, 1)]);
+            let (nx, ny) = (self.basis()[(i, 0)], self.basis()[(i, 1)]);
             let norm = (nx * nx + ny * ny).sqrt();
             if norm <= 1e-12 {
                 // t_i = t_p,i whatever λ.
@@ -137,28 +156,11 @@ impl HalfPlanes {
                 bound: Bound::Max,
             });
         }
-        Ok(Self {
+        Ok(HalfPlanes {
             planes,
             radius: radius2.sqrt(),
             scale,
             violated_constant,
         })
-    }
-
-    /// Tolerance for "inside", N: `INSIDE_TOLERANCE · scale`.
-    ///
-    /// # Example
-    /// ```
-    /// use cdpr_tension::HalfPlanes;
-    /// assert_eq!(HalfPlanes::new(vec![], 1000.0).tolerance(), 1e-9);
-    /// ```
-    pub fn tolerance(&self) -> f64 {
-        INSIDE_TOLERANCE * self.scale
-    }
-
-    /// Whether `λ` satisfies every half-plane within [`HalfPlanes::tolerance`].
-    pub fn contains(&self, p: [f64; 2]) -> bool {
-        let tol = self.tolerance();
-        self.violated_constant.is_none() && self.planes.iter().all(|h| h.distance(p) <= tol)
     }
 }

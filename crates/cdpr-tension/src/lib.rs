@@ -4,52 +4,88 @@
 //! that balances the external wrench is `t = t_p + N·λ` (\[P2\] eq. 26), and the bounds
 //! `t_min ≤ t ≤ t_max` carve a convex set out of λ-space (\[P2\] eq. 29).
 //!
-//! - [`NullSpace`]: `t_p = J⁺·(−w)` and an orthonormal `N` from one QR of `Jᵀ`;
-//! - [`interval`] for `r = 1`, the tension [`polygon`] for `r = 2` (\[P2\]'s pairwise
-//!   intersections with Graham's scan, and half-plane clipping), its [`centroid`] and
-//!   centroid-line chords;
-//! - [`qp`]: `min ‖t − t_ref‖²` for any `r` by an exact dual active-set method, and the
-//!   (improved) closed-form methods; [`lp`]: minimum sum;
-//! - [`feasibility`]: the cheap yes/no query [`is_wrench_feasible`];
-//! - [`policy`]: [`distribute`] with a [`Method`] and a [`Policy`], returning a
-//!   [`Distribution`].
+//! - [`TensionProblem`]: `J`, `w`, the bounds and the [`NullSpace`] (`t_p = J⁺·(−w)` and
+//!   an orthonormal `N` from one QR of `Jᵀ`); the solvers are its methods, one module
+//!   each:
+//! - [`interval`] for `r = 1`; the [`halfplane`]s and the tension [`polygon`] for `r = 2`
+//!   (\[P2\]'s pairwise intersections with Graham's scan, and half-plane clipping), with
+//!   its area, centroid and centroid-line chords;
+//! - [`qp`]: `min ‖t − t_ref‖²` for any `r` by an exact dual active-set method;
+//!   [`closed_form`]: the (improved) closed-form methods; [`lp`]: minimum sum;
+//! - [`feasibility`]: the cheap yes/no queries [`TensionProblem::is_feasible`] and
+//!   [`is_wrench_feasible`];
+//! - [`policy`]: the [`Method`]s and [`Policy`]s; [`distribution`]:
+//!   [`TensionProblem::distribute`], returning a [`Distribution`].
 //!
 //! Forces in newtons, moments in newton-metres; λ has the unit of tension (N) because
 //! `N` is orthonormal.
 //!
 //! # Example
 //! ```
-//! use cdpr_model::Scene;
-//! use cdpr_tension::{distribute_at, Method, Policy};
-//! let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
-//! let pose = scene.default_pose().unwrap();
-//! let d = distribute_at(&scene.robot, &pose, &scene.load, Method::Clip, Some(Policy::Centroid)).unwrap();
+//! use cdpr_model::{Cable, Load, MotionPattern, Platform, Pose, Robot};
+//! use cdpr_tension::{Method, Policy, TensionProblem};
+//! use nalgebra::Vector3;
+//! // An IPAnema-like robot: eight cables from the corners of a 4 × 3 × 2 m frame to a
+//! // 12 cm platform, tensions 10 … 1000 N, under [P2]'s load at [P2]'s pose.
+//! let corner = |k: usize| ([-1.0, 1.0, 1.0, -1.0][k % 4], [1.0, 1.0, -1.0, -1.0][k % 4]);
+//! let cables = (0..8)
+//!     .map(|k| {
+//!         let (x, y) = corner(k);
+//!         Cable {
+//!             anchor: Vector3::new(2.0 * x, 1.5 * y, if k < 4 { 2.0 } else { 0.0 }),
+//!             attachment: Vector3::new(0.06 * x, 0.06 * y, 0.0),
+//!             t_min: 10.0,
+//!             t_max: 1000.0,
+//!             ea: 1e5,
+//!         }
+//!     })
+//!     .collect();
+//! let robot = Robot {
+//!     name: "IPAnema-like".into(),
+//!     motion: MotionPattern::Spatial6,
+//!     gravity: Vector3::new(0.0, 0.0, -9.81),
+//!     platform: Platform { mass: 1.0, com: Vector3::zeros(), box_size: None },
+//!     cables,
+//!     reach: None,
+//! };
+//! let load = Load { force: Vector3::new(300.0, 300.0, 300.0), moment: Vector3::new(10.0, 10.0, 10.0) };
+//! let d5 = 5f64.to_radians();
+//! let pose = Pose::from_array([0.1, 0.1, 0.8, d5, d5, d5]);
+//! let problem = TensionProblem::at_pose(&robot, &pose, &load).unwrap();
+//! assert_eq!(problem.redundancy(), 2);
+//! let d = problem.distribute(Method::Clip, Some(Policy::Centroid)).unwrap();
+//! assert!(d.polygon.as_ref().unwrap().vertices.len() >= 3);
 //! let t = d.tensions.unwrap();
-//! // Equilibrium J·t + w = 0.
-//! let residual = d.null_space.wrench_matrix.apply(&t).unwrap() + &d.null_space.wrench;
+//! // Equilibrium J·t + w = 0, within the bounds.
+//! let residual = d.problem.wrench_matrix().apply(&t).unwrap() + d.problem.wrench();
 //! assert!(residual.norm() < 1e-9);
+//! assert!(t.iter().all(|&ti| (10.0..=1000.0).contains(&ti)));
 //! ```
 #![warn(missing_docs)]
 
-pub mod centroid;
+pub mod closed_form;
+pub mod distribution;
 pub mod error;
 pub mod feasibility;
 pub mod halfplane;
 pub mod interval;
 pub mod lp;
 pub mod nullspace;
+mod num;
 pub mod policy;
 pub mod polygon;
+pub mod problem;
 pub mod qp;
 mod scratch;
 
-pub use centroid::Chord;
+pub use distribution::{ACTIVE_TOLERANCE, ActiveBound, Distribution};
 pub use error::TensionError;
 pub use feasibility::is_wrench_feasible;
-pub use halfplane::{Bound, HalfPlane, HalfPlanes};
+pub use halfplane::{HalfPlane, HalfPlanes};
 pub use interval::Interval;
 pub use lp::LpSolution;
 pub use nullspace::NullSpace;
-pub use policy::{ActiveBound, Distribution, Method, Policy, distribute, distribute_at};
-pub use polygon::{Polygon, PolygonMethod};
+pub use policy::{Method, Policy};
+pub use polygon::{Chord, Polygon};
+pub use problem::{Bound, INSIDE_TOLERANCE, TensionProblem};
 pub use qp::QpSolution;

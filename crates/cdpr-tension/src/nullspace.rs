@@ -15,224 +15,112 @@
 //! [`TensionError::RankDeficient`] naming the pose, never a NaN.
 
 use crate::error::TensionError;
+use crate::problem::check_len;
 use crate::scratch::Scratch;
-use cdpr_model::{Load, Pose, Robot, WrenchMatrix};
+use cdpr_model::{Pose, WrenchMatrix};
 use nalgebra::{Const, DMatrix, DVector, Dyn, OMatrix};
 
 /// Relative pivot threshold below which `J` counts as rank deficient.
 pub const RANK_TOLERANCE: f64 = 1e-10;
 
-/// The affine parametrisation `t = t_p + N·λ` of all tensions that balance a wrench, with
-/// the tension bounds it must respect.
+/// The null space of the tensions that balance a wrench: `t = t_p + N·λ`, with
+/// `t_p = J⁺·(−w)` (N) and an orthonormal `N` (`m × r`) from one pivoted QR of `Jᵀ` (see
+/// the module docs). Part of a [`TensionProblem`](crate::TensionProblem), which owns `J`,
+/// `w` and the bounds besides.
 ///
 /// # Example
 /// ```
-/// use cdpr_model::{Load, Pose, Robot, WrenchMatrix};
+/// use cdpr_model::{Pose, WrenchMatrix};
 /// use cdpr_tension::NullSpace;
 /// use nalgebra::Matrix3xX;
-/// // A point mass held by four cables: along +x, −x, +y and +z.
+/// // Cables along +x, −x, +y, +z holding w = (0, −5, −9.81) N.
 /// let j = WrenchMatrix::Three(Matrix3xX::from_column_slice(&[
-///     1.0, 0.0, 0.0, //
-///     -1.0, 0.0, 0.0, //
-///     0.0, 1.0, 0.0, //
-///     0.0, 0.0, 1.0,
+///     1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0,
 /// ]));
-/// let w = [0.0, -5.0, -9.81];
-/// let ns = NullSpace::new(&j, &w, &[1.0; 4], &[100.0; 4], Pose::from_array([0.0; 6])).unwrap();
-/// assert_eq!(ns.redundancy(), 1);
-/// // Cables 1 and 2 oppose each other: the null space is (1, 1, 0, 0)/√2.
-/// let n = ns.basis.column(0);
-/// assert!((n[0].abs() - 0.5f64.sqrt()).abs() < 1e-15 && n[2].abs() < 1e-15);
-/// assert!((ns.t_particular[2] - 5.0).abs() < 1e-12);
-/// assert!((ns.t_particular[3] - 9.81).abs() < 1e-12);
+/// let ns = NullSpace::new(&j, &[0.0, -5.0, -9.81], &Pose::from_array([0.0; 6])).unwrap();
+/// assert_eq!((ns.cable_count(), ns.redundancy()), (4, 1));
+/// // J·N = 0, NᵀN = I, Nᵀ·t_p = 0.
+/// let n = ns.basis();
+/// assert!((j.to_dmatrix() * n).norm() < 1e-15);
+/// assert!((n.tr_mul(n)[(0, 0)] - 1.0).abs() < 1e-15);
+/// assert!(n.tr_mul(ns.t_particular()).norm() < 1e-15);
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct NullSpace {
-    /// `t_p = J⁺·(−w)`, N (`m` entries).
-    pub t_particular: DVector<f64>,
-    /// `N`, an orthonormal basis of `null(J)` (`m × r`).
-    pub basis: DMatrix<f64>,
-    /// Lower bounds `t_min`, N.
-    pub t_min: DVector<f64>,
-    /// Upper bounds `t_max`, N.
-    pub t_max: DVector<f64>,
-    /// The wrench matrix `J` (`n × m`).
-    pub wrench_matrix: WrenchMatrix,
-    /// The wrench `w` that `t` balances (`J·t + w = 0`), N and N·m.
-    pub wrench: DVector<f64>,
-    /// The pose (for error messages).
-    pub pose: Pose,
+    pub(crate) t_particular: DVector<f64>,
+    pub(crate) basis: DMatrix<f64>,
 }
 
 impl NullSpace {
-    /// Factorises `Jᵀ` once and returns `t_p` and `N` (see the module docs).
-    ///
-    /// # Arguments
-    /// - `j`: the wrench matrix (`n × m`);
-    /// - `w`: the external wrench (`n` entries, N and N·m), equilibrium `J·t + w = 0`;
-    /// - `t_min`, `t_max`: tension bounds, N (`m` entries each);
-    /// - `pose`: named in errors.
+    /// Factorises `Jᵀ` once and returns `t_p` and `N` for the wrench `w` (`n` entries, N
+    /// and N·m; equilibrium `J·t + w = 0`).
     ///
     /// # Errors
-    /// [`TensionError::Dimension`], [`TensionError::NonFinite`], [`TensionError::Bounds`]
-    /// for bad input, [`TensionError::TooFewCables`] when `m < n`,
-    /// [`TensionError::RankDeficient`] when `J` has rank `< n`.
-    pub fn new(
-        j: &WrenchMatrix,
-        w: &[f64],
-        t_min: &[f64],
-        t_max: &[f64],
-        pose: Pose,
-    ) -> Result<Self, TensionError> {
-        Self::from_matrix(j.clone(), w, t_min, t_max, pose)
+    /// [`TensionError::Dimension`] or [`TensionError::NonFinite`] for a bad `w` or `J`,
+    /// [`TensionError::TooFewCables`] when `m < n`, [`TensionError::RankDeficient`]
+    /// (naming `pose`) when `J` has rank `< n`.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_model::{Pose, WrenchMatrix};
+    /// use cdpr_tension::{NullSpace, TensionError};
+    /// use nalgebra::Matrix3xX;
+    /// // Four cables in the plane z = 0 cannot hold a weight.
+    /// let j = WrenchMatrix::Three(Matrix3xX::from_column_slice(&[
+    ///     1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.0,
+    /// ]));
+    /// let e = NullSpace::new(&j, &[0.0, 0.0, -9.81], &Pose::from_array([0.0; 6]));
+    /// assert!(matches!(e, Err(TensionError::RankDeficient { rank: 2, dof: 3, .. })));
+    /// ```
+    pub fn new(j: &WrenchMatrix, w: &[f64], pose: &Pose) -> Result<Self, TensionError> {
+        check_len("w", w, j.dof())?;
+        Self::factor(j, w, pose)
     }
 
-    /// [`NullSpace::new`] taking ownership of `J` (saves a copy).
-    ///
-    /// # Errors
-    /// As [`NullSpace::new`].
+    /// [`NullSpace::new`] for a `w` already checked.
+    pub(crate) fn factor(j: &WrenchMatrix, w: &[f64], pose: &Pose) -> Result<Self, TensionError> {
+        let (t_particular, basis) = match j {
+            WrenchMatrix::Three(j) => factor_matrix::<3>(j, w, pose)?,
+            WrenchMatrix::Six(j) => factor_matrix::<6>(j, w, pose)?,
+        };
+        Ok(Self {
+            t_particular,
+            basis,
+        })
+    }
+
+    /// `t_p = J⁺·(−w)`, N (`m` entries): the least-norm tensions that balance `w`.
     ///
     /// # Example
     /// ```
     /// use cdpr_model::{Pose, WrenchMatrix};
     /// use cdpr_tension::NullSpace;
     /// let j = WrenchMatrix::Three(nalgebra::Matrix3xX::identity(3));
-    /// let ns = NullSpace::from_matrix(j, &[-1.0, -2.0, -3.0], &[0.0; 3], &[5.0; 3], Pose::from_array([0.0; 6])).unwrap();
-    /// assert_eq!(ns.t_particular.as_slice(), &[1.0, 2.0, 3.0]);
+    /// let ns = NullSpace::new(&j, &[-1.0, -2.0, -3.0], &Pose::from_array([0.0; 6])).unwrap();
+    /// assert_eq!(ns.t_particular().as_slice(), &[1.0, 2.0, 3.0]);
     /// ```
-    pub fn from_matrix(
-        j: WrenchMatrix,
-        w: &[f64],
-        t_min: &[f64],
-        t_max: &[f64],
-        pose: Pose,
-    ) -> Result<Self, TensionError> {
-        Self::from_parts(
-            j,
-            DVector::from_column_slice(w),
-            DVector::from_column_slice(t_min),
-            DVector::from_column_slice(t_max),
-            pose,
-        )
+    pub fn t_particular(&self) -> &DVector<f64> {
+        &self.t_particular
     }
 
-    fn from_parts(
-        j: WrenchMatrix,
-        w: DVector<f64>,
-        t_min: DVector<f64>,
-        t_max: DVector<f64>,
-        pose: Pose,
-    ) -> Result<Self, TensionError> {
-        let m = j.cable_count();
-        check_len("w", w.as_slice(), j.dof())?;
-        check_len("t_min", t_min.as_slice(), m)?;
-        check_len("t_max", t_max.as_slice(), m)?;
-        for (c, (&lo, &hi)) in t_min.iter().zip(t_max.iter()).enumerate() {
-            if lo > hi {
-                return Err(TensionError::Bounds {
-                    cable: c,
-                    t_min: lo,
-                    t_max: hi,
-                });
-            }
-        }
-        let (t_p, basis) = match &j {
-            WrenchMatrix::Three(j) => factor_matrix::<3>(j, w.as_slice(), &pose)?,
-            WrenchMatrix::Six(j) => factor_matrix::<6>(j, w.as_slice(), &pose)?,
-        };
-        Ok(Self {
-            t_particular: t_p,
-            basis,
-            wrench_matrix: j,
-            t_min,
-            t_max,
-            wrench: w,
-            pose,
-        })
+    /// `N`, an orthonormal basis of `null(J)` (`m × r`, dimensionless); see
+    /// [`NullSpace`] for an example.
+    pub fn basis(&self) -> &DMatrix<f64> {
+        &self.basis
     }
 
-    /// [`NullSpace::new`] for `robot` at `pose` under gravity and `load`:
-    /// `J = robot.wrench_matrix(pose)`, `w = robot.external_wrench(pose, load)` and the
-    /// cables' bounds.
-    ///
-    /// # Errors
-    /// [`TensionError::Model`] when the robot cannot be evaluated at the pose, otherwise
-    /// as [`NullSpace::new`].
-    ///
-    /// # Example
-    /// ```
-    /// use cdpr_model::Scene;
-    /// use cdpr_tension::NullSpace;
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
-    /// let pose = scene.default_pose().unwrap();
-    /// let ns = NullSpace::at_pose(&scene.robot, &pose, &scene.load).unwrap();
-    /// assert_eq!((ns.cable_count(), ns.redundancy()), (8, 2));
-    /// // NᵀN = I.
-    /// let g = ns.basis.tr_mul(&ns.basis);
-    /// assert!((g - nalgebra::DMatrix::<f64>::identity(2, 2)).norm() < 1e-14);
-    /// ```
-    pub fn at_pose(robot: &Robot, pose: &Pose, load: &Load) -> Result<Self, TensionError> {
-        let j = robot.wrench_matrix(pose)?;
-        let w = robot.external_wrench(pose, load);
-        Self::from_parts(j, w, robot.t_min(), robot.t_max(), *pose)
-    }
-
-    /// [`NullSpace::new`] with the bounds of `robot`'s cables.
-    ///
-    /// # Errors
-    /// As [`NullSpace::new`].
-    ///
-    /// # Example
-    /// ```
-    /// use cdpr_model::Scene;
-    /// use cdpr_tension::NullSpace;
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
-    /// let pose = scene.default_pose().unwrap();
-    /// let j = scene.robot.wrench_matrix(&pose).unwrap();
-    /// let ns = NullSpace::with_robot_bounds(&scene.robot, &j, &[0.0, 0.0, 9.81, 0.0, 0.0, 0.0], &pose).unwrap();
-    /// assert_eq!(ns.t_min[0], 10.0);
-    /// assert_eq!(ns.t_max[7], 1000.0);
-    /// ```
-    pub fn with_robot_bounds(
-        robot: &Robot,
-        j: &WrenchMatrix,
-        w: &[f64],
-        pose: &Pose,
-    ) -> Result<Self, TensionError> {
-        Self::from_parts(
-            j.clone(),
-            DVector::from_column_slice(w),
-            robot.t_min(),
-            robot.t_max(),
-            *pose,
-        )
-    }
-
-    /// Number of cables `m`.
-    ///
-    /// # Example
-    /// ```
-    /// use cdpr_model::{Pose, WrenchMatrix};
-    /// use cdpr_tension::NullSpace;
-    /// use nalgebra::Matrix3xX;
-    /// // Cables along +x, −x, +y, +z holding w = (0, −5, −9.81) N; 1 ≤ t ≤ 100 N.
-    /// let j = WrenchMatrix::Three(Matrix3xX::from_column_slice(&[
-    ///     1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0,
-    /// ]));
-    /// let ns = NullSpace::new(&j, &[0.0, -5.0, -9.81], &[1.0; 4], &[100.0; 4], Pose::from_array([0.0; 6])).unwrap();
-    /// assert_eq!((ns.cable_count(), ns.redundancy()), (4, 1));
-    /// ```
+    /// Number of cables `m`; see [`NullSpace`] for an example.
     pub fn cable_count(&self) -> usize {
         self.t_particular.len()
     }
 
-    /// Degree of redundancy `r = m − n` (columns of `N`); see [`NullSpace::cable_count`]
-    /// for an example.
+    /// Degree of redundancy `r = m − n` (columns of `N`); see [`NullSpace`] for an
+    /// example.
     pub fn redundancy(&self) -> usize {
         self.basis.ncols()
     }
 
-    /// The tensions `t = t_p + N·λ`, N.
+    /// The tensions `t = t_p + N·λ`, N (`λ` in N).
     ///
     /// # Errors
     /// [`TensionError::Dimension`] when `λ` does not have `r` entries.
@@ -242,15 +130,14 @@ impl NullSpace {
     /// use cdpr_model::{Pose, WrenchMatrix};
     /// use cdpr_tension::NullSpace;
     /// use nalgebra::Matrix3xX;
-    /// // Cables along +x, −x, +y, +z holding w = (0, −5, −9.81) N; 1 ≤ t ≤ 100 N.
+    /// // Cables along +x, −x, +y, +z holding w = (0, −5, −9.81) N.
     /// let j = WrenchMatrix::Three(Matrix3xX::from_column_slice(&[
     ///     1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0,
     /// ]));
-    /// let ns = NullSpace::new(&j, &[0.0, -5.0, -9.81], &[1.0; 4], &[100.0; 4], Pose::from_array([0.0; 6])).unwrap();
+    /// let ns = NullSpace::new(&j, &[0.0, -5.0, -9.81], &Pose::from_array([0.0; 6])).unwrap();
     /// // λ moves the opposed pair together: t₁ = t₂ = |λ|/√2.
     /// let t = ns.tensions(&[10.0 * 2f64.sqrt()]).unwrap();
     /// assert!((t[0].abs() - 10.0).abs() < 1e-12 && (t[0] - t[1]).abs() < 1e-12);
-    /// assert!((t[3] - 9.81).abs() < 1e-12);
     /// ```
     pub fn tensions(&self, lambda: &[f64]) -> Result<DVector<f64>, TensionError> {
         check_len("lambda", lambda, self.redundancy())?;
@@ -265,8 +152,8 @@ impl NullSpace {
         t
     }
 
-    /// `λ = Nᵀ·t`: the null-space coordinates of a tension vector (exact for any `t` that
-    /// balances the wrench).
+    /// `λ = Nᵀ·t`, N: the null-space coordinates of a tension vector (exact for any `t`
+    /// that balances the wrench).
     ///
     /// # Errors
     /// [`TensionError::Dimension`] when `t` does not have `m` entries.
@@ -276,11 +163,10 @@ impl NullSpace {
     /// use cdpr_model::{Pose, WrenchMatrix};
     /// use cdpr_tension::NullSpace;
     /// use nalgebra::Matrix3xX;
-    /// // Cables along +x, −x, +y, +z holding w = (0, −5, −9.81) N; 1 ≤ t ≤ 100 N.
     /// let j = WrenchMatrix::Three(Matrix3xX::from_column_slice(&[
     ///     1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0,
     /// ]));
-    /// let ns = NullSpace::new(&j, &[0.0, -5.0, -9.81], &[1.0; 4], &[100.0; 4], Pose::from_array([0.0; 6])).unwrap();
+    /// let ns = NullSpace::new(&j, &[0.0, -5.0, -9.81], &Pose::from_array([0.0; 6])).unwrap();
     /// let t = ns.tensions(&[3.0]).unwrap();
     /// assert!((ns.coordinates(t.as_slice()).unwrap()[0] - 3.0).abs() < 1e-12);
     /// ```
@@ -289,61 +175,15 @@ impl NullSpace {
         Ok(self.basis.tr_mul(&DVector::from_column_slice(t)))
     }
 
-    /// Row `i` of the bound system: `lo_i ≤ N_i·λ ≤ hi_i` with `lo_i = t_min,i − t_p,i`,
-    /// `hi_i = t_max,i − t_p,i`.
-    pub(crate) fn row_bounds(&self, i: usize) -> (f64, f64) {
-        let tp = self.t_particular[i];
-        (self.t_min[i] - tp, self.t_max[i] - tp)
+    /// Negates each column of `N` whose entries sum below zero (see
+    /// [`TensionProblem::with_rising_basis`](crate::TensionProblem::with_rising_basis)).
+    pub(crate) fn orient_rising(&mut self) {
+        for k in 0..self.basis.ncols() {
+            if self.basis.column(k).sum() < 0.0 {
+                self.basis.column_mut(k).neg_mut();
+            }
+        }
     }
-
-    /// The scale of the problem in newtons, `max(1, max_i |lo_i|, |hi_i|)`: tolerances in
-    /// λ-space are relative to it.
-    ///
-    /// # Example
-    /// ```
-    /// use cdpr_model::{Pose, WrenchMatrix};
-    /// use cdpr_tension::NullSpace;
-    /// use nalgebra::Matrix3xX;
-    /// // Cables along +x, −x, +y, +z holding w = (0, −5, −9.81) N; 1 ≤ t ≤ 100 N.
-    /// let j = WrenchMatrix::Three(Matrix3xX::from_column_slice(&[
-    ///     1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0,
-    /// ]));
-    /// let ns = NullSpace::new(&j, &[0.0, -5.0, -9.81], &[1.0; 4], &[100.0; 4], Pose::from_array([0.0; 6])).unwrap();
-    /// // Cable 4 carries t_p = 9.81 N, so its lower bound is 1 − 9.81 and its upper
-    /// // 100 − 9.81; the opposed pair has t_p = 0 and |hi| = 100.
-    /// assert!((ns.scale() - 100.0).abs() < 1e-12);
-    /// ```
-    pub fn scale(&self) -> f64 {
-        (0..self.cable_count()).fold(1.0f64, |s, i| {
-            let (lo, hi) = self.row_bounds(i);
-            fmax(fmax(s, lo.abs()), hi.abs())
-        })
-    }
-}
-
-/// `max(a, b)` for numbers known not to be NaN: a compare and a select, without the
-/// NaN handling of `f64::max` that serialises hot loops.
-#[inline(always)]
-pub(crate) fn fmax(a: f64, b: f64) -> f64 {
-    if b > a { b } else { a }
-}
-
-pub(crate) fn check_len(
-    what: &'static str,
-    v: &[f64],
-    expected: usize,
-) -> Result<(), TensionError> {
-    if v.len() != expected {
-        return Err(TensionError::Dimension {
-            what,
-            expected,
-            found: v.len(),
-        });
-    }
-    if let Some((index, &value)) = v.iter().enumerate().find(|(_, x)| !x.is_finite()) {
-        return Err(TensionError::NonFinite { what, index, value });
-    }
-    Ok(())
 }
 
 fn factor_matrix<const N: usize>(
@@ -569,7 +409,7 @@ mod test {
             1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.0,
         ]));
         let pose = Pose::from_array([0.5, 0.0, 0.0, 0.0, 0.0, 0.0]);
-        let e = NullSpace::new(&j, &[0.0; 3], &[0.0; 4], &[1.0; 4], pose).unwrap_err();
+        let e = NullSpace::new(&j, &[0.0; 3], &pose).unwrap_err();
         match e {
             TensionError::RankDeficient {
                 rank, dof, pose: p, ..
@@ -586,14 +426,7 @@ mod test {
         let j = WrenchMatrix::Three(Matrix3xX::from_column_slice(&[
             1.0, 0.0, 0.0, 0.0, 2.0, 0.0, 0.0, 0.0, 4.0,
         ]));
-        let ns = NullSpace::new(
-            &j,
-            &[-1.0, -2.0, -4.0],
-            &[0.0; 3],
-            &[9.0; 3],
-            Pose::from_array([0.0; 6]),
-        )
-        .unwrap();
+        let ns = NullSpace::new(&j, &[-1.0, -2.0, -4.0], &Pose::from_array([0.0; 6])).unwrap();
         assert_eq!(ns.redundancy(), 0);
         for v in ns.t_particular.iter() {
             assert!((v - 1.0).abs() < 1e-15);
@@ -624,25 +457,5 @@ mod test {
         for (x, y) in a.0.iter().chain(&a.1).zip(b.0.iter().chain(&b.1)) {
             assert!((x - y).abs() < 1e-12);
         }
-    }
-
-    #[test]
-    fn nan_in_wrench_is_an_error_not_a_nan() {
-        let j = WrenchMatrix::Three(Matrix3xX::identity(3));
-        let e = NullSpace::new(
-            &j,
-            &[f64::NAN, 0.0, 0.0],
-            &[0.0; 3],
-            &[1.0; 3],
-            Pose::from_array([0.0; 6]),
-        );
-        assert!(matches!(
-            e,
-            Err(TensionError::NonFinite {
-                what: "w",
-                index: 0,
-                ..
-            })
-        ));
     }
 }

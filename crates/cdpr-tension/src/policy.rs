@@ -1,25 +1,23 @@
-//! Selection policies and the one-call tension distribution: build the feasible set with
-//! the chosen [`Method`], pick a point in it with the chosen [`Policy`], and return
-//! everything in a [`Distribution`] (`t_p`, `N`, the set, `λ`, `t`, the active bounds).
+//! The vocabulary of a tension distribution: how the feasible set (or the tensions) is
+//! computed, [`Method`], and which feasible tensions are picked, [`Policy`]. Both parse
+//! from and print as the names the command line uses ([`Method::name`],
+//! [`Policy::name`], listed in `ALL` for argument parsers); a policy reads and writes in
+//! scene files as the snake_case spelling (`"min_norm"`).
 
 use crate::error::TensionError;
-use crate::halfplane::{Bound, HalfPlanes};
-use crate::interval::{Interval, feasible_interval};
-use crate::nullspace::NullSpace;
-use crate::polygon::{Polygon, PolygonMethod, polygon};
-use crate::qp::improved_closed_form;
-use cdpr_model::{Load, Pose, Robot};
-use nalgebra::DVector;
-use serde::Serialize;
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
+use std::fmt;
+use std::str::FromStr;
 
 /// How the feasible set (or the tensions) is computed.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Method {
-    /// \[P2\]'s polygon: pairwise intersections and Graham's scan (`r = 2`); the interval
-    /// for `r = 1`; the QP for `r ≥ 3`.
-    Cui,
-    /// Half-plane clipping (`r = 2`); the interval for `r = 1`; the QP for `r ≥ 3`.
+    /// \[P2\]'s polygon: the pairwise intersections of the boundary lines ordered by
+    /// Graham's scan ([`pairwise_hull`](crate::polygon::pairwise_hull); `r = 2`); the
+    /// interval for `r = 1`; the QP for `r ≥ 3`.
+    PairwiseHull,
+    /// Half-plane clipping ([`clip`](crate::polygon::clip); `r = 2`); the interval for
+    /// `r = 1`; the QP for `r ≥ 3`.
     #[default]
     Clip,
     /// The dual active-set QP whatever `r` (no polygon is built).
@@ -31,26 +29,73 @@ pub enum Method {
 }
 
 impl Method {
-    /// The name on the command line.
+    /// Every method, in the order the command line lists them.
+    pub const ALL: [Method; 5] = [
+        Self::PairwiseHull,
+        Self::Clip,
+        Self::Qp,
+        Self::ClosedForm,
+        Self::ImprovedClosedForm,
+    ];
+
+    /// The name on the command line (what [`FromStr`] reads and [`fmt::Display`] writes).
     ///
     /// # Example
     /// ```
-    /// assert_eq!(cdpr_tension::Method::ClosedForm.name(), "closed-form");
+    /// use cdpr_tension::Method;
+    /// assert_eq!(Method::ClosedForm.name(), "closed-form");
+    /// for m in Method::ALL {
+    ///     assert_eq!(m.name().parse::<Method>().unwrap(), m);
+    /// }
     /// ```
     pub fn name(self) -> &'static str {
         match self {
-            Self::Cui => "cui",
+            Self::PairwiseHull => "pairwise",
             Self::Clip => "clip",
             Self::Qp => "qp",
             Self::ClosedForm => "closed-form",
             Self::ImprovedClosedForm => "improved-closed-form",
         }
     }
+
+    /// Older names still read: `"cui"` (after \[P2\]'s first author) for
+    /// [`Method::PairwiseHull`].
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_tension::Method;
+    /// assert_eq!(Method::PairwiseHull.aliases(), ["cui"]);
+    /// assert_eq!("cui".parse::<Method>().unwrap(), Method::PairwiseHull);
+    /// ```
+    pub fn aliases(self) -> &'static [&'static str] {
+        match self {
+            Self::PairwiseHull => &["cui"],
+            _ => &[],
+        }
+    }
+
+    /// One line on what the method does (for `--help`).
+    ///
+    /// # Example
+    /// ```
+    /// assert!(cdpr_tension::Method::Qp.description().contains("QP"));
+    /// ```
+    pub fn description(self) -> &'static str {
+        match self {
+            Self::PairwiseHull => {
+                "[P2]'s polygon: pairwise line intersections ordered by Graham's scan (r = 2)"
+            }
+            Self::Clip => "The polygon by half-plane clipping (r = 2)",
+            Self::Qp => "The exact QP (dual active set), any redundancy",
+            Self::ClosedForm => "The closed-form method (may fail while tensions exist)",
+            Self::ImprovedClosedForm => "The improved closed-form method of Pott et al.",
+        }
+    }
 }
 
 /// Which feasible tensions to pick.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Policy {
     /// The polygon's centroid (\[P2\] eqs. 30–31; `r = 2`; the midpoint for `r = 1`).
     Centroid,
@@ -65,6 +110,15 @@ pub enum Policy {
 }
 
 impl Policy {
+    /// Every policy, in the order the command line lists them.
+    pub const ALL: [Policy; 5] = [
+        Self::Centroid,
+        Self::MinNorm,
+        Self::MinSum,
+        Self::IntervalMidpoint,
+        Self::NearestMid,
+    ];
+
     /// SPEC §7's default: centroid for `r = 2`, interval midpoint for `r = 1`, min-norm
     /// otherwise.
     ///
@@ -82,11 +136,17 @@ impl Policy {
         }
     }
 
-    /// The name on the command line.
+    /// The name on the command line (what [`FromStr`] reads and [`fmt::Display`] writes);
+    /// scene files spell it in snake_case.
     ///
     /// # Example
     /// ```
-    /// assert_eq!(cdpr_tension::Policy::MinNorm.name(), "min-norm");
+    /// use cdpr_tension::Policy;
+    /// assert_eq!(Policy::MinNorm.name(), "min-norm");
+    /// assert_eq!("min-norm".parse::<Policy>().unwrap(), Policy::MinNorm);
+    /// assert_eq!(serde_json::to_string(&Policy::MinNorm).unwrap(), "\"min_norm\"");
+    /// let p: Policy = serde_json::from_str("\"interval_midpoint\"").unwrap();
+    /// assert_eq!(p, Policy::IntervalMidpoint);
     /// ```
     pub fn name(self) -> &'static str {
         match self {
@@ -97,242 +157,142 @@ impl Policy {
             Self::NearestMid => "nearest-mid",
         }
     }
-}
 
-/// A bound that the chosen tensions touch (within `1e-9·scale`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-pub struct ActiveBound {
-    /// Zero-based cable index.
-    pub cable: usize,
-    /// Which bound.
-    pub bound: Bound,
-}
-
-/// Relative tolerance (times [`NullSpace::scale`]) within which a tension counts as at
-/// its bound in [`Distribution::active`].
-pub const ACTIVE_TOLERANCE: f64 = 1e-9;
-
-/// The result of [`distribute`].
-#[derive(Debug, Clone, PartialEq)]
-pub struct Distribution {
-    /// `t_p`, `N`, the bounds and the wrench.
-    pub null_space: NullSpace,
-    /// The method used.
-    pub method: Method,
-    /// The policy used (`None` for the closed-form methods, which have their own).
-    pub policy: Option<Policy>,
-    /// Whether tensions within the bounds balance the wrench (as far as the method can
-    /// tell: a failing closed form is an error, not `false`).
-    pub feasible: bool,
-    /// `r = 1`: the feasible interval of λ (N), when not empty.
-    pub interval: Option<Interval>,
-    /// `r = 2` with the polygon methods: the tension polygon (possibly empty).
-    pub polygon: Option<Polygon>,
-    /// `r = 2` with the polygon methods: the polygon's centroid (N).
-    pub centroid: Option<[f64; 2]>,
-    /// The chosen λ (N), when feasible.
-    pub lambda: Option<DVector<f64>>,
-    /// The chosen tensions `t = t_p + N·λ` (N), when feasible.
-    pub tensions: Option<DVector<f64>>,
-    /// The bounds the chosen tensions touch.
-    pub active: Vec<ActiveBound>,
-}
-
-/// [`distribute`] for `robot` at `pose` under gravity and `load`.
-///
-/// # Errors
-/// As [`NullSpace::at_pose`] and [`distribute`].
-///
-/// # Example
-/// ```
-/// use cdpr_model::Scene;
-/// use cdpr_tension::{distribute_at, Method};
-/// let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
-/// let pose = scene.default_pose().unwrap();
-/// let d = distribute_at(&scene.robot, &pose, &scene.load, Method::Clip, None).unwrap();
-/// assert!(d.feasible && d.polygon.as_ref().unwrap().vertices.len() >= 3);
-/// let t = d.tensions.unwrap();
-/// assert!(t.iter().all(|&ti| (10.0..=1000.0).contains(&ti)));
-/// ```
-pub fn distribute_at(
-    robot: &Robot,
-    pose: &Pose,
-    load: &Load,
-    method: Method,
-    policy: Option<Policy>,
-) -> Result<Distribution, TensionError> {
-    distribute(NullSpace::at_pose(robot, pose, load)?, method, policy)
-}
-
-/// Builds the feasible set with `method` and picks the tensions with `policy`
-/// (`None`: [`Policy::default_for`] the redundancy).
-///
-/// | method | r = 0 | r = 1 | r = 2 | r ≥ 3 |
-/// |---|---|---|---|---|
-/// | `Cui`, `Clip` | `t_p` | interval | polygon | QP / LP |
-/// | `Qp` | `t_p` | QP / LP | QP / LP | QP / LP |
-///
-/// Policies need: `Centroid` r ≤ 2 with a polygon method; `IntervalMidpoint` r = 1;
-/// the others any r.
-///
-/// # Errors
-/// [`TensionError::Redundancy`] or [`TensionError::Unsupported`] for a policy that does
-/// not apply, [`TensionError::ClosedFormFailed`] from the closed-form methods,
-/// [`TensionError::TooManyVertices`] from min-sum at large `r`.
-///
-/// # Example
-/// ```
-/// use cdpr_model::{Pose, WrenchMatrix};
-/// use cdpr_tension::{distribute, Method, NullSpace, Policy};
-/// use nalgebra::Matrix3xX;
-/// let j = WrenchMatrix::Three(Matrix3xX::from_column_slice(&[
-///     1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0,
-/// ]));
-/// let ns = NullSpace::new(&j, &[0.0, -5.0, -9.81], &[1.0; 4], &[101.0; 4], Pose::from_array([0.0; 6])).unwrap();
-/// let d = distribute(ns, Method::Clip, Some(Policy::IntervalMidpoint)).unwrap();
-/// let t = d.tensions.unwrap();
-/// assert!((t[0] - 51.0).abs() < 1e-12 && (t[1] - 51.0).abs() < 1e-12);
-/// ```
-pub fn distribute(
-    ns: NullSpace,
-    method: Method,
-    policy: Option<Policy>,
-) -> Result<Distribution, TensionError> {
-    let r = ns.redundancy();
-    let mut d = Distribution {
-        method,
-        policy: None,
-        feasible: false,
-        interval: None,
-        polygon: None,
-        centroid: None,
-        lambda: None,
-        tensions: None,
-        active: Vec::new(),
-        null_space: ns,
-    };
-    let ns = &d.null_space;
-    let t_mid = || (&ns.t_min + &ns.t_max) * 0.5;
-    let lambda_mid = || ns.basis.tr_mul(&t_mid());
-    let chosen: Option<Vec<f64>> = match method {
-        Method::ClosedForm | Method::ImprovedClosedForm => {
-            let t = if method == Method::ClosedForm {
-                ns.closed_form()?
-            } else {
-                improved_closed_form(
-                    &ns.wrench_matrix,
-                    ns.wrench.as_slice(),
-                    ns.t_min.as_slice(),
-                    ns.t_max.as_slice(),
-                    ns.pose,
-                )?
-            };
-            Some(ns.basis.tr_mul(&t).as_slice().to_vec())
-        }
-        Method::Cui | Method::Clip | Method::Qp => {
-            let policy = policy.unwrap_or(Policy::default_for(r));
-            d.policy = Some(policy);
-            let geometric = method != Method::Qp;
-            match (r, geometric, policy) {
-                (0, ..) => ns.min_sum()?.map(|s| s.lambda.as_slice().to_vec()),
-                (1, true, _) => {
-                    let iv = feasible_interval(ns)?;
-                    d.interval = iv;
-                    iv.map(|iv| {
-                        vec![match policy {
-                            Policy::Centroid | Policy::IntervalMidpoint => iv.midpoint(),
-                            Policy::MinNorm => iv.clamp(0.0),
-                            Policy::NearestMid => iv.clamp(lambda_mid()[0]),
-                            Policy::MinSum => {
-                                if ns.basis.column(0).sum() >= 0.0 {
-                                    iv.lo
-                                } else {
-                                    iv.hi
-                                }
-                            }
-                        }]
-                    })
-                }
-                (2, true, _) => {
-                    if policy == Policy::IntervalMidpoint {
-                        return Err(TensionError::Redundancy {
-                            what: "the interval-midpoint policy",
-                            needed: "r = 1",
-                            found: r,
-                        });
-                    }
-                    let pm = if method == Method::Cui {
-                        PolygonMethod::Cui
-                    } else {
-                        PolygonMethod::Clip
-                    };
-                    let poly = polygon(&HalfPlanes::from_null_space(ns)?, pm);
-                    d.centroid = poly.centroid();
-                    let c = [ns.basis.column(0).sum(), ns.basis.column(1).sum()];
-                    let pick = match policy {
-                        Policy::Centroid => d.centroid,
-                        Policy::MinNorm => poly.nearest_point([0.0, 0.0]),
-                        Policy::NearestMid => {
-                            let l = lambda_mid();
-                            poly.nearest_point([l[0], l[1]])
-                        }
-                        Policy::MinSum => poly.vertices.iter().copied().min_by(|a, b| {
-                            (c[0] * a[0] + c[1] * a[1]).total_cmp(&(c[0] * b[0] + c[1] * b[1]))
-                        }),
-                        Policy::IntervalMidpoint => None,
-                    };
-                    d.polygon = Some(poly);
-                    pick.map(|p| p.to_vec())
-                }
-                (_, _, Policy::MinNorm) => qp_lambda(ns, &vec![0.0; ns.cable_count()])?,
-                (_, _, Policy::NearestMid) => qp_lambda(ns, t_mid().as_slice())?,
-                (_, _, Policy::MinSum) => ns.min_sum()?.map(|s| s.lambda.as_slice().to_vec()),
-                (_, true, Policy::Centroid) => {
-                    return Err(TensionError::Redundancy {
-                        what: "the centroid policy",
-                        needed: "r ≤ 2",
-                        found: r,
-                    });
-                }
-                (_, true, Policy::IntervalMidpoint) => {
-                    return Err(TensionError::Redundancy {
-                        what: "the interval-midpoint policy",
-                        needed: "r = 1",
-                        found: r,
-                    });
-                }
-                (_, false, p) => {
-                    return Err(TensionError::Unsupported {
-                        method: method.name(),
-                        policy: p.name(),
-                    });
-                }
-            }
-        }
-    };
-    if let Some(lambda) = chosen {
-        let t = ns.tensions_unchecked(&lambda);
-        let tol = ACTIVE_TOLERANCE * ns.scale();
-        for i in 0..t.len() {
-            if (t[i] - ns.t_min[i]).abs() <= tol {
-                d.active.push(ActiveBound {
-                    cable: i,
-                    bound: Bound::Min,
-                });
-            } else if (t[i] - ns.t_max[i]).abs() <= tol {
-                d.active.push(ActiveBound {
-                    cable: i,
-                    bound: Bound::Max,
-                });
-            }
-        }
-        d.feasible = true;
-        d.lambda = Some(DVector::from_vec(lambda));
-        d.tensions = Some(t);
+    /// Older names still read: none so far (the same shape as [`Method::aliases`]).
+    ///
+    /// # Example
+    /// ```
+    /// assert!(cdpr_tension::Policy::Centroid.aliases().is_empty());
+    /// ```
+    pub fn aliases(self) -> &'static [&'static str] {
+        &[]
     }
-    Ok(d)
+
+    /// One line on what the policy picks (for `--help`).
+    ///
+    /// # Example
+    /// ```
+    /// assert!(cdpr_tension::Policy::MinSum.description().contains("sum"));
+    /// ```
+    pub fn description(self) -> &'static str {
+        match self {
+            Self::Centroid => "The polygon's centroid (P2 eqs. 30-31)",
+            Self::MinNorm => "The least 2-norm of the tensions",
+            Self::MinSum => "The least sum of the tensions",
+            Self::IntervalMidpoint => "The midpoint of the feasible interval (r = 1)",
+            Self::NearestMid => "The tensions nearest to the middle of the bounds",
+        }
+    }
 }
 
-fn qp_lambda(ns: &NullSpace, t_ref: &[f64]) -> Result<Option<Vec<f64>>, TensionError> {
-    Ok(ns.qp(t_ref)?.map(|(_, s)| s.lambda.as_slice().to_vec()))
+/// The value of `all` whose name or alias is `s`, else [`TensionError::UnknownName`].
+fn by_name<T: Copy>(
+    s: &str,
+    kind: &'static str,
+    all: &[T],
+    name: fn(T) -> &'static str,
+    aliases: fn(T) -> &'static [&'static str],
+) -> Result<T, TensionError> {
+    all.iter()
+        .copied()
+        .find(|&v| name(v) == s || aliases(v).contains(&s))
+        .ok_or_else(|| TensionError::UnknownName {
+            kind,
+            name: s.to_owned(),
+            expected: all.iter().map(|&v| name(v)).collect::<Vec<_>>().join(", "),
+        })
+}
+
+impl FromStr for Method {
+    type Err = TensionError;
+
+    /// A [`Method::name`] or one of its [`Method::aliases`].
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        by_name(s, "method", &Self::ALL, Self::name, Self::aliases)
+    }
+}
+
+impl FromStr for Policy {
+    type Err = TensionError;
+
+    /// A [`Policy::name`].
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        by_name(s, "policy", &Self::ALL, Self::name, Self::aliases)
+    }
+}
+
+impl fmt::Display for Method {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl fmt::Display for Policy {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// As its [`Method::name`].
+impl Serialize for Method {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.name())
+    }
+}
+
+/// From a [`Method::name`] or alias.
+impl<'de> Deserialize<'de> for Method {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let s = String::deserialize(d)?;
+        s.parse().map_err(serde::de::Error::custom)
+    }
+}
+
+#[cfg(test)]
+mod test {
+    use super::*;
+
+    #[test]
+    fn unknown_names_list_the_known_ones() {
+        let e = "simplex".parse::<Method>().unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "unknown method `simplex` (expected one of: pairwise, clip, qp, closed-form, improved-closed-form)"
+        );
+        assert!(matches!(
+            "min_norm".parse::<Policy>(),
+            Err(TensionError::UnknownName { kind: "policy", .. })
+        ));
+    }
+
+    #[test]
+    fn methods_round_trip_through_serde_by_name() {
+        for m in Method::ALL {
+            let s = serde_json::to_string(&m).unwrap();
+            assert_eq!(s, format!("\"{}\"", m.name()));
+            assert_eq!(serde_json::from_str::<Method>(&s).unwrap(), m);
+        }
+        assert_eq!(
+            serde_json::from_str::<Method>("\"cui\"").unwrap(),
+            Method::PairwiseHull
+        );
+        assert!(serde_json::from_str::<Method>("\"nope\"").is_err());
+    }
+
+    #[test]
+    fn policies_read_the_scene_formats_names() {
+        for (text, p) in [
+            ("centroid", Policy::Centroid),
+            ("min_norm", Policy::MinNorm),
+            ("min_sum", Policy::MinSum),
+            ("interval_midpoint", Policy::IntervalMidpoint),
+            ("nearest_mid", Policy::NearestMid),
+        ] {
+            let json = format!("\"{text}\"");
+            assert_eq!(serde_json::from_str::<Policy>(&json).unwrap(), p);
+            assert_eq!(serde_json::to_string(&p).unwrap(), json);
+            assert_eq!(p.name().parse::<Policy>().unwrap(), p);
+            assert_eq!(p.to_string(), p.name());
+        }
+    }
 }

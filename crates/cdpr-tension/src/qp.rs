@@ -10,17 +10,12 @@
 //! adds the most violated bound until none is violated, or proves that none can be met
 //! (no phase 1 is needed; infeasibility is detected, not assumed).
 //!
-//! Also here: the closed-form method `t = t_m + J⁺·(−w − J·t_m)`, `t_m = (t_min + t_max)/2`
-//! (which is the unconstrained QP with `t_ref = t_m`), and the improved closed-form method
-//! of Pott, Bruckmann and Mikelsons (2009), which fixes the worst cable at its bound and
-//! repeats with one cable fewer; both report when they fail.
+//! The closed-form methods (`crate::closed_form`) are this QP without its bounds.
 
 use crate::error::TensionError;
-use crate::halfplane::{Bound, INSIDE_TOLERANCE};
-use crate::nullspace::{NullSpace, check_len, factor};
+use crate::problem::{Bound, INSIDE_TOLERANCE, TensionProblem, check_len};
 use crate::scratch::Scratch;
-use cdpr_model::{Pose, WrenchMatrix};
-use nalgebra::{Const, DVector, Dyn, OMatrix};
+use nalgebra::DVector;
 
 /// The `2m` bounds as inequalities `c_k·λ ≥ d_k` with unit rows `c_k`.
 #[derive(Debug, Clone, PartialEq)]
@@ -65,15 +60,16 @@ impl Inequalities {
         self.tag.push((i, Bound::Max));
     }
 
-    pub fn from_null_space(ns: &NullSpace) -> Self {
-        let r = ns.redundancy();
-        let m = ns.cable_count();
-        let mut out = Self::new(r, m, INSIDE_TOLERANCE * ns.scale());
+    /// The bounds `lo_i ≤ N_i·λ ≤ hi_i` of a problem.
+    pub fn from_problem(p: &TensionProblem) -> Self {
+        let r = p.redundancy();
+        let m = p.cable_count();
+        let mut out = Self::new(r, m, INSIDE_TOLERANCE * p.scale());
         let mut row = vec![0.0; r];
         for i in 0..m {
-            let (lo, hi) = ns.row_bounds(i);
+            let (lo, hi) = p.row_bounds(i);
             for (k, x) in row.iter_mut().enumerate() {
-                *x = ns.basis[(i, k)];
+                *x = p.basis()[(i, k)];
             }
             out.push_cable(i, &row, lo, hi);
         }
@@ -302,7 +298,7 @@ fn drop_constraint(
     }
 }
 
-impl NullSpace {
+impl TensionProblem {
     /// Solves `min ‖t − t_ref‖²` s.t. `J·t + w = 0`, `t_min ≤ t ≤ t_max` exactly (dual
     /// active set, see the module docs). `Ok(None)` when no tensions meet the bounds.
     ///
@@ -313,182 +309,27 @@ impl NullSpace {
     /// # Example
     /// ```
     /// use cdpr_model::{Pose, WrenchMatrix};
-    /// use cdpr_tension::NullSpace;
+    /// use cdpr_tension::TensionProblem;
     /// use nalgebra::Matrix3xX;
     /// // Opposed cables along x, one along y, one along z.
     /// let j = WrenchMatrix::Three(Matrix3xX::from_column_slice(&[
     ///     1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0,
     /// ]));
-    /// let ns = NullSpace::new(&j, &[0.0, -5.0, -9.81], &[2.0; 4], &[100.0; 4], Pose::from_array([0.0; 6])).unwrap();
+    /// let p = TensionProblem::new(&j, &[0.0, -5.0, -9.81], &[2.0; 4], &[100.0; 4], Pose::from_array([0.0; 6])).unwrap();
     /// // Minimum-norm tensions: the opposed pair sits at its lower bound.
-    /// let (t, _) = ns.qp(&[0.0; 4]).unwrap().unwrap();
+    /// let (t, _) = p.qp(&[0.0; 4]).unwrap().unwrap();
     /// assert!((t[0] - 2.0).abs() < 1e-12 && (t[1] - 2.0).abs() < 1e-12);
     /// assert!((t[2] - 5.0).abs() < 1e-12 && (t[3] - 9.81).abs() < 1e-12);
     /// ```
     pub fn qp(&self, t_ref: &[f64]) -> Result<Option<(DVector<f64>, QpSolution)>, TensionError> {
         check_len("t_ref", t_ref, self.cable_count())?;
-        let lambda_ref = self.basis.tr_mul(&DVector::from_column_slice(t_ref));
-        let ineq = Inequalities::from_null_space(self);
+        let lambda_ref = self.basis().tr_mul(&DVector::from_column_slice(t_ref));
+        let ineq = Inequalities::from_problem(self);
         let sol = project(&ineq, lambda_ref.as_slice())
             .map_err(|iterations| TensionError::QpStalled { iterations })?;
         Ok(sol.map(|sol| {
             let t = self.tensions_unchecked(sol.lambda.as_slice());
             (t, sol)
         }))
-    }
-
-    /// The closed-form tensions `t = t_p + N·Nᵀ·t_m`, `t_m = (t_min + t_max)/2` (equal to
-    /// `t_m + J⁺·(−w − J·t_m)`).
-    ///
-    /// # Errors
-    /// [`TensionError::ClosedFormFailed`] naming the cable furthest outside its bounds.
-    ///
-    /// # Example
-    /// ```
-    /// use cdpr_model::{Pose, WrenchMatrix};
-    /// use cdpr_tension::NullSpace;
-    /// use nalgebra::Matrix3xX;
-    /// let j = WrenchMatrix::Three(Matrix3xX::from_column_slice(&[
-    ///     1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0,
-    /// ]));
-    /// let ns = NullSpace::new(&j, &[0.0, -5.0, -9.81], &[1.0; 4], &[100.0; 4], Pose::from_array([0.0; 6])).unwrap();
-    /// let t = ns.closed_form().unwrap();
-    /// assert!((t[0] - 50.5).abs() < 1e-12 && (t[3] - 9.81).abs() < 1e-12);
-    /// ```
-    pub fn closed_form(&self) -> Result<DVector<f64>, TensionError> {
-        let t_m = (&self.t_min + &self.t_max) * 0.5;
-        let lambda = self.basis.tr_mul(&t_m);
-        let t = self.tensions_unchecked(lambda.as_slice());
-        check_bounds(&t, &self.t_min, &self.t_max, self.scale(), "closed-form")?;
-        Ok(t)
-    }
-}
-
-fn check_bounds(
-    t: &DVector<f64>,
-    t_min: &DVector<f64>,
-    t_max: &DVector<f64>,
-    scale: f64,
-    method: &'static str,
-) -> Result<(), TensionError> {
-    let tol = INSIDE_TOLERANCE * scale;
-    let worst = (0..t.len())
-        .map(|i| (i, (t_min[i] - t[i]).max(t[i] - t_max[i])))
-        .max_by(|a, b| a.1.total_cmp(&b.1));
-    match worst {
-        Some((i, v)) if v > tol => Err(TensionError::ClosedFormFailed {
-            method,
-            cable: i,
-            value: t[i],
-            t_min: t_min[i],
-            t_max: t_max[i],
-        }),
-        _ => Ok(()),
-    }
-}
-
-/// The improved closed-form method (Pott, Bruckmann, Mikelsons 2009): compute the
-/// closed-form tensions; while a cable is out of bounds, fix the one furthest from its
-/// `t_m` at the bound it violates, move its pull `J_i·t_i` into the wrench and repeat with
-/// the remaining cables, as long as at least `n` remain.
-///
-/// # Errors
-/// Input errors as [`NullSpace::new`]; [`TensionError::ClosedFormFailed`] when the cables
-/// run out (the feasible set may still be non-empty: the QP decides).
-///
-/// # Example
-/// ```
-/// use cdpr_model::{Pose, WrenchMatrix};
-/// use cdpr_tension::qp::improved_closed_form;
-/// use nalgebra::Matrix3xX;
-/// let j = WrenchMatrix::Three(Matrix3xX::from_column_slice(&[
-///     1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0,
-/// ]));
-/// // Where the plain closed form succeeds, the improved one returns the same tensions.
-/// let t = improved_closed_form(&j, &[0.0, -5.0, -9.81], &[1.0; 4], &[10.0; 4], Pose::from_array([0.0; 6])).unwrap();
-/// assert!((t[3] - 9.81).abs() < 1e-12 && (t[0] - 5.5).abs() < 1e-12);
-/// ```
-pub fn improved_closed_form(
-    j: &WrenchMatrix,
-    w: &[f64],
-    t_min: &[f64],
-    t_max: &[f64],
-    pose: Pose,
-) -> Result<DVector<f64>, TensionError> {
-    let ns = NullSpace::new(j, w, t_min, t_max, pose)?;
-    if let Ok(t) = ns.closed_form() {
-        return Ok(t);
-    }
-    match j {
-        WrenchMatrix::Three(j) => icf::<3>(j, w, &ns),
-        WrenchMatrix::Six(j) => icf::<6>(j, w, &ns),
-    }
-}
-
-fn icf<const N: usize>(
-    j: &OMatrix<f64, Const<N>, Dyn>,
-    w: &[f64],
-    ns: &NullSpace,
-) -> Result<DVector<f64>, TensionError> {
-    let m = j.ncols();
-    let scale = ns.scale();
-    let tol = INSIDE_TOLERANCE * scale;
-    let t_mid: Vec<f64> = (0..m).map(|i| 0.5 * (ns.t_min[i] + ns.t_max[i])).collect();
-    let mut t = DVector::from_column_slice(&t_mid);
-    let mut free: Vec<usize> = (0..m).collect();
-    let mut wr = [0.0; N];
-    wr.copy_from_slice(w);
-    loop {
-        let k = free.len();
-        // Closed form over the free cables with the reduced wrench.
-        let mut a = vec![0.0; k * N];
-        for (ci, &c) in free.iter().enumerate() {
-            for row in 0..N {
-                a[row * k + ci] = j[(row, c)];
-            }
-        }
-        let mut t_p = vec![0.0; k];
-        let mut basis = vec![0.0; k * (k - N)];
-        factor::<N>(&mut a, k, &wr, &ns.pose, &mut t_p, &mut basis)?;
-        for (ci, &c) in free.iter().enumerate() {
-            let mut v = t_p[ci];
-            for col in 0..k - N {
-                let nb = &basis[col * k..(col + 1) * k];
-                let proj: f64 = nb.iter().zip(&free).map(|(x, &f)| x * t_mid[f]).sum();
-                v += nb[ci] * proj;
-            }
-            t[c] = v;
-        }
-        // The free cable furthest outside its bounds.
-        let worst = free
-            .iter()
-            .enumerate()
-            .map(|(ci, &c)| (ci, c, (ns.t_min[c] - t[c]).max(t[c] - ns.t_max[c])))
-            .max_by(|a, b| a.2.total_cmp(&b.2));
-        let Some((ci, c, viol)) = worst else {
-            return Ok(t);
-        };
-        if viol <= tol {
-            return Ok(t);
-        }
-        if k == N {
-            return Err(TensionError::ClosedFormFailed {
-                method: "improved closed-form",
-                cable: c,
-                value: t[c],
-                t_min: ns.t_min[c],
-                t_max: ns.t_max[c],
-            });
-        }
-        let fixed = if t[c] < ns.t_min[c] {
-            ns.t_min[c]
-        } else {
-            ns.t_max[c]
-        };
-        t[c] = fixed;
-        for (row, wv) in wr.iter_mut().enumerate() {
-            *wv += j[(row, c)] * fixed;
-        }
-        free.remove(ci);
     }
 }

@@ -4,10 +4,9 @@
 mod common;
 
 use cdpr_model::MotionPattern;
-use cdpr_tension::halfplane::HalfPlanes;
-use cdpr_tension::interval::feasible_interval;
-use cdpr_tension::polygon::{clip, cui};
-use cdpr_tension::{Bound, Method, Policy, Polygon, distribute};
+use cdpr_tension::HalfPlanes;
+use cdpr_tension::polygon::{clip, pairwise_hull};
+use cdpr_tension::{Bound, Method, Policy, Polygon};
 use common::{Case, case};
 use nalgebra::DVector;
 use proptest::prelude::*;
@@ -37,12 +36,12 @@ fn shapes(r: usize) -> [(MotionPattern, usize); 3] {
 }
 
 fn polygons(c: &Case) -> (Polygon, Polygon, HalfPlanes) {
-    let hp = HalfPlanes::from_null_space(&c.ns).unwrap();
-    (cui(&hp), clip(&hp), hp)
+    let hp = c.problem.half_planes().unwrap();
+    (pairwise_hull(&hp), clip(&hp), hp)
 }
 
 fn tensions(c: &Case, l: &[f64]) -> DVector<f64> {
-    c.ns.tensions(l).unwrap()
+    c.problem.tensions(l).unwrap()
 }
 
 /// Area-weighted centroid of the triangle fan from vertex 0.
@@ -66,12 +65,12 @@ proptest! {
     fn null_space_is_orthonormal_and_t_p_balances(seed in any::<u64>(), r in 1usize..=3, s in 0usize..3) {
         let (motion, m) = shapes(r)[s];
         let Some(c) = case(seed, motion, m) else { return Ok(()) };
-        let n = &c.ns.basis;
+        let n = c.problem.null_space().basis();
         prop_assert!((n.tr_mul(n) - nalgebra::DMatrix::<f64>::identity(r, r)).norm() < 1e-12);
         let jn = c.j.to_dmatrix() * n;
         prop_assert!(jn.norm() < 1e-12, "J·N = {jn}");
-        prop_assert!(n.tr_mul(&c.ns.t_particular).norm() <= 1e-12 * (1.0 + c.ns.t_particular.norm()));
-        c.residual_ok(&c.ns.t_particular).map_err(TestCaseError::fail)?;
+        prop_assert!(n.tr_mul(c.problem.null_space().t_particular()).norm() <= 1e-12 * (1.0 + c.problem.null_space().t_particular().norm()));
+        c.residual_ok(c.problem.null_space().t_particular()).map_err(TestCaseError::fail)?;
     }
 
     #[test]
@@ -87,14 +86,14 @@ proptest! {
     }
 
     #[test]
-    fn cui_and_clip_give_the_same_vertices(seed in any::<u64>(), s in 0usize..3) {
+    fn pairwise_hull_and_clip_give_the_same_vertices(seed in any::<u64>(), s in 0usize..3) {
         let (motion, m) = shapes(2)[s];
         let Some(c) = case(seed, motion, m) else { return Ok(()) };
         let (a, b, hp) = polygons(&c);
         let tol = 1e-9 * hp.scale;
-        prop_assert_eq!(a.vertices.len(), b.vertices.len(), "cui {:?}\nclip {:?}", a, b);
+        prop_assert_eq!(a.vertices.len(), b.vertices.len(), "pairwise {:?}\nclip {:?}", a, b);
         for (p, q) in a.vertices.iter().zip(&b.vertices) {
-            prop_assert!((p[0] - q[0]).hypot(p[1] - q[1]) <= tol, "cui {:?}\nclip {:?}", a, b);
+            prop_assert!((p[0] - q[0]).hypot(p[1] - q[1]) <= tol, "pairwise {:?}\nclip {:?}", a, b);
         }
     }
 
@@ -103,8 +102,8 @@ proptest! {
         let (motion, m) = shapes(2)[s];
         let Some(c) = case(seed, motion, m) else { return Ok(()) };
         let (_, b, _) = polygons(&c);
-        prop_assert_eq!(c.ns.is_feasible(), !b.is_empty());
-        prop_assert_eq!(c.ns.qp(&vec![0.0; m]).unwrap().is_some(), !b.is_empty());
+        prop_assert_eq!(c.problem.is_feasible(), !b.is_empty());
+        prop_assert_eq!(c.problem.qp(&vec![0.0; m]).unwrap().is_some(), !b.is_empty());
     }
 
     #[test]
@@ -112,7 +111,7 @@ proptest! {
         let (motion, m) = shapes(r)[s];
         let Some(c) = case(seed, motion, m) else { return Ok(()) };
         let fast = cdpr_tension::is_wrench_feasible(&c.robot, &c.pose, c.w.as_slice()).unwrap();
-        prop_assert_eq!(fast, c.ns.is_feasible());
+        prop_assert_eq!(fast, c.problem.is_feasible());
     }
 
     #[test]
@@ -154,7 +153,7 @@ proptest! {
         let (motion, m) = shapes(2)[s];
         let Some(c) = case(seed, motion, m) else { return Ok(()) };
         let (_, p, _) = polygons(&c);
-        let qp = c.ns.qp(&vec![0.0; m]).unwrap();
+        let qp = c.problem.qp(&vec![0.0; m]).unwrap();
         match (p.nearest_point([0.0, 0.0]), qp) {
             (None, None) => {}
             (Some(l), Some((t, _))) => {
@@ -169,17 +168,17 @@ proptest! {
     fn interval_ends_have_exactly_one_active_bound(seed in any::<u64>(), s in 0usize..3) {
         let (motion, m) = shapes(1)[s];
         let Some(c) = case(seed, motion, m) else { return Ok(()) };
-        let iv = feasible_interval(&c.ns).unwrap();
-        prop_assert_eq!(iv.is_some(), c.ns.is_feasible());
+        let iv = c.problem.feasible_interval().unwrap();
+        prop_assert_eq!(iv.is_some(), c.problem.is_feasible());
         let Some(iv) = iv else { return Ok(()) };
-        if iv.hi - iv.lo < 1e-6 * c.ns.scale() {
+        if iv.hi - iv.lo < 1e-6 * c.problem.scale() {
             return Ok(()); // a point: both ends share the bounds
         }
         for (l, tag) in [(iv.lo, iv.lo_active), (iv.hi, iv.hi_active)] {
             let t = tensions(&c, &[l]);
             c.residual_ok(&t).map_err(TestCaseError::fail)?;
             c.bounds_ok(&t).map_err(TestCaseError::fail)?;
-            let tol = 1e-9 * c.ns.scale();
+            let tol = 1e-9 * c.problem.scale();
             let active: Vec<(usize, Bound)> = c.robot.cables.iter().enumerate().filter_map(|(i, cb)| {
                 if (t[i] - cb.t_min).abs() <= tol { Some((i, Bound::Min)) }
                 else if (t[i] - cb.t_max).abs() <= tol { Some((i, Bound::Max)) }
@@ -193,9 +192,9 @@ proptest! {
     fn qp_meets_the_kkt_conditions_for_any_r(seed in any::<u64>(), r in 1usize..=3, s in 0usize..3, mid in any::<bool>()) {
         let (motion, m) = shapes(r)[s];
         let Some(c) = case(seed, motion, m) else { return Ok(()) };
-        let t_ref = if mid { (&c.ns.t_min + &c.ns.t_max) * 0.5 } else { DVector::zeros(m) };
-        let Some((t, sol)) = c.ns.qp(t_ref.as_slice()).unwrap() else {
-            prop_assert!(!c.ns.is_feasible());
+        let t_ref = if mid { (c.problem.t_min() + c.problem.t_max()) * 0.5 } else { DVector::zeros(m) };
+        let Some((t, sol)) = c.problem.qp(t_ref.as_slice()).unwrap() else {
+            prop_assert!(!c.problem.is_feasible());
             return Ok(());
         };
         c.residual_ok(&t).map_err(TestCaseError::fail)?;
@@ -204,25 +203,25 @@ proptest! {
         let mut g = &t - &t_ref;
         for (&(i, bound), &u) in sol.active.iter().zip(&sol.multipliers) {
             prop_assert!(u >= -1e-9, "negative multiplier {}", u);
-            let norm = c.ns.basis.row(i).norm();
+            let norm = c.problem.null_space().basis().row(i).norm();
             g[i] -= match bound { Bound::Min => u, Bound::Max => -u } / norm;
         }
-        let stat = c.ns.basis.tr_mul(&g).norm();
-        prop_assert!(stat <= 1e-8 * c.ns.scale(), "stationarity {:e}", stat);
+        let stat = c.problem.null_space().basis().tr_mul(&g).norm();
+        prop_assert!(stat <= 1e-8 * c.problem.scale(), "stationarity {:e}", stat);
     }
 
     #[test]
     fn min_sum_is_feasible_and_no_worse_than_the_qp(seed in any::<u64>(), r in 1usize..=3, s in 0usize..3) {
         let (motion, m) = shapes(r)[s];
         let Some(c) = case(seed, motion, m) else { return Ok(()) };
-        let lp = c.ns.min_sum().unwrap();
-        prop_assert_eq!(lp.is_some(), c.ns.is_feasible());
+        let lp = c.problem.min_sum().unwrap();
+        prop_assert_eq!(lp.is_some(), c.problem.is_feasible());
         if let Some(sol) = lp {
             let t = sol.tensions;
             c.residual_ok(&t).map_err(TestCaseError::fail)?;
             c.bounds_ok(&t).map_err(TestCaseError::fail)?;
-            let (tq, _) = c.ns.qp(&vec![0.0; m]).unwrap().unwrap();
-            prop_assert!(t.sum() <= tq.sum() + 1e-9 * c.ns.scale());
+            let (tq, _) = c.problem.qp(&vec![0.0; m]).unwrap().unwrap();
+            prop_assert!(t.sum() <= tq.sum() + 1e-9 * c.problem.scale());
         }
     }
 
@@ -230,9 +229,8 @@ proptest! {
     fn closed_forms_are_feasible_when_they_succeed(seed in any::<u64>(), r in 1usize..=3, s in 0usize..3) {
         let (motion, m) = shapes(r)[s];
         let Some(c) = case(seed, motion, m) else { return Ok(()) };
-        let cf = c.ns.closed_form();
-        let icf = cdpr_tension::qp::improved_closed_form(
-            &c.j, c.w.as_slice(), c.ns.t_min.as_slice(), c.ns.t_max.as_slice(), c.pose);
+        let cf = c.problem.closed_form();
+        let icf = c.problem.improved_closed_form();
         if let Ok(t) = &cf {
             prop_assert_eq!(Some(t), icf.as_ref().ok());
         }
@@ -246,10 +244,10 @@ proptest! {
     fn every_policy_returns_balanced_tensions_within_bounds(seed in any::<u64>(), r in 1usize..=3, s in 0usize..3) {
         let (motion, m) = shapes(r)[s];
         let Some(c) = case(seed, motion, m) else { return Ok(()) };
-        let feasible = c.ns.is_feasible();
-        for method in [Method::Cui, Method::Clip, Method::Qp] {
+        let feasible = c.problem.is_feasible();
+        for method in [Method::PairwiseHull, Method::Clip, Method::Qp] {
             for policy in [Policy::Centroid, Policy::MinNorm, Policy::MinSum, Policy::IntervalMidpoint, Policy::NearestMid] {
-                let Ok(d) = distribute(c.ns.clone(), method, Some(policy)) else { continue };
+                let Ok(d) = c.problem.clone().distribute(method, Some(policy)) else { continue };
                 prop_assert_eq!(d.feasible, feasible, "{:?} {:?}", method, policy);
                 if let Some(t) = &d.tensions {
                     c.residual_ok(t).map_err(TestCaseError::fail)?;
@@ -266,19 +264,12 @@ proptest! {
 #[test]
 fn improved_closed_form_rescues_a_case_where_plain_closed_form_fails() {
     let c = case(5, SPATIAL, 8).unwrap();
-    assert!(c.ns.is_feasible());
+    assert!(c.problem.is_feasible());
     assert!(matches!(
-        c.ns.closed_form(),
+        c.problem.closed_form(),
         Err(cdpr_tension::TensionError::ClosedFormFailed { .. })
     ));
-    let t = cdpr_tension::qp::improved_closed_form(
-        &c.j,
-        c.w.as_slice(),
-        c.ns.t_min.as_slice(),
-        c.ns.t_max.as_slice(),
-        c.pose,
-    )
-    .unwrap();
+    let t = c.problem.improved_closed_form().unwrap();
     c.residual_ok(&t).unwrap();
     c.bounds_ok(&t).unwrap();
 }

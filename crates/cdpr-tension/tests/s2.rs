@@ -3,17 +3,15 @@
 //! as [P2] describes; and degenerate polygons built from a real robot stay finite.
 
 use cdpr_model::Scene;
-use cdpr_tension::centroid::paper_angles;
-use cdpr_tension::halfplane::HalfPlanes;
-use cdpr_tension::polygon::{clip, cui};
-use cdpr_tension::{Method, NullSpace, Policy, distribute};
+use cdpr_tension::polygon::{clip, pairwise_hull, paper_angles};
+use cdpr_tension::{Method, Policy, TensionProblem};
 use std::path::PathBuf;
 
-fn s2() -> (Scene, NullSpace) {
+fn s2() -> (Scene, TensionProblem) {
     let file = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/s2_ipanema1.json");
     let scene = Scene::from_file(&file).unwrap();
     let pose = scene.default_pose().unwrap();
-    let ns = NullSpace::at_pose(&scene.robot, &pose, &scene.load).unwrap();
+    let ns = TensionProblem::at_pose(&scene.robot, &pose, &scene.load).unwrap();
     (scene, ns)
 }
 
@@ -21,10 +19,10 @@ fn s2() -> (Scene, NullSpace) {
 fn s2_polygon_is_non_empty_and_both_methods_agree() {
     let (_, ns) = s2();
     assert_eq!(ns.redundancy(), 2);
-    let hp = HalfPlanes::from_null_space(&ns).unwrap();
-    let (a, b) = (cui(&hp), clip(&hp));
-    println!("S2 wrench w = {:?}", ns.wrench.as_slice());
-    println!("S2 t_p = {:?}", ns.t_particular.as_slice());
+    let hp = ns.half_planes().unwrap();
+    let (a, b) = (pairwise_hull(&hp), clip(&hp));
+    println!("S2 wrench w = {:?}", ns.wrench().as_slice());
+    println!("S2 t_p = {:?}", ns.null_space().t_particular().as_slice());
     println!(
         "S2 polygon ({} vertices): {:?}",
         b.vertices.len(),
@@ -43,11 +41,11 @@ fn s2_polygon_is_non_empty_and_both_methods_agree() {
 #[test]
 fn s2_centroid_tensions_are_inside_the_bounds_with_margin() {
     let (scene, ns) = s2();
-    let d = distribute(ns, Method::Clip, Some(Policy::Centroid)).unwrap();
+    let d = ns.distribute(Method::Clip, Some(Policy::Centroid)).unwrap();
     let t = d.tensions.unwrap();
     println!("S2 centroid tensions {:?}", t.as_slice());
-    let residual = d.null_space.wrench_matrix.apply(&t).unwrap() + &d.null_space.wrench;
-    assert!(residual.norm() < 1e-9 * (d.null_space.wrench.norm() + 1000.0));
+    let residual = d.problem.wrench_matrix().apply(&t).unwrap() + d.problem.wrench();
+    assert!(residual.norm() < 1e-9 * (d.problem.wrench().norm() + 1000.0));
     for (ti, c) in t.iter().zip(&scene.robot.cables) {
         assert!(*ti > c.t_min && *ti < c.t_max);
     }
@@ -57,7 +55,7 @@ fn s2_centroid_tensions_are_inside_the_bounds_with_margin() {
 #[test]
 fn s2_twelve_centroid_lines_cross_the_polygon() {
     let (_, ns) = s2();
-    let hp = HalfPlanes::from_null_space(&ns).unwrap();
+    let hp = ns.half_planes().unwrap();
     let p = clip(&hp);
     let c = p.centroid().unwrap();
     for alpha in paper_angles() {
@@ -81,7 +79,7 @@ fn s2_twelve_centroid_lines_cross_the_polygon() {
 #[test]
 fn s2_min_norm_from_polygon_equals_qp() {
     let (_, ns) = s2();
-    let p = clip(&HalfPlanes::from_null_space(&ns).unwrap());
+    let p = clip(&ns.half_planes().unwrap());
     let l = p.nearest_point([0.0, 0.0]).unwrap();
     let t_poly = ns.tensions(&l).unwrap();
     let (t_qp, _) = ns.qp(&[0.0; 8]).unwrap().unwrap();
@@ -91,27 +89,27 @@ fn s2_min_norm_from_polygon_equals_qp() {
 #[test]
 fn degenerate_polygons_from_a_real_robot_are_a_point_and_a_segment() {
     let (_, ns) = s2();
-    let p = clip(&HalfPlanes::from_null_space(&ns).unwrap());
+    let p = clip(&ns.half_planes().unwrap());
     let c = p.centroid().unwrap();
     let t_c = ns.tensions(&c).unwrap();
     // Pin cable 1 (t_min = t_max = its centroid tension): a segment; pin cable 2 too: a point.
     for (pinned, expect) in [(vec![0], 2usize), (vec![0, 1], 1)] {
-        let mut lo = ns.t_min.clone();
-        let mut hi = ns.t_max.clone();
+        let mut lo = ns.t_min().clone();
+        let mut hi = ns.t_max().clone();
         for &i in &pinned {
             lo[i] = t_c[i];
             hi[i] = t_c[i];
         }
-        let ns2 = NullSpace::new(
-            &ns.wrench_matrix,
-            ns.wrench.as_slice(),
+        let ns2 = TensionProblem::new(
+            ns.wrench_matrix(),
+            ns.wrench().as_slice(),
             lo.as_slice(),
             hi.as_slice(),
-            ns.pose,
+            ns.pose(),
         )
         .unwrap();
-        let hp = HalfPlanes::from_null_space(&ns2).unwrap();
-        for poly in [cui(&hp), clip(&hp)] {
+        let hp = ns2.half_planes().unwrap();
+        for poly in [pairwise_hull(&hp), clip(&hp)] {
             assert_eq!(poly.vertices.len(), expect, "{poly:?}");
             assert!(poly.vertices.iter().flatten().all(|x| x.is_finite()));
             let g = poly.centroid().unwrap();
@@ -119,7 +117,7 @@ fn degenerate_polygons_from_a_real_robot_are_a_point_and_a_segment() {
             assert!(poly.chord(g, 0.3).is_some());
             assert_eq!(poly.area(), 0.0);
         }
-        let d = distribute(ns2, Method::Clip, None).unwrap();
+        let d = ns2.distribute(Method::Clip, None).unwrap();
         assert!(d.feasible);
         assert!(d.tensions.unwrap().iter().all(|x| x.is_finite()));
     }

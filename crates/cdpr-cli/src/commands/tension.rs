@@ -4,8 +4,10 @@
 
 use super::{Failure, Output, PoseArg, SceneArg, format_matrix, load_scene, pose_json, rows};
 use anyhow::anyhow;
-use cdpr_tension::{Distribution, Method, NullSpace, Policy, TensionError, distribute};
+use cdpr_tension::{Distribution, Method, Policy, TensionError, TensionProblem};
+use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
 use serde_json::{Value, json};
+use std::str::FromStr;
 
 /// Arguments of `cdpr tension`.
 #[derive(Debug, clap::Args)]
@@ -15,83 +17,53 @@ pub struct Args {
     #[command(flatten)]
     pose: PoseArg,
     /// How the feasible set (or the tensions) is computed.
-    #[arg(long, value_enum, default_value = "clip")]
-    method: MethodArg,
+    #[arg(long, default_value = "clip",
+          value_parser = named(&Method::ALL, Method::name, Method::aliases, Method::description))]
+    method: Method,
     /// Which feasible tensions to pick. Default: centroid for r = 2, interval midpoint
     /// for r = 1, min-norm otherwise.
-    #[arg(long, value_enum)]
-    policy: Option<PolicyArg>,
+    #[arg(long,
+          value_parser = named(&Policy::ALL, Policy::name, Policy::aliases, Policy::description))]
+    policy: Option<Policy>,
 }
 
-#[derive(Debug, Clone, Copy, clap::ValueEnum)]
-enum MethodArg {
-    /// P2's polygon: pairwise line intersections ordered by Graham's scan (r = 2).
-    Cui,
-    /// The polygon by half-plane clipping (r = 2).
-    Clip,
-    /// The exact QP (dual active set), any redundancy.
-    Qp,
-    /// The closed-form method (may fail while tensions exist).
-    ClosedForm,
-    /// The improved closed-form method of Pott et al.
-    ImprovedClosedForm,
-}
-
-#[derive(Debug, Clone, Copy, clap::ValueEnum)]
-enum PolicyArg {
-    /// The polygon's centroid (P2 eqs. 30-31).
-    Centroid,
-    /// The least 2-norm of the tensions.
-    MinNorm,
-    /// The least sum of the tensions.
-    MinSum,
-    /// The midpoint of the feasible interval (r = 1).
-    IntervalMidpoint,
-    /// The tensions nearest to the middle of the bounds.
-    NearestMid,
-}
-
-impl From<MethodArg> for Method {
-    fn from(m: MethodArg) -> Self {
-        match m {
-            MethodArg::Cui => Method::Cui,
-            MethodArg::Clip => Method::Clip,
-            MethodArg::Qp => Method::Qp,
-            MethodArg::ClosedForm => Method::ClosedForm,
-            MethodArg::ImprovedClosedForm => Method::ImprovedClosedForm,
-        }
-    }
-}
-
-impl From<PolicyArg> for Policy {
-    fn from(p: PolicyArg) -> Self {
-        match p {
-            PolicyArg::Centroid => Policy::Centroid,
-            PolicyArg::MinNorm => Policy::MinNorm,
-            PolicyArg::MinSum => Policy::MinSum,
-            PolicyArg::IntervalMidpoint => Policy::IntervalMidpoint,
-            PolicyArg::NearestMid => Policy::NearestMid,
-        }
-    }
+/// A parser that offers `all` by name (with aliases and help) and reads the chosen one
+/// with `T`'s [`FromStr`]: the tension crate's own names, not a copy of its enums.
+fn named<T>(
+    all: &[T],
+    name: fn(T) -> &'static str,
+    aliases: fn(T) -> &'static [&'static str],
+    help: fn(T) -> &'static str,
+) -> impl TypedValueParser<Value = T>
+where
+    T: Copy + FromStr + Send + Sync + 'static,
+    T::Err: std::error::Error + Send + Sync + 'static,
+{
+    let values = all.iter().map(|&v| {
+        PossibleValue::new(name(v))
+            .aliases(aliases(v))
+            .help(help(v))
+    });
+    PossibleValuesParser::new(values).try_map(|s| s.parse::<T>())
 }
 
 /// What every answer shows, feasible or not.
-fn base_json(ns: &NullSpace, method: Method, pose: &cdpr_model::Pose) -> Value {
+fn base_json(p: &TensionProblem, method: Method, pose: &cdpr_model::Pose) -> Value {
     json!({
         "pose": pose_json(pose),
         "method": method.name(),
-        "cables": ns.cable_count(),
-        "redundancy": ns.redundancy(),
-        "t_particular": ns.t_particular.as_slice(),
-        "null_basis": rows(&ns.basis),
-        "t_min": ns.t_min.as_slice(),
-        "t_max": ns.t_max.as_slice(),
-        "wrench": ns.wrench.as_slice(),
+        "cables": p.cable_count(),
+        "redundancy": p.redundancy(),
+        "t_particular": p.null_space().t_particular().as_slice(),
+        "null_basis": rows(p.null_space().basis()),
+        "t_min": p.t_min().as_slice(),
+        "t_max": p.t_max().as_slice(),
+        "wrench": p.wrench().as_slice(),
     })
 }
 
 fn distribution_json(d: &Distribution, pose: &cdpr_model::Pose) -> Value {
-    let mut v = base_json(&d.null_space, d.method, pose);
+    let mut v = base_json(&d.problem, d.method, pose);
     let o = v.as_object_mut().expect("an object");
     o.insert(
         "status".into(),
@@ -133,11 +105,11 @@ fn distribution_json(d: &Distribution, pose: &cdpr_model::Pose) -> Value {
 }
 
 fn human(d: &Distribution, pose: &cdpr_model::Pose) -> String {
-    let ns = &d.null_space;
+    let p = &d.problem;
     let mut s = format!(
         "tension distribution at pose {pose}: {} cables, redundancy r = {}, method {}{}\n",
-        ns.cable_count(),
-        ns.redundancy(),
+        p.cable_count(),
+        p.redundancy(),
         d.method.name(),
         d.policy
             .map(|p| format!(", policy {}", p.name()))
@@ -149,17 +121,15 @@ fn human(d: &Distribution, pose: &cdpr_model::Pose) -> String {
             .collect::<Vec<_>>()
             .join(" ")
     };
-    s.push_str(&format!("wrench w: {}\n", list(ns.wrench.as_slice())));
-    s.push_str(&format!(
-        "t_particular (N): {}\n",
-        list(ns.t_particular.as_slice())
-    ));
-    if ns.redundancy() > 0 {
+    let (t_p, basis) = (p.null_space().t_particular(), p.null_space().basis());
+    s.push_str(&format!("wrench w: {}\n", list(p.wrench().as_slice())));
+    s.push_str(&format!("t_particular (N): {}\n", list(t_p.as_slice())));
+    if p.redundancy() > 0 {
         s.push_str(&format!(
             "null-space basis N ({} x {}):\n{}",
-            ns.basis.nrows(),
-            ns.basis.ncols(),
-            format_matrix(&ns.basis)
+            basis.nrows(),
+            basis.ncols(),
+            format_matrix(basis)
         ));
     }
     if let Some(iv) = &d.interval {
@@ -168,13 +138,13 @@ fn human(d: &Distribution, pose: &cdpr_model::Pose) -> String {
             iv.lo, iv.hi
         ));
     }
-    if let Some(p) = &d.polygon {
+    if let Some(poly) = &d.polygon {
         s.push_str(&format!(
             "tension polygon: {} vertices, area {:.4} N^2\n",
-            p.vertices.len(),
-            p.area()
+            poly.vertices.len(),
+            poly.area()
         ));
-        for v in &p.vertices {
+        for v in &poly.vertices {
             s.push_str(&format!("  [{:.4}, {:.4}]\n", v[0], v[1]));
         }
     }
@@ -192,8 +162,8 @@ fn human(d: &Distribution, pose: &cdpr_model::Pose) -> String {
 pub fn run(args: &Args) -> Result<Output, Failure> {
     let scene = load_scene(&args.scene.scene)?;
     let pose = args.pose.resolve(&scene)?;
-    let method = Method::from(args.method);
-    let ns = match NullSpace::at_pose(&scene.robot, &pose, &scene.load) {
+    let method = args.method;
+    let ns = match TensionProblem::at_pose(&scene.robot, &pose, &scene.load) {
         Ok(ns) => ns,
         Err(e @ TensionError::RankDeficient { .. }) => {
             return Err(Failure::NoSolution {
@@ -204,7 +174,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         }
         Err(e) => return Err(Failure::BadInput(anyhow!("--pose: {e}"))),
     };
-    match distribute(ns.clone(), method, args.policy.map(Policy::from)) {
+    match ns.clone().distribute(method, args.policy) {
         Ok(d) if d.feasible => Ok(Output {
             json: distribution_json(&d, &pose),
             human: human(&d, &pose),

@@ -4,7 +4,7 @@
 #![allow(dead_code)]
 
 use cdpr_model::{Cable, MotionPattern, Platform, Pose, Robot, WrenchMatrix};
-use cdpr_tension::NullSpace;
+use cdpr_tension::TensionProblem;
 use nalgebra::{DVector, Vector3};
 
 /// SplitMix64: tiny, seeded, good enough for test data.
@@ -27,13 +27,13 @@ impl Rng {
     }
 }
 
-/// One random problem: the robot, the pose, `J`, `w` and the null space.
+/// One random problem: the robot, the pose, `J`, `w` and the tension problem.
 pub struct Case {
     pub robot: Robot,
     pub pose: Pose,
     pub j: WrenchMatrix,
     pub w: DVector<f64>,
-    pub ns: NullSpace,
+    pub problem: TensionProblem,
 }
 
 impl Case {
@@ -141,12 +141,12 @@ pub fn case(seed: u64, motion: MotionPattern, m: usize) -> Option<Case> {
             mag * g.uniform(-1.0, 1.0) * if k < 3 { 1.0 } else { 0.1 }
         })
     };
-    let ns = NullSpace::with_robot_bounds(&robot, &j, w.as_slice(), &pose).ok()?;
+    let problem = TensionProblem::with_robot_bounds(&robot, &j, w.as_slice(), &pose).ok()?;
     Some(Case {
         robot,
         pose,
         j,
         w,
-        ns,
+        problem,
     })
 }

@@ -1,0 +1,130 @@
+//! The fast exact polygon method: Sutherland–Hodgman clipping of a polygon that holds the
+//! feasible set by each half-plane in turn.
+
+use super::{MERGE_TOLERANCE, Polygon, canonical, cross};
+use crate::halfplane::{HalfPlane, HalfPlanes};
+
+/// The fast exact method: clips a polygon that holds the feasible set by every half-plane
+/// in turn (Sutherland–Hodgman), returning as soon as it is empty. The start is the
+/// parallelogram where two cables' strips `lo_i ≤ N_i·λ ≤ hi_i` cross (the pair of strips
+/// furthest from parallel, when `|sin| > 0.1`), otherwise the square `[−R, R]²`,
+/// `R = 1.5·radius + 1`.
+///
+/// # Example
+/// ```
+/// use cdpr_tension::{Bound, HalfPlane, HalfPlanes};
+/// use cdpr_tension::polygon::clip;
+/// let h = |nx: f64, ny: f64, b: f64| HalfPlane { normal: [nx, ny], offset: b, cable: 0, bound: Bound::Max };
+/// // The triangle λ₁ ≥ 0, λ₂ ≥ 0, λ₁ + λ₂ ≤ 1.
+/// let s = 0.5f64.sqrt();
+/// let planes = HalfPlanes::new(vec![h(-1.0, 0.0, 0.0), h(0.0, -1.0, 0.0), h(s, s, s)], 2.0);
+/// let p = clip(&planes);
+/// assert_eq!(p.vertices.len(), 3);
+/// assert_eq!(p.vertices[0], [0.0, 0.0]);
+/// assert!((p.vertices[1][0] - 1.0).abs() < 1e-15 && (p.vertices[2][1] - 1.0).abs() < 1e-15);
+/// ```
+pub fn clip(planes: &HalfPlanes) -> Polygon {
+    if planes.violated_constant.is_some() || planes.planes.is_empty() {
+        return Polygon::default();
+    }
+    let tol = planes.tolerance();
+    let cap = planes.planes.len() + 4;
+    let mut poly: Vec<[f64; 2]> = Vec::with_capacity(cap);
+    let hs = &planes.planes;
+    // Start from the parallelogram of two cables' strips (a cable's Min and Max planes are
+    // parallel and adjacent in the list) when two are far from parallel; else from the
+    // square [−R, R]², R = 1.5·radius + 1, which holds the feasible set.
+    let strip = |k: usize| {
+        let ok = 2 * k + 1 < hs.len() && {
+            let (p, q) = (hs[2 * k], hs[2 * k + 1]);
+            p.cable == q.cable
+                && (p.normal[0] + q.normal[0]).abs() < 1e-12
+                && (p.normal[1] + q.normal[1]).abs() < 1e-12
+        };
+        ok.then(|| (hs[2 * k], hs[2 * k + 1]))
+    };
+    let mut start = None;
+    if let (Some(a), Some(_)) = (strip(0), strip(1)) {
+        let mut best = (0.0f64, 1usize);
+        for k in 1..hs.len() / 2 {
+            if let Some(b) = strip(k) {
+                let det = (a.1.normal[0] * b.1.normal[1] - a.1.normal[1] * b.1.normal[0]).abs();
+                if det > best.0 {
+                    best = (det, k);
+                }
+            }
+        }
+        if best.0 > 0.1 {
+            start = strip(best.1).map(|b| (a, b, best.1));
+        }
+    }
+    let skip = match start {
+        Some(((a_lo, a_hi), (b_lo, b_hi), k)) => {
+            let meet = |p: HalfPlane, q: HalfPlane| {
+                let det = p.normal[0] * q.normal[1] - p.normal[1] * q.normal[0];
+                [
+                    (p.offset * q.normal[1] - p.normal[1] * q.offset) / det,
+                    (p.normal[0] * q.offset - p.offset * q.normal[0]) / det,
+                ]
+            };
+            poly.extend([
+                meet(a_lo, b_lo),
+                meet(b_lo, a_hi),
+                meet(a_hi, b_hi),
+                meet(b_hi, a_lo),
+            ]);
+            // Counter-clockwise order.
+            if cross(poly[0], poly[1], poly[2]) + cross(poly[0], poly[2], poly[3]) < 0.0 {
+                poly.reverse();
+            }
+            // A strip whose planes cross (lo > hi) leaves nothing.
+            if a_lo.offset + a_hi.offset < -tol || b_lo.offset + b_hi.offset < -tol {
+                return Polygon::default();
+            }
+            [0, 1, 2 * k, 2 * k + 1]
+        }
+        None => {
+            let r = 1.5 * planes.radius + 1.0;
+            poly.extend([[-r, -r], [r, -r], [r, r], [-r, r]]);
+            [usize::MAX; 4]
+        }
+    };
+    let mut next: Vec<[f64; 2]> = Vec::with_capacity(cap);
+    for (idx, h) in hs.iter().enumerate() {
+        if skip.contains(&idx) {
+            continue;
+        }
+        // Walk the edges (prev → cur) once, carrying the previous vertex's distance.
+        let mut prev = poly[poly.len() - 1];
+        let mut d_prev = h.distance(prev);
+        let mut all_in = true;
+        next.clear();
+        for &cur in &poly {
+            let d_cur = h.distance(cur);
+            let (p_in, q_in) = (d_prev <= tol, d_cur <= tol);
+            all_in &= q_in;
+            if p_in != q_in {
+                let s = (d_prev / (d_prev - d_cur)).clamp(0.0, 1.0);
+                next.push([
+                    prev[0] + s * (cur[0] - prev[0]),
+                    prev[1] + s * (cur[1] - prev[1]),
+                ]);
+            }
+            if q_in {
+                next.push(cur);
+            }
+            prev = cur;
+            d_prev = d_cur;
+        }
+        if all_in {
+            continue;
+        }
+        std::mem::swap(&mut poly, &mut next);
+        if poly.is_empty() {
+            return Polygon::default();
+        }
+    }
+    Polygon {
+        vertices: canonical(poly, MERGE_TOLERANCE * planes.scale),
+    }
+}
