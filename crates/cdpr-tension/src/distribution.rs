@@ -64,7 +64,7 @@ impl TensionProblem {
     /// # Errors
     /// [`TensionError::Redundancy`] or [`TensionError::Unsupported`] for a policy that does
     /// not apply, [`TensionError::ClosedFormFailed`] from the closed-form methods,
-    /// [`TensionError::TooManyVertices`] from min-sum at large `r`.
+    /// [`TensionError::QpStalled`] from the QP methods.
     ///
     /// # Example
     /// ```

@@ -83,7 +83,7 @@ pub use error::TensionError;
 pub use feasibility::is_wrench_feasible;
 pub use halfplane::{HalfPlane, HalfPlanes};
 pub use interval::Interval;
-pub use lp::LpSolution;
+pub use lp::{LpSolution, LpSolver};
 pub use nullspace::NullSpace;
 pub use policy::{Method, Policy};
 pub use polygon::{Chord, Polygon};

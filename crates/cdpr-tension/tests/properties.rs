@@ -6,7 +6,7 @@ mod common;
 use cdpr_model::MotionPattern;
 use cdpr_tension::HalfPlanes;
 use cdpr_tension::polygon::{clip, pairwise_hull};
-use cdpr_tension::{Bound, Method, Policy, Polygon};
+use cdpr_tension::{Bound, LpSolver, Method, Policy, Polygon};
 use common::{Case, case};
 use nalgebra::DVector;
 use proptest::prelude::*;
@@ -15,12 +15,16 @@ const SPATIAL: MotionPattern = MotionPattern::Spatial6;
 const TRANS: MotionPattern = MotionPattern::Translational3;
 
 fn config() -> ProptestConfig {
+    with_cases(512)
+}
+
+/// `default` cases, unless PROPTEST_CASES says otherwise (e.g. 20000 for a long hunt).
+fn with_cases(default: u32) -> ProptestConfig {
     ProptestConfig {
-        // PROPTEST_CASES overrides (e.g. 20000 for a long hunt).
         cases: std::env::var("PROPTEST_CASES")
             .ok()
             .and_then(|v| v.parse().ok())
-            .unwrap_or(512),
+            .unwrap_or(default),
         failure_persistence: None,
         ..ProptestConfig::default()
     }
@@ -254,6 +258,30 @@ proptest! {
                     c.bounds_ok(t).map_err(TestCaseError::fail)?;
                 }
             }
+        }
+    }
+}
+
+proptest! {
+    // Fewer cases: the vertex enumeration at r = 6 solves C(24, 6) systems a case.
+    #![proptest_config(with_cases(48))]
+
+    #[test]
+    fn min_sum_by_enumeration_and_by_interior_point_agree(seed in any::<u64>(), r in 3usize..=6, s in 0usize..3) {
+        let (motion, m) = shapes(r)[s];
+        let Some(c) = case(seed, motion, m) else { return Ok(()) };
+        let exact = c.problem.min_sum_with(LpSolver::VertexEnumeration).unwrap();
+        let ipm = c.problem.min_sum_with(LpSolver::InteriorPoint).unwrap();
+        let feasible = c.problem.is_feasible();
+        prop_assert_eq!(exact.is_some(), feasible, "enumeration's verdict");
+        prop_assert_eq!(ipm.is_some(), feasible, "interior point's verdict");
+        if let (Some(a), Some(b)) = (exact, ipm) {
+            for t in [&a.tensions, &b.tensions] {
+                c.residual_ok(t).map_err(TestCaseError::fail)?;
+                c.bounds_ok(t).map_err(TestCaseError::fail)?;
+            }
+            let (sa, sb) = (a.tensions.sum(), b.tensions.sum());
+            prop_assert!((sa - sb).abs() <= 1e-9 * c.problem.scale(), "sums {} vs {} (r = {})", sa, sb, r);
         }
     }
 }

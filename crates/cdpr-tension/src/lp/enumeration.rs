@@ -10,7 +10,7 @@ use nalgebra::{DMatrix, DVector};
 pub const ENUMERATION_LIMIT: u128 = 2_000_000;
 
 /// `C(n, k)`, saturating.
-fn binomial(n: u128, k: u128) -> u128 {
+pub(crate) fn binomial(n: u128, k: u128) -> u128 {
     (0..k).fold(1u128, |acc, i| acc.saturating_mul(n - i) / (i + 1))
 }
 

@@ -2,12 +2,16 @@
 //! `J·t + w = 0`, `t_min ≤ t ≤ t_max`, in λ-space `min (1ᵀN)·λ` over the feasible set.
 //!
 //! A linear objective is least at a vertex: the interval's end for `r = 1`, a polygon
-//! vertex for `r = 2`, and for `r ≥ 3` the best of the vertices found by enumerating every
-//! choice of `r` bounds (`C(2m, r)` small systems; refused beyond [`ENUMERATION_LIMIT`]).
+//! vertex for `r = 2`, and for `r ≥ 3` one of two [`LpSolver`]s: the best of the vertices
+//! found by enumerating every choice of `r` bounds (`C(2m, r)` small systems; refused
+//! beyond [`ENUMERATION_LIMIT`]), or clarabel's interior-point method moved to a vertex.
 
 mod enumeration;
+mod interior_point;
 
 pub use enumeration::ENUMERATION_LIMIT;
+
+use enumeration::binomial;
 
 use crate::error::TensionError;
 use crate::problem::{INSIDE_TOLERANCE, TensionProblem};
@@ -22,13 +26,62 @@ pub struct LpSolution {
     pub lambda: DVector<f64>,
 }
 
+/// How the min-sum LP is solved for `r ≥ 3` (`r ≤ 2` is solved on the interval or the
+/// polygon whatever the choice).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LpSolver {
+    /// Every choice of `r` of the `2m` bounds as an `r × r` system; exact, `C(2m, r)`
+    /// systems, refused beyond [`ENUMERATION_LIMIT`].
+    VertexEnumeration,
+    /// clarabel's interior-point method, then moved to a vertex of the optimal face (or,
+    /// failing that, projected exactly onto the feasible set).
+    InteriorPoint,
+}
+
+/// Most vertex candidates `C(2m, r)` for which [`LpSolver::for_size`] picks the
+/// enumeration.
+///
+/// Measured with criterion (`cargo bench -p cdpr-benches --bench tension -- min_sum`, on
+/// the shared 2-core machine; medians, ±20 % noise), enumeration vs clarabel:
+///
+/// | problem | `C(2m, r)` | enumeration | clarabel |
+/// |---|---|---|---|
+/// | S1 + 2 cables, 3-DOF, r = 3, m = 6 | 220 | 69 µs | 107 µs |
+/// | S2 + 1 cable, 6-DOF, r = 3, m = 9 | 816 | 204 µs | 150 µs |
+/// | S2 + 2 cables, r = 4, m = 10 | 4 845 | 1.6 ms | 120 µs |
+/// | S2 + 4 cables, r = 6, m = 12 | 134 596 | 39 ms | 198 µs |
+///
+/// The enumeration costs about 0.3 µs a candidate, clarabel 100–200 µs whatever the size
+/// (mostly its set-up): they cross near 500 candidates.
+pub const ENUMERATION_UP_TO: u128 = 500;
+
+impl LpSolver {
+    /// The faster solver for redundancy `r` with `m` cables: the enumeration up to
+    /// [`ENUMERATION_UP_TO`] candidates `C(2m, r)`, clarabel beyond.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_tension::lp::LpSolver;
+    /// assert_eq!(LpSolver::for_size(3, 6), LpSolver::VertexEnumeration);
+    /// assert_eq!(LpSolver::for_size(3, 9), LpSolver::InteriorPoint);
+    /// assert_eq!(LpSolver::for_size(6, 12), LpSolver::InteriorPoint);
+    /// ```
+    pub fn for_size(r: usize, m: usize) -> Self {
+        if binomial(2 * m as u128, r as u128) <= ENUMERATION_UP_TO {
+            Self::VertexEnumeration
+        } else {
+            Self::InteriorPoint
+        }
+    }
+}
+
 impl TensionProblem {
     /// The tensions of least sum `Σ t_i` (N) that balance the wrench within the bounds,
-    /// with their λ; `Ok(None)` when none exist.
+    /// with their λ; `Ok(None)` when none exist. For `r ≥ 3` by [`LpSolver::for_size`].
     ///
     /// # Errors
-    /// [`TensionError::TooManyVertices`] when `r ≥ 3` and `C(2m, r)` exceeds
-    /// [`ENUMERATION_LIMIT`].
+    /// [`TensionError::QpStalled`] if the exact feasibility check before clarabel breaks
+    /// down (never seen).
     ///
     /// # Example
     /// ```
@@ -43,6 +96,33 @@ impl TensionProblem {
     /// assert!((t.sum() - (1.0 + 1.0 + 5.0 + 9.81)).abs() < 1e-12);
     /// ```
     pub fn min_sum(&self) -> Result<Option<LpSolution>, TensionError> {
+        self.min_sum_with(LpSolver::for_size(self.redundancy(), self.cable_count()))
+    }
+
+    /// [`TensionProblem::min_sum`] with the given solver for `r ≥ 3`.
+    ///
+    /// # Errors
+    /// [`TensionError::TooManyVertices`] from [`LpSolver::VertexEnumeration`] when
+    /// `C(2m, r)` exceeds [`ENUMERATION_LIMIT`]; [`TensionError::QpStalled`] if the exact
+    /// feasibility check of [`LpSolver::InteriorPoint`] breaks down.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_model::{Pose, WrenchMatrix};
+    /// use cdpr_tension::{lp::LpSolver, TensionProblem};
+    /// use nalgebra::Matrix3xX;
+    /// // Three opposed pairs along x, y, z: r = 3, and t = 2 N on every cable but the
+    /// // one holding 9.81 N more than its partner.
+    /// let j = WrenchMatrix::Three(Matrix3xX::from_column_slice(&[
+    ///     1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0,
+    /// ]));
+    /// let p = TensionProblem::new(&j, &[0.0, 0.0, -9.81], &[2.0; 6], &[100.0; 6], Pose::from_array([0.0; 6])).unwrap();
+    /// for solver in [LpSolver::VertexEnumeration, LpSolver::InteriorPoint] {
+    ///     let t = p.min_sum_with(solver).unwrap().unwrap().tensions;
+    ///     assert!((t.sum() - (5.0 * 2.0 + 11.81)).abs() < 1e-9, "{solver:?}: {t}");
+    /// }
+    /// ```
+    pub fn min_sum_with(&self, solver: LpSolver) -> Result<Option<LpSolution>, TensionError> {
         let r = self.redundancy();
         let m = self.cable_count();
         let c: Vec<f64> = (0..r).map(|k| self.basis().column(k).sum()).collect();
@@ -68,7 +148,10 @@ impl TensionProblem {
                     })
                     .map(|v| v.to_vec())
             }
-            _ => self.enumerate_vertices_min(&c)?,
+            _ => match solver {
+                LpSolver::VertexEnumeration => self.enumerate_vertices_min(&c)?,
+                LpSolver::InteriorPoint => self.interior_point_min(&c)?,
+            },
         };
         Ok(lambda.map(|l| LpSolution {
             tensions: self.tensions_unchecked(&l),
