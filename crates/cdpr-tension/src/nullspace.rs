@@ -13,6 +13,24 @@
 //!
 //! A pivot `|R_kk| ≤ RANK_TOLERANCE·|R_00|` means `J` has lost rank: the result is
 //! [`TensionError::RankDeficient`] naming the pose, never a NaN.
+//!
+//! # Why not nalgebra's `ColPivQR`
+//!
+//! Measured with criterion (`cargo bench -p cdpr-benches --bench tension --
+//! null_space_qr`: from `J` and `w` to `t_p` and `N` with heap outputs; the shared 2-core
+//! machine, load 5–9, so the best median of four runs):
+//!
+//! | | ours | `ColPivQR`, heap matrices | `ColPivQR`, stack `SMatrix` |
+//! |---|---|---|---|
+//! | S2, 8 cables × 6-DOF | 0.76 µs | 1.34 µs | 1.00 µs |
+//! | S1, 4 cables × 3-DOF | 0.20–0.42 µs | 0.58 µs | 0.27–0.54 µs |
+//!
+//! Ours is faster on the 8 × 6 of S2 (the hot path of the polygon and the
+//! reconfiguration) and level with the stack version at 4 × 3 (within the noise, either
+//! wins a run); the stack version needs a copy of the code per size (its dimension bounds
+//! do not hold for generic sizes), like ours, but has no rank test (we would read it off
+//! `R`'s diagonal), and it pivots on the largest entry rather than the largest remaining
+//! column norm, so switching would also change every `N` and every printed λ. Ours stays.
 
 use crate::error::TensionError;
 use crate::problem::check_len;
@@ -233,8 +251,8 @@ pub(crate) fn factor<const N: usize>(
     basis: &mut [f64],
 ) -> Result<(), TensionError> {
     // The common cable counts get a copy of the code with `m` known at compile time (it
-    // spares the bounds checks; the factorisation stays latency-bound: about 0.4 µs for
-    // S2's 8 × 6 on one core of the 2-core CI machine).
+    // spares the bounds checks; the factorisation stays latency-bound; see the module docs
+    // for its time against nalgebra's ColPivQR).
     match m {
         4 => factor_m::<N, 4>(a, m, w, pose, t_p, basis),
         5 => factor_m::<N, 5>(a, m, w, pose, t_p, basis),

@@ -15,8 +15,9 @@
 //! and vertices on the line through their neighbours are dropped, so a polygon that is a
 //! segment comes out as two vertices and one that is a point as one, never with NaN.
 //!
-//! The polygon's geometry: membership and nearest points here, area and centroid in
-//! [`shoelace`], the centroid lines' chords in [`chord`].
+//! The polygon's geometry: membership and nearest points here, area and centroid
+//! ([`Polygon::area`], [`Polygon::centroid`]) in `shoelace`, the centroid lines' chords
+//! ([`Polygon::chord`]) in `chord`.
 
 mod chord;
 mod clip;
