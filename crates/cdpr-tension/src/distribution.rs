@@ -10,7 +10,8 @@ use crate::problem::{Bound, TensionProblem};
 use nalgebra::DVector;
 use serde::Serialize;
 
-/// A bound that the chosen tensions touch (within `1e-9·scale`).
+/// A bound that the chosen tensions touch (within `1e-9·scale`); see
+/// [`TensionProblem::distribute`] for an example.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 pub struct ActiveBound {
     /// Zero-based cable index.
@@ -23,7 +24,7 @@ pub struct ActiveBound {
 /// its bound in [`Distribution::active`].
 pub const ACTIVE_TOLERANCE: f64 = 1e-9;
 
-/// The result of [`TensionProblem::distribute`].
+/// The result of [`TensionProblem::distribute`] (see there for an example).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Distribution {
     /// The problem: `J`, `w`, the bounds and the null space.

@@ -83,7 +83,8 @@ impl HalfPlanes {
         INSIDE_TOLERANCE * self.scale
     }
 
-    /// Whether `λ` satisfies every half-plane within [`HalfPlanes::tolerance`].
+    /// Whether `λ` (N) satisfies every half-plane within [`HalfPlanes::tolerance`]; see
+    /// [`HalfPlanes::new`] for an example.
     pub fn contains(&self, p: [f64; 2]) -> bool {
         let tol = self.tolerance();
         self.violated_constant.is_none() && self.planes.iter().all(|h| h.distance(p) <= tol)

@@ -8,7 +8,8 @@ use crate::error::TensionError;
 use crate::problem::{Bound, INSIDE_TOLERANCE, TensionProblem};
 use serde::Serialize;
 
-/// A non-empty interval `[lo, hi]` of λ (N), with the cable bound that makes each end.
+/// A non-empty interval `[lo, hi]` of λ (N), with the cable bound that makes each end;
+/// see [`TensionProblem::feasible_interval`] for an example.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Interval {
     /// Lower end, N.
@@ -35,7 +36,8 @@ impl Interval {
         0.5 * (self.lo + self.hi)
     }
 
-    /// The point of the interval nearest to `x` (N); see [`Interval::midpoint`].
+    /// The point of the interval nearest to `x` (N), `min(max(x, lo), hi)`; see
+    /// [`Interval::midpoint`] for an example.
     pub fn clamp(&self, x: f64) -> f64 {
         x.clamp(self.lo, self.hi)
     }

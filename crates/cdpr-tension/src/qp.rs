@@ -89,7 +89,7 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
-/// The QP's answer in λ-space.
+/// The QP's answer in λ-space; see [`TensionProblem::qp`] for an example.
 #[derive(Debug, Clone, PartialEq)]
 pub struct QpSolution {
     /// The minimiser λ*, N.

@@ -17,7 +17,8 @@ use crate::error::TensionError;
 use crate::problem::{INSIDE_TOLERANCE, TensionProblem};
 use nalgebra::DVector;
 
-/// The minimum-sum tensions and their null-space coordinates.
+/// The minimum-sum tensions and their null-space coordinates; see
+/// [`TensionProblem::min_sum`] for an example.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LpSolution {
     /// `t = t_p + N·λ`, N.
