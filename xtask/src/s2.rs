@@ -9,25 +9,12 @@ use crate::reproduce::Output;
 use anyhow::{Context, Result, anyhow};
 use cdpr_model::StiffnessMeasure;
 use cdpr_scene::SceneFile;
-use cdpr_tension::centroid::paper_angles;
-use cdpr_tension::polygon::{clip, cui};
-use cdpr_tension::{HalfPlanes, NullSpace, Polygon};
+use cdpr_tension::polygon::{clip, pairwise_hull, paper_angles};
+use cdpr_tension::{Polygon, TensionProblem};
 use nalgebra::DVector;
 use std::path::Path;
 
 const SCENARIO: &str = "S2 — [P2] IPAnema 1 stand-in";
-
-/// Flips null-space columns so that each sums to ≥ 0: then increasing λ_k raises the
-/// cables' tensions on the whole, the convention under which \[P2\] reads its Fig. 13.
-fn orient(mut ns: NullSpace) -> NullSpace {
-    for k in 0..ns.basis.ncols() {
-        if ns.basis.column(k).sum() < 0.0 {
-            let mut c = ns.basis.column_mut(k);
-            c.neg_mut();
-        }
-    }
-    ns
-}
 
 /// The largest distance between corresponding vertices, or ∞ if the counts differ.
 fn vertex_gap(a: &Polygon, b: &Polygon) -> f64 {
@@ -100,10 +87,11 @@ pub fn run(fixtures: &Path, out: &Path, quick: bool, tick: &dyn Fn(&str)) -> Res
     let pose = scene
         .default_pose()
         .ok_or_else(|| anyhow!("s2_ipanema1.json names no analysis pose"))?;
-    let ns = orient(NullSpace::at_pose(robot, &pose, &scene.load)?);
-    let planes = HalfPlanes::from_null_space(&ns)?;
+    // Each null-space column summing to ≥ 0: the convention of [P2]'s Fig. 13.
+    let ns = TensionProblem::at_pose(robot, &pose, &scene.load)?.with_rising_basis();
+    let planes = ns.half_planes()?;
     let poly = clip(&planes);
-    let poly_cui = cui(&planes);
+    let poly_pairwise = pairwise_hull(&planes);
     let mut claims = Vec::new();
     let mut figures = Vec::new();
     tick("S2: tension polygon");
@@ -125,10 +113,10 @@ pub fn run(fixtures: &Path, out: &Path, quick: bool, tick: &dyn Fn(&str)) -> Res
         .vertices
         .iter()
         .fold(1.0f64, |m, v| m.max(v[0].abs()).max(v[1].abs()));
-    let gap = vertex_gap(&poly, &poly_cui);
+    let gap = vertex_gap(&poly, &poly_pairwise);
     claims.push(Claim::new(
         SCENARIO,
-        "s2_cui_equals_clip",
+        "s2_pairwise_equals_clip",
         "[P2]'s method (pairwise intersections + Graham scan) gives the same polygon as half-plane clipping",
         "(method of §IV-A)",
         format!("largest vertex gap {gap:.2e} N over {} vertices", poly.vertices.len()),

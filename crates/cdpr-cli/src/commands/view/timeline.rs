@@ -10,7 +10,7 @@ use cdpr_model::{Pose, Robot, Scene};
 use cdpr_reconfig::problem::tension_method;
 use cdpr_scene::SceneFile;
 use cdpr_tension::Policy;
-use cdpr_tension::distribute_at;
+use cdpr_tension::TensionProblem;
 use nalgebra::Vector3;
 use serde_json::{Value, json};
 
@@ -218,7 +218,8 @@ impl Timeline {
                 .iter()
                 .map(|cable| (pose.position + rotation * cable.attachment).into())
                 .collect();
-            let tensions = distribute_at(robot, pose, &scene.load, method, Some(policy))
+            let tensions = TensionProblem::at_pose(robot, pose, &scene.load)
+                .and_then(|p| p.distribute(method, Some(policy)))
                 .ok()
                 .filter(|d| d.feasible)
                 .and_then(|d| d.tensions)
