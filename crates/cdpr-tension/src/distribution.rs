@@ -65,7 +65,8 @@ impl TensionProblem {
     /// # Errors
     /// [`TensionError::Redundancy`] or [`TensionError::Unsupported`] for a policy that does
     /// not apply, [`TensionError::ClosedFormFailed`] from the closed-form methods,
-    /// [`TensionError::QpStalled`] from the QP methods.
+    /// [`TensionError::QpStalled`] from the QP methods, and the errors of
+    /// [`TensionProblem::min_sum`].
     ///
     /// # Example
     /// ```

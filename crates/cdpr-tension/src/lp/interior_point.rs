@@ -9,10 +9,13 @@
 //! them and `cᵀλ` does not rise) until the next bound blocks it. The vertex is then
 //! solved from its `r` bounds exactly as the enumeration solves a subset, and accepted
 //! only if it is feasible and no worse than `λ̃`; otherwise the exact projection of `λ̃`
-//! onto the feasible set ([`project`]) is returned.
+//! onto the feasible set ([`project`]) is returned (optimal within clarabel's
+//! tolerances).
 //!
 //! Feasibility is decided by the exact dual active-set method first, so the verdict is the
-//! one of [`TensionProblem::is_feasible`] whatever clarabel's tolerances.
+//! one of [`TensionProblem::is_feasible`] whatever clarabel's tolerances; should clarabel
+//! find no optimum in a set that is not empty, the vertex enumeration answers (or reports
+//! [`TensionError::TooManyVertices`]).
 
 use crate::error::TensionError;
 use crate::problem::{Bound, INSIDE_TOLERANCE, TensionProblem};
@@ -40,8 +43,8 @@ impl TensionProblem {
         };
         let Some(tilde) = solve_lp(&ineq, c) else {
             // clarabel gave no optimum although the set is not empty (a sliver thinner
-            // than its tolerances): any feasible point is as good as its answer would be.
-            return Ok(Some(start.as_slice().to_vec()));
+            // than its tolerances; never seen in testing): the exact enumeration decides.
+            return self.enumerate_vertices_min(c);
         };
         if let Some(v) = self.purify(&ineq, c, &tilde) {
             return Ok(Some(v));

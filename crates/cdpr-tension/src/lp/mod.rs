@@ -35,7 +35,8 @@ pub enum LpSolver {
     /// systems, refused beyond [`ENUMERATION_LIMIT`].
     VertexEnumeration,
     /// clarabel's interior-point method, then moved to a vertex of the optimal face (or,
-    /// failing that, projected exactly onto the feasible set).
+    /// failing that, projected exactly onto the feasible set; should clarabel fail, the
+    /// enumeration answers).
     InteriorPoint,
 }
 
@@ -82,7 +83,8 @@ impl TensionProblem {
     ///
     /// # Errors
     /// [`TensionError::QpStalled`] if the exact feasibility check before clarabel breaks
-    /// down (never seen).
+    /// down, [`TensionError::TooManyVertices`] if clarabel finds no optimum and the
+    /// enumeration that then decides is too large (neither seen in testing).
     ///
     /// # Example
     /// ```
@@ -104,8 +106,8 @@ impl TensionProblem {
     ///
     /// # Errors
     /// [`TensionError::TooManyVertices`] from [`LpSolver::VertexEnumeration`] when
-    /// `C(2m, r)` exceeds [`ENUMERATION_LIMIT`]; [`TensionError::QpStalled`] if the exact
-    /// feasibility check of [`LpSolver::InteriorPoint`] breaks down.
+    /// `C(2m, r)` exceeds [`ENUMERATION_LIMIT`]; from [`LpSolver::InteriorPoint`] as
+    /// [`TensionProblem::min_sum`].
     ///
     /// # Example
     /// ```
