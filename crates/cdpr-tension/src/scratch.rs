@@ -12,7 +12,9 @@ pub(crate) struct Scratch<T: Copy, const N: usize> {
 }
 
 impl<T: Copy, const N: usize> Scratch<T, N> {
-    /// Scratch whose every value is `fill`.
+    /// Scratch whose every value is `fill` (inlined, so that a constant `fill` such as
+    /// `0.0` becomes one block fill of the stack array).
+    #[inline(always)]
     pub(crate) fn new(fill: T) -> Self {
         Self {
             fill,
@@ -23,6 +25,7 @@ impl<T: Copy, const N: usize> Scratch<T, N> {
 
     /// `len` values `fill` to work in: the stack's first `len` when `len ≤ N`, else the
     /// heap.
+    #[inline(always)]
     pub(crate) fn slice(&mut self, len: usize) -> &mut [T] {
         if len <= N {
             &mut self.stack[..len]
