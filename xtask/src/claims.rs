@@ -1,4 +1,4 @@
-//! The claims table: one row per claim of SPEC §6, computed, never typed; written as
+//! The claims table: one row per claim of the S1 finding, docs/conventions.md, computed, never typed; written as
 //! `report.md` and `report.json`.
 
 use anyhow::{Context, Result};
@@ -52,7 +52,7 @@ pub struct Claim {
     pub ours: String,
     /// The verdict.
     pub holds: Verdict,
-    /// Whether a verdict other than `holds` fails the reproduction (a claim SPEC expects
+    /// Whether a verdict other than `holds` fails the reproduction (a claim [P1] expects
     /// to hold in our reading).
     pub must_hold: bool,
     /// Why, where the verdict needs a reason.

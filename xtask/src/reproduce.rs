@@ -1,5 +1,5 @@
 //! `cargo xtask reproduce [--quick] [--out DIR]`: runs the papers' scenarios end to end
-//! (SPEC §6) and S3's taut path (issue 5), writes the figures, `report.md` and `report.json` into `target/reproduce/`
+//! (the S1 finding, docs/conventions.md) and S3's taut path (issue 5), writes the figures, `report.md` and `report.json` into `target/reproduce/`
 //! (or `DIR`), and fails when a claim that should hold does not.
 
 use crate::claims::{Claim, write_reports};
@@ -88,7 +88,7 @@ pub fn run(root: &Path, opts: &Options) -> Result<Vec<Claim>> {
         &fixtures,
         "s1_reconfigurable.json",
         "moved",
-        "S1 — moved goal (SPEC 6)",
+        "S1 — moved goal",
         &opts.out,
         opts.quick,
     )?;

@@ -24,7 +24,7 @@ fn clearance_at_a_pose_matches_the_s1_geometry() {
 
 #[test]
 fn clearance_swept_to_a_second_pose_is_a_lower_bound() {
-    // s1_reconfigurable: the straight start → goal motion grazes the cylinder (SPEC §6).
+    // s1_reconfigurable: the straight start → goal motion grazes the cylinder (the S1 finding, docs/conventions.md).
     let scene = fixture("s1_reconfigurable.json");
     let args = [
         "clearance",

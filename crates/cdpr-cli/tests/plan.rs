@@ -1,4 +1,4 @@
-//! `cdpr plan` end to end: SPEC §7's JSON keys, determinism by seed, exit 1 with the reason
+//! `cdpr plan` end to end: docs/scene-format.md's JSON keys, determinism by seed, exit 1 with the reason
 //! when there is no path, exit 2 for bad input.
 
 mod common;

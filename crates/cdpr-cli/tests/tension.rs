@@ -1,4 +1,4 @@
-//! `cdpr tension` end to end: the JSON keys of SPEC §7, both polygon methods agreeing,
+//! `cdpr tension` end to end: the JSON keys of docs/scene-format.md, both polygon methods agreeing,
 //! the r = 1 interval, exit 1 with a status when infeasible, exit 2 for bad input.
 
 mod common;

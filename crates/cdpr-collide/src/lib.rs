@@ -1,6 +1,6 @@
 //! # cdpr-collide
 //!
-//! Signed distances between a cable robot and its obstacles (SPEC §3), on parry3d-f64:
+//! Signed distances between a cable robot and its obstacles (docs/conventions.md, "Distances and swept bodies"), on parry3d-f64:
 //!
 //! - [`ObstacleShape`]: cylinder (axis end points and radius), oriented box, sphere,
 //!   capsule and convex hull, built from the scene file's [`cdpr_model::Obstacle`]s with
@@ -42,7 +42,7 @@
 //! let collider = Collider::from_scene(&scene).unwrap();
 //! let start = scene.task.as_ref().unwrap().start_pose();
 //! let goal = scene.task.as_ref().unwrap().goal_pose();
-//! // SPEC §6: the straight start → goal motion stays ≥ 0.27 m from the cylinder.
+//! // the S1 finding, docs/conventions.md: the straight start → goal motion stays ≥ 0.27 m from the cylinder.
 //! let swept = collider.platform_motion(&start, &goal).unwrap().unwrap();
 //! assert!(swept.distance() > 0.27);
 //! let at_start = collider.platform(&start).unwrap().unwrap();

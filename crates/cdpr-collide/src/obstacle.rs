@@ -1,5 +1,5 @@
 //! Obstacles as parry3d shapes with their placement, built from the scene file's
-//! [`cdpr_model::Obstacle`] specifications (SPEC §7).
+//! [`cdpr_model::Obstacle`] specifications (docs/scene-format.md).
 //!
 //! - cylinder from the end points `a`, `b` of its axis and its radius: parry's cylinder runs
 //!   along its local Y axis, so it is placed at `(a + b)/2` with the rotation taking `Y` to

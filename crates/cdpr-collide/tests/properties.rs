@@ -317,7 +317,7 @@ fn rotation_margin_bounds_and_nearly_equals_the_sagitta() {
     );
 }
 
-/// The S1 numbers of SPEC §6: the straight start → goal segment of s1_reconfigurable
+/// The S1 numbers of the S1 finding, docs/conventions.md: the straight start → goal segment of s1_reconfigurable
 /// grazes the cylinder (−0.002 m); with the initial anchors cable 1 cuts the cylinder on
 /// the way (its swept triangle is deep inside) and cable 2 comes within D_min = 0.02 m.
 #[test]

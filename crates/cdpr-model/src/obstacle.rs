@@ -1,4 +1,4 @@
-//! The obstacles' shapes as a scene file gives them (SPEC §7): plain parameters, checked
+//! The obstacles' shapes as a scene file gives them (docs/scene-format.md): plain parameters, checked
 //! here for finite coordinates and positive sizes; `cdpr-collide` builds the shapes.
 
 use crate::check::{check_finite_vec, check_positive};
@@ -6,7 +6,7 @@ use crate::error::ModelError;
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
-/// An obstacle shape (SPEC §7). In JSON each is an object with one key naming the shape.
+/// An obstacle shape (docs/scene-format.md). In JSON each is an object with one key naming the shape.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum Obstacle {

@@ -1,4 +1,4 @@
-//! The robot and its world as a scene file gives them (SPEC §7; every field is described
+//! The robot and its world as a scene file gives them (docs/scene-format.md; every field is described
 //! in `docs/scene-format.md`): the robot, its load, the obstacles, the workspace, a task
 //! and named poses, with notes on where the data comes from.
 //!

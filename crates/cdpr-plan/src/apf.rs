@@ -1,4 +1,4 @@
-//! The artificial potential field step of RRT\*-APF (\[P1\] eqs. 9–15, SPEC §4 step 4).
+//! The artificial potential field step of RRT\*-APF (\[P1\] eqs. 9–15, docs/conventions.md, "Path planning", step 4).
 //!
 //! With `ρ` the platform's clearance at `x_near`, `∇ρ` the unit direction away from the
 //! nearest obstacle, `x_mid = (x_lower + x_upper)/2`, `F_goal = unit(x_goal − x_near)` and

@@ -1,6 +1,6 @@
 //! # cdpr-plan
 //!
-//! Path planning for a cable robot's platform among obstacles (SPEC §4): \[P1\]'s
+//! Path planning for a cable robot's platform among obstacles (docs/conventions.md, "Path planning"): \[P1\]'s
 //! **RRT\*-APF** — RRT\* whose step follows an artificial potential field inside a safe
 //! band of platform–obstacle distance — and a plain **RRT\*** baseline, with greedy
 //! shortcutting, pulling taut (beyond \[P1\]: the shortest path in the homotopy class) and

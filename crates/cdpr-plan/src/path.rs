@@ -1,4 +1,4 @@
-//! Paths and their post-processing (\[P1\] §III-C, SPEC §4): greedy shortcutting and
+//! Paths and their post-processing (\[P1\] §III-C, docs/conventions.md, "Path planning"): greedy shortcutting and
 //! discretisation into segments of bounded length (OMPL's `PathSimplifier` and
 //! `PathGeometric::interpolate`). Pulling a path taut, beyond \[P1\], is in
 //! [`crate::taut`].
@@ -86,7 +86,7 @@ impl Path {
     }
 
     /// The path with every segment split into `⌈ℓ/max_len⌉` equal pieces, so no segment is
-    /// longer than `max_len` (m; \[P1\] eq. 16's path points, SPEC §4 default 0.05 m).
+    /// longer than `max_len` (m; \[P1\] eq. 16's path points, default 0.05 m).
     pub fn discretise(&self, max_len: f64) -> Path {
         let mut out = Vec::new();
         for (k, w) in self.waypoints.windows(2).enumerate() {

@@ -1,4 +1,4 @@
-//! RRT\*-APF (\[P1\] §III-A, SPEC §4) and the plain RRT\* baseline (Karaman and Frazzoli
+//! RRT\*-APF (\[P1\] §III-A, docs/conventions.md, "Path planning") and the plain RRT\* baseline (Karaman and Frazzoli
 //! 2011, as OMPL's `RRTstar.cpp`), one tree and one rewiring procedure for both.
 //!
 //! **RRT\*-APF**, each iteration:

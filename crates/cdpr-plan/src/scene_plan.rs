@@ -151,7 +151,7 @@ pub fn termination_for(settings: &PlannerSettings) -> Termination {
 /// }"#).unwrap();
 /// let report = plan_scene(&scene, &PlannerSettings::default()).unwrap();
 /// assert_eq!(report.status, PlannerStatus::ExactSolution);
-/// // SPEC §6: shortcutting finds the straight segment.
+/// // the S1 finding, docs/conventions.md: shortcutting finds the straight segment.
 /// assert_eq!(report.path.unwrap().len(), 2);
 /// ```
 pub fn plan_scene(scene: &Scene, settings: &PlannerSettings) -> Result<PlanReport, PlanError> {

@@ -1,6 +1,6 @@
-//! The planner's settings (SPEC §4): the scene file's `planner` section, read as it is by
+//! The planner's settings (docs/conventions.md, "Path planning"): the scene file's `planner` section, read as it is by
 //! serde and handed as it is to [`RrtStar`](crate::RrtStar) and
-//! [`plan_scene`](crate::plan_scene). Every field has a default (SPEC §7's example
+//! [`plan_scene`](crate::plan_scene). Every field has a default (docs/scene-format.md's example
 //! values); distances in metres.
 
 use crate::apf::ApfParams;
@@ -38,7 +38,7 @@ impl PlannerAlgorithm {
     }
 }
 
-/// How the planner's raw path is shortened before it is used (SPEC §4, `cdpr plan`'s
+/// How the planner's raw path is shortened before it is used (docs/conventions.md, "Path planning", `cdpr plan`'s
 /// `path`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]

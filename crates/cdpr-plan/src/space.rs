@@ -75,7 +75,7 @@ impl StateSpace {
     }
 
     /// A point uniform in the ball of radius `r` about `c` (rejection from its cube),
-    /// then clamped to the box (SPEC §4 step 1: "clipped to the workspace bounds").
+    /// then clamped to the box (docs/conventions.md, "Path planning", step 1: "clipped to the workspace bounds").
     pub fn sample_ball<R: Rng>(&self, c: &Vector3<f64>, r: f64, rng: &mut R) -> Vector3<f64> {
         loop {
             let u = Vector3::from_fn(|_, _| 2.0 * rng.random::<f64>() - 1.0);

@@ -1,4 +1,4 @@
-//! Pulling a path taut (beyond \[P1\]). The greedy shortcut of SPEC §4 keeps the tree's
+//! Pulling a path taut (beyond \[P1\]). The greedy shortcut of docs/conventions.md, "Path planning" keeps the tree's
 //! corners, so a path that has to bend around an obstacle stays well above the shortest
 //! one (on S3 by 40 % or more). [`Path::pull_taut`] moves it to the locally shortest path,
 //! the *taut string*:

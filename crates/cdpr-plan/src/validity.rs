@@ -4,7 +4,7 @@
 //!
 //! A state is **valid** when the platform's reference point is in the workspace and the
 //! platform's signed distance to every obstacle is at least the checker's
-//! `min_clearance` (the band's lower limit `x_lower`, SPEC §4 step 5). A motion is valid
+//! `min_clearance` (the band's lower limit `x_lower`, docs/conventions.md, "Path planning", step 5). A motion is valid
 //! when the body the platform sweeps along it keeps that distance, and both ends are in
 //! the (convex) workspace.
 

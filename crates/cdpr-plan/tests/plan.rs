@@ -131,7 +131,7 @@ fn s3_and_s4_are_solved_with_the_uniform_share_and_every_path_verified() {
 
 #[test]
 fn rrt_star_apf_as_printed_does_not_get_around_the_cylinder() {
-    // SPEC §4 verbatim (uniform_share 0): the free-field step follows the goal alone, so
+    // docs/conventions.md, "Path planning" verbatim (uniform_share 0): the free-field step follows the goal alone, so
     // the tree heads straight into the cylinder.
     let (scene, cfg) = fixture("s3_blocked.json");
     let mut cfg = cfg.clone();
@@ -470,7 +470,7 @@ fn s4_pulled_taut_is_valid_and_never_longer() {
 
 #[test]
 fn s1_reconfigurable_as_printed_hugs_the_band_past_the_cylinder() {
-    // SPEC §6: the straight segment grazes the cylinder (−0.002 m), so the band and the
+    // the S1 finding, docs/conventions.md: the straight segment grazes the cylinder (−0.002 m), so the band and the
     // field do work; the printed algorithm (uniform_share 0) solves it.
     let (scene, cfg) = fixture("s1_reconfigurable.json");
     assert_eq!(cfg.uniform_share, 0.0);

@@ -1,4 +1,4 @@
-//! The reconfiguration problem of one path segment (\[P1\] §IV, eqs. 17–18, in SPEC §5's
+//! The reconfiguration problem of one path segment (\[P1\] §IV, eqs. 17–18, in docs/conventions.md, "Reconfiguration"'s
 //! reading): anchor positions inside their reach boxes that keep every constraint of the
 //! segment `k → k+1`, minimising `F = Σ t_i / ‖K‖` at point `k+1`.
 //!
@@ -488,7 +488,7 @@ impl SegmentProblem<'_> {
 
     /// Whether the trigger fires for this segment with the current anchors: no feasible
     /// tensions at point `k+1`, or some cable's swept triangle closer than `D_min`
-    /// (\[P1\] §IV, SPEC §5).
+    /// (\[P1\] §IV, docs/conventions.md, "Reconfiguration").
     ///
     /// # Errors
     /// As [`SegmentProblem::assess`].

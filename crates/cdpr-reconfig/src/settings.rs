@@ -1,4 +1,4 @@
-//! The reconfiguration's settings (SPEC §5): the scene file's `reconfig` section, read as
+//! The reconfiguration's settings (docs/conventions.md, "Reconfiguration"): the scene file's `reconfig` section, read as
 //! it is by serde. Every field has a default; distances in metres.
 
 use cdpr_model::check::{check_count, check_non_negative, check_positive};

@@ -1,4 +1,4 @@
-//! The trigger walk along a discretised path (\[P1\] §IV, SPEC §5): before moving from
+//! The trigger walk along a discretised path (\[P1\] §IV, docs/conventions.md, "Reconfiguration"): before moving from
 //! point `k` to `k+1`, check with the current anchors that tensions are feasible at `k+1`
 //! and that every cable's swept triangle keeps `D_min`; if not, reconfigure at `k` with a
 //! particle swarm over the reach boxes, then move on.

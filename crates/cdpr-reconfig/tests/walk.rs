@@ -121,7 +121,7 @@ fn sampled_cable_clearance(
     best
 }
 
-/// Re-verifies a walk as SPEC §5 and issue 6 ask, without the walk's own machinery.
+/// Re-verifies a walk as docs/conventions.md, "Reconfiguration" and issue 6 ask, without the walk's own machinery.
 fn verify(scene: &Fixture, path: &[Pose], walk: &Walk) {
     let collider = Collider::from_scene(scene).unwrap();
     let config = &scene.reconfig;
@@ -215,7 +215,7 @@ fn verify(scene: &Fixture, path: &[Pose], walk: &Walk) {
 #[test]
 fn initial_anchors_break_d_min_for_cable_1_at_the_goal() {
     // On this descent only cable 1 breaks D_min (it touches the cylinder, −0.001 m);
-    // cable 2 stays 0.07 m away. SPEC §6's −0.18 m / 0.008 m are not at the goal pose.
+    // cable 2 stays 0.07 m away. the S1 finding, docs/conventions.md's −0.18 m / 0.008 m are not at the goal pose.
     let scene = fixture("s1_reconfigurable.json");
     let collider = Collider::from_scene(&scene).unwrap();
     let path = descent(&scene);
@@ -279,7 +279,7 @@ fn the_walk_is_deterministic_on_any_thread_count() {
 
 #[test]
 fn the_printed_goal_is_out_of_cable_1s_reach() {
-    // SPEC §6: at x_goal = (1.4, 1.115, 1.0) every cable from anchor 1's box cuts the
+    // the S1 finding, docs/conventions.md: at x_goal = (1.4, 1.115, 1.0) every cable from anchor 1's box cuts the
     // cylinder (best clearance ≈ −0.10 m).
     let scene = fixture("s1_paper.json");
     let goal = scene.task.as_ref().unwrap().goal;
@@ -433,7 +433,7 @@ fn cables_breaking_d_min(scene: &Fixture, points: &[Pose]) -> Vec<usize> {
 
 #[test]
 fn on_the_moved_goal_cables_1_and_2_break_d_min_with_the_initial_anchors() {
-    // SPEC §6 expects cables 1 and 2 on the way to the moved goal.
+    // the S1 finding, docs/conventions.md expects cables 1 and 2 on the way to the moved goal.
     let scene = fixture("s1_reconfigurable.json");
     let points = planned_points(&scene);
     assert_eq!(cables_breaking_d_min(&scene, &points), vec![1, 2]);

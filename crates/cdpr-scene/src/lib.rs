@@ -1,6 +1,6 @@
 //! # cdpr-scene
 //!
-//! The scene file as one document (SPEC §7, `docs/scene-format.md`): [`SceneFile`] is the
+//! The scene file as one document (docs/scene-format.md, `docs/scene-format.md`): [`SceneFile`] is the
 //! model's [`Scene`](cdpr_model::Scene) — the robot and its world — with the settings
 //! sections of the layers that have one, each of the type its layer defines:
 //! `planner` is [`cdpr_plan::PlannerSettings`], `reconfig` is

@@ -1,6 +1,6 @@
 //! # cdpr-tension
 //!
-//! Tension distribution of cable-driven parallel robots (SPEC §2): every tension vector
+//! Tension distribution of cable-driven parallel robots (docs/conventions.md, "Tension distribution"): every tension vector
 //! that balances the external wrench is `t = t_p + N·λ` (\[P2\] eq. 26), and the bounds
 //! `t_min ≤ t ≤ t_max` carve a convex set out of λ-space (\[P2\] eq. 29).
 //!

@@ -75,7 +75,7 @@ pub enum Policy {
 }
 
 impl Policy {
-    /// SPEC §7's default: centroid for `r = 2`, interval midpoint for `r = 1`, min-norm
+    /// docs/scene-format.md's default: centroid for `r = 2`, interval midpoint for `r = 1`, min-norm
     /// otherwise.
     ///
     /// # Example

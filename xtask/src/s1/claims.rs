@@ -68,7 +68,7 @@ fn path_rows(run: &Run<'_>) -> Vec<Claim> {
         )
         .informational()
         .note(if run.tag == "paper" {
-            "SPEC 6: as printed the straight start-goal segment stays >= 0.27 m away, so the band cannot engage"
+            "S1 finding: as printed the straight start-goal segment stays >= 0.27 m away, so the band cannot engage"
         } else {
             ""
         }),
@@ -121,8 +121,8 @@ fn walk_rows<'r>(run: &'r Run<'_>) -> Result<Vec<Claim>, &'r ReconfigError> {
         Verdict::from_bool(story),
     );
     let mut claims = vec![match run.tag {
-        "paper" => paper_story.informational().note("does not hold as printed (SPEC 6): no anchor in cable 1's box clears the cylinder at the goal"),
-        "moved" => paper_story.informational().note("SPEC 6 expects this to hold; the walk's failure is in 'ours', and the cable-1 map shows the platform-only path crossing where no anchor in cable 1's box clears the cylinder (s1_story.json works around it)"),
+        "paper" => paper_story.informational().note("does not hold as printed (the S1 finding): no anchor in cable 1's box clears the cylinder at the goal"),
+        "moved" => paper_story.informational().note("[P1] expects this to hold; the walk's failure is in 'ours', and the cable-1 map shows the platform-only path crossing where no anchor in cable 1's box clears the cylinder (s1_story.json works around it)"),
         _ => paper_story.note("re-verified: every cable sampled 51 times along every segment with the reported anchors"),
     }];
     if let (Ok(w), Some(ahead)) = (&run.walk, &run.ahead) {
@@ -157,8 +157,8 @@ fn walk_rows<'r>(run: &'r Run<'_>) -> Result<Vec<Claim>, &'r ReconfigError> {
         claims.push(Claim::new(
             run.scenario,
             "paper_goal_unreachable_for_cable_1",
-            "SPEC 6: at the printed goal no anchor in cable 1's box clears the cylinder; cdpr run says so",
-            "(SPEC finding: best −0.10 m)",
+            "S1 finding: at the printed goal no anchor in cable 1's box clears the cylinder; cdpr run says so",
+            "(S1 finding: best −0.10 m)",
             at_goal.map_or("the walk did not fail at the goal".into(), |b| format!("best clearance over cable 1's box {b:.4} m")),
             Verdict::from_bool(at_goal.is_some_and(|b| b < 0.0)),
         ));

@@ -1,5 +1,5 @@
 //! S1 — \[P1\] §V, the reconfigurable 4-cable robot, as printed and with the moved goal
-//! (SPEC §6): the planned path and the obstacle in projections, raw and shortcut
+//! (the S1 finding, docs/conventions.md): the planned path and the obstacle in projections, raw and shortcut
 //! (Fig. 7); the platform's distance to the obstacle along the path with the band
 //! (Fig. 8); the anchors and their reach boxes before and after reconfiguration (Fig. 9);
 //! each cable's distance to the obstacle along the path with `D_min` (Fig. 10); and, to

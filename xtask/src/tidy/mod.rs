@@ -2,8 +2,10 @@
 //! rust-analyzer's `xtask/src/tidy.rs`). Each is a function returning the problems it
 //! found, run by `cargo xtask tidy` and, as tests, by `cargo test --workspace`.
 
+mod citations;
 mod layers;
 
+pub use citations::no_file_cites_the_private_reading;
 pub use layers::{layers_depend_only_downwards, layers_match_the_diagram};
 
 use std::fs;
@@ -36,6 +38,7 @@ pub fn check_all(root: &Path) -> Vec<String> {
     problems.extend(layers_match_the_diagram(root));
     problems.extend(source_files_are_short(root));
     problems.extend(readme_claims_match_the_snapshot(root));
+    problems.extend(no_file_cites_the_private_reading(root));
     problems
 }
 

@@ -1,6 +1,6 @@
 //! `cdpr plan SCENE [--planner rrt-star-apf|rrt-star] [--seed N] [--shortcut greedy|taut]`:
 //! plan the scene's task with RRT*-APF or the RRT* baseline, shorten the path (\[P1\]'s
-//! greedy shortcut, or pulled taut), and report it (SPEC §4, §7).
+//! greedy shortcut, or pulled taut), and report it (docs/conventions.md, "Path planning", §7).
 
 use super::{Failure, Output, SceneArg, load_scene};
 use anyhow::anyhow;

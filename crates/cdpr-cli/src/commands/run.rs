@@ -1,5 +1,5 @@
 //! `cdpr run SCENE`: the whole pipeline — plan, shortcut, discretise, walk the path and
-//! reconfigure the anchors where the trigger fires (SPEC §5, §7).
+//! reconfigure the anchors where the trigger fires (docs/conventions.md, "Reconfiguration", §7).
 
 use super::{Failure, Output, SceneArg, load_scene};
 use anyhow::anyhow;
