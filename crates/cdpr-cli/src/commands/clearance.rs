@@ -41,7 +41,7 @@ fn text(n: &Option<Nearest>) -> String {
 pub fn run(args: &Args) -> Result<Output, Failure> {
     let file = load_scene(&args.scene.scene)?;
     let scene = &file.scene;
-    let from = args.pose.resolve(scene)?;
+    let (from, source) = args.pose.resolve_described(scene)?;
     let to = args
         .to
         .as_deref()
@@ -98,9 +98,9 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         "obstacles": collider.obstacles.len(),
     });
     let what = if to.is_some() {
-        "swept from --pose to --to"
+        format!("swept from {source} {from} to --to")
     } else {
-        "at --pose"
+        format!("at {source} {from}")
     };
     let mut human = format!(
         "clearance {what} ({} obstacles; negative = overlapping):\n  platform: {}\n",

@@ -59,9 +59,13 @@ pub struct PoseArg {
     #[arg(
         long,
         allow_hyphen_values = true,
-        value_name = "X,Y,Z[,ROLL,PITCH,YAW]"
+        value_name = "X,Y,Z[,ROLL,PITCH,YAW]",
+        conflicts_with = "pose_name"
     )]
     pub pose: Option<String>,
+    /// Use the scene's named pose NAME (`poses[k].name`) instead of --pose.
+    #[arg(long, value_name = "NAME")]
+    pub pose_name: Option<String>,
     /// Read the pose's angles in degrees.
     #[arg(long)]
     pub deg: bool,
@@ -70,11 +74,39 @@ pub struct PoseArg {
 impl PoseArg {
     /// The pose given, or the scene's default pose.
     pub fn resolve(&self, scene: &Scene) -> anyhow::Result<Pose> {
-        match &self.pose {
-            Some(text) => parse_pose(text, self.deg),
-            None => scene.default_pose().ok_or_else(|| {
-                anyhow!("--pose: not given, and the scene names no pose (no `poses`, no `task`)")
-            }),
+        self.resolve_described(scene).map(|(pose, _)| pose)
+    }
+
+    /// The pose given and where it came from, for the human output: `--pose`, the named
+    /// pose `NAME`, or the task's start.
+    pub fn resolve_described(&self, scene: &Scene) -> anyhow::Result<(Pose, String)> {
+        if let Some(text) = &self.pose {
+            return Ok((parse_pose(text, self.deg)?, "--pose".into()));
+        }
+        if let Some(name) = &self.pose_name {
+            return match scene.poses.iter().find(|p| &p.name == name) {
+                Some(p) => Ok((p.pose(), format!("the named pose `{name}`"))),
+                None => {
+                    let names: Vec<&str> = scene.poses.iter().map(|p| p.name.as_str()).collect();
+                    bail!(
+                        "--pose-name: the scene has no pose named `{name}` (its poses: {})",
+                        if names.is_empty() {
+                            "none".into()
+                        } else {
+                            names.join(", ")
+                        }
+                    )
+                }
+            };
+        }
+        if let Some(p) = scene.poses.first() {
+            return Ok((p.pose(), format!("the named pose `{}` (poses[0])", p.name)));
+        }
+        match &scene.task {
+            Some(task) => Ok((task.start_pose(), "the task's start".into())),
+            None => Err(anyhow!(
+                "--pose: not given, and the scene names no pose (no `poses`, no `task`)"
+            )),
         }
     }
 }
@@ -129,13 +161,24 @@ pub fn rows(m: &DMatrix<f64>) -> serde_json::Value {
     serde_json::json!(rows)
 }
 
-/// A matrix as aligned text rows.
+/// A matrix as aligned text rows: fixed point with 5 decimals while every entry is below
+/// 1e5 in magnitude, scientific notation (`1.23457e6`) otherwise; every column is as wide
+/// as its widest entry and columns are separated by at least two spaces, so no two
+/// numbers run together.
 pub fn format_matrix(m: &DMatrix<f64>) -> String {
+    let scientific = m.iter().any(|v| v.abs() >= 1e5);
+    let cell = |v: f64| {
+        if scientific {
+            format!("{v:.5e}")
+        } else {
+            format!("{v:.5}")
+        }
+    };
+    let width = m.iter().map(|&v| cell(v).len()).max().unwrap_or(0).max(10);
     let mut s = String::new();
     for r in m.row_iter() {
-        s.push_str("  ");
         for v in r.iter() {
-            s.push_str(&format!("{v:>12.5}"));
+            s.push_str(&format!("  {:>width$}", cell(*v)));
         }
         s.push('\n');
     }

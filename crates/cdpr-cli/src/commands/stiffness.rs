@@ -1,10 +1,13 @@
-//! `cdpr stiffness SCENE --pose P --tensions t1,…,tm`: K₁, K₂ and K in twist coordinates.
+//! `cdpr stiffness SCENE --pose P [--tensions t1,…,tm|auto]`: K₁, K₂ and K in twist
+//! coordinates.
 
 use super::{
     Failure, Output, PoseArg, SceneArg, format_matrix, load_scene, parse_numbers, pose_json, rows,
 };
-use anyhow::{Context, bail};
-use cdpr_model::{CableLength, StiffnessMeasure};
+use anyhow::{Context, anyhow, bail};
+use cdpr_model::{CableLength, Pose, StiffnessMeasure};
+use cdpr_scene::SceneFile;
+use cdpr_tension::distribute_at;
 use nalgebra::DVector;
 use serde_json::json;
 
@@ -15,8 +18,14 @@ pub struct Args {
     scene: SceneArg,
     #[command(flatten)]
     pose: PoseArg,
-    /// Cable tensions in newtons, one per cable: `t1,…,tm`.
-    #[arg(long, allow_hyphen_values = true, value_name = "T1,...,TM")]
+    /// Cable tensions in newtons, one per cable: `t1,…,tm`; `auto` (the default): the
+    /// tensions the scene's tension policy (`reconfig.tension_policy`) picks at the pose.
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        value_name = "T1,...,TM|auto",
+        default_value = "auto"
+    )]
     tensions: String,
     /// Length used in the cable spring constant k = EA / l.
     #[arg(long, value_enum, default_value = "current")]
@@ -37,7 +46,11 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
     let scene = &file.scene;
     let pose = args.pose.resolve(scene)?;
     let robot = &scene.robot;
-    let t = parse_tensions(&args.tensions, robot.cable_count())?;
+    let t = if args.tensions.trim() == "auto" {
+        policy_tensions(&file, &pose)?
+    } else {
+        parse_tensions(&args.tensions, robot.cable_count())?
+    };
     let length = match args.cable_length {
         CableLengthArg::Current => CableLength::Current,
         CableLengthArg::Unstretched => CableLength::Unstretched,
@@ -53,6 +66,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
     let json = json!({
         "status": "ok",
         "pose": pose_json(&pose),
+        "tensions": t.as_slice(),
         "coordinates": "twist (dp, dtheta); k_euler uses Euler-angle rates",
         "k1": rows(&k.k1),
         "k2": rows(&k.k2),
@@ -70,6 +84,24 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         k.measure(StiffnessMeasure::MinEigenvalue),
     );
     Ok(Output { json, human })
+}
+
+/// The tensions the scene's tension policy picks at `pose` (`--tensions auto`), with the
+/// method that policy works with ([`super::tension::method_for`]).
+fn policy_tensions(file: &SceneFile, pose: &Pose) -> Result<DVector<f64>, Failure> {
+    let scene = &file.scene;
+    let policy = file.reconfig_settings().tension_policy;
+    let method = super::tension::method_for(policy);
+    let d = distribute_at(&scene.robot, pose, &scene.load, method, Some(policy))
+        .map_err(|e| Failure::BadInput(anyhow!("--tensions auto at pose {pose}: {e}")))?;
+    d.tensions.ok_or_else(|| Failure::NoSolution {
+        reason: format!(
+            "--tensions auto: no tensions within the bounds balance the wrench at pose {pose} (policy {})",
+            policy.name()
+        ),
+        json: json!({ "status": "infeasible", "feasible": false, "pose": pose_json(pose),
+                      "policy": policy.name() }),
+    })
 }
 
 /// Parses `--tensions`: `m` finite, non-negative numbers (N).

@@ -75,6 +75,27 @@ impl From<PolicyArg> for Policy {
     }
 }
 
+/// The method a policy works with when the user names none: the exact QP for the
+/// policies that are QPs (min-norm, nearest-mid, min-sum), half-plane clipping for the
+/// geometric ones (centroid, interval midpoint).
+pub fn method_for(policy: Policy) -> Method {
+    match policy {
+        Policy::MinNorm | Policy::NearestMid | Policy::MinSum => Method::Qp,
+        Policy::Centroid | Policy::IntervalMidpoint => Method::Clip,
+    }
+}
+
+/// The policy a method works with when the user names none: min-norm for the QP
+/// (the default centroid and interval midpoint are geometric), the redundancy's default
+/// otherwise.
+fn policy_for(method: Method, redundancy: usize) -> Option<Policy> {
+    match method {
+        Method::Qp => Some(Policy::MinNorm),
+        _ => (!matches!(method, Method::ClosedForm | Method::ImprovedClosedForm))
+            .then(|| Policy::default_for(redundancy)),
+    }
+}
+
 /// What every answer shows, feasible or not.
 fn base_json(ns: &NullSpace, method: Method, pose: &cdpr_model::Pose) -> Value {
     json!({
@@ -205,7 +226,18 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         }
         Err(e) => return Err(Failure::BadInput(anyhow!("--pose: {e}"))),
     };
-    match distribute(ns.clone(), method, args.policy.map(Policy::from)) {
+    if let (Method::ClosedForm | Method::ImprovedClosedForm, Some(p)) = (method, args.policy) {
+        return Err(Failure::BadInput(anyhow!(
+            "--policy {}: the {} method picks the tensions itself; --policy applies to --method cui, clip and qp",
+            Policy::from(p).name(),
+            method.name()
+        )));
+    }
+    let policy = args
+        .policy
+        .map(Policy::from)
+        .or_else(|| policy_for(method, ns.redundancy()));
+    match distribute(ns.clone(), method, policy) {
         Ok(d) if d.feasible => Ok(Output {
             json: distribution_json(&d, &pose),
             human: human(&d, &pose),

@@ -1,0 +1,175 @@
+//! The command-line fixes a new user asked for (issue 15): stiffness columns that never
+//! run together, `--tensions auto`, `--pose-name`, `clearance` naming its pose, and
+//! `--method`/`--policy` combinations that work or are refused.
+
+mod common;
+use common::*;
+
+use serde_json::Value;
+use std::path::PathBuf;
+
+/// s2_ipanema1.json with every cable's EA set to `ea` and a second named pose, written
+/// to a scratch file.
+fn s2_variant(ea: f64, tag: &str) -> String {
+    let text = std::fs::read_to_string(fixture("s2_ipanema1.json")).unwrap();
+    let mut v: Value = serde_json::from_str(&text).unwrap();
+    for c in v["robot"]["cables"].as_array_mut().unwrap() {
+        c["ea"] = serde_json::json!(ea);
+    }
+    v["poses"]
+        .as_array_mut()
+        .unwrap()
+        .push(serde_json::json!({ "name": "low", "position": [0.0, 0.0, 0.8] }));
+    let path: PathBuf =
+        std::env::temp_dir().join(format!("cdpr-new-user-{tag}-{}.json", std::process::id()));
+    std::fs::write(&path, v.to_string()).unwrap();
+    path.display().to_string()
+}
+
+fn stdout(out: &std::process::Output) -> String {
+    assert!(
+        out.status.success(),
+        "exit {:?}: {}",
+        out.status.code(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+#[test]
+fn stiffness_rows_parse_back_to_the_json_matrix_with_a_large_ea() {
+    let scene = s2_variant(2.5e8, "stiffness");
+    let tensions = "100,100,100,100,100,100,100,100";
+    let v = json_of(&cdpr(&[
+        "stiffness",
+        &scene,
+        "--tensions",
+        tensions,
+        "--json",
+    ]));
+    let k = matrix(&v["k"]);
+    assert!(
+        k.iter().flatten().any(|x| x.abs() >= 1e5),
+        "EA 2.5e8 gives entries ≥ 1e5"
+    );
+    let text = stdout(&cdpr(&["stiffness", &scene, "--tensions", tensions]));
+    // The six rows after "K = K1 + K2:" are K; each must split into six numbers that
+    // are the JSON's (to the printed precision).
+    let lines: Vec<&str> = text.lines().collect();
+    let at = lines
+        .iter()
+        .position(|l| l.starts_with("K = K1 + K2"))
+        .unwrap();
+    for (row, line) in k.iter().zip(&lines[at + 1..at + 7]) {
+        let printed: Vec<f64> = line
+            .split_whitespace()
+            .map(|s| {
+                s.parse()
+                    .unwrap_or_else(|_| panic!("`{s}` in `{line}` is not one number"))
+            })
+            .collect();
+        assert_eq!(printed.len(), 6, "{line}");
+        for (p, j) in printed.iter().zip(row) {
+            assert!(
+                (p - j).abs() <= 1e-5 * j.abs().max(1.0),
+                "{p} vs {j} in `{line}`"
+            );
+        }
+    }
+    std::fs::remove_file(&scene).ok();
+}
+
+#[test]
+fn stiffness_without_tensions_uses_the_scene_policy() {
+    let s2 = fixture("s2_ipanema1.json");
+    let auto = json_of(&cdpr(&["stiffness", &s2, "--json"]));
+    let explicit = json_of(&cdpr(&["stiffness", &s2, "--tensions", "auto", "--json"]));
+    assert_eq!(auto["k"], explicit["k"]);
+    // The scene leaves `reconfig` out, so its policy is min-norm: the tensions must be
+    // those `cdpr tension --method qp --policy min-norm` picks.
+    let t = json_of(&cdpr(&[
+        "tension", &s2, "--method", "qp", "--policy", "min-norm", "--json",
+    ]));
+    assert_eq!(numbers(&auto["tensions"]), numbers(&t["tensions"]));
+    let given: Vec<String> = numbers(&t["tensions"])
+        .iter()
+        .map(|x| format!("{x:e}"))
+        .collect();
+    let by_hand = json_of(&cdpr(&[
+        "stiffness",
+        &s2,
+        "--tensions",
+        &given.join(","),
+        "--json",
+    ]));
+    for (a, b) in matrix(&auto["k"])
+        .iter()
+        .flatten()
+        .zip(matrix(&by_hand["k"]).iter().flatten())
+    {
+        assert!((a - b).abs() <= 1e-9 * b.abs().max(1.0));
+    }
+}
+
+#[test]
+fn pose_name_selects_any_named_pose_on_every_pose_subcommand() {
+    let scene = s2_variant(1e5, "pose-name");
+    for sub in ["wrench", "stiffness", "tension", "clearance"] {
+        let first = json_of(&cdpr(&[sub, &scene, "--json"]));
+        let low = json_of(&cdpr(&[sub, &scene, "--pose-name", "low", "--json"]));
+        assert_eq!(
+            numbers(&low["pose"]),
+            vec![0.0, 0.0, 0.8, 0.0, 0.0, 0.0],
+            "{sub}"
+        );
+        assert_ne!(first["pose"], low["pose"], "{sub}");
+    }
+    let out = cdpr(&["wrench", &scene, "--pose-name", "nowhere"]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("nowhere") && err.contains("low"), "{err}");
+    std::fs::remove_file(&scene).ok();
+}
+
+#[test]
+fn clearance_says_which_pose_it_used() {
+    let s2 = fixture("s2_ipanema1.json");
+    let text = stdout(&cdpr(&["clearance", &s2]));
+    assert!(text.contains("[P2] analysis pose"), "{text}");
+    let task = stdout(&cdpr(&["clearance", &fixture("s3_blocked.json")]));
+    assert!(task.contains("the task's start"), "{task}");
+}
+
+#[test]
+fn qp_alone_picks_a_policy_it_can_solve() {
+    let v = json_of(&cdpr(&[
+        "tension",
+        &fixture("s2_ipanema1.json"),
+        "--method",
+        "qp",
+        "--json",
+    ]));
+    assert_eq!(v["policy"], "min-norm");
+    let t = numbers(&v["tensions"]);
+    assert!(
+        t.iter()
+            .all(|&x| (10.0 - 1e-9..=1000.0 + 1e-9).contains(&x))
+    );
+}
+
+#[test]
+fn closed_form_refuses_a_policy() {
+    for method in ["closed-form", "improved-closed-form"] {
+        let out = cdpr(&[
+            "tension",
+            &fixture("s2_ipanema1.json"),
+            "--method",
+            method,
+            "--policy",
+            "centroid",
+        ]);
+        assert_eq!(out.status.code(), Some(2), "{method}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains("--policy"), "{err}");
+    }
+}
