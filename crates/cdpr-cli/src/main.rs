@@ -6,6 +6,7 @@
 //! path or argument, and what is wrong).
 
 mod commands;
+mod units;
 
 use clap::{Parser, Subcommand};
 use commands::{Failure, Output};
@@ -57,17 +58,22 @@ fn main() -> ExitCode {
 /// Prints the outcome and maps it to the exit status 0, 1 or 2.
 fn finish(result: Result<Output, Failure>, json: bool) -> ExitCode {
     match result {
-        Ok(output) => {
+        Ok(mut output) => {
             if json {
+                units::annotate(&mut output.json);
                 println!("{}", output.json);
             } else {
                 print!("{}", output.human);
             }
             ExitCode::SUCCESS
         }
-        Err(Failure::NoSolution { reason, json: body }) => {
+        Err(Failure::NoSolution {
+            reason,
+            json: mut body,
+        }) => {
             eprintln!("no solution: {reason}");
             if json {
+                units::annotate(&mut body);
                 println!("{body}");
             }
             ExitCode::from(1)
@@ -75,8 +81,9 @@ fn finish(result: Result<Output, Failure>, json: bool) -> ExitCode {
         Err(Failure::BadInput(error)) => {
             eprintln!("error: {error:#}");
             if json {
-                let body =
+                let mut body =
                     serde_json::json!({ "status": "bad_input", "error": format!("{error:#}") });
+                units::annotate(&mut body);
                 println!("{body}");
             }
             ExitCode::from(2)

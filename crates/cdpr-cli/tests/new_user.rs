@@ -173,3 +173,67 @@ fn closed_form_refuses_a_policy() {
         assert!(err.contains("--policy"), "{err}");
     }
 }
+
+#[test]
+fn every_json_output_carries_its_schema_version_and_units() {
+    let s2 = fixture("s2_ipanema1.json");
+    let s3 = fixture("s3_blocked.json");
+    let runs: Vec<Vec<&str>> = vec![
+        vec!["check", &s2],
+        vec!["wrench", &s2],
+        vec!["stiffness", &s2],
+        vec!["tension", &s2],
+        vec!["clearance", &s2],
+        vec!["plan", &s3],
+        vec!["wrench", &s2, "--pose", "1,2"],
+    ];
+    for args in runs {
+        let mut args = args.clone();
+        args.push("--json");
+        let v = json(&cdpr(&args));
+        assert_eq!(v["schema_version"], 1, "{args:?}");
+        let units = v["units"]
+            .as_object()
+            .unwrap_or_else(|| panic!("{args:?}: no units"));
+        // Every unit names a key that is there, and the pose and tensions have theirs.
+        for key in units.keys() {
+            assert!(
+                !v[key.as_str()].is_null(),
+                "{args:?}: units for absent `{key}`"
+            );
+        }
+        for key in ["pose", "tensions", "lengths", "k", "path"] {
+            if !v[key].is_null() {
+                assert!(units.contains_key(key), "{args:?}: `{key}` has no unit");
+            }
+        }
+    }
+}
+
+#[test]
+fn plan_lists_its_waypoints_and_writes_them_with_path() {
+    let s3 = fixture("s3_blocked.json");
+    let v = json_of(&cdpr(&["plan", &s3, "--json"]));
+    let path = matrix(&v["path"]);
+    let file = std::env::temp_dir().join(format!("cdpr-plan-path-{}.json", std::process::id()));
+    let text = stdout(&cdpr(&["plan", &s3, "--path", &file.display().to_string()]));
+    let listed: Vec<Vec<f64>> = text
+        .lines()
+        .skip_while(|l| !l.starts_with("waypoints"))
+        .skip(1)
+        .map(|l| {
+            let inner = l.split_once('(').unwrap().1.trim_end_matches(')');
+            inner.split(", ").map(|s| s.parse().unwrap()).collect()
+        })
+        .collect();
+    assert_eq!(listed.len(), path.len(), "{text}");
+    for (a, b) in listed.iter().zip(&path) {
+        assert!(
+            a.iter().zip(b).all(|(x, y)| (x - y).abs() <= 5e-7),
+            "{a:?} vs {b:?}"
+        );
+    }
+    let written: Value = serde_json::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
+    assert_eq!(matrix(&written), path);
+    std::fs::remove_file(&file).ok();
+}

@@ -52,6 +52,10 @@ pub struct Args {
     /// How the raw path is shortened (default: the scene's `planner.shortcut`).
     #[arg(long, value_enum)]
     shortcut: Option<ShortcutArg>,
+    /// Also write the shortened path's waypoints to FILE, as a JSON array of `[x, y, z]`
+    /// (m).
+    #[arg(long, value_name = "FILE")]
+    path: Option<std::path::PathBuf>,
 }
 
 /// The shortening named on the command line.
@@ -122,8 +126,13 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
     if let Some(reason) = reason {
         return Err(Failure::NoSolution { reason, json });
     }
-    let path = report.path.as_ref().map_or(0, |p| p.len());
-    let human = format!(
+    let waypoints = report.path.as_ref().map(to_arrays).unwrap_or_default();
+    if let Some(out) = &args.path {
+        std::fs::write(out, json!(waypoints).to_string())
+            .map_err(|e| anyhow!("--path {}: {e}", out.display()))?;
+    }
+    let path = waypoints.len();
+    let mut human = format!(
         "{algorithm} (seed {}): {} after {} iterations, tree of {} nodes, {:.1} ms\n\
          raw path: {} waypoints, length {:.4} m\n\
          shortcut path ({shortcut}): {path} waypoints, length {:.4} m, least clearance {:.4} m (x_lower {})\n",
@@ -138,5 +147,16 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         report.min_clearance.unwrap_or(f64::NAN),
         report.settings.x_lower(),
     );
+    human.push_str(&waypoint_lines(&waypoints));
     Ok(Output { json, human })
+}
+
+/// The human listing of a path's waypoints, one a line: `  k: (x, y, z) m`, with the
+/// coordinates to the micrometre.
+fn waypoint_lines(waypoints: &[[f64; 3]]) -> String {
+    let mut s = String::from("waypoints (m):\n");
+    for (k, [x, y, z]) in waypoints.iter().enumerate() {
+        s.push_str(&format!("  {k}: ({x:.6}, {y:.6}, {z:.6})\n"));
+    }
+    s
 }
