@@ -237,3 +237,49 @@ fn plan_lists_its_waypoints_and_writes_them_with_path() {
     assert_eq!(matrix(&written), path);
     std::fs::remove_file(&file).ok();
 }
+
+#[test]
+fn check_reports_the_poses_feasibility_and_clearance_without_failing() {
+    let s1 = fixture("s1_paper.json");
+    // Exit 0: the file is valid although its goal is not clear.
+    let v = json_of(&cdpr(&["check", &s1, "--json"]));
+    let report = v["pose_report"].as_array().unwrap();
+    let names: Vec<&str> = report.iter().map(|p| p["name"].as_str().unwrap()).collect();
+    assert_eq!(names, ["task start", "task goal"]);
+    for entry in report {
+        let pose: Vec<String> = numbers(&entry["pose"])
+            .iter()
+            .map(|x| format!("{x:e}"))
+            .collect();
+        let pose = pose.join(",");
+        // Re-checked by the subcommands themselves.
+        let tension = cdpr(&["tension", &s1, "--pose", &pose, "--json"]);
+        assert_eq!(entry["feasible"], tension.status.success(), "{entry}");
+        let c = json_of(&cdpr(&["clearance", &s1, "--pose", &pose, "--json"]));
+        let least_cable = numbers(&c["cables"])
+            .into_iter()
+            .fold(f64::INFINITY, f64::min);
+        let platform = c["platform"].as_f64().unwrap();
+        let d_min = 0.02; // s1_paper's reconfig.d_min
+        let x_lower = 0.01; // s1_paper's planner.band[0]
+        let cable_margin = entry["cable_margin"].as_f64().unwrap();
+        let platform_margin = entry["platform_margin"].as_f64().unwrap();
+        assert!(
+            (cable_margin - (least_cable - d_min)).abs() < 1e-12,
+            "{entry}"
+        );
+        assert!(
+            (platform_margin - (platform - x_lower)).abs() < 1e-12,
+            "{entry}"
+        );
+        assert_eq!(
+            entry["clear"],
+            cable_margin >= 0.0 && platform_margin >= 0.0
+        );
+    }
+    // The printed goal is the S1 finding: cable 1 cuts the cylinder.
+    assert_eq!(report[1]["clear"], false);
+    let named = json_of(&cdpr(&["check", &fixture("s2_ipanema1.json"), "--json"]));
+    assert_eq!(named["pose_report"][0]["name"], "`[P2] analysis pose`");
+    assert_eq!(named["pose_report"][0]["feasible"], true);
+}

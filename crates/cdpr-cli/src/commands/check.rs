@@ -16,7 +16,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
     let scene = &file.scene;
     let robot = &scene.robot;
     let kinds: Vec<&str> = scene.obstacles.iter().map(|o| o.kind()).collect();
-    let json = json!({
+    let mut json = json!({
         "status": "ok",
         "robot": robot.name,
         "motion": robot.motion.name(),
@@ -29,7 +29,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         "has_task": scene.task.is_some(),
         "poses": scene.poses.iter().map(|p| p.name.clone()).collect::<Vec<_>>(),
     });
-    let human = format!(
+    let mut human = format!(
         "{}: ok\n  robot       {}\n  motion      {} ({} DOF)\n  cables      {} (redundancy {})\n  obstacles   {}{}\n  reach boxes {}\n  task        {}\n",
         args.scene.scene.display(),
         robot.name,
@@ -46,5 +46,8 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         if robot.reach.is_some() { "yes" } else { "no" },
         if scene.task.is_some() { "yes" } else { "no" },
     );
+    let (report, section) = super::check_poses::pose_report(&file);
+    json["pose_report"] = report;
+    human.push_str(&section);
     Ok(Output { json, human })
 }

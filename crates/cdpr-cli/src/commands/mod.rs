@@ -2,6 +2,7 @@
 //! number lists, and the outcome type.
 
 pub mod check;
+pub mod check_poses;
 pub mod clearance;
 pub mod plan;
 pub mod run;
