@@ -35,6 +35,8 @@ enum Command {
     Tension(commands::tension::Args),
     /// Signed distances of the platform and each cable to the nearest obstacle (swept with --to).
     Clearance(commands::clearance::Args),
+    /// Forward kinematics: the pose at which the cables have the given lengths.
+    Forward(commands::forward::Args),
     /// Plan the scene's task: RRT*-APF or RRT*, shortcut, least clearance.
     Plan(commands::plan::Args),
     /// Plan, discretise, walk the path and reconfigure the anchors where needed.
@@ -49,6 +51,7 @@ fn main() -> ExitCode {
         Command::Stiffness(args) => commands::stiffness::run(&args),
         Command::Tension(args) => commands::tension::run(&args),
         Command::Clearance(args) => commands::clearance::run(&args),
+        Command::Forward(args) => commands::forward::run(&args),
         Command::Plan(args) => commands::plan::run(&args),
         Command::Run(args) => commands::run::run(&args),
     };

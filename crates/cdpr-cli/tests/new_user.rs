@@ -283,3 +283,45 @@ fn check_reports_the_poses_feasibility_and_clearance_without_failing() {
     assert_eq!(named["pose_report"][0]["name"], "`[P2] analysis pose`");
     assert_eq!(named["pose_report"][0]["feasible"], true);
 }
+
+#[test]
+fn forward_finds_the_pose_of_the_wrench_subcommand_lengths() {
+    let s2 = fixture("s2_ipanema1.json");
+    let truth = "0.2,-0.1,0.9,0.05,-0.03,0.1";
+    let w = json_of(&cdpr(&["wrench", &s2, "--pose", truth, "--json"]));
+    let lengths: Vec<String> = numbers(&w["lengths"])
+        .iter()
+        .map(|x| format!("{x:e}"))
+        .collect();
+    // From the scene's named pose, the [P2] analysis pose.
+    let v = json_of(&cdpr(&[
+        "forward",
+        &s2,
+        "--lengths",
+        &lengths.join(","),
+        "--json",
+    ]));
+    assert_eq!(v["converged"], true);
+    assert!(v["residual"].as_f64().unwrap() <= 1e-9);
+    let want = [0.2, -0.1, 0.9, 0.05, -0.03, 0.1];
+    for (a, b) in numbers(&v["pose"]).iter().zip(want) {
+        assert!((a - b).abs() < 1e-6, "{v}");
+    }
+    // Lengths no pose has: exit 1, not converged, the residual said.
+    let out = cdpr(&[
+        "forward",
+        &s2,
+        "--lengths",
+        "0.1,0.1,0.1,0.1,0.1,0.1,0.1,0.1",
+        "--json",
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    let v = json(&out);
+    assert_eq!(v["converged"], false);
+    assert!(v["residual"].as_f64().unwrap() > 0.1);
+    // The wrong number of lengths: exit 2.
+    assert_eq!(
+        cdpr(&["forward", &s2, "--lengths", "1,2"]).status.code(),
+        Some(2)
+    );
+}

@@ -4,6 +4,7 @@
 pub mod check;
 pub mod check_poses;
 pub mod clearance;
+pub mod forward;
 pub mod plan;
 pub mod run;
 pub mod stiffness;
