@@ -94,11 +94,11 @@ mod tests {
     #[test]
     fn the_citation_check_sees_each_kind_of_citation() {
         let dir = scratch_dir("tidy-citations");
-        let word = ["SP", "EC"].concat();
+        let [rel, abs, word] = forbidden();
         write(&dir, "a.md", &format!("as {word} §6 says\n"));
-        write(&dir, "b.rs", &format!("// see ../shared/{word}.md\n"));
-        write(&dir, "c.json", "\"note\": \"read in /work/shared/x\"\n");
-        write(&dir, "d.rs", "struct ObstacleSpec; // a spec, SPECIFIC_X\n");
+        write(&dir, "b.rs", &format!("// see {rel}/{word}.md\n"));
+        write(&dir, "c.json", &format!("\"note\": \"read in {abs}/x\"\n"));
+        write(&dir, "d.rs", &format!("struct ObstacleSpec; // a spec, {word}IFIC_X\n"));
         let files: Vec<String> = ["a.md", "b.rs", "c.json", "d.rs"].map(String::from).into();
         let problems = files_cite_no_private_reading(&dir, &files);
         fs::remove_dir_all(&dir).ok();
