@@ -325,3 +325,26 @@ fn forward_finds_the_pose_of_the_wrench_subcommand_lengths() {
         Some(2)
     );
 }
+
+#[test]
+fn ea_is_needed_only_by_the_stiffness() {
+    let text = std::fs::read_to_string(fixture("s2_ipanema1.json")).unwrap();
+    let mut v: Value = serde_json::from_str(&text).unwrap();
+    for c in v["robot"]["cables"].as_array_mut().unwrap() {
+        c.as_object_mut().unwrap().remove("ea");
+    }
+    let path = std::env::temp_dir().join(format!("cdpr-no-ea-{}.json", std::process::id()));
+    std::fs::write(&path, v.to_string()).unwrap();
+    let scene = path.display().to_string();
+    for sub in ["check", "wrench", "tension", "clearance"] {
+        json_of(&cdpr(&[sub, &scene, "--json"]));
+    }
+    let out = cdpr(&["stiffness", &scene]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("robot.cables[0].ea") && !err.contains("--pose"),
+        "{err}"
+    );
+    std::fs::remove_file(&path).ok();
+}

@@ -100,6 +100,15 @@ pub enum ModelError {
         /// The offending pose.
         pose: Pose,
     },
+    /// The stiffness needs a cable's `ea`, and the scene leaves it out.
+    #[error(
+        "robot.cables[{cable}].ea: the stiffness needs every cable's axial stiffness EA (N); cable {} has none",
+        cable + 1
+    )]
+    MissingEa {
+        /// The cable's index (0-based, as in the JSON path).
+        cable: usize,
+    },
     /// The stiffness matrix cannot be inverted at this pose, so `δS = K⁻¹·δw` is undefined.
     #[error("stiffness matrix is singular at pose {pose}")]
     SingularStiffness {

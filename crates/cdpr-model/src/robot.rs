@@ -29,8 +29,11 @@ pub struct Cable {
     /// Highest admissible tension, newtons (> `t_min`).
     pub t_max: f64,
     /// Axial stiffness `E·A` (Young's modulus times cross-section), newtons. The cable's
-    /// spring constant is `k_i = E·A / l_i`.
-    pub ea: f64,
+    /// spring constant is `k_i = E·A / l_i`. Needed only by the stiffness (and what uses
+    /// it, the reconfiguration's objective); absent, those say
+    /// [`ModelError::MissingEa`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ea: Option<f64>,
 }
 
 /// The moving platform: a rigid body with a mass, a centre of mass and, for collision
@@ -123,7 +126,7 @@ impl Aabb {
 ///     attachment: Vector3::zeros(),
 ///     t_min: 1.0,
 ///     t_max: 300.0,
-///     ea: 1.0e4,
+///     ea: Some(1.0e4),
 /// };
 /// let robot = Robot {
 ///     name: "point robot".into(),
@@ -245,7 +248,9 @@ impl Robot {
                     t_max: c.t_max,
                 });
             }
-            check_positive(&format!("{path}.ea"), c.ea)?;
+            if let Some(ea) = c.ea {
+                check_positive(&format!("{path}.ea"), ea)?;
+            }
         }
         if let Some(reach) = &self.reach {
             if reach.len() != self.cables.len() {

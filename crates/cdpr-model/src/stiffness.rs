@@ -145,14 +145,22 @@ pub fn spatial_stiffness(kin: &Kinematics, t: &[f64], k: &[f64]) -> (Matrix6<f64
 }
 
 /// The cable spring constants `k_i` (N/m) of `robot` at `kin` for tensions `t`.
-fn spring_constants(robot: &Robot, kin: &Kinematics, t: &[f64], length: CableLength) -> Vec<f64> {
+fn spring_constants(
+    robot: &Robot,
+    kin: &Kinematics,
+    t: &[f64],
+    length: CableLength,
+) -> Result<Vec<f64>, ModelError> {
     robot
         .cables
         .iter()
         .enumerate()
-        .map(|(i, c)| match length {
-            CableLength::Current => c.ea / kin.lengths[i],
-            CableLength::Unstretched => (c.ea + t[i]) / kin.lengths[i],
+        .map(|(i, c)| {
+            let ea = c.ea.ok_or(ModelError::MissingEa { cable: i })?;
+            Ok(match length {
+                CableLength::Current => ea / kin.lengths[i],
+                CableLength::Unstretched => (ea + t[i]) / kin.lengths[i],
+            })
         })
         .collect()
 }
@@ -180,7 +188,7 @@ impl Stiffness {
             });
         }
         let kin = robot.kinematics(pose)?;
-        let k = spring_constants(robot, &kin, t.as_slice(), length);
+        let k = spring_constants(robot, &kin, t.as_slice(), length)?;
         let (k1, k2) = spatial_stiffness(&kin, t.as_slice(), &k);
         let rows = robot.motion.spatial_components();
         let select = |m: &Matrix6<f64>| {

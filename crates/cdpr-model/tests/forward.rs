@@ -30,7 +30,7 @@ fn robot(motion: MotionPattern, jitter: &[[f64; 6]]) -> Robot {
                 attachment: Vector3::new(j[3], j[4], j[5]) * 0.5,
                 t_min: 1.0,
                 t_max: 1000.0,
-                ea: 1e5,
+                ea: Some(1e5),
             }
         })
         .collect();

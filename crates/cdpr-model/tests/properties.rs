@@ -43,7 +43,7 @@ fn case() -> impl Strategy<Value = Case> {
                 attachment,
                 t_min: 0.0,
                 t_max: 2000.0,
-                ea,
+                ea: Some(ea),
             });
         (
             prop::collection::vec(cable, m),
@@ -105,7 +105,7 @@ fn finite_difference_stiffness(case: &Case, elastic: bool) -> DMatrix<f64> {
         .cables
         .iter()
         .zip(&l0)
-        .map(|(c, l)| c.ea / l)
+        .map(|(c, l)| c.ea.unwrap() / l)
         .collect();
     let rows = robot.motion.spatial_components();
     let h = 1e-5;
@@ -325,7 +325,7 @@ fn zero_length_cable_names_the_cable_and_the_pose() {
                 attachment: Vector3::zeros(),
                 t_min: 1.0,
                 t_max: 10.0,
-                ea: 1e4,
+                ea: Some(1e4),
             })
             .collect(),
         reach: None,

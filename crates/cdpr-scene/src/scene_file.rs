@@ -37,6 +37,9 @@ use std::path::Path;
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(from = "Document", into = "Document")]
 pub struct SceneFile {
+    /// The scene format's version the file declares (`version`); absent means
+    /// [`SCENE_FORMAT_VERSION`]. A file declaring another version is refused.
+    pub version: Option<u32>,
     /// The robot and its world (`notes`, `robot`, `load`, `obstacles`, `workspace`,
     /// `task`, `poses`).
     pub scene: Scene,
@@ -52,6 +55,8 @@ pub struct SceneFile {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct Document {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    version: Option<u32>,
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     notes: Vec<String>,
     robot: Robot,
@@ -74,6 +79,7 @@ struct Document {
 impl From<Document> for SceneFile {
     fn from(d: Document) -> Self {
         Self {
+            version: d.version,
             scene: Scene {
                 notes: d.notes,
                 robot: d.robot,
@@ -101,6 +107,7 @@ impl From<SceneFile> for Document {
             poses,
         } = f.scene;
         Self {
+            version: f.version,
             notes,
             robot,
             load,
@@ -113,6 +120,23 @@ impl From<SceneFile> for Document {
         }
     }
 }
+
+/// The version of the scene format this crate reads and writes (the file's optional
+/// top-level `version`).
+///
+/// # Example
+/// ```
+/// use cdpr_scene::{SceneFile, scene_file::SCENE_FORMAT_VERSION};
+/// let robot = r#""robot": {"name": "x", "motion": "translational3", "platform": {"mass": 1},
+///   "cables": [{"anchor": [0,0,1], "attachment": [0,0,0], "t_min": 1, "t_max": 9},
+///              {"anchor": [1,0,1], "attachment": [0,0,0], "t_min": 1, "t_max": 9},
+///              {"anchor": [1,1,1], "attachment": [0,0,0], "t_min": 1, "t_max": 9}]}"#;
+/// let ok = SceneFile::from_json_str(&format!("{{\"version\": {SCENE_FORMAT_VERSION}, {robot}}}"));
+/// assert_eq!(ok.unwrap().version, Some(1));
+/// let e = SceneFile::from_json_str(&format!("{{\"version\": 2, {robot}}}")).unwrap_err();
+/// assert!(e.to_string().contains("version"), "{e}");
+/// ```
+pub const SCENE_FORMAT_VERSION: u32 = 1;
 
 impl SceneFile {
     /// Parses and validates a scene document.
@@ -149,6 +173,14 @@ impl SceneFile {
     /// # Errors
     /// The first problem found, naming its field or pose.
     pub fn validate(&self) -> Result<(), ModelError> {
+        if let Some(v) = self.version.filter(|&v| v != SCENE_FORMAT_VERSION) {
+            return Err(ModelError::Invalid {
+                path: "version".into(),
+                reason: format!(
+                    "this cdpr reads scene format version {SCENE_FORMAT_VERSION}, the file declares version {v}"
+                ),
+            });
+        }
         self.scene.validate()?;
         if let Some(planner) = &self.planner {
             planner.validate()?;

@@ -136,7 +136,8 @@ fn unknown_fields_are_named_with_their_path() {
     let e = parse_edited(|v| v["plannr"] = json!({}));
     assert_eq!(e.path().as_deref(), Some("plannr"), "{e}");
     assert!(
-        e.to_string().contains("expected one of `notes`, `robot`"),
+        e.to_string()
+            .contains("expected one of `version`, `notes`, `robot`"),
         "{e}"
     );
     let e = parse_edited(|v| v["planner"]["stepp"] = json!(0.1));

@@ -4,8 +4,8 @@
 use super::{
     Failure, Output, PoseArg, SceneArg, format_matrix, load_scene, parse_numbers, pose_json, rows,
 };
-use anyhow::{Context, anyhow, bail};
-use cdpr_model::{CableLength, Pose, StiffnessMeasure};
+use anyhow::{anyhow, bail};
+use cdpr_model::{CableLength, ModelError, Pose, StiffnessMeasure};
 use cdpr_scene::SceneFile;
 use cdpr_tension::distribute_at;
 use nalgebra::DVector;
@@ -55,7 +55,15 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         CableLengthArg::Current => CableLength::Current,
         CableLengthArg::Unstretched => CableLength::Unstretched,
     };
-    let k = robot.stiffness_with(&pose, &t, length).context("--pose")?;
+    let k = robot
+        .stiffness_with(&pose, &t, length)
+        .map_err(|e| match e {
+            // The scene's fault, not the pose's.
+            ModelError::MissingEa { .. } => {
+                anyhow::Error::new(e).context(args.scene.scene.display().to_string())
+            }
+            e => anyhow::Error::new(e).context("--pose"),
+        })?;
     let total = k.total();
     let euler = k.to_euler();
     let measures = json!({

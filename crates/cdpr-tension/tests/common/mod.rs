@@ -105,7 +105,7 @@ pub fn case(seed: u64, motion: MotionPattern, m: usize) -> Option<Case> {
                 attachment,
                 t_min,
                 t_max,
-                ea: 1e5,
+                ea: Some(1e5),
             }
         })
         .collect();
