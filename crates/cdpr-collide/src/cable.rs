@@ -27,7 +27,7 @@ use nalgebra::Vector3;
 /// use cdpr_collide::cable;
 /// use cdpr_model::{Pose, Scene};
 /// use nalgebra::Vector3;
-/// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+/// let scene = Scene::from_json_str(cdpr_model::examples::S1_PAPER).unwrap();
 /// let b = cable::attachments(&scene.robot, &Pose::from_array([1.0, 0.75, 1.2, 0.0, 0.0, 0.0])).unwrap();
 /// assert!((b[2] - Vector3::new(1.1, 0.85, 1.15)).norm() < 1e-15);
 /// ```
@@ -52,7 +52,7 @@ pub fn attachments(robot: &Robot, pose: &Pose) -> Result<Vec<Vector3<f64>>, Coll
 /// use cdpr_collide::{cable, ObstacleShape};
 /// use cdpr_model::{Pose, Scene};
 /// use nalgebra::Vector3;
-/// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+/// let scene = Scene::from_json_str(cdpr_model::examples::S1_PAPER).unwrap();
 /// // Platform at (1, 0.75, 1.2): cable 1 runs from (0, 0, 0) to (0.9, 0.65, 1.15).
 /// let seg = cable::segment(&scene.robot, 0, &Pose::from_array([1.0, 0.75, 1.2, 0.0, 0.0, 0.0])).unwrap();
 /// assert!((seg.support(&Vector3::z()) - Vector3::new(0.9, 0.65, 1.15)).norm() < 1e-15);
@@ -84,7 +84,7 @@ fn cable_at(robot: &Robot, i: usize) -> Result<&cdpr_model::Cable, CollideError>
 /// use cdpr_collide::{cable, ObstacleShape, SweepOptions};
 /// use cdpr_model::{Pose, Scene};
 /// use nalgebra::Vector3;
-/// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+/// let scene = Scene::from_json_str(cdpr_model::examples::S1_PAPER).unwrap();
 /// let a = Pose::from_array([1.4, 0.75, 1.32, 0.0, 0.0, 0.0]);
 /// let b = Pose::from_array([1.4, 1.115, 1.0, 0.0, 0.0, 0.0]);
 /// let tri = cable::swept_by_platform(&scene.robot, 0, &a, &b, &SweepOptions::default()).unwrap();
@@ -131,7 +131,7 @@ pub fn swept_by_platform(
 /// use cdpr_collide::cable;
 /// use cdpr_model::{Pose, Scene};
 /// use nalgebra::Vector3;
-/// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+/// let scene = Scene::from_json_str(cdpr_model::examples::S1_PAPER).unwrap();
 /// let pose = Pose::from_array([1.0, 0.75, 1.2, 0.0, 0.0, 0.0]);
 /// // Anchor 1 slides from (0, 0, 0) to (0.5, 0, 0): the triangle spans x ∈ [0, 0.9].
 /// let tri = cable::swept_by_anchor(&scene.robot, 0, &pose, &Vector3::new(0.5, 0.0, 0.0)).unwrap();
@@ -171,7 +171,7 @@ pub struct CablePair {
 /// ```
 /// use cdpr_collide::cable;
 /// use cdpr_model::{Pose, Scene};
-/// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+/// let scene = Scene::from_json_str(cdpr_model::examples::S1_PAPER).unwrap();
 /// let pairs = cable::cable_pairs(&scene.robot, &Pose::from_array([1.0, 0.75, 1.0, 0.0, 0.0, 0.0])).unwrap();
 /// assert_eq!(pairs.len(), 6);
 /// // Cables 1 and 2 leave neighbouring corners 0.2 m apart and diverge.

@@ -15,7 +15,7 @@ use nalgebra::Vector3;
 /// ```
 /// use cdpr_collide::Collider;
 /// use cdpr_model::{Pose, Scene};
-/// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+/// let scene = Scene::from_json_str(cdpr_model::examples::S1_PAPER).unwrap();
 /// let collider = Collider::from_scene(&scene).unwrap();
 /// // The platform box 0.2 m below the cylinder's axis plane: its top face is 0.2 m from
 /// // the cylinder's bottom (z = 0.75), 1.0 − 0.05 − 0.75.
@@ -63,7 +63,7 @@ impl Collider {
     /// ```
     /// use cdpr_collide::Collider;
     /// use cdpr_model::{Pose, Scene};
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S1_PAPER).unwrap();
     /// let c = Collider::from_scene(&scene).unwrap();
     /// // Passing under the cylinder along y, the box top 0.1 m below it at y = 0.75.
     /// let a = Pose::from_array([1.0, 0.2, 0.9, 0.0, 0.0, 0.0]);
@@ -84,7 +84,7 @@ impl Collider {
     /// ```
     /// use cdpr_collide::Collider;
     /// use cdpr_model::{Pose, Scene};
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S1_PAPER).unwrap();
     /// let c = Collider::from_scene(&scene).unwrap();
     /// // Directly under the cylinder's middle, every cable passes beside it, symmetrically.
     /// let d: Vec<f64> = c.cables(&scene.robot, &Pose::from_array([1.0, 0.75, 1.2, 0.0, 0.0, 0.0]))
@@ -162,7 +162,7 @@ impl Collider {
     /// use cdpr_collide::{CollideError, Collider};
     /// use cdpr_model::{Pose, Scene};
     /// use nalgebra::Vector3;
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S1_PAPER).unwrap();
     /// let c = Collider::from_scene(&scene).unwrap();
     /// let pose = Pose::from_array([1.0, 0.75, 1.2, 0.0, 0.0, 0.0]);
     /// let still: Vec<Vector3<f64>> = scene.robot.cables.iter().map(|k| k.anchor).collect();

@@ -70,7 +70,7 @@ impl ObstacleSet {
     /// ```
     /// use cdpr_collide::ObstacleSet;
     /// use cdpr_model::Scene;
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S1_PAPER).unwrap();
     /// let set = ObstacleSet::from_specs(&scene.obstacles).unwrap();
     /// assert_eq!((set.len(), set.obstacles()[0].kind()), (1, "cylinder"));
     /// ```

@@ -58,7 +58,7 @@ impl PlatformShape {
     /// use cdpr_collide::PlatformShape;
     /// use cdpr_model::Scene;
     /// use nalgebra::Vector3;
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S1_PAPER).unwrap();
     /// let p = PlatformShape::from_robot(&scene.robot).unwrap();
     /// assert_eq!(p.half_extents(), Some(Vector3::new(0.1, 0.1, 0.05)));
     /// ```

@@ -18,7 +18,7 @@ pub const MIN_CABLE_LENGTH: f64 = 1e-9;
 /// # Example
 /// ```
 /// use cdpr_model::{Pose, Scene};
-/// let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
+/// let scene = Scene::from_json_str(cdpr_model::examples::S2_IPANEMA1).unwrap();
 /// let pose = Pose::from_array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0]);
 /// let kin = scene.robot.kinematics(&pose).unwrap();
 /// // Cable 1 runs from (-0.06, 0.06, 1) to the anchor (-2, 1.5, 2).

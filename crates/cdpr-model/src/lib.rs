@@ -48,6 +48,7 @@ pub struct ReadmeDoctest;
 
 pub mod check;
 pub mod error;
+pub mod examples;
 pub mod forward;
 pub mod kinematics;
 pub mod motion;

@@ -318,7 +318,7 @@ impl Robot {
     /// # Example
     /// ```
     /// use cdpr_model::{Load, Pose, Scene};
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S1_PAPER).unwrap();
     /// let w = scene.robot.external_wrench(&Pose::from_array([1.0, 0.75, 1.0, 0.0, 0.0, 0.0]), &Load::default());
     /// // S1: 1 kg, gravity along +z (z measures depth).
     /// assert_eq!(w.as_slice(), &[0.0, 0.0, 9.81]);

@@ -71,7 +71,7 @@ pub enum StiffnessMeasure {
 /// ```
 /// use cdpr_model::{Pose, Scene};
 /// use nalgebra::DVector;
-/// let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
+/// let scene = Scene::from_json_str(cdpr_model::examples::S2_IPANEMA1).unwrap();
 /// let pose = Pose::from_array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0]);
 /// let k = scene.robot.stiffness(&pose, &DVector::from_element(8, 100.0)).unwrap();
 /// // The cable stiffness is symmetric.
@@ -97,7 +97,7 @@ pub struct Stiffness {
 /// # Example
 /// ```
 /// use cdpr_model::{stiffness::spatial_stiffness, Pose, Scene};
-/// let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
+/// let scene = Scene::from_json_str(cdpr_model::examples::S2_IPANEMA1).unwrap();
 /// let kin = scene.robot.kinematics(&Pose::from_array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0])).unwrap();
 /// let t = [100.0; 8];
 /// let k = [1.0e5; 8];
@@ -216,7 +216,7 @@ impl Stiffness {
     /// ```
     /// use cdpr_model::{Pose, Scene};
     /// use nalgebra::DVector;
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S2_IPANEMA1).unwrap();
     /// let pose = Pose::from_array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0]);
     /// let k = scene.robot.stiffness(&pose, &DVector::from_element(8, 100.0)).unwrap();
     /// // At zero angles E = I: both coordinates agree.
@@ -242,7 +242,7 @@ impl Stiffness {
     /// ```
     /// use cdpr_model::{Pose, Scene, StiffnessMeasure};
     /// use nalgebra::DVector;
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S2_IPANEMA1).unwrap();
     /// let pose = Pose::from_array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0]);
     /// let k = scene.robot.stiffness(&pose, &DVector::from_element(8, 100.0)).unwrap();
     /// let fro = k.measure(StiffnessMeasure::Frobenius);

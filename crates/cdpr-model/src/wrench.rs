@@ -29,7 +29,7 @@ use serde::{Deserialize, Serialize};
 /// # Example
 /// ```
 /// use cdpr_model::{Pose, Scene};
-/// let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
+/// let scene = Scene::from_json_str(cdpr_model::examples::S2_IPANEMA1).unwrap();
 /// let j = scene.robot.wrench_matrix(&Pose::from_array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0])).unwrap();
 /// assert_eq!((j.dof(), j.cable_count()), (6, 8));
 /// // Each force part is a unit vector.

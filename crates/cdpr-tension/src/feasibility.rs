@@ -24,7 +24,7 @@ impl NullSpace {
     /// ```
     /// use cdpr_model::Scene;
     /// use cdpr_tension::NullSpace;
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S2_IPANEMA1).unwrap();
     /// let pose = scene.default_pose().unwrap();
     /// assert!(NullSpace::at_pose(&scene.robot, &pose, &scene.load).unwrap().is_feasible());
     /// ```
@@ -79,7 +79,7 @@ impl NullSpace {
 /// ```
 /// use cdpr_model::Scene;
 /// use cdpr_tension::is_wrench_feasible;
-/// let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
+/// let scene = Scene::from_json_str(cdpr_model::examples::S2_IPANEMA1).unwrap();
 /// let pose = scene.default_pose().unwrap();
 /// let w = scene.robot.external_wrench(&pose, &scene.load);
 /// assert!(is_wrench_feasible(&scene.robot, &pose, w.as_slice()).unwrap());

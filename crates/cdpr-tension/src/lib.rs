@@ -21,7 +21,7 @@
 //! ```
 //! use cdpr_model::Scene;
 //! use cdpr_tension::{distribute_at, Method, Policy};
-//! let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
+//! let scene = Scene::from_json_str(cdpr_model::examples::S2_IPANEMA1).unwrap();
 //! let pose = scene.default_pose().unwrap();
 //! let d = distribute_at(&scene.robot, &pose, &scene.load, Method::Clip, Some(Policy::Centroid)).unwrap();
 //! let t = d.tensions.unwrap();

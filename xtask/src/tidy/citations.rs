@@ -98,7 +98,11 @@ mod tests {
         write(&dir, "a.md", &format!("as {word} §6 says\n"));
         write(&dir, "b.rs", &format!("// see {rel}/{word}.md\n"));
         write(&dir, "c.json", &format!("\"note\": \"read in {abs}/x\"\n"));
-        write(&dir, "d.rs", &format!("struct ObstacleSpec; // a spec, {word}IFIC_X\n"));
+        write(
+            &dir,
+            "d.rs",
+            &format!("struct ObstacleSpec; // a spec, {word}IFIC_X\n"),
+        );
         let files: Vec<String> = ["a.md", "b.rs", "c.json", "d.rs"].map(String::from).into();
         let problems = files_cite_no_private_reading(&dir, &files);
         fs::remove_dir_all(&dir).ok();

@@ -4,9 +4,11 @@
 
 mod citations;
 mod layers;
+mod shipped;
 
 pub use citations::no_file_cites_the_private_reading;
 pub use layers::{layers_depend_only_downwards, layers_match_the_diagram};
+pub use shipped::shipped_scenes_match_the_fixtures;
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -39,6 +41,7 @@ pub fn check_all(root: &Path) -> Vec<String> {
     problems.extend(source_files_are_short(root));
     problems.extend(readme_claims_match_the_snapshot(root));
     problems.extend(no_file_cites_the_private_reading(root));
+    problems.extend(shipped_scenes_match_the_fixtures(root));
     problems
 }
 
