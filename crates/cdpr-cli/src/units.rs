@@ -33,7 +33,7 @@ const UNITS: &[(&str, &str)] = &[
     ("k", "N/m, N/rad, N·m/m, N·m/rad (twist blocks)"),
     ("k_euler", "N/m, N/rad, N·m/m, N·m/rad (Euler-rate blocks)"),
     ("platform", "m"),
-    ("cables", "m (clearance) or count"),
+    ("cables", "m"),
     ("sweep_margin", "m"),
     ("raw_path", "[m, m, m] per waypoint"),
     ("path", "[m, m, m] per waypoint"),
@@ -55,7 +55,9 @@ pub fn annotate(value: &mut Value) {
     let mut units = Map::new();
     for (key, unit) in UNITS {
         // Only keys whose value applies: an absent or null key has no unit to state.
-        if o.get(*key).is_some_and(|v| !v.is_null()) {
+        // A count (`check`'s `cables`) has no unit.
+        let applies = |v: &Value| !v.is_null() && !(*key == "cables" && v.is_number());
+        if o.get(*key).is_some_and(applies) {
             units.insert((*key).into(), json!(unit));
         }
     }

@@ -202,7 +202,13 @@ fn every_json_output_carries_its_schema_version_and_units() {
                 "{args:?}: units for absent `{key}`"
             );
         }
-        for key in ["pose", "tensions", "lengths", "k", "path"] {
+        assert!(
+            !(v["cables"].is_number() && units.contains_key("cables")),
+            "{args:?}"
+        );
+        for key in [
+            "pose", "tensions", "lengths", "k", "path", "platform", "residual",
+        ] {
             if !v[key].is_null() {
                 assert!(units.contains_key(key), "{args:?}: `{key}` has no unit");
             }
