@@ -56,7 +56,7 @@ pub fn annotate(value: &mut Value) {
     for (key, unit) in UNITS {
         // Only keys whose value applies: an absent or null key has no unit to state.
         // A count (`check`'s `cables`) has no unit.
-        let applies = |v: &Value| !v.is_null() && !(*key == "cables" && v.is_number());
+        let applies = |v: &Value| !(v.is_null() || (*key == "cables" && v.is_number()));
         if o.get(*key).is_some_and(applies) {
             units.insert((*key).into(), json!(unit));
         }
