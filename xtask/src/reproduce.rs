@@ -1,5 +1,5 @@
 //! `cargo xtask reproduce [--quick] [--out DIR]`: runs the papers' scenarios end to end
-//! (SPEC §6) and S3's taut path (issue 5), writes the figures, `report.md` and `report.json` into `target/reproduce/`
+//! (the S1 finding, docs/conventions.md) and S3's taut path (issue 5), writes the figures, `report.md` and `report.json` into `target/reproduce/`
 //! (or `DIR`), and fails when a claim that should hold does not.
 
 use crate::claims::{Claim, write_reports};

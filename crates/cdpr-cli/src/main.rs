@@ -6,6 +6,7 @@
 //! path or argument, and what is wrong).
 
 mod commands;
+mod units;
 
 use clap::{Parser, Subcommand};
 use commands::{Failure, Output};
@@ -34,6 +35,8 @@ enum Command {
     Tension(commands::tension::Args),
     /// Signed distances of the platform and each cable to the nearest obstacle (swept with --to).
     Clearance(commands::clearance::Args),
+    /// Forward kinematics: the pose at which the cables have the given lengths.
+    Forward(commands::forward::Args),
     /// Plan the scene's task: RRT*-APF or RRT*, shortcut, least clearance.
     Plan(commands::plan::Args),
     /// Plan, discretise, walk the path and reconfigure the anchors where needed.
@@ -52,6 +55,7 @@ fn main() -> ExitCode {
         Command::Stiffness(args) => commands::stiffness::run(&args),
         Command::Tension(args) => commands::tension::run(&args),
         Command::Clearance(args) => commands::clearance::run(&args),
+        Command::Forward(args) => commands::forward::run(&args),
         Command::Plan(args) => commands::plan::run(&args),
         Command::Run(args) => commands::run::run(&args),
         Command::Import(args) => commands::import::run(&args),
@@ -63,17 +67,22 @@ fn main() -> ExitCode {
 /// Prints the outcome and maps it to the exit status 0, 1 or 2.
 fn finish(result: Result<Output, Failure>, json: bool) -> ExitCode {
     match result {
-        Ok(output) => {
+        Ok(mut output) => {
             if json {
+                units::annotate(&mut output.json);
                 println!("{}", output.json);
             } else {
                 print!("{}", output.human);
             }
             ExitCode::SUCCESS
         }
-        Err(Failure::NoSolution { reason, json: body }) => {
+        Err(Failure::NoSolution {
+            reason,
+            json: mut body,
+        }) => {
             eprintln!("no solution: {reason}");
             if json {
+                units::annotate(&mut body);
                 println!("{body}");
             }
             ExitCode::from(1)
@@ -81,8 +90,9 @@ fn finish(result: Result<Output, Failure>, json: bool) -> ExitCode {
         Err(Failure::BadInput(error)) => {
             eprintln!("error: {error:#}");
             if json {
-                let body =
+                let mut body =
                     serde_json::json!({ "status": "bad_input", "error": format!("{error:#}") });
+                units::annotate(&mut body);
                 println!("{body}");
             }
             ExitCode::from(2)

@@ -427,7 +427,14 @@ fn explicit_ea_and_box_replace_the_defaults_without_warnings() {
         ..Default::default()
     };
     let imported = import(&ipanema("bodies"), &ipanema("cables"), &options).unwrap();
-    assert!(imported.scene.robot.cables.iter().all(|c| c.ea == 3.0e5));
+    assert!(
+        imported
+            .scene
+            .robot
+            .cables
+            .iter()
+            .all(|c| c.ea == Some(3.0e5))
+    );
     assert_eq!(
         imported.scene.robot.platform.box_size,
         Some(Vector3::new(0.2, 0.2, 0.05))

@@ -71,7 +71,7 @@ pub enum StiffnessMeasure {
 /// ```
 /// use cdpr_model::{Pose, Scene};
 /// use nalgebra::DVector;
-/// let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
+/// let scene = Scene::from_json_str(cdpr_model::examples::S2_IPANEMA1).unwrap();
 /// let pose = Pose::from_array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0]);
 /// let k = scene.robot.stiffness(&pose, &DVector::from_element(8, 100.0)).unwrap();
 /// // The cable stiffness is symmetric.
@@ -97,7 +97,7 @@ pub struct Stiffness {
 /// # Example
 /// ```
 /// use cdpr_model::{stiffness::spatial_stiffness, Pose, Scene};
-/// let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
+/// let scene = Scene::from_json_str(cdpr_model::examples::S2_IPANEMA1).unwrap();
 /// let kin = scene.robot.kinematics(&Pose::from_array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0])).unwrap();
 /// let t = [100.0; 8];
 /// let k = [1.0e5; 8];
@@ -145,14 +145,22 @@ pub fn spatial_stiffness(kin: &Kinematics, t: &[f64], k: &[f64]) -> (Matrix6<f64
 }
 
 /// The cable spring constants `k_i` (N/m) of `robot` at `kin` for tensions `t`.
-fn spring_constants(robot: &Robot, kin: &Kinematics, t: &[f64], length: CableLength) -> Vec<f64> {
+fn spring_constants(
+    robot: &Robot,
+    kin: &Kinematics,
+    t: &[f64],
+    length: CableLength,
+) -> Result<Vec<f64>, ModelError> {
     robot
         .cables
         .iter()
         .enumerate()
-        .map(|(i, c)| match length {
-            CableLength::Current => c.ea / kin.lengths[i],
-            CableLength::Unstretched => (c.ea + t[i]) / kin.lengths[i],
+        .map(|(i, c)| {
+            let ea = c.ea.ok_or(ModelError::MissingEa { cable: i })?;
+            Ok(match length {
+                CableLength::Current => ea / kin.lengths[i],
+                CableLength::Unstretched => (ea + t[i]) / kin.lengths[i],
+            })
         })
         .collect()
 }
@@ -180,7 +188,7 @@ impl Stiffness {
             });
         }
         let kin = robot.kinematics(pose)?;
-        let k = spring_constants(robot, &kin, t.as_slice(), length);
+        let k = spring_constants(robot, &kin, t.as_slice(), length)?;
         let (k1, k2) = spatial_stiffness(&kin, t.as_slice(), &k);
         let rows = robot.motion.spatial_components();
         let select = |m: &Matrix6<f64>| {
@@ -208,7 +216,7 @@ impl Stiffness {
     /// ```
     /// use cdpr_model::{Pose, Scene};
     /// use nalgebra::DVector;
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S2_IPANEMA1).unwrap();
     /// let pose = Pose::from_array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0]);
     /// let k = scene.robot.stiffness(&pose, &DVector::from_element(8, 100.0)).unwrap();
     /// // At zero angles E = I: both coordinates agree.
@@ -234,7 +242,7 @@ impl Stiffness {
     /// ```
     /// use cdpr_model::{Pose, Scene, StiffnessMeasure};
     /// use nalgebra::DVector;
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S2_IPANEMA1).unwrap();
     /// let pose = Pose::from_array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0]);
     /// let k = scene.robot.stiffness(&pose, &DVector::from_element(8, 100.0)).unwrap();
     /// let fro = k.measure(StiffnessMeasure::Frobenius);

@@ -129,7 +129,7 @@ impl Policy {
         Self::NearestMid,
     ];
 
-    /// SPEC §7's default: centroid for `r = 2`, interval midpoint for `r = 1`, min-norm
+    /// docs/scene-format.md's default: centroid for `r = 2`, interval midpoint for `r = 1`, min-norm
     /// otherwise.
     ///
     /// # Example

@@ -2,9 +2,13 @@
 //! rust-analyzer's `xtask/src/tidy.rs`). Each is a function returning the problems it
 //! found, run by `cargo xtask tidy` and, as tests, by `cargo test --workspace`.
 
+mod citations;
 mod layers;
+mod shipped;
 
+pub use citations::no_file_cites_the_private_reading;
 pub use layers::{layers_depend_only_downwards, layers_match_the_diagram};
+pub use shipped::shipped_scenes_match_the_fixtures;
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -37,6 +41,8 @@ pub fn check_all(root: &Path) -> Vec<String> {
     problems.extend(source_files_are_short(root));
     problems.extend(readme_claims_match_the_snapshot(root));
     problems.extend(viewer_bundle_matches_the_lock(root));
+    problems.extend(no_file_cites_the_private_reading(root));
+    problems.extend(shipped_scenes_match_the_fixtures(root));
     problems
 }
 

@@ -47,6 +47,17 @@ where
     PossibleValuesParser::new(values).try_map(|s| s.parse::<T>())
 }
 
+/// The policy a method works with when the user names none: min-norm for the QP
+/// (the default centroid and interval midpoint are geometric), the redundancy's default
+/// otherwise.
+fn policy_for(method: Method, redundancy: usize) -> Option<Policy> {
+    match method {
+        Method::Qp => Some(Policy::MinNorm),
+        _ => (!matches!(method, Method::ClosedForm | Method::ImprovedClosedForm))
+            .then(|| Policy::default_for(redundancy)),
+    }
+}
+
 /// What every answer shows, feasible or not.
 fn base_json(p: &TensionProblem, method: Method, pose: &cdpr_model::Pose) -> Value {
     json!({
@@ -175,7 +186,15 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         }
         Err(e) => return Err(Failure::BadInput(anyhow!("--pose: {e}"))),
     };
-    match ns.clone().distribute(method, args.policy) {
+    if let (Method::ClosedForm | Method::ImprovedClosedForm, Some(p)) = (method, args.policy) {
+        return Err(Failure::BadInput(anyhow!(
+            "--policy {}: the {} method picks the tensions itself; --policy applies to --method pairwise, clip and qp",
+            p.name(),
+            method.name()
+        )));
+    }
+    let policy = args.policy.or_else(|| policy_for(method, ns.redundancy()));
+    match ns.clone().distribute(method, policy) {
         Ok(d) if d.feasible => Ok(Output {
             json: distribution_json(&d, &pose),
             human: human(&d, &pose),

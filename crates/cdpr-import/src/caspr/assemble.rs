@@ -174,7 +174,7 @@ fn robot(
             attachment: axes * c.attachment,
             t_min: c.force_min,
             t_max: c.force_max,
-            ea,
+            ea: Some(ea),
         })
         .collect();
     let attachments: Vec<Vector3<f64>> = cables.iter().map(|c| c.attachment).collect();
