@@ -28,6 +28,16 @@ pub enum ReconfigError {
     /// No anchor positions inside the reach boxes meet every constraint of a segment.
     #[error("{0}")]
     Unsolvable(Box<Unsolvable>),
+    /// A certifier's setting out of range ([`crate::certify::certify_no_anchor`]).
+    #[error(
+        "certify: {field} = {value} is out of range (finite and positive; a box needs min ≤ max)"
+    )]
+    Certify {
+        /// The setting at fault (`d_min`, `spacing`, `tolerance`, `reach.min/max x`, …).
+        field: &'static str,
+        /// Its value (for a box, `max − min`).
+        value: f64,
+    },
 }
 
 /// The details of [`ReconfigError::Unsolvable`].

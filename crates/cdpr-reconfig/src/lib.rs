@@ -10,16 +10,21 @@
 //! - [`pipeline`]: plan, shortcut, discretise, walk: [`run_scene`], as `cdpr run`;
 //! - [`cable_aware`]: beyond \[P1\], a planner checker that keeps every cable reachable;
 //! - [`settings`]: the scene file's `reconfig` section, [`ReconfigSettings`].
+//! - [`margins`]: every constraint's margin on a served segment ([`margins::SegmentMargins`]).
 //! - [`reach`]: the lattice of candidate anchors over a reach box.
+//! - [`certify`]: a proof that no anchor in a reach box keeps one cable `D_min` clear
+//!   ([`certify::certify_no_anchor`]), or an anchor that does.
 #![warn(missing_docs)]
 
 pub mod cable_aware;
+pub mod certify;
 pub mod error;
+pub mod margins;
 pub mod pipeline;
 pub mod problem;
 pub mod pso;
-pub mod settings;
 pub mod reach;
+pub mod settings;
 pub mod walk;
 
 pub use error::{ReconfigError, Unsolvable};

@@ -6,7 +6,7 @@
 //!
 //! | constraint | margin |
 //! |---|---|
-//! | tensions within `[t_min, t_max]` exist at point `k` and at `k+1` | 0 when feasible, else minus the least total bound violation (N) |
+//! | tensions within `[t_min, t_max]` exist at point `k`, at `k+1` and at the segment's interior samples ([`crate::walk::TENSION_SAMPLES`]) | 0 when feasible, else minus the least total bound violation (N) |
 //! | each cable's swept triangle for the platform's motion `k → k+1` | `d_i − D_min` (m) |
 //! | each cable's triangle swept by its own anchor's move, platform at `k` | `d_i − D_min` (m) |
 //! | each pair of cables at `k` and `k+1` | `d_ij − D_cable` (m) |
@@ -38,6 +38,14 @@ pub enum Constraint {
     Tension {
         /// Path point index.
         point: usize,
+    },
+    /// Feasible tensions at an interior sample of a segment (`sample` of
+    /// [`crate::walk::TENSION_SAMPLES`] − 1 evenly spaced steps from point `segment`).
+    TensionAlong {
+        /// Segment index `k`.
+        segment: usize,
+        /// Sample index, `1 … TENSION_SAMPLES − 2`.
+        sample: usize,
     },
     /// A cable's swept triangle while the platform moves along the segment.
     CableSweep {
@@ -79,6 +87,11 @@ impl std::fmt::Display for Constraint {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match *self {
             Self::Tension { point } => write!(f, "feasible tensions at point {point}"),
+            Self::TensionAlong { segment, sample } => write!(
+                f,
+                "feasible tensions {sample}/{} of the way along segment {segment}",
+                crate::walk::TENSION_SAMPLES - 1
+            ),
             Self::CableSweep { cable } => {
                 write!(f, "cable {}'s swept triangle clear of obstacles", cable + 1)
             }
@@ -126,6 +139,11 @@ pub struct Reachable {
     pub obstacle: Option<usize>,
     /// That obstacle's shape (`"cylinder"`, …).
     pub obstacle_kind: Option<&'static str>,
+    /// The certifier's verdict over the cable's box, where it ran
+    /// ([`crate::certify::certify_no_anchor`]): a proof with its bound, or undecided
+    /// (absent from JSON when it did not run).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub certificate: Option<crate::certify::Certificate>,
 }
 
 impl std::fmt::Display for Reachable {
@@ -151,9 +169,13 @@ impl std::fmt::Display for Reachable {
             }
             other => format!("{other}:"),
         };
+        let how = match &self.certificate {
+            Some(c @ crate::certify::Certificate::NoneExists { .. }) => format!("{c}: "),
+            _ => "none found by the search: ".to_string(),
+        };
         write!(
             f,
-            "{what} D_min = {} m from the obstacles (best clearance {:.4} m{})",
+            "{how}{what} D_min = {} m from the obstacles (best clearance {:.4} m{})",
             self.required,
             self.best_clearance,
             self.obstacle
@@ -351,6 +373,20 @@ impl SegmentProblem<'_> {
             margin: m_to,
             obstacle: None,
         });
+        // Between the ends too: the wrench-feasible set need not be convex along a line.
+        let samples = crate::walk::TENSION_SAMPLES;
+        for sample in 1..samples - 1 {
+            let f = sample as f64 / (samples - 1) as f64;
+            let pose = Pose::new(
+                self.from.position.lerp(&self.to.position, f),
+                self.from.euler.lerp(&self.to.euler, f),
+            );
+            margins.push(Margin {
+                constraint: Constraint::TensionAlong { segment: k, sample },
+                margin: tension_margin(&moved, &pose, self.load).0,
+                obstacle: None,
+            });
+        }
         // Staged (the optimiser), only a violated sweep's distance matters: the others are
         // decided without computing theirs.
         let sweeps = if staged {

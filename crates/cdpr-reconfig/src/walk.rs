@@ -7,12 +7,14 @@
 //! [`Mode::LookAhead`] (beyond the paper) first maximises how many of the following
 //! segments the new anchors also serve, so that fewer reconfigurations are needed.
 
+use crate::certify::{Certificate, CertifyOptions, certify_no_anchor};
 use crate::error::{ReconfigError, Unsolvable};
+use crate::margins::{SegmentMargins, segment_margins};
 use crate::problem::{Assessment, Constraint, Margin, Reachable, SegmentProblem};
 use crate::pso::{Evaluation, Objective, ParticleSwarm, PsoError};
 use crate::settings::ReconfigSettings;
 use cdpr_collide::Collider;
-use cdpr_model::{Load, Pose, Robot};
+use cdpr_model::{Aabb, Load, Pose, Robot};
 use nalgebra::Vector3;
 use serde::Serialize;
 
@@ -67,6 +69,9 @@ pub struct Segment {
     pub reconfigured: bool,
     /// The search, when reconfigured.
     pub search: Option<Search>,
+    /// Every constraint's margin on this segment with its anchors
+    /// ([`crate::margins::SegmentMargins`]): all ≥ 0 (or unbounded) on a served segment.
+    pub margins: SegmentMargins,
 }
 
 /// The whole walk.
@@ -94,6 +99,10 @@ pub struct Context<'a> {
     /// The mode.
     pub mode: Mode,
 }
+
+/// Poses along each segment, both ends included, at which the walk checks the tensions
+/// its policy picks against their bounds ([`SegmentMargins::tension_low`], `_high`).
+pub const TENSION_SAMPLES: usize = 5;
 
 fn arr3(v: &Vector3<f64>) -> [f64; 3] {
     [v.x, v.y, v.z]
@@ -146,14 +155,23 @@ impl<'a> Context<'a> {
         let mut reconfigurations = 0;
         for k in 0..path.len() - 1 {
             let problem = self.problem(&robot, path, k);
+            let current: Vec<Vector3<f64>> = robot.cables.iter().map(|c| c.anchor).collect();
+            let mut margins = segment_margins(&problem, &current, false, TENSION_SAMPLES)?;
             let mut search = None;
-            if problem.triggers()? {
+            // The trigger, and every other constraint's margin with the current anchors:
+            // no segment is served with a negative margin.
+            if problem.triggers()? || !margins.all_hold() {
                 let (anchors, found) = self.reconfigure(&problem, path)?;
+                margins = segment_margins(&problem, &anchors, true, TENSION_SAMPLES)?;
+                if !margins.all_hold() {
+                    let a = problem.assess(&anchors)?;
+                    return Err(self.unsolvable(&problem, &anchors, &a));
+                }
                 robot = robot.with_anchors(&anchors)?;
                 reconfigurations += 1;
                 search = Some(found);
             }
-            segments.push(self.record(&robot, path, k, search)?);
+            segments.push(self.record(&robot, path, k, search, margins)?);
         }
         let final_anchors = robot.cables.iter().map(|c| arr3(&c.anchor)).collect();
         Ok(Walk {
@@ -169,6 +187,7 @@ impl<'a> Context<'a> {
         path: &[Pose],
         k: usize,
         search: Option<Search>,
+        margins: SegmentMargins,
     ) -> Result<Segment, ReconfigError> {
         let (from, to) = (&path[k], &path[k + 1]);
         let platform_clearance = self
@@ -198,6 +217,7 @@ impl<'a> Context<'a> {
             cable_clearance,
             reconfigured: search.is_some(),
             search,
+            margins,
         })
     }
 
@@ -231,15 +251,31 @@ impl<'a> Context<'a> {
             let (best_clearance, obstacle) =
                 self.best_clearance_in_box(&bounds, i, &current, &clearance)?;
             if best_clearance < d_min {
+                // The swarm found none: prove it (or find one) over the cable's own box.
+                let own = &bounds[3 * i..3 * i + 3];
+                let reach = Aabb::new(
+                    Vector3::new(own[0].0, own[1].0, own[2].0),
+                    Vector3::new(own[0].1, own[1].1, own[2].1),
+                );
+                let certificate = certify_no_anchor(
+                    &reach,
+                    d_min,
+                    |a: &Vector3<f64>| clearance(&[a.x, a.y, a.z]).0,
+                    &CertifyOptions::default(),
+                )?;
+                if matches!(certificate, Certificate::Found { .. }) {
+                    continue;
+                }
                 reachable.push(Reachable {
                     constraint: Constraint::CableAtPoint {
                         cable: i,
                         point: last,
                     },
-                    best_clearance,
+                    best_clearance: best_clearance.max(certificate.best()),
                     required: d_min,
                     obstacle,
                     obstacle_kind: self.kind(obstacle),
+                    certificate: Some(certificate),
                 });
             }
         }
@@ -371,6 +407,7 @@ impl<'a> Context<'a> {
                     required: self.config.d_min,
                     obstacle,
                     obstacle_kind: self.kind(obstacle),
+                    certificate: None,
                 });
             }
         }
