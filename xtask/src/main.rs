@@ -58,7 +58,13 @@ fn main() -> ExitCode {
                             (false, claims::Verdict::DoesNotHold) => "no",
                             (false, claims::Verdict::NotReproducible) => "n/a",
                         };
-                        println!("{verdict:<5} {:<36} {}", c.id, c.ours);
+                        println!(
+                            "{verdict:<5} {:<36} paper {} | ours {} | {}",
+                            c.id,
+                            claims::value_text(&c.paper_value),
+                            claims::value_text(&c.ours_value),
+                            c.comparison.text()
+                        );
                     }
                     let failed = claims.iter().filter(|c| c.fails()).count();
                     println!(

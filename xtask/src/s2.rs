@@ -101,15 +101,6 @@ pub fn run(fixtures: &Path, out: &Path, quick: bool, tick: &dyn Fn(&str)) -> Res
     let centroid = poly
         .centroid()
         .ok_or_else(|| anyhow!("the S2 polygon has no centroid"))?;
-    claims.push(Claim::new(
-        SCENARIO,
-        "s2_centroid_inside",
-        "The centroid (eqs. 30–31) lies inside the CTFR",
-        "inside (Fig. 9)",
-        format!("λc = ({:.3}, {:.3}) N", centroid[0], centroid[1]),
-        Verdict::from_bool(poly.contains(centroid, 1e-9 * scale)),
-    ));
-
     // Figs. 9 and 12: the polygon, its centroid and the twelve centroid lines.
     let outline: Vec<(f64, f64)> = poly.vertices.iter().map(|v| (v[0], v[1])).collect();
     let mut fig = Figure::new(
@@ -150,15 +141,6 @@ pub fn run(fixtures: &Path, out: &Path, quick: bool, tick: &dyn Fn(&str)) -> Res
     fig.legend = crate::figure::Legend::LowerLeft;
     fig.write_svg(&out.join("p2_fig9_ctfr_centroid_lines.svg"))?;
     figures.push("p2_fig9_ctfr_centroid_lines.svg".to_string());
-    claims.push(Claim::new(
-        SCENARIO,
-        "s2_twelve_chords",
-        "Each of the twelve centroid lines α = −5π/12 + kπ/12 crosses the CTFR in a chord (eq. 32)",
-        "12 lines (Fig. 9)",
-        format!("{} chords", chords.len()),
-        Verdict::from_bool(chords.len() == 12 && chords.iter().all(|c| c.length() > 0.0)),
-    ));
-
     // Fig. 10: tensions along the α = π/4 chord.
     let chord = poly
         .chord(centroid, std::f64::consts::FRAC_PI_4)
@@ -219,7 +201,6 @@ pub fn run(fixtures: &Path, out: &Path, quick: bool, tick: &dyn Fn(&str)) -> Res
         t: DVector<f64>,
         ds: DVector<f64>,
         k1: f64,
-        k2: f64,
     }
     let mut grid_samples = Vec::with_capacity(cells.len());
     for lambda in &cells {
@@ -227,13 +208,11 @@ pub fn run(fixtures: &Path, out: &Path, quick: bool, tick: &dyn Fn(&str)) -> Res
         let k = robot.stiffness(&pose, &t)?;
         let ds = k.pose_change(&delta_w)?;
         let k1 = k.k1.norm();
-        let k2 = k.k2.norm();
         grid_samples.push(Sample {
             lambda: *lambda,
             t,
             ds,
             k1,
-            k2,
         });
     }
     if grid_samples.is_empty() {
@@ -341,21 +320,16 @@ pub fn run(fixtures: &Path, out: &Path, quick: bool, tick: &dyn Fn(&str)) -> Res
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), s| {
             (a.min(s.k1), b.max(s.k1))
         });
-    let (k2_lo, k2_hi) = grid_samples
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), s| {
-            (a.min(s.k2), b.max(s.k2))
-        });
     claims.push(Claim::new(
         SCENARIO,
         "s2_k1_controllable",
-        "K₁ changes with the tensions across the CTFR while K₂ (k_i = EA/l_i) does not (§III)",
-        "K₁ controllable, K₂ inherent",
+        "K₁ changes with the tensions across the CTFR (§III); K₂ = Σ k_i·u_i·u_iᵀ never sees t, so its constancy is a unit test, not a row",
+        "K₁ controllable",
         format!(
-            "‖K₁‖_F {k1_lo:.2}…{k1_hi:.2}; ‖K₂‖_F {k2_lo:.6e}…{k2_hi:.6e} ({} samples)",
+            "‖K₁‖_F {k1_lo:.2}…{k1_hi:.2} ({} samples)",
             grid_samples.len()
         ),
-        Verdict::from_bool(k1_hi - k1_lo > 1e-3 * k1_hi && k2_hi - k2_lo <= 1e-9 * k2_hi),
+        Verdict::from_bool(k1_hi - k1_lo > 1e-3 * k1_hi),
     ));
     // Larger tensions, smaller deflection: compare the extremes of ‖δp‖.
     let deflection = |s: &Sample| s.ds.fixed_rows::<3>(0).norm();

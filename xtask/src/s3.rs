@@ -10,14 +10,14 @@
 //! convex set is the shorter chain between them of the convex hull of the set and the two
 //! points (Graham's scan).
 
-use crate::claims::{Claim, Verdict};
+use crate::claims::{Claim, Comparison, Value};
 use crate::figure::{Figure, Legend, Series, Style, projected};
 use crate::measure::{along, least, platform_clearance};
 use crate::reproduce::Output;
 use anyhow::{Result, anyhow};
 use cdpr_collide::Collider;
 use cdpr_model::{Obstacle, Pose};
-use cdpr_plan::{Path, ShortcutMethod, plan_scene};
+use cdpr_plan::{Path, plan_scene};
 use cdpr_scene::SceneFile;
 use cdpr_tension::polygon::graham_scan;
 use nalgebra::Vector3;
@@ -183,30 +183,33 @@ pub fn run(fixtures: &FsPath, out: &FsPath, quick: bool) -> Result<Output> {
     figures.push("s3_clearance.svg".to_string());
 
     let excess = |l: f64| 100.0 * (l / shortest - 1.0);
-    let taut_ok = config.shortcut == ShortcutMethod::Taut
-        && taut.length() >= shortest - 1e-6
-        && taut.length() <= shortest * 1.001;
+    // Ours against the shortest path computed from the collision layer alone (no paper
+    // number: [P1] stops at the greedy shortcut), to 0.1 %.
     let claims = vec![
-        Claim::new(
+        Claim::compared(
             SCENARIO,
             "s3_taut_is_shortest",
             "Pulled taut, the path is the shortest one around the band's edge (to 0.1 %)",
-            "— ([P1] stops at the greedy shortcut)",
+            "— ([P1] stops at the greedy shortcut); reference: the band edge's convex-hull path",
+            Value::Number(shortest),
             format!(
                 "{:.4} m vs {shortest:.4} m ({samples}-point band edge, convex hull): {:+.3} %",
                 taut.length(),
                 excess(taut.length())
             ),
-            Verdict::from_bool(taut_ok),
+            Value::Number(taut.length()),
+            Comparison::Within(0.001),
         )
-        .note(
-            "planner.shortcut = taut; the shortest path is computed from the collision layer alone",
-        ),
-        Claim::new(
+        .note(format!(
+            "planner.shortcut = {}; the shortest path is computed from the collision layer alone",
+            config.shortcut.name()
+        )),
+        Claim::compared(
             SCENARIO,
             "s3_greedy_excess",
-            "[P1]'s greedy shortcut of the same raw path",
-            "32 → 7 points on S1 (Fig. 4)",
+            "[P1]'s greedy shortcut of the same raw path, against the shortest",
+            "no number in the paper for S3 (a scene beyond [P1])",
+            Value::no_number(),
             format!(
                 "{} → {} points, {:.4} m: {:+.1} % over the shortest",
                 raw.len(),
@@ -214,16 +217,8 @@ pub fn run(fixtures: &FsPath, out: &FsPath, quick: bool) -> Result<Output> {
                 greedy.length(),
                 excess(greedy.length())
             ),
-            Verdict::Holds,
-        )
-        .informational(),
-        Claim::new(
-            SCENARIO,
-            "s3_taut_clear",
-            "The taut path keeps x_lower all along (exact box distance sampled every mm)",
-            "— (beyond [P1])",
-            format!("least distance {taut_least:.5} m, x_lower = {x_lower} m"),
-            Verdict::from_bool(taut_least >= x_lower - 1e-9),
+            Value::Number(excess(greedy.length())),
+            Comparison::NoNumber,
         ),
     ];
     let tables = serde_json::json!({
@@ -261,6 +256,11 @@ mod tests {
             let svg = std::fs::read_to_string(out.join(f)).unwrap();
             assert!(svg.starts_with("<svg") && svg.contains("(m)"), "{f}");
         }
+        // The taut path keeps x_lower (the planner's validity check enforces it, so this
+        // is a test, not a report row).
+        let scene = SceneFile::from_file(&root.join("fixtures/s3_blocked.json")).unwrap();
+        let least = base.tables["taut_least_clearance"].as_f64().unwrap();
+        assert!(least >= scene.clearances().platform - 1e-9, "{least}");
         // With [P1]'s greedy shortcut the path is not the shortest: the row fails.
         let fixtures = scratch("fixtures");
         let text = std::fs::read_to_string(root.join("fixtures/s3_blocked.json")).unwrap();

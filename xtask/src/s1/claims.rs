@@ -3,9 +3,10 @@
 //! close, and whether the walk reconfigures them clear (re-checked independently).
 
 use super::Run;
-use crate::claims::{Claim, Verdict};
+use crate::claims::{Claim, Comparison, Value, Verdict};
 use crate::measure::{cable_distance, least};
 use cdpr_model::Pose;
+use cdpr_reconfig::certify::Certificate;
 use cdpr_reconfig::{Constraint, ReconfigError, Walk};
 use nalgebra::Vector3;
 
@@ -20,53 +21,35 @@ pub(super) fn rows<'r>(run: &'r Run<'_>) -> Result<Vec<Claim>, &'r ReconfigError
     Ok(claims)
 }
 
-/// The claim row `id` (prefixed by the run's tag) of the run's scenario.
-fn row(run: &Run<'_>, id: &str, claim: &str, paper: &str, ours: String, v: Verdict) -> Claim {
-    Claim::new(
-        run.scenario,
-        &format!("{}_{id}", run.tag),
-        claim,
-        paper,
-        ours,
-        v,
-    )
-}
-
 /// The path's points, the platform's clearance and whether the path enters the band.
 fn path_rows(run: &Run<'_>) -> Vec<Claim> {
-    let (raw_min, short_min) = (least(&run.raw_clear), least(&run.short_clear));
-    let x_lower = run.x_lower;
+    let raw_min = least(&run.raw_clear);
     let x_upper = run.x_upper;
     vec![
-        row(
-            run,
-            "points",
+        Claim::compared(
+            run.scenario,
+            &format!("{}_points", run.tag),
             "Post-processing reduces the path's points",
-            "32 → 7 points",
+            "32 → 7 points (Fig. 4)",
+            Value::Count(7),
             format!("{} → {} points", run.raw.len(), run.path.len()),
-            Verdict::NotReproducible,
+            Value::Count(run.path.len()),
+            Comparison::Equal,
         )
         .informational()
         .note(
-            "[P1] gives neither the step, the sampling radius nor the seed; ours are the fixture's",
+            "the count depends on the step, the sampling radius and the seed, which [P1] leaves out; ours are the fixture's",
         ),
-        row(
-            run,
-            "platform_clear",
-            "The platform stays clear of the band's lower limit all along (sampled every mm)",
-            "holds (Fig. 8)",
-            format!("least distance {short_min:.4} m (raw path {raw_min:.4} m), x_lower = {x_lower} m"),
-            Verdict::from_bool(short_min >= x_lower - 1e-9 && raw_min >= x_lower - 1e-9),
-        ),
-        row(
-            run,
-            "band_engages",
+        Claim::compared(
+            run.scenario,
+            &format!("{}_band_engages", run.tag),
             "The path comes into the safe band [x_lower, x_upper] near the obstacle",
-            "hugs the band (Fig. 8)",
+            "hugs the band (Fig. 8): no number in the paper",
+            Value::no_number(),
             format!("least raw-path distance {raw_min:.4} m vs x_upper = {x_upper} m"),
-            Verdict::from_bool(raw_min < x_upper),
+            Value::Number(raw_min),
+            Comparison::NoNumber,
         )
-        .informational()
         .note(if run.tag == "paper" {
             "SPEC 6: as printed the straight start-goal segment stays >= 0.27 m away, so the band cannot engage"
         } else {
@@ -84,47 +67,82 @@ fn initial_anchors_row(run: &Run<'_>) -> Claim {
         .iter()
         .map(|i| format!("cable {}", i + 1))
         .collect();
-    row(
-        run,
-        "initial_anchors_break",
+    Claim::compared(
+        run.scenario,
+        &format!("{}_initial_anchors_break", run.tag),
         "With the initial anchors some cables come closer than D_min to the obstacle on the way",
         "cables 1 and 2 (Fig. 10)",
+        Value::set(["cable 1", "cable 2"]),
         if names.is_empty() {
             "none".into()
         } else {
             names.join(", ")
         },
-        Verdict::from_bool(breaking.contains(&0)),
+        Value::set(names),
+        Comparison::Equal,
     )
 }
 
 /// Whether the walk reconfigures every cable clear; for the story variant, whether looking
 /// ahead needs fewer reconfigurations; as printed, what the walk says of the goal.
 fn walk_rows<'r>(run: &'r Run<'_>) -> Result<Vec<Claim>, &'r ReconfigError> {
-    let (story, story_text) = match &run.walk {
-        Ok(w) => (
-            verify_walk(run, w),
-            format!(
-                "{} reconfiguration(s); every cable ≥ D_min on every segment",
-                w.reconfigurations
-            ),
-        ),
-        Err(ReconfigError::Unsolvable(u)) => (false, u.to_string()),
+    let d_min = run.d_min;
+    let (least_clear, story_text) = match &run.walk {
+        Ok(w) => {
+            let least = verify_walk(run, w);
+            (
+                Some(least),
+                format!(
+                    "re-checked: least cable clearance {least:.4} m over every segment ({VERIFY_SAMPLES} samples each) with the walk's anchors"
+                ),
+            )
+        }
+        Err(ReconfigError::Unsolvable(u)) => (None, u.to_string()),
         Err(e) => return Err(e),
     };
-    let paper_story = row(
-        run,
-        "reconfigured_clear",
+    let mut paper_story = Claim::compared(
+        run.scenario,
+        &format!("{}_reconfigured_clear", run.tag),
         "After reconfiguring the anchors all four cables stay beyond D_min to the goal",
-        "reconfiguration at the 5th point; all cables clear (Figs. 9, 10)",
-        story_text,
-        Verdict::from_bool(story),
+        "all cables ≥ D_min (Figs. 9, 10)",
+        Value::Number(d_min),
+        story_text.clone(),
+        least_clear.map_or(Value::Text(story_text), Value::Number),
+        Comparison::AtLeast,
     );
+    if least_clear.is_none() {
+        paper_story.holds = Verdict::DoesNotHold;
+    }
     let mut claims = vec![match run.tag {
         "paper" => paper_story.informational().note("does not hold as printed (SPEC 6): no anchor in cable 1's box clears the cylinder at the goal"),
         "moved" => paper_story.informational().note("SPEC 6 expects this to hold; the walk's failure is in 'ours', and the cable-1 map shows the platform-only path crossing where no anchor in cable 1's box clears the cylinder (s1_story.json works around it)"),
-        _ => paper_story.note("re-verified: every cable sampled 51 times along every segment with the reported anchors"),
+        _ => paper_story.note("independent re-check: each cable's segment sampled along every segment with the reported anchors"),
     }];
+    if let Ok(w) = &run.walk {
+        let first = w
+            .segments
+            .iter()
+            .find(|s| s.reconfigured)
+            .map(|s| s.index + 1);
+        claims.push(
+            Claim::compared(
+                run.scenario,
+                &format!("{}_reconfigurations", run.tag),
+                "The walk reconfigures the anchors once, at the 5th point",
+                "one reconfiguration, at the 5th point (Fig. 9)",
+                Value::Count(1),
+                format!(
+                    "{} reconfiguration(s){}",
+                    w.reconfigurations,
+                    first.map_or(String::new(), |p| format!(", the first at point {p}"))
+                ),
+                Value::Count(w.reconfigurations),
+                Comparison::Equal,
+            )
+            .informational()
+            .note("the count depends on the planned path (step, sampling radius and seed, which [P1] leaves out) and on the discretisation's segment length, which it leaves out too"),
+        );
+    }
     if let (Ok(w), Some(ahead)) = (&run.walk, &run.ahead) {
         let ahead_text = match ahead {
             Ok(a) => format!(
@@ -136,59 +154,84 @@ fn walk_rows<'r>(run: &'r Run<'_>) -> Result<Vec<Claim>, &'r ReconfigError> {
                 w.reconfigurations
             ),
         };
-        claims.push(Claim::new(
+        claims.push(Claim::compared(
             run.scenario,
             "story_reconfigurations_by_mode",
             "Looking ahead (beyond [P1]) needs fewer reconfigurations than [P1]'s per-segment choice",
             "(not in [P1])",
+            Value::no_number(),
             ahead_text,
-            Verdict::from_bool(ahead.as_ref().is_ok_and(|a| a.reconfigurations < w.reconfigurations)),
-        ).informational());
+            ahead.as_ref().map_or(Value::Text("failed".into()), |a| Value::Count(a.reconfigurations)),
+            Comparison::NoNumber,
+        ));
     }
     if run.tag == "paper" {
         let at_goal = match &run.walk {
             Err(ReconfigError::Unsolvable(u)) => u
                 .reachable
                 .iter()
-                .find(|r| matches!(r.constraint, Constraint::CableAtPoint { cable: 0, .. }))
-                .map(|r| r.best_clearance),
+                .find(|r| matches!(r.constraint, Constraint::CableAtPoint { cable: 0, .. })),
             _ => None,
         };
-        claims.push(Claim::new(
+        let proven = at_goal.and_then(|r| match r.certificate {
+            Some(Certificate::NoneExists { bound, .. }) => Some(bound),
+            _ => None,
+        });
+        let text = match at_goal {
+            None => "the walk did not fail at the goal".to_string(),
+            Some(r) => match &r.certificate {
+                Some(c) => format!("{c} (best found {:.4} m)", r.best_clearance),
+                None => format!("none found by the search (best {:.4} m)", r.best_clearance),
+            },
+        };
+        let mut row = Claim::compared(
             run.scenario,
             "paper_goal_unreachable_for_cable_1",
-            "SPEC 6: at the printed goal no anchor in cable 1's box clears the cylinder; cdpr run says so",
-            "(SPEC finding: best −0.10 m)",
-            at_goal.map_or("the walk did not fail at the goal".into(), |b| format!("best clearance over cable 1's box {b:.4} m")),
-            Verdict::from_bool(at_goal.is_some_and(|b| b < 0.0)),
-        ));
+            "SPEC 6: at the printed goal no anchor in cable 1's box keeps D_min from the cylinder; cdpr run proves it",
+            "(not in [P1]; D_min = the fixture's): proven upper bound below D_min",
+            Value::Number(d_min),
+            text.clone(),
+            proven.map_or(Value::Text(text), Value::Number),
+            Comparison::AtMost,
+        );
+        if proven.is_none() {
+            row.holds = Verdict::DoesNotHold;
+        }
+        claims.push(row);
     }
     Ok(claims)
 }
 
-/// Re-checks a successful walk independently: cables sampled along each segment keep
-/// `D_min`.
-fn verify_walk(run: &Run<'_>, walk: &Walk) -> bool {
+/// Samples per segment in [`verify_walk`].
+const VERIFY_SAMPLES: usize = 51;
+
+/// Re-checks a successful walk independently of its own code: each cable's segment,
+/// sampled [`VERIFY_SAMPLES`] times along every segment with the anchors the walk reports
+/// for it; the least clearance found, m (`−∞` for anchors that cannot be placed).
+fn verify_walk(run: &Run<'_>, walk: &Walk) -> f64 {
     let poses = &run.poses;
-    walk.segments.iter().all(|s| {
+    let mut least = f64::INFINITY;
+    for s in &walk.segments {
         let anchors: Vec<Vector3<f64>> = s
             .anchors
             .iter()
             .map(|a| Vector3::new(a[0], a[1], a[2]))
             .collect();
         let Ok(robot) = run.scene.robot.with_anchors(&anchors) else {
-            return false;
+            return f64::NEG_INFINITY;
         };
-        (0..=50).all(|j| {
-            let f = j as f64 / 50.0;
+        for j in 0..VERIFY_SAMPLES {
+            let f = j as f64 / (VERIFY_SAMPLES - 1) as f64;
             let p = Pose::new(
                 poses[s.index]
                     .position
                     .lerp(&poses[s.index + 1].position, f),
                 poses[s.index].euler,
             );
-            (0..robot.cables.len())
-                .all(|i| cable_distance(&run.collider, &robot, i, &p) >= run.d_min - 1e-9)
-        })
-    })
+            for i in 0..robot.cables.len() {
+                least = least.min(cable_distance(&run.collider, &robot, i, &p));
+            }
+        }
+    }
+    least
 }

@@ -91,14 +91,17 @@ pub fn run(
     let collider = Collider::from_scene(scene)?;
     let plan = plan_for_run(scene, &planner, &reconfig).map_err(|e| anyhow!("{name}: {e}"))?;
     let (Some(raw), Some(path)) = (plan.raw_path.clone(), plan.path.clone()) else {
-        let claims = vec![Claim::new(
-            scenario,
-            &format!("{tag}_planned"),
-            "RRT*-APF finds a path",
-            "a path (Fig. 7)",
-            format!("status {}", plan.status.name()),
-            Verdict::DoesNotHold,
-        )];
+        let claims = vec![
+            Claim::new(
+                scenario,
+                &format!("{tag}_planned"),
+                "RRT*-APF finds a path",
+                "a path (Fig. 7)",
+                format!("status {}", plan.status.name()),
+                Verdict::DoesNotHold,
+            )
+            .must_hold(),
+        ];
         return Ok(Output {
             claims,
             figures: Vec::new(),
@@ -171,7 +174,7 @@ pub fn run(
         Err(ReconfigError::Unsolvable(u)) => {
             serde_json::json!({ "segment": u.segment, "reachable": u.reachable, "violated": u.violated })
         }
-        _ => serde_json::Value::Null,
+        _ => serde_json::json!({}),
     };
     let tables = serde_json::json!({
         "raw_path": run.raw.waypoints.iter().map(|p| [p.x, p.y, p.z]).collect::<Vec<_>>(),
@@ -214,6 +217,15 @@ mod tests {
             "cable 1, cable 2"
         );
         assert!(base.claims.iter().all(|c| !c.fails()), "{:#?}", base.claims);
+        let verdict = |o: &Output, id: &str| o.claims.iter().find(|c| c.id == id).unwrap().holds;
+        assert_eq!(
+            verdict(&base, "moved_initial_anchors_break"),
+            Verdict::Holds
+        );
+        // The planner's validity check keeps x_lower on the shortcut path: a test, not a row.
+        let file = SceneFile::from_file(&root.join("fixtures/s1_reconfigurable.json")).unwrap();
+        let least = base.tables["platform_min_clearance"].as_f64().unwrap();
+        assert!(least >= file.clearances().platform - 1e-9, "{least}");
         for f in &base.figures {
             let svg = std::fs::read_to_string(out.join(f)).unwrap();
             assert!(svg.starts_with("<svg") && svg.contains("(m"), "{f}");
@@ -227,6 +239,11 @@ mod tests {
         std::fs::write(fixtures.join("s1_reconfigurable.json"), v.to_string()).unwrap();
         let relaxed = run_on(&fixtures);
         assert_eq!(row(&relaxed, "moved_initial_anchors_break"), "cable 1");
+        // Ours ({cable 1}) has left the paper's set ({cable 1, cable 2}): the verdict flips.
+        assert_eq!(
+            verdict(&relaxed, "moved_initial_anchors_break"),
+            Verdict::DoesNotHold
+        );
         std::fs::remove_dir_all(&out).ok();
     }
 }
