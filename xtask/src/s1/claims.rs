@@ -67,7 +67,7 @@ fn initial_anchors_row(run: &Run<'_>) -> Claim {
         .iter()
         .map(|i| format!("cable {}", i + 1))
         .collect();
-    Claim::compared(
+    let row = Claim::compared(
         run.scenario,
         &format!("{}_initial_anchors_break", run.tag),
         "With the initial anchors some cables come closer than D_min to the obstacle on the way",
@@ -80,7 +80,14 @@ fn initial_anchors_row(run: &Run<'_>) -> Claim {
         },
         Value::set(names),
         Comparison::Equal,
-    )
+    );
+    // Only the moved goal is [P1]'s story in SPEC 6's reading: as printed the path never
+    // nears the cylinder, and s1_story.json plans a different (cable-aware) path.
+    match run.tag {
+        "moved" => row,
+        "paper" => row.informational().note("as printed the path stays >= 0.27 m from the cylinder (SPEC 6): the cables that break D_min are not [P1]'s"),
+        _ => row.informational().note("s1_story.json plans a cable-aware path, not [P1]'s: which cables break D_min differs"),
+    }
 }
 
 /// Whether the walk reconfigures every cable clear; for the story variant, whether looking
