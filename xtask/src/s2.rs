@@ -414,7 +414,7 @@ mod tests {
         let lighter = run(&fixtures, &out, true, &|_| {}).unwrap();
         for id in [
             "s2_ctfr_nonempty",
-            "s2_centroid_inside",
+            "s2_k1_controllable",
             "s2_table3_pose_change_extremes",
         ] {
             assert_ne!(
