@@ -3,9 +3,12 @@
 //! Every subcommand reads a scene file, prints a human summary, and with `--json` one JSON
 //! object on stdout instead. Exit status: 0 on success, 1 when the task has no solution
 //! (the reason on stderr and in the JSON `status`), 2 for bad input (the file, the JSON
-//! path or argument, and what is wrong).
+//! path or argument, and what is wrong), 3 when the output could not be written (stdout
+//! closed or full: nothing more is said). No output contains NaN, ±inf or `null`: a
+//! result that is not finite ends with exit 1 and status `non_finite` instead.
 
 mod commands;
+mod output;
 
 use clap::{Parser, Subcommand};
 use commands::{Failure, Output};
@@ -42,6 +45,7 @@ enum Command {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    let _ = commands::time_limit::JSON.set(cli.json);
     let result = match cli.command {
         Command::Check(args) => commands::check::run(&args),
         Command::Wrench(args) => commands::wrench::run(&args),
@@ -54,32 +58,58 @@ fn main() -> ExitCode {
     finish(result, cli.json)
 }
 
-/// Prints the outcome and maps it to the exit status 0, 1 or 2.
+/// Prints the outcome and maps it to the exit status 0, 1, 2 or 3.
 fn finish(result: Result<Output, Failure>, json: bool) -> ExitCode {
-    match result {
+    let result = result.and_then(refuse_non_finite);
+    let (stdout, stderr, code) = match result {
         Ok(output) => {
-            if json {
-                println!("{}", output.json);
+            let text = if json {
+                format!("{}\n", output.json)
             } else {
-                print!("{}", output.human);
-            }
-            ExitCode::SUCCESS
+                output.human
+            };
+            (text, String::new(), 0)
         }
         Err(Failure::NoSolution { reason, json: body }) => {
-            eprintln!("no solution: {reason}");
-            if json {
-                println!("{body}");
-            }
-            ExitCode::from(1)
+            let body = match output::first_null(&body) {
+                None => body,
+                Some(_) => serde_json::json!({ "status": "no_solution", "reason": reason }),
+            };
+            let text = if json {
+                format!("{body}\n")
+            } else {
+                String::new()
+            };
+            (text, format!("no solution: {reason}\n"), 1)
         }
         Err(Failure::BadInput(error)) => {
-            eprintln!("error: {error:#}");
-            if json {
-                let body =
-                    serde_json::json!({ "status": "bad_input", "error": format!("{error:#}") });
-                println!("{body}");
-            }
-            ExitCode::from(2)
+            let message = format!("{error:#}");
+            let text = if json {
+                let body = serde_json::json!({ "status": "bad_input", "error": message });
+                format!("{body}\n")
+            } else {
+                String::new()
+            };
+            (text, format!("error: {message}\n"), 2)
+        }
+    };
+    output::write_stderr(&stderr);
+    match output::write_stdout(&stdout) {
+        Ok(()) => ExitCode::from(code),
+        Err(_) => ExitCode::from(3),
+    }
+}
+
+/// A result with a non-finite number (or a stray `null`) in its JSON becomes exit 1.
+fn refuse_non_finite(output: Output) -> Result<Output, Failure> {
+    match output::first_null(&output.json) {
+        None => Ok(output),
+        Some(path) => {
+            let reason = format!("the result is not finite ({path})");
+            Err(Failure::NoSolution {
+                json: serde_json::json!({ "status": "non_finite", "reason": reason }),
+                reason,
+            })
         }
     }
 }

@@ -77,6 +77,33 @@ pub enum ModelError {
         /// Length given.
         found: usize,
     },
+    /// A number outside its documented range ([`crate::limits`]).
+    #[error(
+        "{path}: must be in [{}, {}]{}{unit}, got {}",
+        number(*.min),
+        number(*.max),
+        if .unit.is_empty() { "" } else { " " },
+        number(*.value)
+    )]
+    OutOfRange {
+        /// JSON path of the field (or the argument).
+        path: String,
+        /// The offending value.
+        value: f64,
+        /// The least valid value.
+        min: f64,
+        /// The greatest valid value.
+        max: f64,
+        /// The unit of the range.
+        unit: &'static str,
+    },
+    /// An iterative numerical routine (an SVD, an eigen-decomposition) did not converge
+    /// within its iteration cap, or its input was not finite.
+    #[error("{what}: did not converge (input not finite or iteration cap reached)")]
+    NoConvergence {
+        /// What was being computed.
+        what: String,
+    },
     /// Some other constraint on one field does not hold.
     #[error("{path}: {reason}")]
     Invalid {
@@ -106,4 +133,14 @@ pub enum ModelError {
         /// The pose.
         pose: Pose,
     },
+}
+
+/// A number as a message shows it: plain when moderate, in exponent form when very large
+/// or very small (`1e308`, not 309 digits).
+fn number(v: f64) -> String {
+    if v != 0.0 && v.is_finite() && !(1e-4..1e6).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
 }

@@ -46,9 +46,11 @@
 #[doc = include_str!("../../../README.md")]
 pub struct ReadmeDoctest;
 
+pub mod budget;
 pub mod check;
 pub mod error;
 pub mod kinematics;
+pub mod limits;
 pub mod motion;
 pub mod obstacle;
 pub mod pose;
@@ -56,6 +58,7 @@ pub mod robot;
 pub mod scene;
 pub mod stiffness;
 pub mod task;
+pub mod unbounded;
 pub mod wrench;
 
 pub use error::ModelError;

@@ -1,8 +1,8 @@
 //! The obstacles' shapes as a scene file gives them (SPEC §7): plain parameters, checked
 //! here for finite coordinates and positive sizes; `cdpr-collide` builds the shapes.
 
-use crate::check::{check_finite_vec, check_positive};
 use crate::error::ModelError;
+use crate::limits::{self, check_range, check_range_vec};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
@@ -97,9 +97,9 @@ impl Obstacle {
     pub fn validate(&self, path: &str) -> Result<(), ModelError> {
         let path = format!("{path}.{}", self.kind());
         let axis = |a: &Vector3<f64>, b: &Vector3<f64>, radius: f64| {
-            check_finite_vec(&format!("{path}.a"), a)?;
-            check_finite_vec(&format!("{path}.b"), b)?;
-            check_positive(&format!("{path}.radius"), radius)?;
+            check_range_vec(&format!("{path}.a"), a, limits::COORDINATE)?;
+            check_range_vec(&format!("{path}.b"), b, limits::COORDINATE)?;
+            check_range(&format!("{path}.radius"), radius, limits::SIZE)?;
             if (a - b).norm() == 0.0 {
                 return Err(ModelError::Invalid {
                     path: format!("{path}.b"),
@@ -112,20 +112,28 @@ impl Obstacle {
             Self::Cylinder(c) => axis(&c.a, &c.b, c.radius),
             Self::Capsule(c) => axis(&c.a, &c.b, c.radius),
             Self::Sphere(s) => {
-                check_finite_vec(&format!("{path}.center"), &s.center)?;
-                check_positive(&format!("{path}.radius"), s.radius)
+                check_range_vec(&format!("{path}.center"), &s.center, limits::COORDINATE)?;
+                check_range(&format!("{path}.radius"), s.radius, limits::SIZE)
             }
             Self::Cuboid(b) => {
-                check_finite_vec(&format!("{path}.center"), &b.center)?;
-                check_finite_vec(&format!("{path}.euler_deg"), &b.euler_deg)?;
+                check_range_vec(&format!("{path}.center"), &b.center, limits::COORDINATE)?;
+                check_range_vec(
+                    &format!("{path}.euler_deg"),
+                    &b.euler_deg,
+                    limits::ANGLE_DEG,
+                )?;
                 for k in 0..3 {
-                    check_positive(&format!("{path}.half_extents[{k}]"), b.half_extents[k])?;
+                    check_range(
+                        &format!("{path}.half_extents[{k}]"),
+                        b.half_extents[k],
+                        limits::SIZE,
+                    )?;
                 }
                 Ok(())
             }
             Self::Convex(c) => {
                 for (i, p) in c.points.iter().enumerate() {
-                    check_finite_vec(&format!("{path}.points[{i}]"), p)?;
+                    check_range_vec(&format!("{path}.points[{i}]"), p, limits::COORDINATE)?;
                 }
                 if c.points.len() < 4 {
                     return Err(ModelError::Length {

@@ -2,9 +2,10 @@
 //! method of the robot at a pose (kinematics, wrench matrix, external wrench, stiffness),
 //! each delegating to the module of its concept.
 
-use crate::check::{check_finite, check_finite_vec, check_positive};
+use crate::check::check_finite;
 use crate::error::ModelError;
 use crate::kinematics::Kinematics;
+use crate::limits::{self, check_range, check_range_vec};
 use crate::motion::MotionPattern;
 use crate::pose::Pose;
 use crate::stiffness::{CableLength, Stiffness};
@@ -93,8 +94,8 @@ impl Aabb {
     /// Checks that the corners are finite and `min ≤ max` on every axis; `path` names the
     /// box in errors.
     pub fn validate(&self, path: &str) -> Result<(), ModelError> {
-        check_finite_vec(&format!("{path}.min"), &self.min)?;
-        check_finite_vec(&format!("{path}.max"), &self.max)?;
+        check_range_vec(&format!("{path}.min"), &self.min, limits::COORDINATE)?;
+        check_range_vec(&format!("{path}.max"), &self.max, limits::COORDINATE)?;
         for axis in 0..3 {
             if self.min[axis] > self.max[axis] {
                 return Err(ModelError::EmptyBox {
@@ -211,14 +212,12 @@ impl Robot {
     /// # Errors
     /// The first problem found, with the JSON path of the field (`robot.cables[3].t_min`).
     pub fn validate(&self) -> Result<(), ModelError> {
-        check_finite_vec("robot.gravity", &self.gravity)?;
+        check_range_vec("robot.gravity", &self.gravity, limits::GRAVITY)?;
         let p = &self.platform;
-        check_positive("robot.platform.mass", p.mass)?;
-        check_finite_vec("robot.platform.com", &p.com)?;
+        check_range("robot.platform.mass", p.mass, limits::MASS)?;
+        check_range_vec("robot.platform.com", &p.com, limits::COORDINATE)?;
         if let Some(size) = &p.box_size {
-            for k in 0..3 {
-                check_positive(&format!("robot.platform.box[{k}]"), size[k])?;
-            }
+            check_range_vec("robot.platform.box", size, limits::SIZE)?;
         }
         if self.cables.len() < self.dof() {
             return Err(ModelError::TooFewCables {
@@ -228,16 +227,21 @@ impl Robot {
         }
         for (i, c) in self.cables.iter().enumerate() {
             let path = format!("robot.cables[{i}]");
-            check_finite_vec(&format!("{path}.anchor"), &c.anchor)?;
-            check_finite_vec(&format!("{path}.attachment"), &c.attachment)?;
+            check_range_vec(&format!("{path}.anchor"), &c.anchor, limits::COORDINATE)?;
+            check_range_vec(
+                &format!("{path}.attachment"),
+                &c.attachment,
+                limits::COORDINATE,
+            )?;
             check_finite(&format!("{path}.t_min"), c.t_min)?;
-            check_finite(&format!("{path}.t_max"), c.t_max)?;
             if c.t_min < 0.0 {
                 return Err(ModelError::NegativeMinTension {
                     path: format!("{path}.t_min"),
                     value: c.t_min,
                 });
             }
+            check_range(&format!("{path}.t_min"), c.t_min, limits::TENSION)?;
+            check_range(&format!("{path}.t_max"), c.t_max, limits::TENSION)?;
             if c.t_min >= c.t_max {
                 return Err(ModelError::TensionBounds {
                     path,
@@ -245,7 +249,7 @@ impl Robot {
                     t_max: c.t_max,
                 });
             }
-            check_positive(&format!("{path}.ea"), c.ea)?;
+            check_range(&format!("{path}.ea"), c.ea, limits::AXIAL_STIFFNESS)?;
         }
         if let Some(reach) = &self.reach {
             if reach.len() != self.cables.len() {

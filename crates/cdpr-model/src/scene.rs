@@ -11,8 +11,8 @@
 //! top-level field nobody owns. [`Scene::validate`] checks the values; [`parse_json`] is
 //! the one parser with JSON paths that every section uses.
 
-use crate::check::check_finite_vec;
 use crate::error::ModelError;
+use crate::limits::{self, check_range_vec};
 use crate::obstacle::Obstacle;
 use crate::pose::Pose;
 use crate::robot::{Aabb, Robot};
@@ -61,7 +61,8 @@ impl SceneError {
                 | ModelError::TensionBounds { path, .. }
                 | ModelError::EmptyBox { path, .. }
                 | ModelError::Length { path, .. }
-                | ModelError::Invalid { path, .. } => Some(path.clone()),
+                | ModelError::Invalid { path, .. }
+                | ModelError::OutOfRange { path, .. } => Some(path.clone()),
                 ModelError::TooFewCables { .. } => Some("robot.cables".into()),
                 ModelError::ZeroLengthCable { cable, .. } => Some(format!("robot.cables[{cable}]")),
                 _ => None,
@@ -238,9 +239,17 @@ impl<'de, T: Deserialize<'de>> Visitor<'de> for Section<'_, T> {
 /// assert_eq!(e.to_string(), "cannot read no/such/scene.json");
 /// ```
 pub fn read_file(file: &Path) -> Result<String, SceneError> {
-    std::fs::read_to_string(file).map_err(|source| SceneError::Io {
+    let io = |source| SceneError::Io {
         file: file.to_owned(),
         source,
+    };
+    let bytes = std::fs::read(file).map_err(io)?;
+    String::from_utf8(bytes).map_err(|e| {
+        let offset = e.utf8_error().valid_up_to();
+        io(std::io::Error::new(
+            std::io::ErrorKind::InvalidData,
+            format!("not UTF-8: invalid byte at byte {offset} (0-based)"),
+        ))
     })
 }
 
@@ -285,18 +294,26 @@ impl Scene {
         if let Some(ws) = &self.workspace {
             ws.validate("workspace")?;
         }
-        check_finite_vec("load.force", &self.load.force)?;
-        check_finite_vec("load.moment", &self.load.moment)?;
+        check_range_vec("load.force", &self.load.force, limits::FORCE)?;
+        check_range_vec("load.moment", &self.load.moment, limits::MOMENT)?;
         if let Some(task) = &self.task {
-            check_finite_vec("task.start", &task.start)?;
-            check_finite_vec("task.goal", &task.goal)?;
-            check_finite_vec("task.euler_deg", &task.euler_deg)?;
+            check_range_vec("task.start", &task.start, limits::COORDINATE)?;
+            check_range_vec("task.goal", &task.goal, limits::COORDINATE)?;
+            check_range_vec("task.euler_deg", &task.euler_deg, limits::ANGLE_DEG)?;
             self.robot.kinematics(&task.start_pose())?;
             self.robot.kinematics(&task.goal_pose())?;
         }
         for (i, p) in self.poses.iter().enumerate() {
-            check_finite_vec(&format!("poses[{i}].position"), &p.position)?;
-            check_finite_vec(&format!("poses[{i}].euler_deg"), &p.euler_deg)?;
+            check_range_vec(
+                &format!("poses[{i}].position"),
+                &p.position,
+                limits::COORDINATE,
+            )?;
+            check_range_vec(
+                &format!("poses[{i}].euler_deg"),
+                &p.euler_deg,
+                limits::ANGLE_DEG,
+            )?;
             self.robot.kinematics(&p.pose())?;
         }
         Ok(())

@@ -173,11 +173,8 @@ impl Stiffness {
                 found: t.len(),
             });
         }
-        if let Some(i) = t.iter().position(|v| !v.is_finite()) {
-            return Err(ModelError::NonFinite {
-                path: format!("tensions[{i}]"),
-                value: t[i],
-            });
+        for (i, v) in t.iter().enumerate() {
+            crate::limits::check_range(&format!("tensions[{i}]"), *v, crate::limits::TENSION)?;
         }
         let kin = robot.kinematics(pose)?;
         let k = spring_constants(robot, &kin, t.as_slice(), length);
@@ -186,12 +183,19 @@ impl Stiffness {
         let select = |m: &Matrix6<f64>| {
             DMatrix::from_fn(rows.len(), rows.len(), |a, b| m[(rows[a], rows[b])])
         };
-        Ok(Stiffness {
+        let stiffness = Stiffness {
             motion: robot.motion,
             pose: *pose,
             k1: select(&k1),
             k2: select(&k2),
-        })
+        };
+        if stiffness.total().iter().all(|v| v.is_finite()) {
+            Ok(stiffness)
+        } else {
+            Err(ModelError::NoConvergence {
+                what: format!("stiffness at pose {pose}"),
+            })
+        }
     }
 
     /// `K = K₁ + K₂`.
@@ -242,14 +246,55 @@ impl Stiffness {
     /// assert!(spec <= fro && fro <= spec * 6f64.sqrt());
     /// ```
     pub fn measure(&self, measure: StiffnessMeasure) -> f64 {
+        self.try_measure(measure).unwrap_or(f64::NAN)
+    }
+
+    /// The scalar `measure` of `K = K₁ + K₂`, with the SVD and the symmetric
+    /// eigen-decomposition run on a finite input and capped at [`MAX_SWEEPS`] sweeps.
+    ///
+    /// # Errors
+    /// [`ModelError::NoConvergence`] when `K` is not finite or the routine does not
+    /// converge within the cap.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_model::{Pose, Scene, StiffnessMeasure};
+    /// use nalgebra::DVector;
+    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
+    /// let pose = Pose::from_array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0]);
+    /// let mut k = scene.robot.stiffness(&pose, &DVector::from_element(8, 100.0)).unwrap();
+    /// let spec = k.try_measure(StiffnessMeasure::Spectral).unwrap();
+    /// assert!(spec >= k.try_measure(StiffnessMeasure::MinEigenvalue).unwrap());
+    /// k.k1[(0, 0)] = f64::INFINITY;
+    /// assert!(k.try_measure(StiffnessMeasure::Spectral).is_err());
+    /// ```
+    pub fn try_measure(&self, measure: StiffnessMeasure) -> Result<f64, ModelError> {
         let k = self.total();
-        match measure {
+        let fail = || ModelError::NoConvergence {
+            what: format!("{measure:?} stiffness measure at pose {}", self.pose),
+        };
+        if !k.iter().all(|v| v.is_finite()) {
+            return Err(fail());
+        }
+        let value = match measure {
             StiffnessMeasure::Frobenius => k.norm(),
-            StiffnessMeasure::Spectral => k.singular_values().max(),
+            StiffnessMeasure::Spectral => k
+                .try_svd(false, false, f64::EPSILON, MAX_SWEEPS)
+                .ok_or_else(fail)?
+                .singular_values
+                .max(),
             StiffnessMeasure::MinEigenvalue => {
                 let sym = (&k + k.transpose()) * 0.5;
-                sym.symmetric_eigenvalues().min()
+                sym.try_symmetric_eigen(f64::EPSILON, MAX_SWEEPS)
+                    .ok_or_else(fail)?
+                    .eigenvalues
+                    .min()
             }
+        };
+        if value.is_finite() {
+            Ok(value)
+        } else {
+            Err(fail())
         }
     }
 
@@ -270,7 +315,14 @@ impl Stiffness {
         }
         let k = self.total();
         let singular = || ModelError::SingularStiffness { pose: self.pose };
-        let sv = k.singular_values();
+        if !k.iter().all(|v| v.is_finite()) {
+            return Err(singular());
+        }
+        let sv = k
+            .clone()
+            .try_svd(false, false, f64::EPSILON, MAX_SWEEPS)
+            .ok_or_else(singular)?
+            .singular_values;
         if sv.min().is_nan() || sv.min() <= 1e-12 * sv.max() {
             return Err(singular());
         }
@@ -282,3 +334,7 @@ impl Stiffness {
         }
     }
 }
+
+/// The iteration cap of the SVD and eigen-decompositions of a stiffness matrix (a 6×6
+/// matrix converges in a few dozen sweeps; nalgebra's own default is no cap).
+pub const MAX_SWEEPS: usize = 1000;

@@ -109,17 +109,21 @@ pub fn shorten<C: StateValidityChecker + MotionValidator + ?Sized>(
     }
 }
 
-/// The termination the settings ask for: `max_iterations`, and the first solution
-/// unless `anytime`.
+/// The termination the settings ask for: `max_iterations` or `time_limit`, and the first
+/// solution unless `anytime`.
 ///
 /// # Example
 /// ```
 /// use cdpr_plan::{PlannerSettings, Termination, termination_for};
-/// let s = PlannerSettings { max_iterations: 50, ..Default::default() };
-/// assert_eq!(termination_for(&s), Termination::Iterations(50).or(Termination::FirstSolution));
+/// use std::time::Duration;
+/// let s = PlannerSettings { max_iterations: 50, time_limit: 2.0, ..Default::default() };
+/// let budget = Termination::Iterations(50).or(Termination::WallTime(Duration::from_secs(2)));
+/// assert_eq!(termination_for(&s), budget.or(Termination::FirstSolution));
 /// ```
 pub fn termination_for(settings: &PlannerSettings) -> Termination {
-    let budget = Termination::Iterations(settings.max_iterations);
+    let budget = Termination::Iterations(settings.max_iterations).or(Termination::WallTime(
+        cdpr_model::budget::Budget::from_secs(settings.time_limit).limit(),
+    ));
     if settings.anytime {
         budget
     } else {

@@ -5,7 +5,8 @@
 
 use crate::apf::ApfParams;
 use cdpr_model::ModelError;
-use cdpr_model::check::{check_count, check_finite, check_positive, check_share};
+use cdpr_model::check::check_share;
+use cdpr_model::limits::{self, Limit, check_count_range, check_range};
 use serde::{Deserialize, Serialize};
 
 /// The path planner to run.
@@ -124,6 +125,9 @@ pub struct PlannerSettings {
     /// workspace's volume, `ζ₃ = 4π/3`); `f > 1` keeps RRT\* asymptotically optimal.
     /// Default 1.1 (OMPL's).
     pub rewire_factor: f64,
+    /// Wall-time budget of planning (and of a whole `cdpr run`), s, in
+    /// `[0.001, 86400]`; planning stops there with no path. Default 10.
+    pub time_limit: f64,
 }
 
 impl Default for PlannerSettings {
@@ -145,6 +149,7 @@ impl Default for PlannerSettings {
             anytime: false,
             shortcut: ShortcutMethod::Greedy,
             rewire_factor: 1.1,
+            time_limit: cdpr_model::budget::DEFAULT_TIME_LIMIT,
         }
     }
 }
@@ -230,26 +235,19 @@ impl PlannerSettings {
     /// assert!(bad.validate().unwrap_err().to_string().starts_with("planner.band: need 0 <= x_lower < x_upper"));
     /// ```
     pub fn validate(&self) -> Result<(), ModelError> {
-        check_positive("planner.step", self.step)?;
-        check_positive("planner.goal_radius", self.goal_radius)?;
-        check_positive("planner.sample_radius", self.sample_radius)?;
-        check_positive("planner.neighbour_radius", self.neighbour_radius)?;
-        check_finite("planner.eta", self.eta)?;
-        check_finite("planner.k", self.k)?;
-        check_finite("planner.band[0]", self.band[0])?;
-        check_finite("planner.band[1]", self.band[1])?;
-        if self.eta < 0.0 || self.k < 0.0 {
-            return Err(ModelError::Invalid {
-                path: if self.eta < 0.0 {
-                    "planner.eta"
-                } else {
-                    "planner.k"
-                }
-                .into(),
-                reason: "APF gains must be >= 0".into(),
-            });
+        for (path, value) in [
+            ("planner.step", self.step),
+            ("planner.goal_radius", self.goal_radius),
+            ("planner.sample_radius", self.sample_radius),
+            ("planner.neighbour_radius", self.neighbour_radius),
+        ] {
+            check_range(path, value, limits::SIZE)?;
         }
-        if !(0.0 <= self.band[0] && self.band[0] < self.band[1]) {
+        check_range("planner.eta", self.eta, APF_GAIN)?;
+        check_range("planner.k", self.k, APF_GAIN)?;
+        check_range("planner.band[0]", self.band[0], limits::DISTANCE)?;
+        check_range("planner.band[1]", self.band[1], limits::DISTANCE)?;
+        if self.band[0] >= self.band[1] {
             return Err(ModelError::Invalid {
                 path: "planner.band".into(),
                 reason: format!(
@@ -261,9 +259,34 @@ impl PlannerSettings {
         check_share("planner.uniform_share", self.uniform_share)?;
         check_share("planner.goal_bias", self.goal_bias)?;
         if let Some(range) = self.range {
-            check_positive("planner.range", range)?;
+            check_range("planner.range", range, limits::SIZE)?;
         }
-        check_count("planner.max_iterations", self.max_iterations)?;
-        check_positive("planner.rewire_factor", self.rewire_factor)
+        check_count_range(
+            "planner.max_iterations",
+            self.max_iterations,
+            1,
+            MAX_ITERATIONS,
+        )?;
+        check_range("planner.rewire_factor", self.rewire_factor, REWIRE_FACTOR)?;
+        check_range(
+            "planner.time_limit",
+            self.time_limit,
+            cdpr_model::budget::TIME_LIMIT,
+        )
     }
 }
+
+/// The range of the APF gains `eta` and `k`.
+pub const APF_GAIN: Limit = Limit {
+    min: 0.0,
+    max: 1e6,
+    unit: "",
+};
+/// The range of `rewire_factor`.
+pub const REWIRE_FACTOR: Limit = Limit {
+    min: 1e-3,
+    max: 1e3,
+    unit: "",
+};
+/// The most iterations `max_iterations` may ask for.
+pub const MAX_ITERATIONS: u64 = 10_000_000;

@@ -18,8 +18,8 @@ pub mod error;
 pub mod pipeline;
 pub mod problem;
 pub mod pso;
-pub mod settings;
 pub mod reach;
+pub mod settings;
 pub mod walk;
 
 pub use error::{ReconfigError, Unsolvable};

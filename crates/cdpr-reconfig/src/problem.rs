@@ -107,9 +107,12 @@ impl std::fmt::Display for Constraint {
 pub struct Margin {
     /// The constraint.
     pub constraint: Constraint,
-    /// Its margin (m, or N for tensions).
+    /// Its margin (m, or N for tensions; `"unbounded"` when no obstacle bounds it).
+    #[serde(serialize_with = "cdpr_model::unbounded::serialize")]
     pub margin: f64,
-    /// The obstacle involved, where one is (the scene's `obstacles[index]`).
+    /// The obstacle involved, where one is (the scene's `obstacles[index]`; absent
+    /// otherwise).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub obstacle: Option<usize>,
 }
 
@@ -118,13 +121,17 @@ pub struct Margin {
 pub struct Reachable {
     /// The constraint ([`Constraint::CableSweep`] or [`Constraint::AnchorMove`]).
     pub constraint: Constraint,
-    /// The best clearance found over the cable's reach box, m.
+    /// The best clearance found over the cable's reach box, m (`"unbounded"` without
+    /// obstacles).
+    #[serde(serialize_with = "cdpr_model::unbounded::serialize")]
     pub best_clearance: f64,
     /// The clearance required (`D_min`), m.
     pub required: f64,
-    /// The nearest obstacle there (the scene's `obstacles[index]`).
+    /// The nearest obstacle there (the scene's `obstacles[index]`; absent without).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub obstacle: Option<usize>,
-    /// That obstacle's shape (`"cylinder"`, …).
+    /// That obstacle's shape (`"cylinder"`, …; absent without).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub obstacle_kind: Option<&'static str>,
 }
 

@@ -1,7 +1,7 @@
 //! The reconfiguration's settings (SPEC §5): the scene file's `reconfig` section, read as
 //! it is by serde. Every field has a default; distances in metres.
 
-use cdpr_model::check::{check_count, check_non_negative, check_positive};
+use cdpr_model::limits::{self, Limit, check_count_range, check_range};
 use cdpr_model::{ModelError, StiffnessMeasure};
 use cdpr_tension::Policy;
 use serde::{Deserialize, Serialize};
@@ -82,16 +82,42 @@ impl ReconfigSettings {
     /// use cdpr_reconfig::ReconfigSettings;
     /// assert!(ReconfigSettings::default().validate().is_ok());
     /// let bad = ReconfigSettings { particles: 0, ..Default::default() };
-    /// assert_eq!(bad.validate().unwrap_err().to_string(), "reconfig.particles: must be >= 1");
+    /// assert_eq!(bad.validate().unwrap_err().to_string(), "reconfig.particles: must be in [1, 10000], got 0");
     /// ```
     pub fn validate(&self) -> Result<(), ModelError> {
-        check_non_negative("reconfig.d_min", self.d_min)?;
-        check_count("reconfig.particles", self.particles as u64)?;
-        check_count("reconfig.iterations", self.iterations as u64)?;
+        check_range("reconfig.d_min", self.d_min, limits::DISTANCE)?;
+        check_count_range(
+            "reconfig.particles",
+            self.particles as u64,
+            1,
+            MAX_PARTICLES,
+        )?;
+        check_count_range(
+            "reconfig.iterations",
+            self.iterations as u64,
+            1,
+            MAX_ITERATIONS,
+        )?;
         if let Some(c) = self.cable_clearance {
-            check_non_negative("reconfig.cable_clearance", c)?;
+            check_range("reconfig.cable_clearance", c, limits::DISTANCE)?;
         }
-        check_non_negative("reconfig.cable_slack", self.cable_slack)?;
-        check_positive("reconfig.segment_length", self.segment_length)
+        check_range("reconfig.cable_slack", self.cable_slack, limits::DISTANCE)?;
+        check_range(
+            "reconfig.segment_length",
+            self.segment_length,
+            SEGMENT_LENGTH,
+        )
     }
 }
+
+/// The most particles `reconfig.particles` may ask for.
+pub const MAX_PARTICLES: u64 = 10_000;
+/// The most iterations `reconfig.iterations` may ask for.
+pub const MAX_ITERATIONS: u64 = 10_000;
+/// The range of `reconfig.segment_length`, m (a path is discretised into segments of
+/// this length; shorter ones multiply the work without bound).
+pub const SEGMENT_LENGTH: Limit = Limit {
+    min: 1e-3,
+    max: 1e4,
+    unit: "m",
+};

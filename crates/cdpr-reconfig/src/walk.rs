@@ -59,13 +59,17 @@ pub struct Segment {
     pub anchors: Vec<[f64; 3]>,
     /// Tensions at point `k+1` with the configured policy, N.
     pub tensions: Vec<f64>,
-    /// Distance of the platform's swept body to the nearest obstacle, m (∞ without).
+    /// Distance of the platform's swept body to the nearest obstacle, m (∞ without;
+    /// serialised as `"unbounded"`).
+    #[serde(serialize_with = "cdpr_model::unbounded::serialize")]
     pub platform_clearance: f64,
     /// Per cable, distance of its swept triangle to the nearest obstacle, m.
+    #[serde(serialize_with = "cdpr_model::unbounded::serialize_all")]
     pub cable_clearance: Vec<f64>,
     /// Whether the anchors were moved at point `k`, before this segment.
     pub reconfigured: bool,
-    /// The search, when reconfigured.
+    /// The search, when reconfigured (absent otherwise).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub search: Option<Search>,
 }
 
@@ -121,7 +125,7 @@ impl<'a> Context<'a> {
     /// How many segments after `k` the robot `moved` serves without a trigger.
     fn valid_ahead(&self, moved: &Robot, path: &[Pose], k: usize, horizon: usize) -> usize {
         let mut count = 0;
-        for j in k + 1..(k + 1 + horizon).min(path.len() - 1) {
+        for j in k + 1..(k + 1).saturating_add(horizon).min(path.len() - 1) {
             match self.problem(moved, path, j).triggers() {
                 Ok(false) => count += 1,
                 _ => break,
@@ -300,11 +304,13 @@ impl<'a> Context<'a> {
             .with_initial_positions(vec![problem.current()]);
         let result = match self.mode {
             Mode::Paper => swarm.minimize(problem)?,
+            // No look-ahead reaches past the path's end: clamping there changes the
+            // objective by a constant only, and keeps `horizon - ahead` exact in f64.
             Mode::LookAhead { horizon } => swarm.minimize(&LookAhead {
                 context: self,
                 problem,
                 path,
-                horizon,
+                horizon: horizon.min(path.len()),
             })?,
         };
         let anchors = SegmentProblem::anchors(&result.position);

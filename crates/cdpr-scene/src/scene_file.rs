@@ -1,6 +1,6 @@
 //! [`SceneFile`]: the whole scene document, read in one pass with JSON paths.
 
-use cdpr_collide::Clearances;
+use cdpr_collide::{Clearances, ObstacleSet};
 use cdpr_model::obstacle::Obstacle;
 use cdpr_model::scene::{parse_json, read_file};
 use cdpr_model::{Aabb, Load, ModelError, NamedPose, Robot, Scene, SceneError, Task};
@@ -142,7 +142,8 @@ impl SceneFile {
         serde_json::to_string_pretty(self).expect("a scene file always serialises")
     }
 
-    /// Checks every value: the robot and its world ([`Scene::validate`]), then the
+    /// Checks every value: the robot and its world ([`Scene::validate`]) and its obstacles
+    /// as collision shapes ([`ObstacleSet::from_specs`]), then the
     /// planner's ([`PlannerSettings::validate`]) and the reconfiguration's
     /// ([`ReconfigSettings::validate`]) settings.
     ///
@@ -150,6 +151,18 @@ impl SceneFile {
     /// The first problem found, naming its field or pose.
     pub fn validate(&self) -> Result<(), ModelError> {
         self.scene.validate()?;
+        // The obstacles as the collision layer builds them (a convex hull of coplanar or
+        // duplicate points is refused there), so that a scene that validates is one every
+        // subcommand can read.
+        ObstacleSet::from_specs(&self.scene.obstacles).map_err(|e| {
+            let path = e.path().unwrap_or("obstacles").to_owned();
+            let message = e.to_string();
+            let reason = message
+                .strip_prefix(&format!("{path}: "))
+                .unwrap_or(&message)
+                .to_owned();
+            ModelError::Invalid { path, reason }
+        })?;
         if let Some(planner) = &self.planner {
             planner.validate()?;
         }

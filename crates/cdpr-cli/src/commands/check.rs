@@ -1,6 +1,10 @@
-//! `cdpr check SCENE`: validate a scene file and summarise it.
+//! `cdpr check SCENE`: validate a scene file and summarise it. The validation is the one
+//! every subcommand runs when it loads the scene, so a scene `check` accepts is one every
+//! subcommand can read; what a subcommand needs beyond that (a task, a workspace, a
+//! pose) is listed per subcommand under `subcommands`.
 
 use super::{Failure, Output, SceneArg, load_scene};
+use cdpr_model::Scene;
 use serde_json::json;
 
 /// Arguments of `cdpr check`.
@@ -16,6 +20,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
     let scene = &file.scene;
     let robot = &scene.robot;
     let kinds: Vec<&str> = scene.obstacles.iter().map(|o| o.kind()).collect();
+    let needs = subcommand_needs(scene);
     let json = json!({
         "status": "ok",
         "robot": robot.name,
@@ -28,6 +33,10 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         "reconfigurable": robot.reach.is_some(),
         "has_task": scene.task.is_some(),
         "poses": scene.poses.iter().map(|p| p.name.clone()).collect::<Vec<_>>(),
+        "subcommands": needs
+            .iter()
+            .map(|(name, need)| (name.to_string(), json!(need.as_deref().unwrap_or("ok"))))
+            .collect::<serde_json::Map<_, _>>(),
     });
     let human = format!(
         "{}: ok\n  robot       {}\n  motion      {} ({} DOF)\n  cables      {} (redundancy {})\n  obstacles   {}{}\n  reach boxes {}\n  task        {}\n",
@@ -46,5 +55,45 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         if robot.reach.is_some() { "yes" } else { "no" },
         if scene.task.is_some() { "yes" } else { "no" },
     );
+    let mut human = human;
+    for (name, need) in &needs {
+        human.push_str(&format!(
+            "  {name:<11} {}\n",
+            need.as_deref().unwrap_or("ok")
+        ));
+    }
     Ok(Output { json, human })
+}
+
+/// Per subcommand, what the scene lacks for it (`None`: it can run on the scene as it is,
+/// with its default arguments; `stiffness` always needs `--tensions`).
+pub fn subcommand_needs(scene: &Scene) -> Vec<(&'static str, Option<String>)> {
+    let pose = scene
+        .default_pose()
+        .is_none()
+        .then(|| "needs --pose (the scene has no `poses` and no `task`)".to_owned());
+    let mut planning = Vec::new();
+    if scene.task.is_none() {
+        planning.push("needs a `task`");
+    }
+    if scene.workspace.is_none() {
+        planning.push("needs a `workspace`");
+    }
+    let mut running = planning.clone();
+    // A walk needs two points: a task that goes nowhere has no segment to walk.
+    if let Some(task) = &scene.task
+        && task.start == task.goal
+    {
+        running.push("needs `task.start` != `task.goal`");
+    }
+    let joined = |v: Vec<&str>| (!v.is_empty()).then(|| v.join("; "));
+    let (planning, running) = (joined(planning), joined(running));
+    vec![
+        ("wrench", pose.clone()),
+        ("tension", pose.clone()),
+        ("stiffness", pose.clone()),
+        ("clearance", pose),
+        ("plan", planning),
+        ("run", running),
+    ]
 }

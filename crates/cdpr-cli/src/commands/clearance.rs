@@ -23,12 +23,14 @@ pub struct Args {
     to: Option<String>,
 }
 
+/// The distance to the nearest obstacle, `"unbounded"` without one.
 fn distance(n: &Option<Nearest>) -> Value {
-    n.map_or(Value::Null, |n| json!(n.distance()))
+    n.map_or(json!("unbounded"), |n| json!(n.distance()))
 }
 
+/// The nearest obstacle's index, `"none"` without one.
 fn obstacle(n: &Option<Nearest>) -> Value {
-    n.map_or(Value::Null, |n| json!(n.obstacle))
+    n.map_or(json!("none"), |n| json!(n.obstacle))
 }
 
 fn text(n: &Option<Nearest>) -> String {
@@ -48,7 +50,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         .map(|t| parse_pose(t, args.pose.deg).context("--to"))
         .transpose()?;
     let robot = &scene.robot;
-    robot.kinematics(&from).context("--pose")?;
+    robot.kinematics(&from).with_context(|| args.pose.blame())?;
     if let Some(to) = &to {
         robot.kinematics(to).context("--to")?;
     }
@@ -56,8 +58,12 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         Collider::from_scene(scene).with_context(|| args.scene.scene.display().to_string())?;
     let (platform, cables, margin) = match &to {
         None => (
-            collider.platform(&from).context("--pose")?,
-            collider.cables(robot, &from).context("--pose")?,
+            collider
+                .platform(&from)
+                .with_context(|| args.pose.blame())?,
+            collider
+                .cables(robot, &from)
+                .with_context(|| args.pose.blame())?,
             0.0,
         ),
         Some(to) => {
@@ -72,13 +78,13 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
             )
         }
     };
-    let pairs = cable::cable_pairs(robot, &from).context("--pose")?;
+    let pairs = cable::cable_pairs(robot, &from).with_context(|| args.pose.blame())?;
     let least_pair = pairs
         .iter()
         .min_by(|a, b| a.segments.distance.total_cmp(&b.segments.distance));
     let interference = collider
         .cable_platform_interference(robot, &from)
-        .context("--pose")?;
+        .with_context(|| args.pose.blame())?;
     let json = json!({
         "status": "ok",
         "pose": pose_json(&from),
@@ -97,6 +103,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         "cable_platform_interference": interference,
         "obstacles": collider.obstacles.len(),
     });
+    let json = super::absent_if_null(json, &["to", "platform_normal", "cable_cable"]);
     let what = if to.is_some() {
         "swept from --pose to --to"
     } else {

@@ -7,6 +7,7 @@ pub mod plan;
 pub mod run;
 pub mod stiffness;
 pub mod tension;
+pub mod time_limit;
 pub mod wrench;
 
 use anyhow::{anyhow, bail};
@@ -68,6 +69,16 @@ pub struct PoseArg {
 }
 
 impl PoseArg {
+    /// What an error at the pose is blamed on: `--pose` when it was given, else the
+    /// scene's default pose.
+    pub fn blame(&self) -> &'static str {
+        if self.pose.is_some() {
+            "--pose"
+        } else {
+            "the scene's default pose (its first `poses` entry, else `task.start`)"
+        }
+    }
+
     /// The pose given, or the scene's default pose.
     pub fn resolve(&self, scene: &Scene) -> anyhow::Result<Pose> {
         match &self.pose {
@@ -108,6 +119,20 @@ pub fn parse_numbers(text: &str, arg: &str) -> anyhow::Result<Vec<f64>> {
 /// Parses `x,y,z[,roll,pitch,yaw]`; angles in degrees when `deg`.
 pub fn parse_pose(text: &str, deg: bool) -> anyhow::Result<Pose> {
     let v = parse_numbers(text, "pose")?;
+    for (i, x) in v.iter().enumerate() {
+        let limit = if i < 3 {
+            cdpr_model::limits::COORDINATE
+        } else if deg {
+            cdpr_model::limits::ANGLE_DEG
+        } else {
+            cdpr_model::limits::Limit {
+                min: cdpr_model::limits::ANGLE_DEG.min.to_radians(),
+                max: cdpr_model::limits::ANGLE_DEG.max.to_radians(),
+                unit: "rad",
+            }
+        };
+        cdpr_model::limits::check_range(&format!("--pose: entry {}", i + 1), *x, limit)?;
+    }
     let angle = |a: f64| if deg { a.to_radians() } else { a };
     match v.len() {
         3 => Ok(Pose::from_position(Vector3::new(v[0], v[1], v[2]))),
@@ -145,4 +170,27 @@ pub fn format_matrix(m: &DMatrix<f64>) -> String {
 /// The pose as JSON `[x, y, z, roll, pitch, yaw]` (m, rad).
 pub fn pose_json(pose: &Pose) -> serde_json::Value {
     serde_json::json!(pose.to_array())
+}
+
+/// Removes the top-level `keys` of `value` whose value is `null`: they are optional
+/// values that do not apply here (documented "absent when …"). Any other `null` is a
+/// non-finite number and is refused by the writer.
+pub fn absent_if_null(mut value: serde_json::Value, keys: &[&str]) -> serde_json::Value {
+    if let Some(o) = value.as_object_mut() {
+        for key in keys {
+            if o.get(*key).is_some_and(serde_json::Value::is_null) {
+                o.remove(*key);
+            }
+        }
+    }
+    value
+}
+
+/// A distance as JSON: the number, or `"unbounded"` when it is `+∞` (no obstacle).
+pub fn distance_json(d: f64) -> serde_json::Value {
+    if d == f64::INFINITY {
+        serde_json::json!("unbounded")
+    } else {
+        serde_json::json!(d)
+    }
 }

@@ -2,7 +2,7 @@
 //! plan the scene's task with RRT*-APF or the RRT* baseline, shorten the path (\[P1\]'s
 //! greedy shortcut, or pulled taut), and report it (SPEC §4, §7).
 
-use super::{Failure, Output, SceneArg, load_scene};
+use super::{Failure, Output, SceneArg, absent_if_null, distance_json, load_scene};
 use anyhow::anyhow;
 use cdpr_plan::{
     PlannerAlgorithm, PlannerSettings, PlannerStatus, ShortcutMethod, plan_scene, to_arrays,
@@ -46,12 +46,14 @@ pub struct Args {
     /// The planner (default: the scene's `planner.algorithm`).
     #[arg(long, value_enum)]
     planner: Option<PlannerArg>,
-    /// The RNG seed (default: the scene's `planner.seed`).
-    #[arg(long)]
+    /// The RNG seed, 0 to 2^64 - 1 (default: the scene's `planner.seed`).
+    #[arg(long, allow_hyphen_values = true)]
     seed: Option<u64>,
     /// How the raw path is shortened (default: the scene's `planner.shortcut`).
     #[arg(long, value_enum)]
     shortcut: Option<ShortcutArg>,
+    #[command(flatten)]
+    time_limit: super::time_limit::TimeLimitArg,
 }
 
 /// The shortening named on the command line.
@@ -74,6 +76,8 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
             ShortcutArg::Taut => ShortcutMethod::Taut,
         };
     }
+    settings.time_limit = args.time_limit.resolve(settings.time_limit);
+    super::time_limit::start_watchdog(settings.time_limit, "plan");
     let name = args.scene.scene.display();
     let report = plan_scene(&file.scene, &settings).map_err(|e| anyhow!("{name}: {e}"))?;
     let algorithm = report.settings.algorithm.name();
@@ -92,7 +96,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         "tree_size": s.tree_size,
         "cost": report.cost,
         "path_length": report.path.as_ref().map(|p| p.length()),
-        "min_clearance": report.min_clearance,
+        "min_clearance": report.min_clearance.map(distance_json),
         "x_lower": report.settings.x_lower(),
         "elapsed_ms": report.elapsed.as_secs_f64() * 1e3,
         "first_solution_iteration": s.first_solution_iteration,
@@ -100,6 +104,17 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         "validity_checks": report.checks.clearance,
         "motion_checks": report.checks.motion,
     });
+    let json = absent_if_null(
+        json,
+        &[
+            "raw_path",
+            "path",
+            "cost",
+            "path_length",
+            "min_clearance",
+            "first_solution_iteration",
+        ],
+    );
     let reason = match report.status {
         PlannerStatus::ExactSolution => None,
         PlannerStatus::InvalidStart => Some(format!(
@@ -114,6 +129,12 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
             "a node came within goal_radius of the goal but no valid edge reaches the goal itself"
                 .into(),
         ),
+        PlannerStatus::Timeout { .. } if report.elapsed.as_secs_f64() >= settings.time_limit => {
+            Some(format!(
+                "no path within the time limit of {} s ({} iterations, {})",
+                settings.time_limit, s.iterations, algorithm
+            ))
+        }
         PlannerStatus::Timeout { .. } => Some(format!(
             "no path within {} iterations ({})",
             s.iterations, algorithm
@@ -135,7 +156,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         report.raw_path.as_ref().map_or(0, |p| p.len()),
         report.cost.unwrap_or(f64::NAN),
         report.path.as_ref().map_or(f64::NAN, |p| p.length()),
-        report.min_clearance.unwrap_or(f64::NAN),
+        report.min_clearance.unwrap_or(f64::INFINITY),
         report.settings.x_lower(),
     );
     Ok(Output { json, human })

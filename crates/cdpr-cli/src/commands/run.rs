@@ -24,15 +24,17 @@ pub struct Args {
     /// Reconfiguration mode.
     #[arg(long, value_enum, default_value = "paper")]
     mode: ModeArg,
-    /// Look-ahead horizon in segments.
-    #[arg(long, default_value_t = 40)]
-    horizon: usize,
+    /// Look-ahead horizon in segments, 1 to 100000.
+    #[arg(long, default_value_t = 40, value_parser = clap::value_parser!(u64).range(1..=100_000))]
+    horizon: u64,
     /// The planner (default: the scene's `planner.algorithm`).
     #[arg(long, value_enum)]
     planner: Option<super::plan::PlannerArg>,
-    /// The planner's RNG seed (default: the scene's `planner.seed`).
-    #[arg(long)]
+    /// The planner's RNG seed, 0 to 2^64 - 1 (default: the scene's `planner.seed`).
+    #[arg(long, allow_hyphen_values = true)]
     seed: Option<u64>,
+    #[command(flatten)]
+    time_limit: super::time_limit::TimeLimitArg,
 }
 
 /// Runs `cdpr run`.
@@ -42,11 +44,13 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
     let mode = match args.mode {
         ModeArg::Paper => Mode::Paper,
         ModeArg::LookAhead => Mode::LookAhead {
-            horizon: args.horizon,
+            horizon: args.horizon as usize,
         },
     };
     let mut planner = scene.planner_settings();
     super::plan::PlannerArg::override_settings(args.planner, &mut planner, args.seed);
+    planner.time_limit = args.time_limit.resolve(planner.time_limit);
+    super::time_limit::start_watchdog(planner.time_limit, "run");
     let run = match run_scene(&scene.scene, &planner, &scene.reconfig_settings(), mode) {
         Ok(run) => run,
         Err(e) if e.is_no_solution() => {
@@ -58,7 +62,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
                     "violated": u.violated,
                     "reachable": u.reachable,
                 }),
-                _ => json!(null),
+                _ => json!({}),
             };
             let status = match &e {
                 RunError::NoPath { .. } => "no_path",
@@ -82,6 +86,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         "final_anchors": walk.final_anchors,
         "segments": walk.segments,
     });
+    let json = super::absent_if_null(json, &["raw_path", "path"]);
     let mut human = format!(
         "{file}: ok\n  path: {} waypoints after shortcutting, {} points\n  reconfigurations: {} ({:?} mode)\n",
         run.plan.path.as_ref().map_or(0, |p| p.len()),
@@ -106,8 +111,17 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         .iter()
         .map(|s| s.platform_clearance)
         .fold(f64::INFINITY, f64::min);
+    let shown = |d: f64| {
+        if d == f64::INFINITY {
+            "unbounded".to_owned()
+        } else {
+            format!("{d:.4} m")
+        }
+    };
     human.push_str(&format!(
-        "  least clearance: platform {min_platform:.4} m, cables {min_cable:.4} m\n"
+        "  least clearance: platform {}, cables {}\n",
+        shown(min_platform),
+        shown(min_cable)
     ));
     Ok(Output { json, human })
 }

@@ -4,7 +4,7 @@ use super::{
     Failure, Output, PoseArg, SceneArg, format_matrix, load_scene, parse_numbers, pose_json, rows,
 };
 use anyhow::{Context, bail};
-use cdpr_model::{CableLength, StiffnessMeasure};
+use cdpr_model::{CableLength, StiffnessMeasure, limits};
 use nalgebra::DVector;
 use serde_json::json;
 
@@ -42,13 +42,21 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         CableLengthArg::Current => CableLength::Current,
         CableLengthArg::Unstretched => CableLength::Unstretched,
     };
-    let k = robot.stiffness_with(&pose, &t, length).context("--pose")?;
+    let k = robot
+        .stiffness_with(&pose, &t, length)
+        .with_context(|| args.pose.blame())?;
     let total = k.total();
     let euler = k.to_euler();
+    let measure = |m| k.try_measure(m).map_err(|e| Failure::BadInput(e.into()));
+    let (frobenius, spectral, min_eig) = (
+        measure(StiffnessMeasure::Frobenius)?,
+        measure(StiffnessMeasure::Spectral)?,
+        measure(StiffnessMeasure::MinEigenvalue)?,
+    );
     let measures = json!({
-        "frobenius": k.measure(StiffnessMeasure::Frobenius),
-        "spectral": k.measure(StiffnessMeasure::Spectral),
-        "min_eigenvalue": k.measure(StiffnessMeasure::MinEigenvalue),
+        "frobenius": frobenius,
+        "spectral": spectral,
+        "min_eigenvalue": min_eig,
     });
     let json = json!({
         "status": "ok",
@@ -65,9 +73,9 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         format_matrix(&k.k1),
         format_matrix(&k.k2),
         format_matrix(&total),
-        k.measure(StiffnessMeasure::Frobenius),
-        k.measure(StiffnessMeasure::Spectral),
-        k.measure(StiffnessMeasure::MinEigenvalue),
+        frobenius,
+        spectral,
+        min_eig,
     );
     Ok(Output { json, human })
 }
@@ -75,6 +83,15 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
 /// Parses `--tensions`: `m` finite, non-negative numbers (N).
 pub fn parse_tensions(text: &str, m: usize) -> anyhow::Result<DVector<f64>> {
     let t = parse_numbers(text, "tensions")?;
+    for (i, v) in t.iter().enumerate() {
+        if !(0.0..=limits::TENSION.max).contains(v) && *v >= 0.0 {
+            bail!(
+                "--tensions: entry {} must be in [0, {:e}] N, got {v:e}",
+                i + 1,
+                limits::TENSION.max
+            );
+        }
+    }
     if t.len() != m {
         bail!(
             "--tensions: expected {m} values (one per cable), got {}",

@@ -129,7 +129,18 @@ fn distribution_json(d: &Distribution, pose: &cdpr_model::Pose) -> Value {
                 .collect::<Vec<_>>()
         ),
     );
-    v
+    super::absent_if_null(
+        v,
+        &[
+            "policy",
+            "interval",
+            "polygon",
+            "polygon_area",
+            "centroid",
+            "lambda",
+            "tensions",
+        ],
+    )
 }
 
 fn human(d: &Distribution, pose: &cdpr_model::Pose) -> String {
@@ -203,7 +214,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
                               "pose": pose_json(&pose), "error": e.to_string() }),
             });
         }
-        Err(e) => return Err(Failure::BadInput(anyhow!("--pose: {e}"))),
+        Err(e) => return Err(Failure::BadInput(anyhow!("{}: {e}", args.pose.blame()))),
     };
     match distribute(ns.clone(), method, args.policy.map(Policy::from)) {
         Ok(d) if d.feasible => Ok(Output {
@@ -222,7 +233,6 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
             let o = v.as_object_mut().expect("an object");
             o.insert("status".into(), json!("closed_form_failed"));
             o.insert("feasible".into(), json!(ns.is_feasible()));
-            o.insert("tensions".into(), Value::Null);
             o.insert("error".into(), json!(e.to_string()));
             Err(Failure::NoSolution {
                 reason: e.to_string(),

@@ -20,7 +20,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
     let scene = &file.scene;
     let pose = args.pose.resolve(scene)?;
     let robot = &scene.robot;
-    let kin = robot.kinematics(&pose).context("--pose")?;
+    let kin = robot.kinematics(&pose).with_context(|| args.pose.blame())?;
     let j = kin.wrench_matrix(robot.motion).to_dmatrix();
     let w = robot.external_wrench(&pose, &scene.load);
     let gravity_only = robot.external_wrench(&pose, &Load::default());
