@@ -1,12 +1,14 @@
 //! `cargo xtask TASK`: the repository's own tasks, wired by `.cargo/config.toml`.
 //!
 //! - `tidy`: the repository checks of [`tidy`] (also run as tests by `cargo test`);
+//! - `fuzz [--parse N] [--analysis N] [--plan N] [--seed S]`: the fuzz harness ([`fuzz`]);
 //! - `reproduce [--quick] [--out DIR]`: the papers' figures and claims ([`reproduce`]);
 //! - `bench [--quick]`: criterion benchmarks beside the peer tools ([`mod@bench`]).
 
 mod bench;
 mod claims;
 mod figure;
+mod fuzz;
 mod measure;
 mod reproduce;
 mod s1;
@@ -20,6 +22,8 @@ const USAGE: &str = "usage: cargo xtask <task>
 
 tasks:
   tidy                          check the architecture doc, crate docs and lints
+  fuzz [--parse N] [--analysis N] [--plan N] [--seed S]
+                                mutate the fixtures, run every entry point, count findings
   reproduce [--quick] [--out D] regenerate the papers' figures and check their claims
   bench [--quick]               criterion benchmarks and the peers, one table";
 
@@ -39,6 +43,14 @@ fn main() -> ExitCode {
                 ExitCode::FAILURE
             }
         }
+        Some("fuzz") => match fuzz::run(&root, &args[1..]) {
+            Ok(true) => ExitCode::SUCCESS,
+            Ok(false) => ExitCode::FAILURE,
+            Err(e) => {
+                eprintln!("fuzz: {e:#}");
+                ExitCode::from(2)
+            }
+        },
         Some("bench") => match bench::run(&root, &args[1..]) {
             Ok(()) => ExitCode::SUCCESS,
             Err(e) => {

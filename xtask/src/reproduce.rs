@@ -40,11 +40,25 @@ impl Options {
         while let Some(a) = it.next() {
             match a.as_str() {
                 "--quick" => opts.quick = true,
-                "--out" => opts.out = PathBuf::from(it.next().context("--out needs a folder")?),
+                "--out" => {
+                    let dir = it.next().context("--out needs a folder")?;
+                    if dir.trim().is_empty() {
+                        bail!("--out: an empty folder name would write into the current folder");
+                    }
+                    opts.out = PathBuf::from(dir);
+                }
                 other => {
                     bail!("reproduce: unknown argument `{other}` (expected --quick, --out DIR)")
                 }
             }
+        }
+        if opts.out.exists() && !opts.out.is_dir() {
+            bail!(
+                "--out: {} exists and is not a folder",
+                std::path::absolute(&opts.out)
+                    .unwrap_or_else(|_| opts.out.clone())
+                    .display()
+            );
         }
         Ok(opts)
     }
@@ -63,8 +77,57 @@ fn progress(steps: u64) -> ProgressBar {
     }
 }
 
-/// Runs every scenario; returns the claims.
+/// Runs every scenario into a staging folder next to `--out` and, when all went well,
+/// moves it into place in one rename (a failure part-way leaves the old output whole and
+/// no mix of new and old files); returns the claims.
 pub fn run(root: &Path, opts: &Options) -> Result<Vec<Claim>> {
+    let out = std::path::absolute(&opts.out).with_context(|| opts.out.display().to_string())?;
+    let staging = sibling(&out, "staging");
+    if staging.exists() {
+        std::fs::remove_dir_all(&staging).with_context(|| staging.display().to_string())?;
+    }
+    let staged = Options {
+        quick: opts.quick,
+        out: staging.clone(),
+    };
+    match run_into(root, &staged) {
+        Ok(claims) => {
+            publish(&staging, &out)?;
+            Ok(claims)
+        }
+        Err(e) => {
+            let _ = std::fs::remove_dir_all(&staging);
+            Err(e)
+        }
+    }
+}
+
+/// `dir` with a suffix, in the same parent folder (so a rename does not cross devices).
+fn sibling(dir: &Path, what: &str) -> PathBuf {
+    let name = dir
+        .file_name()
+        .map_or_else(|| "reproduce".into(), |n| n.to_string_lossy().into_owned());
+    dir.with_file_name(format!(".{name}.{what}-{}", std::process::id()))
+}
+
+/// Replaces `out` by `staging`: the old folder is moved aside, the new one renamed into
+/// place, the old one removed.
+fn publish(staging: &Path, out: &Path) -> Result<()> {
+    let old = sibling(out, "old");
+    if out.exists() {
+        std::fs::rename(out, &old)
+            .with_context(|| format!("moving {} to {}", out.display(), old.display()))?;
+    }
+    std::fs::rename(staging, out)
+        .with_context(|| format!("moving {} to {}", staging.display(), out.display()))?;
+    if old.exists() {
+        std::fs::remove_dir_all(&old).with_context(|| old.display().to_string())?;
+    }
+    Ok(())
+}
+
+/// Runs every scenario, writing into `opts.out`.
+fn run_into(root: &Path, opts: &Options) -> Result<Vec<Claim>> {
     std::fs::create_dir_all(&opts.out).with_context(|| opts.out.display().to_string())?;
     let fixtures = root.join("fixtures");
     let bar = progress(7);
@@ -132,4 +195,46 @@ pub fn run(root: &Path, opts: &Options) -> Result<Vec<Claim>> {
     bar.finish_and_clear();
     write_reports(&opts.out, &claims, &figures, tables)?;
     Ok(claims)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(args: &[&str]) -> Result<Options> {
+        let args: Vec<String> = args.iter().map(|s| s.to_string()).collect();
+        Options::parse(&args, Path::new("/repo"))
+    }
+
+    #[test]
+    fn an_empty_or_file_out_is_refused() {
+        // Old main: `--out ""` wrote 26 files into the current folder.
+        let e = parse(&["--out", ""]).unwrap_err();
+        assert!(e.to_string().contains("--out"), "{e}");
+        let file = std::env::temp_dir().join(format!("xtask-out-file-{}", std::process::id()));
+        std::fs::write(&file, "x").unwrap();
+        let e = parse(&["--out", file.to_str().unwrap()]).unwrap_err();
+        assert!(e.to_string().contains(file.to_str().unwrap()), "{e}");
+        std::fs::remove_file(&file).unwrap();
+        assert_eq!(parse(&["--out", "x/y"]).unwrap().out, PathBuf::from("x/y"));
+    }
+
+    #[test]
+    fn publishing_replaces_the_old_output_whole() {
+        let base = std::env::temp_dir().join(format!("xtask-publish-{}", std::process::id()));
+        let out = base.join("out");
+        std::fs::create_dir_all(&out).unwrap();
+        std::fs::write(out.join("stale.svg"), "old").unwrap();
+        let staging = sibling(&out, "staging");
+        std::fs::create_dir_all(&staging).unwrap();
+        std::fs::write(staging.join("report.md"), "new").unwrap();
+        publish(&staging, &out).unwrap();
+        assert!(!out.join("stale.svg").exists());
+        assert_eq!(
+            std::fs::read_to_string(out.join("report.md")).unwrap(),
+            "new"
+        );
+        assert!(!staging.exists() && !sibling(&out, "old").exists());
+        std::fs::remove_dir_all(&base).unwrap();
+    }
 }

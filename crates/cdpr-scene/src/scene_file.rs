@@ -195,4 +195,50 @@ impl SceneFile {
             cable_pair: reconfig.cable_pair_clearance(),
         }
     }
+
+    /// Per analysis (the `cdpr` subcommand of the same name), what this scene lacks for
+    /// it: `None` when it can run on the scene as it is with its default arguments
+    /// (`stiffness` always needs tensions). `cdpr check` lists it; a scene that loads is
+    /// one every analysis can read, and an analysis refuses a scene only for what is
+    /// listed here.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_scene::SceneFile;
+    /// let file = SceneFile::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
+    /// let lacks = file.lacks();
+    /// assert_eq!(lacks[0], ("wrench", None));
+    /// assert_eq!(lacks[4].0, "plan");
+    /// assert!(lacks[4].1.as_deref().unwrap().contains("task"));
+    /// ```
+    pub fn lacks(&self) -> Vec<(&'static str, Option<String>)> {
+        let scene = &self.scene;
+        let pose = scene
+            .default_pose()
+            .is_none()
+            .then(|| "needs --pose (the scene has no `poses` and no `task`)".to_owned());
+        let mut planning = Vec::new();
+        if scene.task.is_none() {
+            planning.push("needs a `task`");
+        }
+        if scene.workspace.is_none() {
+            planning.push("needs a `workspace`");
+        }
+        let mut running = planning.clone();
+        // A walk needs two points: a task that goes nowhere has no segment to walk.
+        if let Some(task) = &scene.task
+            && task.start == task.goal
+        {
+            running.push("needs `task.start` != `task.goal`");
+        }
+        let joined = |v: Vec<&str>| (!v.is_empty()).then(|| v.join("; "));
+        vec![
+            ("wrench", pose.clone()),
+            ("tension", pose.clone()),
+            ("stiffness", pose.clone()),
+            ("clearance", pose),
+            ("plan", joined(planning)),
+            ("run", joined(running)),
+        ]
+    }
 }

@@ -4,7 +4,6 @@
 //! pose) is listed per subcommand under `subcommands`.
 
 use super::{Failure, Output, SceneArg, load_scene};
-use cdpr_model::Scene;
 use serde_json::json;
 
 /// Arguments of `cdpr check`.
@@ -20,7 +19,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
     let scene = &file.scene;
     let robot = &scene.robot;
     let kinds: Vec<&str> = scene.obstacles.iter().map(|o| o.kind()).collect();
-    let needs = subcommand_needs(scene);
+    let needs = file.lacks();
     let json = json!({
         "status": "ok",
         "robot": robot.name,
@@ -56,44 +55,16 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         if scene.task.is_some() { "yes" } else { "no" },
     );
     let mut human = human;
+    let supported: Vec<&str> = needs
+        .iter()
+        .filter(|(_, need)| need.is_none())
+        .map(|(name, _)| *name)
+        .collect();
+    human.push_str(&format!("  supports    {}\n", supported.join(", ")));
     for (name, need) in &needs {
-        human.push_str(&format!(
-            "  {name:<11} {}\n",
-            need.as_deref().unwrap_or("ok")
-        ));
+        if let Some(need) = need {
+            human.push_str(&format!("  {name:<11} {need}\n"));
+        }
     }
     Ok(Output { json, human })
-}
-
-/// Per subcommand, what the scene lacks for it (`None`: it can run on the scene as it is,
-/// with its default arguments; `stiffness` always needs `--tensions`).
-pub fn subcommand_needs(scene: &Scene) -> Vec<(&'static str, Option<String>)> {
-    let pose = scene
-        .default_pose()
-        .is_none()
-        .then(|| "needs --pose (the scene has no `poses` and no `task`)".to_owned());
-    let mut planning = Vec::new();
-    if scene.task.is_none() {
-        planning.push("needs a `task`");
-    }
-    if scene.workspace.is_none() {
-        planning.push("needs a `workspace`");
-    }
-    let mut running = planning.clone();
-    // A walk needs two points: a task that goes nowhere has no segment to walk.
-    if let Some(task) = &scene.task
-        && task.start == task.goal
-    {
-        running.push("needs `task.start` != `task.goal`");
-    }
-    let joined = |v: Vec<&str>| (!v.is_empty()).then(|| v.join("; "));
-    let (planning, running) = (joined(planning), joined(running));
-    vec![
-        ("wrench", pose.clone()),
-        ("tension", pose.clone()),
-        ("stiffness", pose.clone()),
-        ("clearance", pose),
-        ("plan", planning),
-        ("run", running),
-    ]
 }
