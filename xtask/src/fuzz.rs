@@ -411,6 +411,8 @@ pub fn run(root: &Path, args: &[String]) -> anyhow::Result<bool> {
         plan: 1_000,
     };
     let mut seed = 1;
+    let mut write: Option<std::path::PathBuf> = None;
+    let mut files = 200;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         let mut value = || -> anyhow::Result<u64> {
@@ -425,10 +427,25 @@ pub fn run(root: &Path, args: &[String]) -> anyhow::Result<bool> {
             "--analysis" => counts.analysis = value()?,
             "--plan" => counts.plan = value()?,
             "--seed" => seed = value()?,
+            "--files" => files = value()?,
+            "--write" => {
+                let dir = it
+                    .next()
+                    .ok_or_else(|| anyhow::anyhow!("--write needs a folder"))?;
+                if dir.trim().is_empty() {
+                    anyhow::bail!("--write: an empty folder name");
+                }
+                write = Some(dir.into());
+            }
             other => anyhow::bail!(
                 "fuzz: unknown argument `{other}` (--parse N, --analysis N, --plan N, --seed S)"
             ),
         }
+    }
+    if let Some(dir) = write {
+        write_mutants(&root.join("fixtures"), &dir, files, seed)?;
+        println!("{files} mutated scene files in {}", dir.display());
+        return Ok(true);
     }
     let start = Instant::now();
     let tally = campaign(&root.join("fixtures"), counts, seed)?;
