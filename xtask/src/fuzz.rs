@@ -355,18 +355,43 @@ pub struct Counts {
     pub plan: u64,
 }
 
-/// Runs the harness over the fixtures in `fixtures` from `seed`.
-pub fn campaign(fixtures: &Path, counts: Counts, seed: u64) -> anyhow::Result<Tally> {
+/// The fixtures as JSON values, in a fixed order.
+fn seed_corpus(fixtures: &Path) -> anyhow::Result<Vec<Value>> {
     let mut seeds = Vec::new();
     for entry in std::fs::read_dir(fixtures)? {
         let path = entry?.path();
         if path.extension().is_some_and(|e| e == "json") {
-            seeds.push(serde_json::from_str::<Value>(&std::fs::read_to_string(
-                &path,
-            )?)?);
+            let text = std::fs::read_to_string(&path)?;
+            seeds.push(serde_json::from_str::<Value>(&text)?);
         }
     }
     seeds.sort_by_key(|v| v.to_string());
+    Ok(seeds)
+}
+
+/// Writes `n` mutated scene files into `dir` (for scripts/mutation-campaign), the last
+/// one a document padded to 50 MB.
+pub fn write_mutants(fixtures: &Path, dir: &Path, n: u64, seed: u64) -> anyhow::Result<()> {
+    let seeds = seed_corpus(fixtures)?;
+    std::fs::create_dir_all(dir)?;
+    let mut rng = Rng::new(seed);
+    for i in 0..n {
+        let base = &seeds[(i as usize) % seeds.len()];
+        let mut bytes = mutate(base, &mut rng);
+        if i + 1 == n {
+            let mut v = base.clone();
+            v["notes"] = json!(vec!["x".repeat(1 << 20); 50]);
+            bytes = v.to_string().into_bytes();
+        }
+        let file = dir.join(format!("m{i:06}.json"));
+        std::fs::write(&file, bytes).map_err(|e| anyhow::anyhow!("{}: {e}", file.display()))?;
+    }
+    Ok(())
+}
+
+/// Runs the harness over the fixtures in `fixtures` from `seed`.
+pub fn campaign(fixtures: &Path, counts: Counts, seed: u64) -> anyhow::Result<Tally> {
+    let seeds = seed_corpus(fixtures)?;
     let mut rng = Rng::new(seed);
     let mut tally = Tally::default();
     let quiet = std::panic::take_hook();

@@ -85,7 +85,7 @@ fn stiffness_with_a_huge_attachment_coordinate_is_refused_not_a_hang() {
     let file = edited("s2_ipanema1.json", "huge-attachment.json", |v| {
         v["robot"]["cables"][0]["attachment"][0] = json!(1e308)
     });
-    let t = vec!["100"; 8].join(",");
+    let t = ["100"; 8].join(",");
     let out = cdpr_within(
         &["stiffness", file.to_str().unwrap(), "--tensions", &t],
         SLOW,
