@@ -159,12 +159,12 @@ fn negative_t_min() {
 fn non_positive_ea_and_mass() {
     let e = parse_edited(|v| v["robot"]["cables"][3]["ea"] = json!(0.0));
     assert!(
-        matches!(&e, SceneError::Invalid(ModelError::NonPositive { path, .. }) if path == "robot.cables[3].ea"),
+        matches!(&e, SceneError::Invalid(ModelError::OutOfRange { path, .. }) if path == "robot.cables[3].ea"),
         "{e}"
     );
     let e = parse_edited(|v| v["robot"]["platform"]["mass"] = json!(-1.0));
     assert!(
-        matches!(&e, SceneError::Invalid(ModelError::NonPositive { path, .. }) if path == "robot.platform.mass"),
+        matches!(&e, SceneError::Invalid(ModelError::OutOfRange { path, .. }) if path == "robot.platform.mass"),
         "{e}"
     );
     let e = parse_edited(|v| v["obstacles"][0]["cylinder"]["radius"] = json!(0.0));

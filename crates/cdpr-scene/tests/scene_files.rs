@@ -155,7 +155,7 @@ fn wrong_values_in_the_settings_are_named_with_their_path() {
     assert_eq!(e.path().as_deref(), Some("planner.algorithm"), "{e}");
     let e = parse_edited(|v| v["reconfig"]["d_min"] = json!(-0.01));
     assert!(
-        matches!(&e, SceneError::Invalid(ModelError::Invalid { path, .. }) if path == "reconfig.d_min"),
+        matches!(&e, SceneError::Invalid(ModelError::OutOfRange { path, .. }) if path == "reconfig.d_min"),
         "{e}"
     );
     let e = parse_edited(|v| v["reconfig"]["tension_policy"] = json!("min-norm"));
