@@ -117,7 +117,9 @@ fn mutate_value(v: &mut Value, rng: &mut Rng) {
                 } else {
                     json!([[1, 1, 1], [1, 1, 1], [1, 1, 1], [1, 1, 1]])
                 };
-                v["obstacles"] = json!([{ "convex": { "points": points } }]);
+                if let Some(o) = v.as_object_mut() {
+                    o.insert("obstacles".into(), json!([{ "convex": { "points": points } }]));
+                }
             }
             _ => {
                 if let Some(x) = node.as_f64() {
