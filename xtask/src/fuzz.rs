@@ -118,7 +118,10 @@ fn mutate_value(v: &mut Value, rng: &mut Rng) {
                     json!([[1, 1, 1], [1, 1, 1], [1, 1, 1], [1, 1, 1]])
                 };
                 if let Some(o) = v.as_object_mut() {
-                    o.insert("obstacles".into(), json!([{ "convex": { "points": points } }]));
+                    o.insert(
+                        "obstacles".into(),
+                        json!([{ "convex": { "points": points } }]),
+                    );
                 }
             }
             _ => {
