@@ -46,11 +46,13 @@
 #[doc = include_str!("../../../README.md")]
 pub struct ReadmeDoctest;
 
+pub mod budget;
 pub mod check;
 pub mod error;
 pub mod examples;
 pub mod forward;
 pub mod kinematics;
+pub mod limits;
 pub mod motion;
 pub mod obstacle;
 pub mod pose;
@@ -58,6 +60,7 @@ pub mod robot;
 pub mod scene;
 pub mod stiffness;
 pub mod task;
+pub mod unbounded;
 pub mod wrench;
 
 pub use error::ModelError;

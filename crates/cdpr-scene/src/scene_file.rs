@@ -1,6 +1,6 @@
 //! [`SceneFile`]: the whole scene document, read in one pass with JSON paths.
 
-use cdpr_collide::Clearances;
+use cdpr_collide::{Clearances, ObstacleSet};
 use cdpr_model::obstacle::Obstacle;
 use cdpr_model::scene::{parse_json, read_file};
 use cdpr_model::{Aabb, Load, ModelError, NamedPose, Robot, Scene, SceneError, Task};
@@ -166,7 +166,8 @@ impl SceneFile {
         serde_json::to_string_pretty(self).expect("a scene file always serialises")
     }
 
-    /// Checks every value: the robot and its world ([`Scene::validate`]), then the
+    /// Checks every value: the robot and its world ([`Scene::validate`]) and its obstacles
+    /// as collision shapes ([`ObstacleSet::from_specs`]), then the
     /// planner's ([`PlannerSettings::validate`]) and the reconfiguration's
     /// ([`ReconfigSettings::validate`]) settings.
     ///
@@ -182,6 +183,18 @@ impl SceneFile {
             });
         }
         self.scene.validate()?;
+        // The obstacles as the collision layer builds them (a convex hull of coplanar or
+        // duplicate points is refused there), so that a scene that validates is one every
+        // subcommand can read.
+        ObstacleSet::from_specs(&self.scene.obstacles).map_err(|e| {
+            let path = e.path().unwrap_or("obstacles").to_owned();
+            let message = e.to_string();
+            let reason = message
+                .strip_prefix(&format!("{path}: "))
+                .unwrap_or(&message)
+                .to_owned();
+            ModelError::Invalid { path, reason }
+        })?;
         if let Some(planner) = &self.planner {
             planner.validate()?;
         }
@@ -213,5 +226,51 @@ impl SceneFile {
             cable: reconfig.d_min,
             cable_pair: reconfig.cable_pair_clearance(),
         }
+    }
+
+    /// Per analysis (the `cdpr` subcommand of the same name), what this scene lacks for
+    /// it: `None` when it can run on the scene as it is with its default arguments
+    /// (`stiffness` always needs tensions). `cdpr check` lists it; a scene that loads is
+    /// one every analysis can read, and an analysis refuses a scene only for what is
+    /// listed here.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_scene::SceneFile;
+    /// let file = SceneFile::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
+    /// let lacks = file.lacks();
+    /// assert_eq!(lacks[0], ("wrench", None));
+    /// assert_eq!(lacks[4].0, "plan");
+    /// assert!(lacks[4].1.as_deref().unwrap().contains("task"));
+    /// ```
+    pub fn lacks(&self) -> Vec<(&'static str, Option<String>)> {
+        let scene = &self.scene;
+        let pose = scene
+            .default_pose()
+            .is_none()
+            .then(|| "needs --pose (the scene has no `poses` and no `task`)".to_owned());
+        let mut planning = Vec::new();
+        if scene.task.is_none() {
+            planning.push("needs a `task`");
+        }
+        if scene.workspace.is_none() {
+            planning.push("needs a `workspace`");
+        }
+        let mut running = planning.clone();
+        // A walk needs two points: a task that goes nowhere has no segment to walk.
+        if let Some(task) = &scene.task
+            && task.start == task.goal
+        {
+            running.push("needs `task.start` != `task.goal`");
+        }
+        let joined = |v: Vec<&str>| (!v.is_empty()).then(|| v.join("; "));
+        vec![
+            ("wrench", pose.clone()),
+            ("tension", pose.clone()),
+            ("stiffness", pose.clone()),
+            ("clearance", pose),
+            ("plan", joined(planning)),
+            ("run", joined(running)),
+        ]
     }
 }

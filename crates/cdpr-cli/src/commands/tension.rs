@@ -112,7 +112,18 @@ fn distribution_json(d: &Distribution, pose: &cdpr_model::Pose) -> Value {
                 .collect::<Vec<_>>()
         ),
     );
-    v
+    super::absent_if_null(
+        v,
+        &[
+            "policy",
+            "interval",
+            "polygon",
+            "polygon_area",
+            "centroid",
+            "lambda",
+            "tensions",
+        ],
+    )
 }
 
 fn human(d: &Distribution, pose: &cdpr_model::Pose) -> String {
@@ -184,7 +195,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
                               "pose": pose_json(&pose), "error": e.to_string() }),
             });
         }
-        Err(e) => return Err(Failure::BadInput(anyhow!("--pose: {e}"))),
+        Err(e) => return Err(Failure::BadInput(anyhow!("{}: {e}", args.pose.blame()))),
     };
     if let (Method::ClosedForm | Method::ImprovedClosedForm, Some(p)) = (method, args.policy) {
         return Err(Failure::BadInput(anyhow!(
@@ -211,7 +222,6 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
             let o = v.as_object_mut().expect("an object");
             o.insert("status".into(), json!("closed_form_failed"));
             o.insert("feasible".into(), json!(ns.is_feasible()));
-            o.insert("tensions".into(), Value::Null);
             o.insert("error".into(), json!(e.to_string()));
             Err(Failure::NoSolution {
                 reason: e.to_string(),
