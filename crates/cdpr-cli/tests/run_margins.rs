@@ -69,7 +69,8 @@ fn v3(v: &Value) -> V3 {
 fn every_served_segment_has_seven_margins_and_the_re_check_agrees() {
     let file = fixture("s1_story.json");
     let scene: Value = serde_json::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
-    let out = cdpr(&["run", &file, "--json"]);
+    // A debug build on a busy machine walks for longer than the default 10 s budget.
+    let out = cdpr(&["run", &file, "--json", "--time-limit", "600"]);
     let v = json_of(&out);
     let segments = v["segments"].as_array().unwrap();
     assert!(!segments.is_empty());

@@ -104,7 +104,7 @@ fn caspr(args: &CasprArgs) -> Result<Output, Failure> {
             .with_context(|| format!("cannot write {}", out.display()))?;
     }
     let robot = &scene.robot;
-    let json = json!({
+    let mut json = json!({
         "status": "ok",
         "robot": robot.name,
         "joint": imported.joint.name(),
@@ -114,9 +114,12 @@ fn caspr(args: &CasprArgs) -> Result<Output, Failure> {
         "poses": scene.poses.iter().map(|p| p.name.clone()).collect::<Vec<_>>(),
         "has_task": scene.task.is_some(),
         "warnings": imported.warnings.iter().map(ToString::to_string).collect::<Vec<_>>(),
-        "output": args.output.as_ref().map(|p| p.display().to_string()),
         "scene": serde_json::to_value(scene).map_err(anyhow::Error::new)?,
     });
+    // Absent when the scene went to stdout (no `null` in any output).
+    if let Some(out) = &args.output {
+        json["output"] = json!(out.display().to_string());
+    }
     let human = match &args.output {
         Some(out) => format!(
             "{}: {} ({} from {}, {} cables), {} named pose(s){}\n",

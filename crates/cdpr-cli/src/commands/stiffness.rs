@@ -101,12 +101,11 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
 }
 
 /// The tensions the scene's tension policy picks at `pose` (`--tensions auto`), with the
-/// method that policy works with (`cdpr_reconfig::problem::tension_method`, as `cdpr run` picks it).
+/// method that policy works with ([`super::tension::method_for`]).
 fn policy_tensions(file: &SceneFile, pose: &Pose) -> Result<DVector<f64>, Failure> {
     let scene = &file.scene;
     let policy = file.reconfig_settings().tension_policy;
-    // The method `cdpr run` uses for this policy, so both pick the same tensions.
-    let method = cdpr_reconfig::problem::tension_method(policy, scene.robot.redundancy());
+    let method = super::tension::method_for(policy);
     let d = TensionProblem::at_pose(&scene.robot, pose, &scene.load)
         .and_then(|p| p.distribute(method, Some(policy)))
         .map_err(|e| Failure::BadInput(anyhow!("--tensions auto at pose {pose}: {e}")))?;

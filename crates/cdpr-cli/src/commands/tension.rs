@@ -47,6 +47,16 @@ where
     PossibleValuesParser::new(values).try_map(|s| s.parse::<T>())
 }
 
+/// The method a policy works with when the user names none: the exact QP for the
+/// policies that are QPs (min-norm, nearest-mid, min-sum), half-plane clipping for the
+/// geometric ones (centroid, interval midpoint).
+pub fn method_for(policy: Policy) -> Method {
+    match policy {
+        Policy::MinNorm | Policy::NearestMid | Policy::MinSum => Method::Qp,
+        Policy::Centroid | Policy::IntervalMidpoint => Method::Clip,
+    }
+}
+
 /// The policy a method works with when the user names none: min-norm for the QP
 /// (the default centroid and interval midpoint are geometric), the redundancy's default
 /// otherwise.
