@@ -63,6 +63,7 @@ pub const LAYERS: &[&str] = &[
     "cdpr-plan",
     "cdpr-reconfig",
     "cdpr-cli",
+    "cdpr-py",
 ];
 
 /// Every crate under `crates/` is a known layer and names in its `[dependencies]` only

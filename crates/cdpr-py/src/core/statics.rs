@@ -1,0 +1,244 @@
+//! Tensions and static feasibility: `cdpr tension`'s object, the vectorised verdicts
+//! with their margins, and the vectorised tensions.
+
+use super::{BadInput, Pose, Scene, parse_name, per_pose};
+use cdpr_tension::{Distribution, Method, NullSpace, Policy, TensionError, is_wrench_feasible};
+use serde_json::{Value, json};
+
+fn method(text: Option<&str>) -> Result<Method, BadInput> {
+    use Method::*;
+    text.map_or(Ok(Method::Clip), |t| {
+        parse_name(
+            t,
+            &[Cui, Clip, Qp, ClosedForm, ImprovedClosedForm],
+            Method::name,
+            "method",
+        )
+    })
+}
+
+fn policy(text: Option<&str>) -> Result<Option<Policy>, BadInput> {
+    use Policy::*;
+    let all = [Centroid, MinNorm, MinSum, IntervalMidpoint, NearestMid];
+    text.map(|t| parse_name(t, &all, Policy::name, "policy"))
+        .transpose()
+}
+
+/// What `cdpr tension --json` prints, as its JSON object.
+pub fn tension(
+    scene: &Scene,
+    pose: &Pose,
+    method_name: Option<&str>,
+    policy_name: Option<&str>,
+) -> Result<Value, BadInput> {
+    let (method, policy) = (method(method_name)?, policy(policy_name)?);
+    let ns = match NullSpace::at_pose(&scene.robot, pose, &scene.load) {
+        Ok(ns) => ns,
+        Err(e @ TensionError::RankDeficient { .. }) => {
+            return Ok(json!({ "status": "rank_deficient", "feasible": false,
+                              "pose": pose.to_array(), "error": e.to_string() }));
+        }
+        Err(e) => return Err(BadInput::at("pose", e)),
+    };
+    match cdpr_tension::distribute(ns.clone(), method, policy) {
+        Ok(d) => Ok(distribution_json(&d, pose)),
+        Err(e @ TensionError::ClosedFormFailed { .. }) => {
+            let mut v = base_json(&ns, method, pose);
+            v["status"] = json!("closed_form_failed");
+            v["feasible"] = json!(ns.is_feasible());
+            v["tensions"] = Value::Null;
+            v["error"] = json!(e.to_string());
+            Ok(v)
+        }
+        Err(e @ TensionError::QpStalled { .. }) => {
+            Ok(json!({ "status": "qp_stalled", "pose": pose.to_array(), "error": e.to_string() }))
+        }
+        Err(e) => Err(BadInput::at("policy/method", e)),
+    }
+}
+
+fn base_json(ns: &NullSpace, method: Method, pose: &Pose) -> Value {
+    let rows: Vec<Vec<f64>> = ns
+        .basis
+        .row_iter()
+        .map(|r| r.iter().copied().collect())
+        .collect();
+    json!({ "pose": pose.to_array(), "method": method.name(), "cables": ns.cable_count(),
+            "redundancy": ns.redundancy(), "t_particular": ns.t_particular.as_slice(),
+            "null_basis": rows, "t_min": ns.t_min.as_slice(), "t_max": ns.t_max.as_slice(),
+            "wrench": ns.wrench.as_slice() })
+}
+
+fn distribution_json(d: &Distribution, pose: &Pose) -> Value {
+    let mut v = base_json(&d.null_space, d.method, pose);
+    let active: Vec<Value> = d
+        .active
+        .iter()
+        .map(|a| json!({ "cable": a.cable, "bound": a.bound }))
+        .collect();
+    let extra = json!({
+        "status": if d.feasible { "ok" } else { "infeasible" },
+        "feasible": d.feasible,
+        "policy": d.policy.map(Policy::name),
+        "interval": d.interval.map(|iv| [iv.lo, iv.hi]),
+        "polygon": d.polygon.as_ref().map(|p| p.vertices.clone()),
+        "polygon_area": d.polygon.as_ref().map(|p| p.area()),
+        "centroid": d.centroid,
+        "lambda": d.lambda.as_ref().map(|l| l.as_slice().to_vec()),
+        "tensions": d.tensions.as_ref().map(|t| t.as_slice().to_vec()),
+        "active": active,
+    });
+    if let (Some(o), Value::Object(e)) = (v.as_object_mut(), extra) {
+        o.extend(e);
+    }
+    v
+}
+
+/// Static feasibility at every pose: whether tensions within the bounds balance the
+/// scene's gravity and load (`is_wrench_feasible`), and with `with_margin` the margin
+/// `μ = max { s : J·t + w = 0, t_min + s ≤ t ≤ t_max − s }` in N, the largest least slack
+/// to a bound over the balancing tensions (≥ 0 where feasible, ≤ 0 where not: how much
+/// the bounds would have to widen). `μ` is found by bisection on `s` with the null-space
+/// feasibility query, to [`MARGIN_TOLERANCE`]` · scale` (the proven lower end is
+/// returned); `−∞` where `J` loses rank.
+///
+/// # Errors
+/// A pose at which a cable has zero length (as `cdpr tension`, exit 2).
+pub fn static_feasibility(
+    scene: &Scene,
+    poses: &[Pose],
+    with_margin: bool,
+) -> Result<Vec<(bool, f64)>, BadInput> {
+    let robot = &scene.robot;
+    per_pose(poses, |p| {
+        let w = robot.external_wrench(p, &scene.load);
+        let feasible = match is_wrench_feasible(robot, p, w.as_slice()) {
+            Ok(f) => f,
+            Err(TensionError::RankDeficient { .. }) => return Ok((false, f64::NEG_INFINITY)),
+            Err(e) => return Err(e.to_string()),
+        };
+        if !with_margin {
+            return Ok((feasible, 0.0));
+        }
+        match NullSpace::at_pose(robot, p, &scene.load) {
+            Ok(ns) => Ok((feasible, margin(ns, feasible))),
+            Err(TensionError::RankDeficient { .. }) => Ok((false, f64::NEG_INFINITY)),
+            Err(e) => Err(e.to_string()),
+        }
+    })
+}
+
+/// The bisection's stopping width, relative to the problem's scale (its largest bound
+/// relative to `t_p`, at least 1 N).
+pub const MARGIN_TOLERANCE: f64 = 1e-9;
+
+/// See [`static_feasibility`]: `μ` by bisection, bracketed by the least slack at
+/// `λ = Nᵀ·(t_min + t_max)/2` (any `λ` bounds `μ` from below) and by half the narrowest
+/// bound interval (above it no `t` fits); the verdict fixes the side of zero.
+fn margin(mut ns: NullSpace, feasible: bool) -> f64 {
+    let (t_min, t_max) = (ns.t_min.clone(), ns.t_max.clone());
+    let mid = (&t_min + &t_max) * 0.5;
+    let t = &ns.t_particular + &ns.basis * ns.basis.tr_mul(&mid);
+    let slack = (0..t.len()).map(|i| (t[i] - t_min[i]).min(t_max[i] - t[i]));
+    let s0 = slack.fold(f64::INFINITY, f64::min);
+    let cap = (0..t.len())
+        .map(|i| 0.5 * (t_max[i] - t_min[i]))
+        .fold(f64::INFINITY, f64::min);
+    let tol = MARGIN_TOLERANCE * ns.scale();
+    let mut fits = |s: f64| {
+        for i in 0..t_min.len() {
+            ns.t_min[i] = t_min[i] + s;
+            ns.t_max[i] = t_max[i] - s;
+        }
+        ns.is_feasible()
+    };
+    let (mut lo, mut hi) = if feasible {
+        (s0.max(0.0), cap)
+    } else {
+        (s0.min(0.0), 0.0)
+    };
+    if feasible && fits(cap) {
+        return cap;
+    }
+    while hi - lo > tol {
+        let s = 0.5 * (lo + hi);
+        if fits(s) { lo = s } else { hi = s }
+    }
+    lo
+}
+
+/// The tensions of [`tension`] at every pose (`m` per pose, N), `None` where none exist
+/// (infeasible, rank-deficient `J`, a failing closed form).
+pub fn tensions(
+    scene: &Scene,
+    poses: &[Pose],
+    method_name: Option<&str>,
+    policy_name: Option<&str>,
+) -> Result<Vec<Option<Vec<f64>>>, BadInput> {
+    let (method, policy) = (method(method_name)?, policy(policy_name)?);
+    // A policy that does not fit the robot fails at every pose alike: say so once.
+    let settings_error = |e: &TensionError| {
+        matches!(
+            e,
+            TensionError::Redundancy { .. } | TensionError::Unsupported { .. }
+        )
+    };
+    let out = per_pose(poses, |p| {
+        match cdpr_tension::distribute_at(&scene.robot, p, &scene.load, method, policy) {
+            Ok(d) => Ok(Ok(d.tensions.map(|t| t.as_slice().to_vec()))),
+            Err(e) if settings_error(&e) => Ok(Err(e.to_string())),
+            Err(
+                TensionError::RankDeficient { .. }
+                | TensionError::ClosedFormFailed { .. }
+                | TensionError::QpStalled { .. },
+            ) => Ok(Ok(None)),
+            Err(e) => Err(e.to_string()),
+        }
+    })?;
+    out.into_iter()
+        .map(|r| r.map_err(|e| BadInput::at("policy/method", e)))
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use cdpr_model::WrenchMatrix;
+    use nalgebra::Matrix3xX;
+
+    /// Cables along +x, −x, +y, +z hold w = (0, −5, −9.81) N: t₃ = 5 and t₄ = 9.81 are
+    /// fixed, t₁ = t₂ free. With bounds [1, 100] N the least slack is cable 3's, 5 − 1 = 4 N.
+    fn four_cables(t_max_3: f64) -> NullSpace {
+        let j = WrenchMatrix::Three(Matrix3xX::from_column_slice(&[
+            1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0,
+        ]));
+        let t_max = [100.0, 100.0, t_max_3, 100.0];
+        let pose = Pose::from_array([0.0; 6]);
+        NullSpace::new(&j, &[0.0, -5.0, -9.81], &[1.0; 4], &t_max, pose).unwrap()
+    }
+
+    #[test]
+    fn margin_is_the_least_slack_of_the_best_tensions() {
+        let ns = four_cables(100.0);
+        let tol = MARGIN_TOLERANCE * ns.scale();
+        assert!(ns.is_feasible());
+        assert!((margin(ns, true) - 4.0).abs() <= tol);
+    }
+
+    #[test]
+    fn margin_is_negative_by_how_far_a_bound_is_missed() {
+        // t₃ = 5 N but t_max,3 = 4 N: the bounds must widen by 1 N.
+        let ns = four_cables(4.0);
+        let tol = MARGIN_TOLERANCE * ns.scale();
+        assert!(!ns.is_feasible());
+        assert!((margin(ns, false) + 1.0).abs() <= tol);
+    }
+
+    #[test]
+    fn margin_stops_at_half_the_narrowest_interval() {
+        // t₃ = 5 N inside [4.5, 5.5] N: the slack cannot exceed 0.5 N, reached exactly.
+        let mut ns = four_cables(5.5);
+        ns.t_min[2] = 4.5;
+        assert_eq!(margin(ns, true), 0.5);
+    }
+}

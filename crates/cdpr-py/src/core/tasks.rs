@@ -1,0 +1,161 @@
+//! Clearances at many poses, planning (`cdpr plan`) and the whole pipeline (`cdpr run`).
+
+use super::{BadInput, Failure, NoSolution, Pose, Scene, parse_name, per_pose};
+use cdpr_collide::Collider;
+use cdpr_plan::{PlannerStatus, plan_scene, to_arrays};
+use cdpr_reconfig::{Mode, ReconfigError, RunError, RunOptions, run_scene};
+use serde_json::{Value, json};
+
+/// Signed distances at every pose, m (negative = overlapping; `∞` without obstacles):
+/// the platform's, and with `cables` each cable's (`m` per pose) instead.
+pub fn clearances(scene: &Scene, poses: &[Pose], cables: bool) -> Result<Vec<Vec<f64>>, BadInput> {
+    let collider = Collider::from_scene(scene).map_err(|e| BadInput::at("scene", e))?;
+    let d = |n: Option<cdpr_collide::Nearest>| n.map_or(f64::INFINITY, |n| n.distance());
+    per_pose(poses, |p| {
+        scene.robot.kinematics(p).map_err(|e| e.to_string())?;
+        if cables {
+            let c = collider
+                .cables(&scene.robot, p)
+                .map_err(|e| e.to_string())?;
+            Ok(c.into_iter().map(d).collect())
+        } else {
+            Ok(vec![d(collider.platform(p).map_err(|e| e.to_string())?)])
+        }
+    })
+}
+
+fn planner(name: Option<&str>) -> Result<Option<cdpr_model::PlannerAlgorithm>, BadInput> {
+    use cdpr_model::PlannerAlgorithm::*;
+    let label = |a| match a {
+        RrtStarApf => "rrt-star-apf",
+        RrtStar => "rrt-star",
+    };
+    name.map(|n| parse_name(n, &[RrtStarApf, RrtStar], label, "planner"))
+        .transpose()
+}
+
+/// What `cdpr plan --json` prints (its `elapsed_ms` is this run's).
+///
+/// # Errors
+/// [`Failure::NoSolution`] with the CLI's reason when the planner does not reach the goal.
+pub fn plan(
+    scene: &Scene,
+    seed: Option<u64>,
+    planner_name: Option<&str>,
+    shortcut: Option<&str>,
+) -> Result<Value, Failure> {
+    use cdpr_model::ShortcutMethod::{Greedy, Taut};
+    let mut scene = scene.clone();
+    if let Some(s) = shortcut {
+        let name = |m| if m == Greedy { "greedy" } else { "taut" };
+        scene.planner.get_or_insert_with(Default::default).shortcut =
+            parse_name(s, &[Greedy, Taut], name, "shortcut")?;
+    }
+    let report = plan_scene(&scene, planner(planner_name)?, seed).map_err(|e| BadInput {
+        message: e.to_string(),
+        path: None,
+    })?;
+    let (c, s) = (&report.config, &report.stats);
+    let algorithm = match c.algorithm {
+        cdpr_model::PlannerAlgorithm::RrtStarApf => "rrt_star_apf",
+        cdpr_model::PlannerAlgorithm::RrtStar => "rrt_star",
+    };
+    let json = json!({
+        "status": report.status.name(), "planner": algorithm, "seed": c.seed,
+        "raw_path": report.raw_path.as_ref().map(to_arrays), "path": report.path.as_ref().map(to_arrays),
+        "shortcut": if c.shortcut == Greedy { "greedy" } else { "taut" },
+        "iterations": s.iterations, "tree_size": s.tree_size, "cost": report.cost,
+        "path_length": report.path.as_ref().map(|p| p.length()), "min_clearance": report.min_clearance,
+        "x_lower": c.band[0], "elapsed_ms": report.elapsed.as_secs_f64() * 1e3,
+        "first_solution_iteration": s.first_solution_iteration, "cost_history": s.cost_history,
+        "validity_checks": report.checks.clearance, "motion_checks": report.checks.motion,
+    });
+    let invalid = |what| {
+        format!(
+            "the {what} is invalid: the platform is closer than x_lower = {} m to an obstacle, or outside the workspace",
+            c.band[0]
+        )
+    };
+    let reason = match report.status {
+        PlannerStatus::ExactSolution => return Ok(json),
+        PlannerStatus::InvalidStart => invalid("start"),
+        PlannerStatus::InvalidGoal => invalid("goal"),
+        PlannerStatus::ApproximateSolution => {
+            "a node came within goal_radius of the goal but no valid edge reaches the goal itself"
+                .into()
+        }
+        PlannerStatus::Timeout { .. } => {
+            format!("no path within {} iterations ({algorithm})", s.iterations)
+        }
+    };
+    Err(Failure::NoSolution(NoSolution {
+        message: reason,
+        result: json,
+    }))
+}
+
+/// What `cdpr run --json` prints: `mode` is `"paper"` or `"look-ahead"` (with `horizon`
+/// segments).
+///
+/// # Errors
+/// [`Failure::NoSolution`] when no path or no anchors are found.
+pub fn run(
+    scene: &Scene,
+    mode: &str,
+    horizon: usize,
+    planner_name: Option<&str>,
+    seed: Option<u64>,
+) -> Result<Value, Failure> {
+    let mode = match mode.replace('_', "-").as_str() {
+        "paper" => Mode::Paper,
+        "look-ahead" => Mode::LookAhead { horizon },
+        _ => {
+            return Err(BadInput::at(
+                "mode",
+                format!("unknown `{mode}`; expected one of paper, look-ahead"),
+            )
+            .into());
+        }
+    };
+    let options = RunOptions {
+        mode,
+        algorithm: planner(planner_name)?,
+        seed,
+    };
+    let run = match run_scene(scene, &options) {
+        Ok(run) => run,
+        Err(e) if e.is_no_solution() => {
+            let failure = match &e {
+                RunError::Reconfig(ReconfigError::Unsolvable(u)) => json!({
+                    "segment": u.segment, "from": u.from.to_array(), "to": u.to.to_array(),
+                    "violated": u.violated, "reachable": u.reachable,
+                }),
+                _ => Value::Null,
+            };
+            let status = if matches!(e, RunError::NoPath { .. }) {
+                "no_path"
+            } else {
+                "no_anchors"
+            };
+            let result = json!({ "status": status, "reason": e.to_string(), "failure": failure });
+            return Err(Failure::NoSolution(NoSolution {
+                message: e.to_string(),
+                result,
+            }));
+        }
+        Err(e) => {
+            return Err(BadInput {
+                message: e.to_string(),
+                path: None,
+            }
+            .into());
+        }
+    };
+    Ok(json!({
+        "status": "ok", "mode": mode,
+        "raw_path": run.plan.raw_path.as_ref().map(to_arrays), "path": run.plan.path.as_ref().map(to_arrays),
+        "points": run.points.iter().map(|p| p.to_array()).collect::<Vec<_>>(),
+        "reconfigurations": run.walk.reconfigurations, "final_anchors": run.walk.final_anchors,
+        "segments": run.walk.segments,
+    }))
+}

@@ -1,0 +1,39 @@
+//! # cdpr-py
+//!
+//! The Python face of cdpr: the extension module `cdpr._cdpr`, re-exported by the Python
+//! package `cdpr` (`python/cdpr/__init__.py`, stubs in `_cdpr.pyi`). Built by maturin
+//! (`pip install ./crates/cdpr-py`).
+//!
+//! - [`core`]: every call into the cdpr library crates, plain Rust on Rust types (the
+//!   one module to re-point when a library API moves);
+//! - [`convert`]: numpy arrays and Python values in and out, with the shape and NaN
+//!   checks (a clear `ValueError`, never a crash);
+//! - [`errors`]: `cdpr.BadInput` (a `ValueError`) and `cdpr.NoSolution`;
+//! - [`classes`]: `cdpr.Scene` and `cdpr.Robot`;
+//! - [`functions`]: `tension`, the vectorised `static_feasibility`, `tensions`,
+//!   `clearances`, `cable_clearances` (rayon, the GIL released), `plan` and `run`.
+//!
+//! Units are the library's: m, rad, N, N·m, kg.
+#![warn(missing_docs)]
+
+pub mod classes;
+pub mod convert;
+pub mod core;
+pub mod errors;
+pub mod functions;
+
+use pyo3::prelude::*;
+
+/// The extension module `cdpr._cdpr`.
+#[pymodule]
+#[pyo3(name = "_cdpr")]
+fn cdpr_extension(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add("BadInput", py.get_type::<errors::BadInput>())?;
+    m.add("NoSolution", py.get_type::<errors::NoSolution>())?;
+    m.add_class::<classes::Scene>()?;
+    m.add_class::<classes::Robot>()?;
+    functions::register(m)?;
+    Ok(())
+}
