@@ -6,16 +6,30 @@ numbers is accepted; a wrong shape or a NaN raises :class:`BadInput` (a ``ValueE
 """
 
 import os
-from typing import Any, Literal, Optional, Tuple, Union, overload
+from typing import Any, Literal, Optional, Tuple, Union, final, overload
 
 import numpy as np
-import numpy.typing as npt
+from numpy.typing import ArrayLike, NDArray
+
+__all__ = [
+    "BadInput",
+    "NoSolution",
+    "Robot",
+    "Scene",
+    "__version__",
+    "cable_clearances",
+    "clearances",
+    "plan",
+    "run",
+    "static_feasibility",
+    "tension",
+    "tensions",
+]
 
 __version__: str
 
-ArrayLike = npt.ArrayLike
-FloatArray = npt.NDArray[np.float64]
-BoolArray = npt.NDArray[np.bool_]
+_FloatArray = NDArray[np.float64]
+_BoolArray = NDArray[np.bool_]
 
 class BadInput(ValueError):
     """Input cdpr rejects (the CLI's exit status 2), with the CLI's message.
@@ -37,11 +51,12 @@ class NoSolution(Exception):
     status: Optional[str]
     result: dict[str, Any]
 
+@final
 class Robot:
     """A robot: cables, platform and motion pattern. Immutable; picklable."""
 
-    def __init__(
-        self,
+    def __new__(
+        cls,
         anchors: ArrayLike,
         attachments: ArrayLike,
         *,
@@ -54,7 +69,7 @@ class Robot:
         box: Optional[ArrayLike] = None,
         gravity: Optional[ArrayLike] = None,
         name: str = "robot",
-    ) -> None:
+    ) -> Robot:
         """A robot from arrays, validated as a scene file's robot.
 
         anchors: (m, 3) cable exit points in the world frame, m.
@@ -90,23 +105,23 @@ class Robot:
         """Number of cables m."""
 
     @property
-    def anchors(self) -> FloatArray:
+    def anchors(self) -> _FloatArray:
         """(m, 3) anchor points in the world frame, m."""
 
     @property
-    def attachments(self) -> FloatArray:
+    def attachments(self) -> _FloatArray:
         """(m, 3) attachment points in the platform frame, m."""
 
     @property
-    def t_min(self) -> FloatArray:
+    def t_min(self) -> _FloatArray:
         """(m,) lower tension bounds, N."""
 
     @property
-    def t_max(self) -> FloatArray:
+    def t_max(self) -> _FloatArray:
         """(m,) upper tension bounds, N."""
 
     @property
-    def ea(self) -> FloatArray:
+    def ea(self) -> _FloatArray:
         """(m,) axial stiffness E·A, N."""
 
     @property
@@ -116,14 +131,14 @@ class Robot:
     def with_anchors(self, anchors: ArrayLike) -> Robot:
         """A copy with the anchors moved: (m, 3), m, world frame."""
 
-    def wrench_matrix(self, pose: ArrayLike) -> FloatArray:
+    def wrench_matrix(self, pose: ArrayLike) -> _FloatArray:
         """The wrench matrix J at ``pose``: (n, m), equilibrium ``J·t + w = 0``.
 
         Rows: force (N per N of tension), then moment (N·m per N) for spatial6; the kept
         components for the 3-DOF patterns. Raises BadInput where a cable has zero length.
         """
 
-    def lengths(self, pose: ArrayLike) -> FloatArray:
+    def lengths(self, pose: ArrayLike) -> _FloatArray:
         """(m,) cable lengths at ``pose``, m."""
 
     def external_wrench(
@@ -131,7 +146,7 @@ class Robot:
         pose: ArrayLike,
         force: Optional[ArrayLike] = None,
         moment: Optional[ArrayLike] = None,
-    ) -> FloatArray:
+    ) -> _FloatArray:
         """(n,) external wrench w at ``pose``: gravity plus a load ``force`` (N) and
         ``moment`` (N·m) in the world frame."""
 
@@ -146,6 +161,7 @@ class Robot:
         spring constant is EA/l₀ with l₀ = l·EA/(EA + t) instead of EA/l.
         """
 
+@final
 class Scene:
     """A scene file: robot, load, obstacles, workspace, task, named poses and settings
     (docs/scene-format.md). Immutable; picklable (as its JSON)."""
@@ -173,10 +189,10 @@ class Scene:
         """A copy with another robot, validated with the rest of the scene."""
 
     @property
-    def default_pose(self) -> Optional[FloatArray]:
+    def default_pose(self) -> Optional[_FloatArray]:
         """(6,) the first named pose, else the task's start (m, rad), or None."""
 
-    def external_wrench(self, pose: ArrayLike) -> FloatArray:
+    def external_wrench(self, pose: ArrayLike) -> _FloatArray:
         """(n,) gravity and the scene's load at ``pose``: N, N·m."""
 
 def tension(
@@ -204,14 +220,7 @@ def tension(
 @overload
 def static_feasibility(
     scene: Scene, poses: ArrayLike, *, margin: Literal[True] = True
-) -> Tuple[BoolArray, FloatArray]: ...
-@overload
-def static_feasibility(
-    scene: Scene, poses: ArrayLike, *, margin: Literal[False]
-) -> Tuple[BoolArray, None]: ...
-def static_feasibility(
-    scene: Scene, poses: ArrayLike, *, margin: bool = True
-) -> Tuple[BoolArray, Optional[FloatArray]]:
+) -> Tuple[_BoolArray, _FloatArray]:
     """Static feasibility at each pose: ``(feasible, margin)``, both (N,).
 
     ``feasible[i]``: some tensions within ``[t_min, t_max]`` balance gravity and the
@@ -219,25 +228,30 @@ def static_feasibility(
     within ``[t_min + s, t_max − s]`` balance it — the largest least slack to a bound; >= 0
     where feasible, <= 0 where not (how far the bounds would have to widen), -inf where J
     loses rank; found by bisection to 1e-9 × the problem's scale in N. ``margin=False``
-    skips it (returns None) and is much faster. The GIL is released; rayon runs the poses
-    in parallel; results are in input order and independent of the thread count.
+    skips it (returns None) and is 10 to 35 times faster. The GIL is released; rayon runs
+    the poses in parallel; results are in input order and independent of the thread count.
     """
+
+@overload
+def static_feasibility(
+    scene: Scene, poses: ArrayLike, *, margin: Literal[False]
+) -> Tuple[_BoolArray, None]: ...
 
 def tensions(
     scene: Scene,
     poses: ArrayLike,
     method: Optional[str] = None,
     policy: Optional[str] = None,
-) -> FloatArray:
+) -> _FloatArray:
     """(N, m) the tensions :func:`tension` picks at each pose, N; a row of NaN where none
     exist (infeasible, J rank-deficient, a failing closed form) — the one place NaN is an
     answer."""
 
-def clearances(scene: Scene, poses: ArrayLike) -> FloatArray:
+def clearances(scene: Scene, poses: ArrayLike) -> _FloatArray:
     """(N,) the platform box's signed distance to the nearest obstacle, m (negative =
     overlapping, inf without obstacles), as ``cdpr clearance``'s ``platform``."""
 
-def cable_clearances(scene: Scene, poses: ArrayLike) -> FloatArray:
+def cable_clearances(scene: Scene, poses: ArrayLike) -> _FloatArray:
     """(N, m) each cable's signed distance to the nearest obstacle, m, as ``cdpr
     clearance``'s ``cables``."""
 
