@@ -29,18 +29,33 @@ fn shape_text(shape: &[usize]) -> String {
     )
 }
 
-/// `obj` read as a float64 array: its shape and its entries in row-major order.
+/// `f` of `obj` read as a float64 array: its shape and its entries in row-major order
+/// (borrowed from numpy when the array is C-contiguous float64, else copied).
 ///
 /// # Errors
-/// `cdpr.BadInput` naming `what` when numpy cannot read it as numbers.
-pub fn array(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<(Vec<usize>, Vec<f64>)> {
-    let py = obj.py();
+/// `cdpr.BadInput` naming `what` when numpy cannot read it as numbers; `f`'s errors.
+pub fn with_array<R>(
+    obj: &Bound<'_, PyAny>,
+    what: &str,
+    f: impl FnOnce(&[usize], &[f64]) -> PyResult<R>,
+) -> PyResult<R> {
     let a: PyArrayLikeDyn<'_, f64, AllowTypeChange> = obj
         .extract()
         .map_err(|e| bad(what, format!("not an array of numbers ({e})")))
-        .or_raise(py)?;
+        .or_raise(obj.py())?;
     let view = a.as_array();
-    Ok((view.shape().to_vec(), view.iter().copied().collect()))
+    match view.as_slice() {
+        Some(data) => f(view.shape(), data),
+        None => f(view.shape(), &view.iter().copied().collect::<Vec<_>>()),
+    }
+}
+
+/// `obj` read as a float64 array: its shape and its entries in row-major order.
+///
+/// # Errors
+/// As [`with_array`].
+pub fn array(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<(Vec<usize>, Vec<f64>)> {
+    with_array(obj, what, |shape, data| Ok((shape.to_vec(), data.to_vec())))
 }
 
 /// A vector of finite numbers, `len` of them when given.
@@ -118,23 +133,26 @@ pub fn pose(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Pose> {
 /// # Errors
 /// `cdpr.BadInput` for another shape or a NaN or infinite entry.
 pub fn poses(obj: &Bound<'_, PyAny>) -> PyResult<Vec<Pose>> {
-    let (shape, data) = array(obj, "poses")?;
     let py = obj.py();
-    if shape.len() != 2 || !(shape[1] == 3 || shape[1] == 6) {
-        let msg = format!(
-            "expected an (N, 6) or (N, 3) array (x, y, z[, roll, pitch, yaw]), got shape {}",
-            shape_text(&shape)
-        );
-        return Err(bad("poses", msg)).or_raise(py);
-    }
-    if shape[0] == 0 {
-        return Ok(Vec::new());
-    }
-    data.chunks_exact(shape[1])
-        .enumerate()
-        .map(|(i, row)| core::pose(row, &format!("poses[{i}]")))
-        .collect::<Result<_, _>>()
-        .or_raise(py)
+    with_array(obj, "poses", |shape, data| {
+        if shape.len() != 2 || !(shape[1] == 3 || shape[1] == 6) {
+            let msg = format!(
+                "expected an (N, 6) or (N, 3) array (x, y, z[, roll, pitch, yaw]), got shape {}",
+                shape_text(shape)
+            );
+            return Err(bad("poses", msg)).or_raise(py);
+        }
+        let width = shape[1];
+        // Name the first bad row without formatting a name for every good one.
+        if let Some(i) = data.iter().position(|v| !v.is_finite()) {
+            let msg = format!("entry {} is not finite", i % width);
+            return Err(bad(&format!("poses[{}]", i / width), msg)).or_raise(py);
+        }
+        data.chunks_exact(width)
+            .map(|row| core::pose(row, "poses"))
+            .collect::<Result<_, _>>()
+            .or_raise(py)
+    })
 }
 
 /// A vector as a 1-D float64 array.

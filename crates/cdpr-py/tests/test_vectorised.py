@@ -131,3 +131,20 @@ def test_same_results_on_one_thread_and_on_all():
         return json.loads(p.stdout)
 
     assert run(1) == run(None) == run(3)
+
+
+def test_any_layout_and_dtype_reads_the_same():
+    """Fortran order, strides, big-endian, float32 and ints: the same poses, the same
+    answers (the contiguous float64 path borrows numpy's buffer, the others copy)."""
+    scene = cdpr.Scene.load(fixture("s1_paper"))
+    base = np.round(scene_poses(scene, 12), 2)
+    ref = cdpr.static_feasibility(scene, base)
+    for v in [np.asfortranarray(base), np.repeat(base, 2, axis=0)[::2], base.astype(">f8"),
+              base.T.copy().T, np.ascontiguousarray(base[:, :3]).astype(np.float32)]:
+        f, m = cdpr.static_feasibility(scene, v)
+        expect = cdpr.static_feasibility(scene, np.asarray(v, dtype=np.float64).copy())
+        assert np.array_equal(f, expect[0]) and np.array_equal(m, expect[1])
+        if v.shape[1] == 6 and v.dtype.itemsize == 8:
+            assert np.array_equal(f, ref[0]) and np.array_equal(m, ref[1])
+    ints = np.array([[1, 1, 1], [0, 1, 1]])
+    np.testing.assert_array_equal(cdpr.clearances(scene, ints), cdpr.clearances(scene, ints * 1.0))
