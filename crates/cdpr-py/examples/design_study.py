@@ -87,14 +87,23 @@ def feasible_counts(scene, chunk, poses):
     return out
 
 
+def timed_counts(scene, chunk, poses):
+    """`feasible_counts` and the CPU seconds the process spent on it (with one rayon
+    thread and one task at a time per worker, that is the task's own CPU time)."""
+    t0 = time.process_time()
+    counts = feasible_counts(scene, chunk, poses)
+    return counts, time.process_time() - t0
+
+
 def chunks(all_layouts, size):
     return [all_layouts[i : i + size] for i in range(0, len(all_layouts), size)]
 
 
 def serial(scene, all_layouts, poses, size):
+    """The sweep in this process: (counts, wall seconds, CPU seconds)."""
     t0 = time.perf_counter()
-    counts = np.concatenate([feasible_counts(scene, c, poses) for c in chunks(all_layouts, size)])
-    return counts, time.perf_counter() - t0
+    out = [timed_counts(scene, c, poses) for c in chunks(all_layouts, size)]
+    return np.concatenate([c for c, _ in out]), time.perf_counter() - t0, sum(t for _, t in out)
 
 
 def distributed(client, scene, all_layouts, poses, size):
@@ -104,10 +113,11 @@ def distributed(client, scene, all_layouts, poses, size):
     # Warm up: every worker imports cdpr and starts its thread pool before the clock.
     client.run(lambda: cdpr.static_feasibility(scene, poses[:1], margin=False))
     t0 = time.perf_counter()
-    futures = [client.submit(feasible_counts, scene_f, c, poses_f, pure=False)
+    futures = [client.submit(timed_counts, scene_f, c, poses_f, pure=False)
                for c in chunks(all_layouts, size)]
-    counts = np.concatenate(client.gather(futures))
-    return counts, time.perf_counter() - t0
+    out = client.gather(futures)
+    wall = time.perf_counter() - t0
+    return np.concatenate([c for c, _ in out]), wall, sum(t for _, t in out)
 
 
 def local_cluster(workers):
@@ -140,16 +150,16 @@ def main(argv=None):
     n_l, n_p = len(all_layouts), len(poses)
     print(f"{n_l} layouts × {n_p} poses ({n_l * n_p:.3g} evaluations), chunks of {cfg['chunk']}")
 
-    reference, t_serial = serial(scene, all_layouts, poses, cfg["chunk"])
-    rows = [("serial (this process, 1 thread)", 1, t_serial)]
+    reference, t_serial, cpu = serial(scene, all_layouts, poses, cfg["chunk"])
+    rows = [("serial (this process, 1 thread)", 1, t_serial, cpu)]
     same = True
     if args.scheduler:
         from dask.distributed import Client
 
         with Client(args.scheduler) as client:
             n = len(client.scheduler_info()["workers"])
-            counts, t = distributed(client, scene, all_layouts, poses, cfg["chunk"])
-        rows.append((f"cluster at {args.scheduler}", n, t))
+            counts, t, cpu = distributed(client, scene, all_layouts, poses, cfg["chunk"])
+        rows.append((f"cluster at {args.scheduler}", n, t, cpu))
         same &= np.array_equal(counts, reference)
     else:
         sizes = [2] if args.quick else [1, 2]
@@ -158,11 +168,11 @@ def main(argv=None):
         for w in sizes:
             cluster, client = local_cluster(w)
             try:
-                counts, t = distributed(client, scene, all_layouts, poses, cfg["chunk"])
+                counts, t, cpu = distributed(client, scene, all_layouts, poses, cfg["chunk"])
             finally:
                 client.close()
                 cluster.close()
-            rows.append((f"LocalCluster, {w} worker{'s' if w > 1 else ''}", w, t))
+            rows.append((f"LocalCluster, {w} worker{'s' if w > 1 else ''}", w, t, cpu))
             same &= np.array_equal(counts, reference)
 
     fraction = reference / n_p
@@ -170,18 +180,23 @@ def main(argv=None):
     h, sx, sy = all_layouts[best]
     print(f"best layout: h = {h:.3f} m, sx = {sx:.3f} m, sy = {sy:.3f} m: "
           f"{fraction[best]:.1%} of the grid feasible (worst {fraction.min():.1%})")
-    print("\n| run | workers | wall time (s) | per layout (ms) | speed-up vs serial |")
-    print("|---|---|---|---|---|")
-    for name, w, t in rows:
-        print(f"| {name} | {w or ''} | {t:.3f} | {1e3 * t / n_l:.3f} | {t_serial / t:.2f} |")
-    by_workers = {w: t for _, w, t in rows[1:]}
+    print("\n| run | workers | wall time (s) | wall per layout (ms) | CPU per layout (ms) "
+          "| speed-up vs serial |")
+    print("|---|---|---|---|---|---|")
+    for name, w, t, cpu in rows:
+        print(f"| {name} | {w or ''} | {t:.3f} | {1e3 * t / n_l:.3f} | {1e3 * cpu / n_l:.3f} "
+              f"| {t_serial / t:.2f} |")
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
+    print(f"\n{os.cpu_count()} cores, load average {load:.2f} at the end")
+    by_workers = {w: t for _, w, t, _ in rows[1:]}
     if 1 in by_workers and 2 in by_workers:
         print(f"\nspeed-up from 1 to 2 workers: {by_workers[1] / by_workers[2]:.2f}")
     print(f"\ndistributed results identical to the serial run: {same}")
     if args.out:
         args.out.write_text(json.dumps({
             "layouts": all_layouts.tolist(), "poses": n_p, "feasible": reference.tolist(),
-            "timings": [{"run": n, "workers": w, "seconds": t} for n, w, t in rows],
+            "timings": [{"run": n, "workers": w, "seconds": t, "cpu_seconds": c}
+                        for n, w, t, c in rows],
             "identical": bool(same),
         }))
     return 0 if same else 1
