@@ -154,6 +154,23 @@ pub struct RobotParts {
 /// Builds and validates a robot (through the scene file's own parser, so the messages
 /// and paths are the file's: `robot.cables[2].t_min: …`; non-finite numbers are named by
 /// argument first: `anchors[1][2]: must be finite`).
+///
+/// # Errors
+/// Mismatched lengths, non-finite numbers, and whatever the scene file's validation
+/// rejects.
+///
+/// # Example
+/// ```
+/// use cdpr_py::core;
+/// let scene = core::scene_from_json(include_str!("../../../../fixtures/s1_paper.json")).unwrap();
+/// let mut parts = core::robot_parts(&scene.robot);
+/// let mut robot = scene.robot.clone();
+/// robot.reach = None; // the parts hold no reach boxes
+/// assert_eq!(core::robot_from_parts(&parts).unwrap(), robot);
+/// parts.t_min[2] = -1.0;
+/// let e = core::robot_from_parts(&parts).unwrap_err();
+/// assert_eq!(e.path.as_deref(), Some("robot.cables[2].t_min"));
+/// ```
 pub fn robot_from_parts(p: &RobotParts) -> Result<Robot, BadInput> {
     let m = p.anchors.len();
     let lists: [(&str, &[f64]); 3] = [("t_min", &p.t_min), ("t_max", &p.t_max), ("ea", &p.ea)];
@@ -254,6 +271,17 @@ pub fn robot_dof(robot: &Robot) -> usize {
 }
 
 /// A pose from 3 (`x, y, z`) or 6 numbers (m, rad); `what` names it in errors.
+///
+/// # Errors
+/// Another count, or a NaN or infinite entry, named by `what`.
+///
+/// # Example
+/// ```
+/// use cdpr_py::core;
+/// assert_eq!(core::pose(&[1.0, 2.0, 3.0], "pose").unwrap().to_array(), [1.0, 2.0, 3.0, 0.0, 0.0, 0.0]);
+/// let e = core::pose(&[1.0, f64::NAN, 3.0], "poses[4]").unwrap_err();
+/// assert_eq!((e.message.as_str(), e.path.as_deref()), ("poses[4]: entry 1 is not finite", Some("poses[4]")));
+/// ```
 pub fn pose(values: &[f64], what: &str) -> Result<Pose, BadInput> {
     if let Some(i) = values.iter().position(|v| !v.is_finite()) {
         return Err(BadInput::at(what, format!("entry {i} is not finite")));

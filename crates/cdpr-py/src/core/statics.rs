@@ -25,6 +25,20 @@ fn policy(text: Option<&str>) -> Result<Option<Policy>, BadInput> {
 }
 
 /// What `cdpr tension --json` prints, as its JSON object.
+///
+/// # Errors
+/// A bad method or policy name, a policy that does not fit, a pose where a cable has
+/// zero length. An infeasible pose is not an error: its `status` says `infeasible`.
+///
+/// # Example
+/// ```
+/// use cdpr_py::core;
+/// let scene = core::scene_from_json(include_str!("../../../../fixtures/s2_ipanema1.json")).unwrap();
+/// let pose = core::default_pose(&scene).unwrap();
+/// let d = core::tension(&scene, &pose, None, None).unwrap();
+/// assert_eq!((d["status"].as_str(), d["redundancy"].as_u64()), (Some("ok"), Some(2)));
+/// assert!(d["polygon"].as_array().unwrap().len() >= 3); // r = 2: the tension polygon
+/// ```
 pub fn tension(
     scene: &Scene,
     pose: &Pose,
@@ -104,6 +118,17 @@ fn distribution_json(d: &Distribution, pose: &Pose) -> Value {
 ///
 /// # Errors
 /// A pose at which a cable has zero length (as `cdpr tension`, exit 2).
+///
+/// # Example
+/// ```
+/// use cdpr_py::core;
+/// let scene = core::scene_from_json(include_str!("../../../../fixtures/s2_ipanema1.json")).unwrap();
+/// let inside = core::default_pose(&scene).unwrap();
+/// let far = core::pose(&[0.1, 0.1, 5.0], "pose").unwrap(); // 5 m down: the cables cannot hold it
+/// let out = core::static_feasibility(&scene, &[inside, far], true).unwrap();
+/// assert!(out[0].0 && out[0].1 > 0.0);
+/// assert!(!out[1].0 && out[1].1 < 0.0);
+/// ```
 pub fn static_feasibility(
     scene: &Scene,
     poses: &[Pose],
@@ -169,6 +194,19 @@ fn margin(mut ns: NullSpace, feasible: bool) -> f64 {
 
 /// The tensions of [`tension`] at every pose (`m` per pose, N), `None` where none exist
 /// (infeasible, rank-deficient `J`, a failing closed form).
+///
+/// # Errors
+/// As [`tension`], naming the pose (`poses[i]`).
+///
+/// # Example
+/// ```
+/// use cdpr_py::core;
+/// let scene = core::scene_from_json(include_str!("../../../../fixtures/s1_story.json")).unwrap();
+/// let poses = [core::pose(&[1.0, 0.75, 1.0], "p").unwrap(), core::pose(&[1.0, 0.75, 1e-3], "p").unwrap()];
+/// let t = core::tensions(&scene, &poses, None, None).unwrap();
+/// assert_eq!(t[0].as_ref().map(Vec::len), Some(4));
+/// assert!(t[1].is_none()); // 1 mm below the anchors: flat cables cannot hold 5 kg
+/// ```
 pub fn tensions(
     scene: &Scene,
     poses: &[Pose],

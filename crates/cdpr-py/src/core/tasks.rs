@@ -8,6 +8,18 @@ use serde_json::{Value, json};
 
 /// Signed distances at every pose, m (negative = overlapping; `∞` without obstacles):
 /// the platform's, and with `cables` each cable's (`m` per pose) instead.
+///
+/// # Errors
+/// A bad obstacle, a pose where a cable has zero length or a coordinate beyond 1e9 m.
+///
+/// # Example
+/// ```
+/// use cdpr_py::core;
+/// let scene = core::scene_from_json(include_str!("../../../../fixtures/s1_paper.json")).unwrap();
+/// // The 0.1 m box 0.2 m below the cylinder's bottom (z = 0.75): its top 0.2 m away.
+/// let d = core::clearances(&scene, &[core::pose(&[1.0, 0.75, 1.0], "p").unwrap()], false).unwrap();
+/// assert!((d[0][0] - 0.2).abs() < 1e-12);
+/// ```
 pub fn clearances(scene: &Scene, poses: &[Pose], cables: bool) -> Result<Vec<Vec<f64>>, BadInput> {
     let collider = Collider::from_scene(scene).map_err(|e| BadInput::at("scene", e))?;
     let d = |n: Option<cdpr_collide::Nearest>| n.map_or(f64::INFINITY, |n| n.distance());
