@@ -37,3 +37,26 @@ fn cdpr_extension(m: &Bound<'_, PyModule>) -> PyResult<()> {
     functions::register(m)?;
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    /// The PyO3 layer names no cdpr library crate: every call goes through `core`, the
+    /// one folder to re-point when a library API moves.
+    #[test]
+    fn only_core_calls_the_library_crates() {
+        let src = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+        let mut offenders = Vec::new();
+        for entry in std::fs::read_dir(&src).unwrap() {
+            let path = entry.unwrap().path();
+            if path.extension().is_some_and(|e| e == "rs") {
+                let text = std::fs::read_to_string(&path).unwrap();
+                let crates = ["model", "tension", "collide", "plan", "reconfig"];
+                if crates.iter().any(|c| text.contains(&format!("cdpr_{c}"))) {
+                    offenders.push(path.display().to_string());
+                }
+            }
+        }
+        assert!(src.join("core/mod.rs").is_file());
+        assert!(offenders.is_empty(), "outside src/core/: {offenders:?}");
+    }
+}
