@@ -16,7 +16,7 @@ use std::path::PathBuf;
 #[derive(Debug, Clone)]
 pub struct Scene {
     /// The scene.
-    pub scene: core::Scene,
+    pub scene: core::SceneFile,
 }
 
 /// A robot: cables (anchors, attachments, tension bounds, E·A), platform (mass, centre of
@@ -92,7 +92,7 @@ impl Scene {
     #[getter]
     fn robot(&self) -> Robot {
         Robot {
-            robot: self.scene.robot.clone(),
+            robot: self.scene.scene.robot.clone(),
         }
     }
 

@@ -53,7 +53,7 @@ fn pose_or_default(
 }
 
 /// The tension distribution at `pose` (default: the scene's default pose) with `method`
-/// (`clip` default, `cui`, `qp`, `closed-form`, `improved-closed-form`) and `policy`
+/// (`clip` default, `pairwise` (alias `cui`), `qp`, `closed-form`, `improved-closed-form`) and `policy`
 /// (`centroid`, `min-norm`, `min-sum`, `interval-midpoint`, `nearest-mid`; default by
 /// redundancy): the dict of `cdpr tension --json` — `status` (`ok`, `infeasible`,
 /// `rank_deficient`, `closed_form_failed`), `feasible`, `tensions` (N), `t_particular`,
@@ -118,7 +118,7 @@ fn tensions<'py>(
     policy: Option<&str>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let s = scene.get();
-    let m = core::cable_count(&s.scene.robot);
+    let m = core::cable_count(&s.scene.scene.robot);
     let poses = convert::poses(poses)?;
     let rows = py
         .detach(|| core::tensions(&s.scene, &poses, method, policy))
@@ -164,7 +164,7 @@ fn cable_clearances<'py>(
     scene: &Bound<'py, Scene>,
     poses: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    let m = core::cable_count(&scene.get().scene.robot);
+    let m = core::cable_count(&scene.get().scene.scene.robot);
     Ok(rows_out(py, clearance_rows(py, scene, poses, true)?, m))
 }
 

@@ -7,7 +7,7 @@ import pytest
 import cdpr
 from conftest import assert_same, fixture, pose_arg, scene_poses
 
-METHODS = ["clip", "cui", "qp", "closed-form", "improved-closed-form"]
+METHODS = ["clip", "pairwise", "qp", "closed-form", "improved-closed-form"]
 POLICIES = [None, "centroid", "min-norm", "min-sum", "interval-midpoint", "nearest-mid"]
 
 
@@ -74,7 +74,7 @@ def test_tension_polygon_for_r2(cli):
     """r = 2 (the IPAnema 1 stand-in): the polygon and its centroid, from [P2]'s method
     and from clipping."""
     scene = cdpr.Scene.load(fixture("s2_ipanema1"))
-    for method in ["cui", "clip"]:
+    for method in ["pairwise", "cui", "clip"]:  # "cui": the old name, still accepted
         d = cdpr.tension(scene, method=method)
         assert d["redundancy"] == 2 and d["polygon"].shape[1] == 2 and len(d["polygon"]) >= 3
         _, out, _ = cli("tension", fixture("s2_ipanema1"), "--method", method)
@@ -116,6 +116,8 @@ def test_plan(cli, name, planner):
         assert code == 1 and err == f"no solution: {e}"
         ours = e.result
     ours.pop("elapsed_ms"), out.pop("elapsed_ms")
+    # The CLI's scene_fingerprint (for `cdpr view`) is not computed by the bindings.
+    out.pop("scene_fingerprint", None)
     assert_same(ours, out, name)
 
 
@@ -132,6 +134,7 @@ def test_run(cli, name, mode):
         assert err == f"no solution: {e}"
         assert e.status == out["status"]
         ours = e.result
+    out.pop("scene_fingerprint", None)  # as in test_plan
     assert_same(ours, out, f"{name} {mode}")
 
 

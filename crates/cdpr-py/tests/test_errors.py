@@ -73,7 +73,7 @@ def test_bad_tensions_for_stiffness():
 def test_bad_names():
     with pytest.raises(cdpr.BadInput) as e:
         cdpr.tension(S2, method="simplex")
-    assert e.value.path == "method" and "expected one of cui, clip, qp" in str(e.value)
+    assert e.value.path == "method" and "expected one of: pairwise, clip, qp" in str(e.value)
     with pytest.raises(cdpr.BadInput) as e:
         cdpr.tensions(S2, [S2.default_pose], policy="biggest")
     assert e.value.path == "policy"

@@ -199,7 +199,7 @@ def tension(
     scene: Scene,
     pose: Optional[ArrayLike] = None,
     method: Optional[
-        Literal["clip", "cui", "qp", "closed-form", "improved-closed-form"]
+        Literal["clip", "pairwise", "cui", "qp", "closed-form", "improved-closed-form"]
     ] = None,
     policy: Optional[
         Literal["centroid", "min-norm", "min-sum", "interval-midpoint", "nearest-mid"]

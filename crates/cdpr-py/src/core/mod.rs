@@ -17,7 +17,8 @@ use rayon::prelude::*;
 use serde_json::{Value, json};
 use std::path::Path;
 
-pub use cdpr_model::{Load, Pose, Robot, Scene};
+pub use cdpr_model::{Load, Pose, Robot};
+pub use cdpr_scene::SceneFile;
 pub use statics::{MARGIN_TOLERANCE, static_feasibility, tension, tensions};
 pub use tasks::{clearances, plan, run};
 
@@ -76,23 +77,24 @@ impl From<BadInput> for Failure {
     }
 }
 
-/// `Scene::from_file` with the CLI's messages (`FILE: PATH: message`).
-pub fn load_scene(file: &Path) -> Result<Scene, BadInput> {
-    Scene::from_file(file).map_err(|e| BadInput::scene(e, Some(file)))
+/// `SceneFile::from_file` with the CLI's messages (`FILE: PATH: message`).
+pub fn load_scene(file: &Path) -> Result<SceneFile, BadInput> {
+    SceneFile::from_file(file).map_err(|e| BadInput::scene(e, Some(file)))
 }
 
-/// `Scene::from_json_str`; the message starts with the JSON path.
-pub fn scene_from_json(text: &str) -> Result<Scene, BadInput> {
-    Scene::from_json_str(text).map_err(|e| BadInput::scene(e, None))
+/// `SceneFile::from_json_str`; the message starts with the JSON path.
+pub fn scene_from_json(text: &str) -> Result<SceneFile, BadInput> {
+    SceneFile::from_json_str(text).map_err(|e| BadInput::scene(e, None))
 }
 
-/// The scene as the scene file's JSON (parses back to an equal scene).
-pub fn scene_to_json(scene: &Scene) -> String {
-    scene.to_json_string()
+/// The scene file's JSON, settings included (parses back to an equal scene file).
+pub fn scene_to_json(file: &SceneFile) -> String {
+    file.to_json_string()
 }
 
 /// `cdpr.Scene(robot="…", cables=4, motion=translational3, obstacles=1)`.
-pub fn scene_repr(scene: &Scene) -> String {
+pub fn scene_repr(file: &SceneFile) -> String {
+    let scene = &file.scene;
     let r = &scene.robot;
     let (name, m, motion) = (&r.name, r.cable_count(), r.motion.name());
     let k = scene.obstacles.len();
@@ -102,7 +104,9 @@ pub fn scene_repr(scene: &Scene) -> String {
 /// A robot from the JSON of a scene file's `robot` section (paths as in a scene file).
 pub fn robot_from_json(text: &str) -> Result<Robot, BadInput> {
     let v: Value = serde_json::from_str(text).map_err(|e| BadInput::at("robot", e))?;
-    Ok(scene_from_json(&json!({ "robot": v }).to_string())?.robot)
+    Ok(scene_from_json(&json!({ "robot": v }).to_string())?
+        .scene
+        .robot)
 }
 
 /// The robot as the JSON of a scene file's `robot` section.
@@ -110,16 +114,20 @@ pub fn robot_to_json(robot: &Robot) -> String {
     serde_json::to_string_pretty(robot).unwrap_or_default()
 }
 
-/// A validated copy of `scene` with another robot.
-pub fn scene_with_robot(scene: &Scene, robot: &Robot) -> Result<Scene, BadInput> {
-    let mut s = scene.clone();
-    s.robot = robot.clone();
+/// A validated copy of `file` (settings included) with another robot.
+pub fn scene_with_robot(file: &SceneFile, robot: &Robot) -> Result<SceneFile, BadInput> {
+    let mut s = file.clone();
+    s.scene.robot = robot.clone();
     s.validate().map_err(|e| BadInput::scene(e.into(), None))?;
     Ok(s)
 }
 
 /// A scene holding only `robot`, under gravity and the load `force` (N), `moment` (N·m).
-pub fn scene_of_robot(robot: &Robot, force: [f64; 3], moment: [f64; 3]) -> Result<Scene, BadInput> {
+pub fn scene_of_robot(
+    robot: &Robot,
+    force: [f64; 3],
+    moment: [f64; 3],
+) -> Result<SceneFile, BadInput> {
     let text = json!({ "robot": robot, "load": { "force": force, "moment": moment } });
     scene_from_json(&text.to_string())
 }
@@ -163,8 +171,8 @@ pub struct RobotParts {
 /// ```
 /// use cdpr_py::core;
 /// let scene = core::scene_from_json(include_str!("../../../../fixtures/s1_paper.json")).unwrap();
-/// let mut parts = core::robot_parts(&scene.robot);
-/// let mut robot = scene.robot.clone();
+/// let mut parts = core::robot_parts(&scene.scene.robot);
+/// let mut robot = scene.scene.robot.clone();
 /// robot.reach = None; // the parts hold no reach boxes
 /// assert_eq!(core::robot_from_parts(&parts).unwrap(), robot);
 /// parts.t_min[2] = -1.0;
@@ -228,8 +236,8 @@ pub fn robot_from_parts(p: &RobotParts) -> Result<Robot, BadInput> {
     }
     let robot = json!({ "name": p.name, "motion": p.motion, "gravity": p.gravity,
                         "platform": platform, "cables": cables });
-    let scene = scene_from_json(&json!({ "robot": robot }).to_string())?;
-    Ok(scene.robot)
+    let file = scene_from_json(&json!({ "robot": robot }).to_string())?;
+    Ok(file.scene.robot)
 }
 
 /// The robot's arrays.
@@ -300,8 +308,8 @@ pub fn pose(values: &[f64], what: &str) -> Result<Pose, BadInput> {
 }
 
 /// The scene's default pose (its first named pose, else its task's start).
-pub fn default_pose(scene: &Scene) -> Option<Pose> {
-    scene.default_pose()
+pub fn default_pose(file: &SceneFile) -> Option<Pose> {
+    file.scene.default_pose()
 }
 
 /// `J` (`n × m`) at `pose`.
@@ -330,7 +338,8 @@ pub fn external_wrench(robot: &Robot, pose: &Pose, force: [f64; 3], moment: [f64
 }
 
 /// The scene's external wrench at `pose` (gravity and its load).
-pub fn scene_wrench(scene: &Scene, pose: &Pose) -> Vec<f64> {
+pub fn scene_wrench(file: &SceneFile, pose: &Pose) -> Vec<f64> {
+    let scene = &file.scene;
     scene
         .robot
         .external_wrench(pose, &scene.load)

@@ -1,27 +1,29 @@
 //! Tensions and static feasibility: `cdpr tension`'s object, the vectorised verdicts
 //! with their margins, and the vectorised tensions.
 
-use super::{BadInput, Pose, Scene, parse_name, per_pose};
-use cdpr_tension::{Distribution, Method, NullSpace, Policy, TensionError, is_wrench_feasible};
+use super::{BadInput, Pose, SceneFile, per_pose};
+use cdpr_tension::{
+    Distribution, Method, Policy, TensionError, TensionProblem, is_wrench_feasible,
+};
 use serde_json::{Value, json};
 
+/// The method named `text` (a [`Method::name`] or alias, `_` read as `-`; default `clip`).
 fn method(text: Option<&str>) -> Result<Method, BadInput> {
-    use Method::*;
     text.map_or(Ok(Method::Clip), |t| {
-        parse_name(
-            t,
-            &[Cui, Clip, Qp, ClosedForm, ImprovedClosedForm],
-            Method::name,
-            "method",
-        )
+        t.replace('_', "-")
+            .parse()
+            .map_err(|e| BadInput::at("method", e))
     })
 }
 
+/// The policy named `text` (a [`Policy::name`] or alias, `_` read as `-`).
 fn policy(text: Option<&str>) -> Result<Option<Policy>, BadInput> {
-    use Policy::*;
-    let all = [Centroid, MinNorm, MinSum, IntervalMidpoint, NearestMid];
-    text.map(|t| parse_name(t, &all, Policy::name, "policy"))
-        .transpose()
+    text.map(|t| {
+        t.replace('_', "-")
+            .parse()
+            .map_err(|e| BadInput::at("policy", e))
+    })
+    .transpose()
 }
 
 /// What `cdpr tension --json` prints, as its JSON object.
@@ -40,13 +42,14 @@ fn policy(text: Option<&str>) -> Result<Option<Policy>, BadInput> {
 /// assert!(d["polygon"].as_array().unwrap().len() >= 3); // r = 2: the tension polygon
 /// ```
 pub fn tension(
-    scene: &Scene,
+    file: &SceneFile,
     pose: &Pose,
     method_name: Option<&str>,
     policy_name: Option<&str>,
 ) -> Result<Value, BadInput> {
+    let scene = &file.scene;
     let (method, policy) = (method(method_name)?, policy(policy_name)?);
-    let ns = match NullSpace::at_pose(&scene.robot, pose, &scene.load) {
+    let ns = match TensionProblem::at_pose(&scene.robot, pose, &scene.load) {
         Ok(ns) => ns,
         Err(e @ TensionError::RankDeficient { .. }) => {
             return Ok(json!({ "status": "rank_deficient", "feasible": false,
@@ -54,7 +57,7 @@ pub fn tension(
         }
         Err(e) => return Err(BadInput::at("pose", e)),
     };
-    match cdpr_tension::distribute(ns.clone(), method, policy) {
+    match ns.clone().distribute(method, policy) {
         Ok(d) => Ok(distribution_json(&d, pose)),
         Err(e @ TensionError::ClosedFormFailed { .. }) => {
             let mut v = base_json(&ns, method, pose);
@@ -71,20 +74,20 @@ pub fn tension(
     }
 }
 
-fn base_json(ns: &NullSpace, method: Method, pose: &Pose) -> Value {
-    let rows: Vec<Vec<f64>> = ns
-        .basis
+fn base_json(ns: &TensionProblem, method: Method, pose: &Pose) -> Value {
+    let (t_p, basis) = (ns.null_space().t_particular(), ns.null_space().basis());
+    let rows: Vec<Vec<f64>> = basis
         .row_iter()
         .map(|r| r.iter().copied().collect())
         .collect();
     json!({ "pose": pose.to_array(), "method": method.name(), "cables": ns.cable_count(),
-            "redundancy": ns.redundancy(), "t_particular": ns.t_particular.as_slice(),
-            "null_basis": rows, "t_min": ns.t_min.as_slice(), "t_max": ns.t_max.as_slice(),
-            "wrench": ns.wrench.as_slice() })
+            "redundancy": ns.redundancy(), "t_particular": t_p.as_slice(),
+            "null_basis": rows, "t_min": ns.t_min().as_slice(), "t_max": ns.t_max().as_slice(),
+            "wrench": ns.wrench().as_slice() })
 }
 
 fn distribution_json(d: &Distribution, pose: &Pose) -> Value {
-    let mut v = base_json(&d.null_space, d.method, pose);
+    let mut v = base_json(&d.problem, d.method, pose);
     let active: Vec<Value> = d
         .active
         .iter()
@@ -130,11 +133,11 @@ fn distribution_json(d: &Distribution, pose: &Pose) -> Value {
 /// assert!(!out[1].0 && out[1].1 < 0.0);
 /// ```
 pub fn static_feasibility(
-    scene: &Scene,
+    file: &SceneFile,
     poses: &[Pose],
     with_margin: bool,
 ) -> Result<Vec<(bool, f64)>, BadInput> {
-    let robot = &scene.robot;
+    let (scene, robot) = (&file.scene, &file.scene.robot);
     per_pose(poses, |p| {
         let w = robot.external_wrench(p, &scene.load);
         let feasible = match is_wrench_feasible(robot, p, w.as_slice()) {
@@ -145,8 +148,8 @@ pub fn static_feasibility(
         if !with_margin {
             return Ok((feasible, 0.0));
         }
-        match NullSpace::at_pose(robot, p, &scene.load) {
-            Ok(ns) => Ok((feasible, margin(ns, feasible))),
+        match TensionProblem::at_pose(robot, p, &scene.load) {
+            Ok(problem) => Ok((feasible, margin(&problem, feasible))),
             Err(TensionError::RankDeficient { .. }) => Ok((false, f64::NEG_INFINITY)),
             Err(e) => Err(e.to_string()),
         }
@@ -160,22 +163,30 @@ pub const MARGIN_TOLERANCE: f64 = 1e-9;
 /// See [`static_feasibility`]: `μ` by bisection, bracketed by the least slack at
 /// `λ = Nᵀ·(t_min + t_max)/2` (any `λ` bounds `μ` from below) and by half the narrowest
 /// bound interval (above it no `t` fits); the verdict fixes the side of zero.
-fn margin(mut ns: NullSpace, feasible: bool) -> f64 {
-    let (t_min, t_max) = (ns.t_min.clone(), ns.t_max.clone());
-    let mid = (&t_min + &t_max) * 0.5;
-    let t = &ns.t_particular + &ns.basis * ns.basis.tr_mul(&mid);
+fn margin(problem: &TensionProblem, feasible: bool) -> f64 {
+    let (t_min, t_max) = (problem.t_min(), problem.t_max());
+    let (t_p, basis) = (
+        problem.null_space().t_particular(),
+        problem.null_space().basis(),
+    );
+    let mid = (t_min + t_max) * 0.5;
+    let t = t_p + basis * basis.tr_mul(&mid);
     let slack = (0..t.len()).map(|i| (t[i] - t_min[i]).min(t_max[i] - t[i]));
     let s0 = slack.fold(f64::INFINITY, f64::min);
     let cap = (0..t.len())
         .map(|i| 0.5 * (t_max[i] - t_min[i]))
         .fold(f64::INFINITY, f64::min);
-    let tol = MARGIN_TOLERANCE * ns.scale();
-    let mut fits = |s: f64| {
-        for i in 0..t_min.len() {
-            ns.t_min[i] = t_min[i] + s;
-            ns.t_max[i] = t_max[i] - s;
-        }
-        ns.is_feasible()
+    let tol = MARGIN_TOLERANCE * problem.scale();
+    let (j, w, pose) = (
+        problem.wrench_matrix(),
+        problem.wrench().as_slice(),
+        problem.pose(),
+    );
+    // The same J and w with the bounds narrowed by s on both sides (empty bounds: no fit).
+    let fits = |s: f64| {
+        let lo: Vec<f64> = t_min.iter().map(|v| v + s).collect();
+        let hi: Vec<f64> = t_max.iter().map(|v| v - s).collect();
+        TensionProblem::new(j, w, &lo, &hi, pose).is_ok_and(|p| p.is_feasible())
     };
     let (mut lo, mut hi) = if feasible {
         (s0.max(0.0), cap)
@@ -208,7 +219,7 @@ fn margin(mut ns: NullSpace, feasible: bool) -> f64 {
 /// assert!(t[1].is_none()); // 1 mm below the anchors: flat cables cannot hold 5 kg
 /// ```
 pub fn tensions(
-    scene: &Scene,
+    file: &SceneFile,
     poses: &[Pose],
     method_name: Option<&str>,
     policy_name: Option<&str>,
@@ -222,7 +233,10 @@ pub fn tensions(
         )
     };
     let out = per_pose(poses, |p| {
-        match cdpr_tension::distribute_at(&scene.robot, p, &scene.load, method, policy) {
+        let scene = &file.scene;
+        let d = TensionProblem::at_pose(&scene.robot, p, &scene.load)
+            .and_then(|problem| problem.distribute(method, policy));
+        match d {
             Ok(d) => Ok(Ok(d.tensions.map(|t| t.as_slice().to_vec()))),
             Err(e) if settings_error(&e) => Ok(Err(e.to_string())),
             Err(
@@ -246,37 +260,36 @@ mod tests {
 
     /// Cables along +x, −x, +y, +z hold w = (0, −5, −9.81) N: t₃ = 5 and t₄ = 9.81 are
     /// fixed, t₁ = t₂ free. With bounds [1, 100] N the least slack is cable 3's, 5 − 1 = 4 N.
-    fn four_cables(t_max_3: f64) -> NullSpace {
+    fn four_cables(t_min_3: f64, t_max_3: f64) -> TensionProblem {
         let j = WrenchMatrix::Three(Matrix3xX::from_column_slice(&[
             1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0,
         ]));
-        let t_max = [100.0, 100.0, t_max_3, 100.0];
+        let (t_min, t_max) = ([1.0, 1.0, t_min_3, 1.0], [100.0, 100.0, t_max_3, 100.0]);
         let pose = Pose::from_array([0.0; 6]);
-        NullSpace::new(&j, &[0.0, -5.0, -9.81], &[1.0; 4], &t_max, pose).unwrap()
+        TensionProblem::new(&j, &[0.0, -5.0, -9.81], &t_min, &t_max, pose).unwrap()
     }
 
     #[test]
     fn margin_is_the_least_slack_of_the_best_tensions() {
-        let ns = four_cables(100.0);
+        let ns = four_cables(1.0, 100.0);
         let tol = MARGIN_TOLERANCE * ns.scale();
         assert!(ns.is_feasible());
-        assert!((margin(ns, true) - 4.0).abs() <= tol);
+        assert!((margin(&ns, true) - 4.0).abs() <= tol);
     }
 
     #[test]
     fn margin_is_negative_by_how_far_a_bound_is_missed() {
         // t₃ = 5 N but t_max,3 = 4 N: the bounds must widen by 1 N.
-        let ns = four_cables(4.0);
+        let ns = four_cables(1.0, 4.0);
         let tol = MARGIN_TOLERANCE * ns.scale();
         assert!(!ns.is_feasible());
-        assert!((margin(ns, false) + 1.0).abs() <= tol);
+        assert!((margin(&ns, false) + 1.0).abs() <= tol);
     }
 
     #[test]
     fn margin_stops_at_half_the_narrowest_interval() {
         // t₃ = 5 N inside [4.5, 5.5] N: the slack cannot exceed 0.5 N, reached exactly.
-        let mut ns = four_cables(5.5);
-        ns.t_min[2] = 4.5;
-        assert_eq!(margin(ns, true), 0.5);
+        let ns = four_cables(4.5, 5.5);
+        assert_eq!(margin(&ns, true), 0.5);
     }
 }

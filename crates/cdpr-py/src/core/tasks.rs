@@ -1,9 +1,11 @@
 //! Clearances at many poses, planning (`cdpr plan`) and the whole pipeline (`cdpr run`).
 
-use super::{BadInput, Failure, NoSolution, Pose, Scene, parse_name, per_pose};
+use super::{BadInput, Failure, NoSolution, Pose, SceneFile, parse_name, per_pose};
 use cdpr_collide::Collider;
-use cdpr_plan::{PlannerStatus, plan_scene, to_arrays};
-use cdpr_reconfig::{Mode, ReconfigError, RunError, RunOptions, run_scene};
+use cdpr_plan::{
+    PlannerAlgorithm, PlannerSettings, PlannerStatus, ShortcutMethod, plan_scene, to_arrays,
+};
+use cdpr_reconfig::{Mode, ReconfigError, RunError, run_scene};
 use serde_json::{Value, json};
 
 /// Signed distances at every pose, m (negative = overlapping; `∞` without obstacles):
@@ -20,7 +22,12 @@ use serde_json::{Value, json};
 /// let d = core::clearances(&scene, &[core::pose(&[1.0, 0.75, 1.0], "p").unwrap()], false).unwrap();
 /// assert!((d[0][0] - 0.2).abs() < 1e-12);
 /// ```
-pub fn clearances(scene: &Scene, poses: &[Pose], cables: bool) -> Result<Vec<Vec<f64>>, BadInput> {
+pub fn clearances(
+    file: &SceneFile,
+    poses: &[Pose],
+    cables: bool,
+) -> Result<Vec<Vec<f64>>, BadInput> {
+    let scene = &file.scene;
     let collider = Collider::from_scene(scene).map_err(|e| BadInput::at("scene", e))?;
     let d = |n: Option<cdpr_collide::Nearest>| n.map_or(f64::INFINITY, |n| n.distance());
     per_pose(poses, |p| {
@@ -36,14 +43,26 @@ pub fn clearances(scene: &Scene, poses: &[Pose], cables: bool) -> Result<Vec<Vec
     })
 }
 
-fn planner(name: Option<&str>) -> Result<Option<cdpr_model::PlannerAlgorithm>, BadInput> {
-    use cdpr_model::PlannerAlgorithm::*;
+/// The scene's planner settings with the planner (`rrt-star-apf`, `rrt-star`) and the seed
+/// overridden where given.
+fn planner_settings(
+    file: &SceneFile,
+    name: Option<&str>,
+    seed: Option<u64>,
+) -> Result<PlannerSettings, BadInput> {
+    use PlannerAlgorithm::{RrtStar, RrtStarApf};
     let label = |a| match a {
         RrtStarApf => "rrt-star-apf",
         RrtStar => "rrt-star",
     };
-    name.map(|n| parse_name(n, &[RrtStarApf, RrtStar], label, "planner"))
-        .transpose()
+    let mut settings = file.planner_settings();
+    if let Some(n) = name {
+        settings.algorithm = parse_name(n, &[RrtStarApf, RrtStar], label, "planner")?;
+    }
+    if let Some(s) = seed {
+        settings.seed = s;
+    }
+    Ok(settings)
 }
 
 /// What `cdpr plan --json` prints (its `elapsed_ms` is this run's).
@@ -51,41 +70,36 @@ fn planner(name: Option<&str>) -> Result<Option<cdpr_model::PlannerAlgorithm>, B
 /// # Errors
 /// [`Failure::NoSolution`] with the CLI's reason when the planner does not reach the goal.
 pub fn plan(
-    scene: &Scene,
+    file: &SceneFile,
     seed: Option<u64>,
     planner_name: Option<&str>,
     shortcut: Option<&str>,
 ) -> Result<Value, Failure> {
-    use cdpr_model::ShortcutMethod::{Greedy, Taut};
-    let mut scene = scene.clone();
+    use ShortcutMethod::{Greedy, Taut};
+    let mut settings = planner_settings(file, planner_name, seed)?;
     if let Some(s) = shortcut {
-        let name = |m| if m == Greedy { "greedy" } else { "taut" };
-        scene.planner.get_or_insert_with(Default::default).shortcut =
-            parse_name(s, &[Greedy, Taut], name, "shortcut")?;
+        settings.shortcut = parse_name(s, &[Greedy, Taut], ShortcutMethod::name, "shortcut")?;
     }
-    let report = plan_scene(&scene, planner(planner_name)?, seed).map_err(|e| BadInput {
+    let report = plan_scene(&file.scene, &settings).map_err(|e| BadInput {
         message: e.to_string(),
         path: None,
     })?;
-    let (c, s) = (&report.config, &report.stats);
-    let algorithm = match c.algorithm {
-        cdpr_model::PlannerAlgorithm::RrtStarApf => "rrt_star_apf",
-        cdpr_model::PlannerAlgorithm::RrtStar => "rrt_star",
-    };
+    let (c, s) = (&report.settings, &report.stats);
+    let algorithm = c.algorithm.name();
+    let x_lower = c.x_lower();
     let json = json!({
         "status": report.status.name(), "planner": algorithm, "seed": c.seed,
         "raw_path": report.raw_path.as_ref().map(to_arrays), "path": report.path.as_ref().map(to_arrays),
-        "shortcut": if c.shortcut == Greedy { "greedy" } else { "taut" },
+        "shortcut": c.shortcut.name(),
         "iterations": s.iterations, "tree_size": s.tree_size, "cost": report.cost,
         "path_length": report.path.as_ref().map(|p| p.length()), "min_clearance": report.min_clearance,
-        "x_lower": c.band[0], "elapsed_ms": report.elapsed.as_secs_f64() * 1e3,
+        "x_lower": x_lower, "elapsed_ms": report.elapsed.as_secs_f64() * 1e3,
         "first_solution_iteration": s.first_solution_iteration, "cost_history": s.cost_history,
         "validity_checks": report.checks.clearance, "motion_checks": report.checks.motion,
     });
     let invalid = |what| {
         format!(
-            "the {what} is invalid: the platform is closer than x_lower = {} m to an obstacle, or outside the workspace",
-            c.band[0]
+            "the {what} is invalid: the platform is closer than x_lower = {x_lower} m to an obstacle, or outside the workspace"
         )
     };
     let reason = match report.status {
@@ -112,7 +126,7 @@ pub fn plan(
 /// # Errors
 /// [`Failure::NoSolution`] when no path or no anchors are found.
 pub fn run(
-    scene: &Scene,
+    file: &SceneFile,
     mode: &str,
     horizon: usize,
     planner_name: Option<&str>,
@@ -129,12 +143,8 @@ pub fn run(
             .into());
         }
     };
-    let options = RunOptions {
-        mode,
-        algorithm: planner(planner_name)?,
-        seed,
-    };
-    let run = match run_scene(scene, &options) {
+    let planner = planner_settings(file, planner_name, seed)?;
+    let run = match run_scene(&file.scene, &planner, &file.reconfig_settings(), mode) {
         Ok(run) => run,
         Err(e) if e.is_no_solution() => {
             let failure = match &e {
