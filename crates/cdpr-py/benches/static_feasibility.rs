@@ -4,7 +4,7 @@
 //! on the same poses (the same Kronecker sequence), so the two rates give the binding's
 //! overhead. Run with `cargo bench -p cdpr-py --bench static_feasibility`.
 
-use cdpr_py::core::{self, Pose, Scene};
+use cdpr_py::core::{self, Pose, SceneFile};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use std::hint::black_box;
 use std::path::PathBuf;
@@ -29,7 +29,7 @@ pub const S2_BOX: ([f64; 6], [f64; 6]) = (
     [0.5, 0.5, 1.3, 0.2, 0.2, 0.2],
 );
 
-fn scene(name: &str) -> Scene {
+fn scene(name: &str) -> SceneFile {
     let file = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("../../fixtures")
         .join(name);
