@@ -36,7 +36,7 @@
 //!             attachment: Vector3::new(0.06 * x, 0.06 * y, 0.0),
 //!             t_min: 10.0,
 //!             t_max: 1000.0,
-//!             ea: 1e5,
+//!             ea: Some(1e5),
 //!         }
 //!     })
 //!     .collect();

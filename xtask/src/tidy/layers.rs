@@ -18,7 +18,7 @@ pub const LAYERS: &[&[&str]] = &[
     &["cdpr-plan"],
     &["cdpr-reconfig"],
     &["cdpr-scene"],
-    &["cdpr-cli", "xtask", "cdpr-benches"],
+    &["cdpr-cli", "cdpr-py", "xtask", "cdpr-benches"],
 ];
 
 /// A workspace member: its folder and its package name.

@@ -1,0 +1,183 @@
+//! Clearances at many poses, planning (`cdpr plan`) and the whole pipeline (`cdpr run`).
+
+use super::{BadInput, Failure, NoSolution, Pose, SceneFile, parse_name, per_pose};
+use cdpr_collide::Collider;
+use cdpr_plan::{
+    PlannerAlgorithm, PlannerSettings, PlannerStatus, ShortcutMethod, plan_scene, to_arrays,
+};
+use cdpr_reconfig::{Mode, ReconfigError, RunError, run_scene};
+use serde_json::{Value, json};
+
+/// Signed distances at every pose, m (negative = overlapping; `∞` without obstacles):
+/// the platform's, and with `cables` each cable's (`m` per pose) instead.
+///
+/// # Errors
+/// A bad obstacle, a pose where a cable has zero length or a coordinate beyond 1e9 m.
+///
+/// # Example
+/// ```
+/// use cdpr_py::core;
+/// let scene = core::scene_from_json(include_str!("../../../../fixtures/s1_paper.json")).unwrap();
+/// // The 0.1 m box 0.2 m below the cylinder's bottom (z = 0.75): its top 0.2 m away.
+/// let d = core::clearances(&scene, &[core::pose(&[1.0, 0.75, 1.0], "p").unwrap()], false).unwrap();
+/// assert!((d[0][0] - 0.2).abs() < 1e-12);
+/// ```
+pub fn clearances(
+    file: &SceneFile,
+    poses: &[Pose],
+    cables: bool,
+) -> Result<Vec<Vec<f64>>, BadInput> {
+    let scene = &file.scene;
+    let collider = Collider::from_scene(scene).map_err(|e| BadInput::at("scene", e))?;
+    let d = |n: Option<cdpr_collide::Nearest>| n.map_or(f64::INFINITY, |n| n.distance());
+    per_pose(poses, |p| {
+        scene.robot.kinematics(p).map_err(|e| e.to_string())?;
+        if cables {
+            let c = collider
+                .cables(&scene.robot, p)
+                .map_err(|e| e.to_string())?;
+            Ok(c.into_iter().map(d).collect())
+        } else {
+            Ok(vec![d(collider.platform(p).map_err(|e| e.to_string())?)])
+        }
+    })
+}
+
+/// The scene's planner settings with the planner (`rrt-star-apf`, `rrt-star`) and the seed
+/// overridden where given.
+fn planner_settings(
+    file: &SceneFile,
+    name: Option<&str>,
+    seed: Option<u64>,
+) -> Result<PlannerSettings, BadInput> {
+    use PlannerAlgorithm::{RrtStar, RrtStarApf};
+    let label = |a| match a {
+        RrtStarApf => "rrt-star-apf",
+        RrtStar => "rrt-star",
+    };
+    let mut settings = file.planner_settings();
+    if let Some(n) = name {
+        settings.algorithm = parse_name(n, &[RrtStarApf, RrtStar], label, "planner")?;
+    }
+    if let Some(s) = seed {
+        settings.seed = s;
+    }
+    Ok(settings)
+}
+
+/// What `cdpr plan --json` prints (its `elapsed_ms` is this run's).
+///
+/// # Errors
+/// [`Failure::NoSolution`] with the CLI's reason when the planner does not reach the goal.
+pub fn plan(
+    file: &SceneFile,
+    seed: Option<u64>,
+    planner_name: Option<&str>,
+    shortcut: Option<&str>,
+) -> Result<Value, Failure> {
+    use ShortcutMethod::{Greedy, Taut};
+    let mut settings = planner_settings(file, planner_name, seed)?;
+    if let Some(s) = shortcut {
+        settings.shortcut = parse_name(s, &[Greedy, Taut], ShortcutMethod::name, "shortcut")?;
+    }
+    let report = plan_scene(&file.scene, &settings).map_err(|e| BadInput {
+        message: e.to_string(),
+        path: None,
+    })?;
+    let (c, s) = (&report.settings, &report.stats);
+    let algorithm = c.algorithm.name();
+    let x_lower = c.x_lower();
+    let json = json!({
+        "status": report.status.name(), "planner": algorithm, "seed": c.seed,
+        "raw_path": report.raw_path.as_ref().map(to_arrays), "path": report.path.as_ref().map(to_arrays),
+        "shortcut": c.shortcut.name(),
+        "iterations": s.iterations, "tree_size": s.tree_size, "cost": report.cost,
+        "path_length": report.path.as_ref().map(|p| p.length()), "min_clearance": report.min_clearance,
+        "x_lower": x_lower, "elapsed_ms": report.elapsed.as_secs_f64() * 1e3,
+        "first_solution_iteration": s.first_solution_iteration, "cost_history": s.cost_history,
+        "validity_checks": report.checks.clearance, "motion_checks": report.checks.motion,
+    });
+    let invalid = |what| {
+        format!(
+            "the {what} is invalid: the platform is closer than x_lower = {x_lower} m to an obstacle, or outside the workspace"
+        )
+    };
+    let reason = match report.status {
+        PlannerStatus::ExactSolution => return Ok(json),
+        PlannerStatus::InvalidStart => invalid("start"),
+        PlannerStatus::InvalidGoal => invalid("goal"),
+        PlannerStatus::ApproximateSolution => {
+            "a node came within goal_radius of the goal but no valid edge reaches the goal itself"
+                .into()
+        }
+        PlannerStatus::Timeout { .. } => {
+            format!("no path within {} iterations ({algorithm})", s.iterations)
+        }
+    };
+    Err(Failure::NoSolution(NoSolution {
+        message: reason,
+        result: json,
+    }))
+}
+
+/// What `cdpr run --json` prints: `mode` is `"paper"` or `"look-ahead"` (with `horizon`
+/// segments).
+///
+/// # Errors
+/// [`Failure::NoSolution`] when no path or no anchors are found.
+pub fn run(
+    file: &SceneFile,
+    mode: &str,
+    horizon: usize,
+    planner_name: Option<&str>,
+    seed: Option<u64>,
+) -> Result<Value, Failure> {
+    let mode = match mode.replace('_', "-").as_str() {
+        "paper" => Mode::Paper,
+        "look-ahead" => Mode::LookAhead { horizon },
+        _ => {
+            return Err(BadInput::at(
+                "mode",
+                format!("unknown `{mode}`; expected one of paper, look-ahead"),
+            )
+            .into());
+        }
+    };
+    let planner = planner_settings(file, planner_name, seed)?;
+    let run = match run_scene(&file.scene, &planner, &file.reconfig_settings(), mode) {
+        Ok(run) => run,
+        Err(e) if e.is_no_solution() => {
+            let failure = match &e {
+                RunError::Reconfig(ReconfigError::Unsolvable(u)) => json!({
+                    "segment": u.segment, "from": u.from.to_array(), "to": u.to.to_array(),
+                    "violated": u.violated, "reachable": u.reachable,
+                }),
+                _ => Value::Null,
+            };
+            let status = if matches!(e, RunError::NoPath { .. }) {
+                "no_path"
+            } else {
+                "no_anchors"
+            };
+            let result = json!({ "status": status, "reason": e.to_string(), "failure": failure });
+            return Err(Failure::NoSolution(NoSolution {
+                message: e.to_string(),
+                result,
+            }));
+        }
+        Err(e) => {
+            return Err(BadInput {
+                message: e.to_string(),
+                path: None,
+            }
+            .into());
+        }
+    };
+    Ok(json!({
+        "status": "ok", "mode": mode,
+        "raw_path": run.plan.raw_path.as_ref().map(to_arrays), "path": run.plan.path.as_ref().map(to_arrays),
+        "points": run.points.iter().map(|p| p.to_array()).collect::<Vec<_>>(),
+        "reconfigurations": run.walk.reconfigurations, "final_anchors": run.walk.final_anchors,
+        "segments": run.walk.segments,
+    }))
+}
