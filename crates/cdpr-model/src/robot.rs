@@ -298,7 +298,51 @@ impl Robot {
     /// # Errors
     /// As [`Robot::kinematics`].
     pub fn wrench_matrix(&self, pose: &Pose) -> Result<WrenchMatrix, ModelError> {
-        Ok(self.kinematics(pose)?.wrench_matrix(self.motion))
+        wrench::wrench_matrix_at(self, pose)
+    }
+
+    /// Writes the wrench matrix `J` at `pose` into `j` without allocating: `j` must have
+    /// this robot's rows (6 for spatial6, else 3) and one column per cable, e.g. from an
+    /// earlier [`Robot::wrench_matrix`]. Same values as [`Robot::wrench_matrix`].
+    ///
+    /// # Errors
+    /// As [`Robot::kinematics`]; [`ModelError::Length`] when `j` has the wrong shape.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_model::{Pose, Scene};
+    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+    /// let (a, b) = (Pose::from_array([1.0, 0.75, 1.0, 0.0, 0.0, 0.0]), Pose::from_array([0.5, 0.5, 0.8, 0.0, 0.0, 0.0]));
+    /// let mut j = scene.robot.wrench_matrix(&a).unwrap();
+    /// scene.robot.fill_wrench_matrix(&b, &mut j).unwrap();
+    /// assert_eq!(j, scene.robot.wrench_matrix(&b).unwrap());
+    /// ```
+    pub fn fill_wrench_matrix(&self, pose: &Pose, j: &mut WrenchMatrix) -> Result<(), ModelError> {
+        wrench::fill_wrench_matrix(self, pose, j)
+    }
+
+    /// Calls `f(i, J_i)` with each cable's column of the wrench matrix at `pose` (`n`
+    /// entries, on the stack): the allocation-free form of [`Robot::wrench_matrix`].
+    ///
+    /// # Errors
+    /// As [`Robot::kinematics`].
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_model::{Pose, Scene};
+    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+    /// let pose = Pose::from_array([1.0, 0.75, 1.0, 0.0, 0.0, 0.0]);
+    /// let j = scene.robot.wrench_matrix(&pose).unwrap().to_dmatrix();
+    /// scene.robot.for_each_wrench_column(&pose, |i, col| {
+    ///     assert_eq!(col, j.column(i).as_slice());
+    /// }).unwrap();
+    /// ```
+    pub fn for_each_wrench_column(
+        &self,
+        pose: &Pose,
+        f: impl FnMut(usize, &[f64]),
+    ) -> Result<(), ModelError> {
+        wrench::for_each_wrench_column(self, pose, f)
     }
 
     /// The spatial external wrench `w = (m·g + f, (R·c) × m·g + μ)` (6 entries, N and N·m)

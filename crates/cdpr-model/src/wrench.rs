@@ -148,6 +148,93 @@ impl Kinematics {
     }
 }
 
+/// `J` at `pose` filled column by column straight from the cables (no intermediate
+/// kinematics matrices): with `r_i = R·a_i`, `l_i = A_i − (p + r_i)` and `u_i = l_i/‖l_i‖`,
+/// column `i` is `[u_i ; r_i × u_i]` (spatial6), `u_i` (translational3) or
+/// `[u_x, u_y, r_x·u_y − r_y·u_x]` (planar3) — the same values as
+/// [`Kinematics::wrench_matrix`] ([`Robot::wrench_matrix`]).
+pub(crate) fn wrench_matrix_at(robot: &Robot, pose: &Pose) -> Result<WrenchMatrix, ModelError> {
+    let m = robot.cables.len();
+    let mut j = match robot.motion {
+        MotionPattern::Spatial6 => WrenchMatrix::Six(Matrix6xX::zeros(m)),
+        MotionPattern::Translational3 | MotionPattern::Planar3 => {
+            WrenchMatrix::Three(Matrix3xX::zeros(m))
+        }
+    };
+    fill_wrench_matrix(robot, pose, &mut j)?;
+    Ok(j)
+}
+
+/// Writes `J` at `pose` into `j` (which must have `robot`'s rows and cable count) without
+/// allocating ([`Robot::fill_wrench_matrix`]).
+pub(crate) fn fill_wrench_matrix(
+    robot: &Robot,
+    pose: &Pose,
+    j: &mut WrenchMatrix,
+) -> Result<(), ModelError> {
+    let m = robot.cables.len();
+    let rows_match = matches!(
+        (robot.motion, &*j),
+        (MotionPattern::Spatial6, WrenchMatrix::Six(_))
+            | (
+                MotionPattern::Translational3 | MotionPattern::Planar3,
+                WrenchMatrix::Three(_)
+            )
+    );
+    if !rows_match || j.cable_count() != m {
+        return Err(ModelError::Length {
+            path: "j (columns of the wrench matrix for this robot's motion pattern)".into(),
+            expected: m,
+            found: if rows_match { j.cable_count() } else { 0 },
+        });
+    }
+    let data = match j {
+        WrenchMatrix::Three(j) => j.as_mut_slice(),
+        WrenchMatrix::Six(j) => j.as_mut_slice(),
+    };
+    let n = robot.motion.dof();
+    for_each_wrench_column(robot, pose, |i, col| {
+        data[i * n..(i + 1) * n].copy_from_slice(col)
+    })
+}
+
+/// Calls `f(i, J_i)` for each cable `i` with its wrench column at `pose`
+/// ([`Robot::for_each_wrench_column`]): `r_i = R·a_i`, `l_i = A_i − (p + r_i)`,
+/// `u_i = l_i/‖l_i‖`, `J_i = [u_i ; r_i × u_i]` (spatial6), `u_i` (translational3) or
+/// `[u_x, u_y, r_x·u_y − r_y·u_x]` (planar3).
+pub(crate) fn for_each_wrench_column(
+    robot: &Robot,
+    pose: &Pose,
+    mut f: impl FnMut(usize, &[f64]),
+) -> Result<(), ModelError> {
+    if !pose.is_finite() {
+        return Err(ModelError::NonFinitePose { pose: *pose });
+    }
+    let rotation = pose.rotation();
+    let position = pose.position;
+    for (i, cable) in robot.cables.iter().enumerate() {
+        let r = rotation * cable.attachment;
+        let l_vec = cable.anchor - (position + r);
+        let l = l_vec.norm();
+        if l.is_nan() || l < crate::kinematics::MIN_CABLE_LENGTH {
+            return Err(ModelError::ZeroLengthCable {
+                cable: i,
+                pose: Pose::from_rotation(position, &rotation),
+            });
+        }
+        let u = l_vec / l;
+        match robot.motion {
+            MotionPattern::Spatial6 => {
+                let mo = r.cross(&u);
+                f(i, &[u[0], u[1], u[2], mo[0], mo[1], mo[2]]);
+            }
+            MotionPattern::Translational3 => f(i, &[u[0], u[1], u[2]]),
+            MotionPattern::Planar3 => f(i, &[u[0], u[1], r[0] * u[1] - r[1] * u[0]]),
+        }
+    }
+    Ok(())
+}
+
 /// The spatial external wrench `w = (m·g + f, (R·c) × m·g + μ)` on `robot`'s platform at
 /// `pose` ([`Robot::spatial_external_wrench`]).
 pub(crate) fn spatial_external_wrench(robot: &Robot, pose: &Pose, load: &Load) -> [f64; 6] {

@@ -14,7 +14,7 @@ use crate::num::fmax;
 use crate::problem::{INSIDE_TOLERANCE, TensionProblem};
 use crate::qp::{Inequalities, project};
 use crate::scratch::Scratch;
-use cdpr_model::{Pose, Robot, WrenchMatrix};
+use cdpr_model::{Load, Pose, Robot, WrenchMatrix};
 use nalgebra::{Const, Dyn, OMatrix};
 
 impl TensionProblem {
@@ -116,8 +116,66 @@ pub fn is_wrench_feasible(robot: &Robot, pose: &Pose, w: &[f64]) -> Result<bool,
     Ok(TensionProblem::with_robot_bounds(robot, &j, w, pose)?.is_feasible())
 }
 
+/// [`is_wrench_feasible`] for `robot`'s own wrench `w` at `pose` (gravity and `load`,
+/// [`Robot::external_wrench`]), without building `J` or `w` on the heap: the columns are
+/// written straight into the elimination's stack buffer
+/// ([`Robot::for_each_wrench_column`]). Up to 16 cables and a pose where the closed-form
+/// point is inside, it allocates nothing; otherwise the same answer as
+/// [`is_wrench_feasible`] through its slower paths.
+///
+/// # Errors
+/// As [`is_wrench_feasible`].
+///
+/// # Example
+/// ```
+/// use cdpr_model::Scene;
+/// use cdpr_tension::{is_feasible_at_pose, is_wrench_feasible};
+/// let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
+/// let (robot, load) = (&scene.robot, &scene.load);
+/// let pose = scene.default_pose().unwrap();
+/// let w = robot.external_wrench(&pose, load);
+/// assert!(is_feasible_at_pose(robot, &pose, load).unwrap());
+/// assert_eq!(is_feasible_at_pose(robot, &pose, load).unwrap(),
+///            is_wrench_feasible(robot, &pose, w.as_slice()).unwrap());
+/// ```
+pub fn is_feasible_at_pose(robot: &Robot, pose: &Pose, load: &Load) -> Result<bool, TensionError> {
+    let full = robot.spatial_external_wrench(pose, load);
+    let rows = robot.motion.spatial_components();
+    let mut w = [0.0; 6];
+    for (wk, &k) in w.iter_mut().zip(rows) {
+        *wk = full[k];
+    }
+    let w = &w[..rows.len()];
+    let m = robot.cables.len();
+    let bounds = |i: usize| (robot.cables[i].t_min, robot.cables[i].t_max);
+    let fast = if m < rows.len() || w.iter().any(|x| !x.is_finite()) {
+        None
+    } else if rows.len() == 6 {
+        by_columns::<6>(robot, pose, w, bounds)?
+    } else {
+        by_columns::<3>(robot, pose, w, bounds)?
+    };
+    match fast {
+        Some(answer) => Ok(answer),
+        None => is_wrench_feasible(robot, pose, w),
+    }
+}
+
+/// [`eliminate`] on `[J | −w]` written column by column from `robot` at `pose`.
+fn by_columns<const N: usize>(
+    robot: &Robot,
+    pose: &Pose,
+    w: &[f64],
+    bounds: impl Fn(usize) -> (f64, f64),
+) -> Result<Option<bool>, TensionError> {
+    let m = robot.cables.len();
+    let mut cols_scratch = Scratch::<[f64; N], 17>::new([0.0; N]);
+    let cols = cols_scratch.slice(m + 1);
+    robot.for_each_wrench_column(pose, |i, col| cols[i].copy_from_slice(col))?;
+    Ok(eliminate::<N>(cols, w, bounds))
+}
+
 /// See [`is_wrench_feasible`]; `None` when no well-conditioned basis exists.
-#[allow(clippy::needless_range_loop)] // fixed-length row loops the compiler unrolls
 fn by_elimination<const N: usize>(
     j: &OMatrix<f64, Const<N>, Dyn>,
     w: &[f64],
@@ -128,12 +186,27 @@ fn by_elimination<const N: usize>(
     // small; row operations then run down whole columns.
     let mut cols_scratch = Scratch::<[f64; N], 17>::new([0.0; N]);
     let cols = cols_scratch.slice(m + 1);
+    for (col, src) in cols.iter_mut().zip(j.as_slice().chunks_exact(N)) {
+        col.copy_from_slice(src);
+    }
+    eliminate::<N>(cols, w, bounds)
+}
+
+/// The Gauss–Jordan reduction and the closed-form / dual active-set decision of
+/// [`is_wrench_feasible`] on `cols` = the `m` columns of `J` and one more (overwritten
+/// with `−w`).
+#[allow(clippy::needless_range_loop)] // fixed-length row loops the compiler unrolls
+fn eliminate<const N: usize>(
+    cols: &mut [[f64; N]],
+    w: &[f64],
+    bounds: impl Fn(usize) -> (f64, f64),
+) -> Option<bool> {
+    let m = cols.len() - 1;
     // max |J_ij| through the bits: for finite non-negative floats the integer order is
     // the numeric order, and an integer max is a branch-free select.
     let mut max_bits = 0u64;
-    for (col, src) in cols.iter_mut().zip(j.as_slice().chunks_exact(N)) {
-        col.copy_from_slice(src);
-        for &v in src {
+    for col in cols[..m].iter() {
+        for &v in col {
             if !v.is_finite() {
                 return None;
             }

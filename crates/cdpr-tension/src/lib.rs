@@ -80,7 +80,7 @@ mod scratch;
 
 pub use distribution::{ACTIVE_TOLERANCE, ActiveBound, Distribution};
 pub use error::TensionError;
-pub use feasibility::is_wrench_feasible;
+pub use feasibility::{is_feasible_at_pose, is_wrench_feasible};
 pub use halfplane::{HalfPlane, HalfPlanes};
 pub use interval::Interval;
 pub use lp::{LpSolution, LpSolver};

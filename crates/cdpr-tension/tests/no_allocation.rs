@@ -1,0 +1,68 @@
+//! The fixed-size hot paths allocate nothing: a counting global allocator
+//! (`stats_alloc`) watches the S2 robot (8 cables, 6-DOF) at its analysis pose and at a
+//! batch of nearby poses. One test function, so no other test's allocations are counted.
+
+use cdpr_model::{Pose, Scene};
+use cdpr_tension::{is_feasible_at_pose, is_wrench_feasible};
+use stats_alloc::{INSTRUMENTED_SYSTEM, Region, StatsAlloc};
+use std::alloc::System;
+
+#[global_allocator]
+static GLOBAL: &StatsAlloc<System> = &INSTRUMENTED_SYSTEM;
+
+#[test]
+fn feasibility_and_the_wrench_columns_allocate_nothing() {
+    let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
+    let (robot, load) = (&scene.robot, &scene.load);
+    let pose = scene.default_pose().unwrap();
+    let arr = pose.to_array();
+    let poses: Vec<Pose> = (0..20)
+        .map(|k| {
+            let d = 0.01 * (k as f64 - 10.0);
+            Pose::from_array([
+                arr[0] + d,
+                arr[1] - 0.5 * d,
+                arr[2] + 0.3 * d,
+                arr[3],
+                arr[4],
+                arr[5],
+            ])
+        })
+        .collect();
+    // The reference answers, computed (with allocation) outside the region.
+    let expected: Vec<bool> = poses
+        .iter()
+        .map(|p| is_wrench_feasible(robot, p, robot.external_wrench(p, load).as_slice()).unwrap())
+        .collect();
+    assert!(
+        expected.iter().all(|&f| f),
+        "the test wants poses on the closed-form path"
+    );
+    let mut j = robot.wrench_matrix(&pose).unwrap();
+    let mut sum = 0.0;
+    let mut answers = [false; 20];
+
+    let region = Region::new(GLOBAL);
+    for (a, p) in answers.iter_mut().zip(&poses) {
+        *a = is_feasible_at_pose(robot, p, load).unwrap();
+        robot
+            .for_each_wrench_column(p, |_, col| sum += col[0])
+            .unwrap();
+        robot.fill_wrench_matrix(p, &mut j).unwrap();
+    }
+    let change = region.change();
+
+    assert_eq!(answers.as_slice(), expected.as_slice());
+    assert_eq!(j, robot.wrench_matrix(poses.last().unwrap()).unwrap());
+    assert!(sum.is_finite());
+    // The counter does count: building J as a matrix allocates.
+    let probe = Region::new(GLOBAL);
+    let built = robot.wrench_matrix(&pose).unwrap();
+    assert!(probe.change().allocations > 0);
+    assert_eq!(built.cable_count(), 8);
+    assert_eq!(
+        (change.allocations, change.reallocations),
+        (0, 0),
+        "the hot path allocated: {change:?}"
+    );
+}
