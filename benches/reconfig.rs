@@ -62,9 +62,26 @@ fn s1_reconfiguration(c: &mut Criterion) {
     group.bench_function("one_reconfiguration_40x100", |b| {
         b.iter(|| swarm.minimize(&problem).unwrap())
     });
-    group.bench_function("one_evaluation", |b| {
-        let x = problem.current();
-        b.iter(|| cdpr_reconfig::Objective::evaluate(&problem, black_box(&x)))
+    // Two evaluation rows, each checked to be what it names: a typical evaluation (the
+    // reconfiguration's feasible optimum, which runs every check) and the early exit
+    // (the initial anchors, infeasible on this segment, which stop at the first failing
+    // check).
+    let typical = swarm.minimize(&problem).unwrap();
+    assert_eq!(
+        typical.best.violation, 0.0,
+        "the typical row wants a feasible candidate"
+    );
+    let initial = problem.current();
+    let early = cdpr_reconfig::Objective::evaluate(&problem, &initial);
+    assert!(
+        early.violation > 0.0,
+        "the early-exit row wants an infeasible candidate"
+    );
+    group.bench_function("one_evaluation_typical_feasible", |b| {
+        b.iter(|| cdpr_reconfig::Objective::evaluate(&problem, black_box(&typical.position)))
+    });
+    group.bench_function("one_evaluation_early_exit_infeasible", |b| {
+        b.iter(|| cdpr_reconfig::Objective::evaluate(&problem, black_box(&initial)))
     });
     group.finish();
 }
