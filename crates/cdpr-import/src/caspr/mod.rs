@@ -138,7 +138,7 @@ pub struct Imported {
 /// assert_eq!(scene.poses[0].position, nalgebra::Vector3::new(0.0, 0.0, 1.0));
 /// assert_eq!(scene.workspace.unwrap().max.z, 2.0);
 /// // EA and the platform box were not in the files: defaults, each with a warning.
-/// assert_eq!(scene.robot.cables[0].ea, cdpr_import::caspr::DEFAULT_EA);
+/// assert_eq!(scene.robot.cables[0].ea, Some(cdpr_import::caspr::DEFAULT_EA));
 /// assert_eq!(imported.warnings.len(), 2);
 /// ```
 pub fn import(
