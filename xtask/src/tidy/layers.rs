@@ -17,6 +17,7 @@ pub const LAYERS: &[&[&str]] = &[
     &["cdpr-collide"],
     &["cdpr-plan"],
     &["cdpr-reconfig"],
+    &["cdpr-workspace"],
     &["cdpr-scene"],
     &["cdpr-cli", "xtask", "cdpr-benches"],
 ];

@@ -1,0 +1,204 @@
+//! Static feasibility and wrench feasibility with margins in newtons.
+//!
+//! At a pose with wrench matrix `J` and external wrench `w`, the tensions in equilibrium are
+//! `t = t_p + N·λ` (`N` the null-space basis, `r = m − n` columns). The **margin** is the
+//! largest, over all such `t`, of the least slack to the bounds,
+//! `max_λ min_i min(t_i − t_min,i, t_max,i − t_i)` (N): ≥ 0 exactly when some
+//! `t ∈ [t_min, t_max]` balances `w`. A pose where `J` loses rank gets margin
+//! `−max_i t_max,i` (documented stand-in; it is never feasible).
+//!
+//! **Wrench-feasible for a set**: a convex set of wrenches (a box or the hull of a vertex
+//! list) is feasible ⇔ every vertex is, since the feasible wrenches `{−J t : t in the box}`
+//! form a convex set; the margin is the least vertex margin.
+
+use crate::condition::{Condition, Verdict};
+use crate::error::WorkspaceError;
+use crate::lp::MaxMinSlack;
+use cdpr_model::{Load, Pose, Robot};
+use cdpr_tension::NullSpace;
+
+/// The margin of `J t + w = 0`, `t_min ≤ t ≤ t_max` at `pose` (see the module docs), for
+/// the external wrench `w` (in the rows of the motion pattern).
+fn margin_for_wrench(robot: &Robot, pose: &Pose, w: &[f64]) -> f64 {
+    let fail = -robot.cables.iter().map(|c| c.t_max).fold(0.0, f64::max);
+    let Ok(j) = robot.wrench_matrix(pose) else {
+        return fail;
+    };
+    let Ok(ns) = NullSpace::new(&j, w, pose) else {
+        return fail;
+    };
+    let (tp, n) = (ns.t_particular(), ns.basis());
+    let (m, r) = (n.nrows(), n.ncols());
+    let mut a = Vec::with_capacity(2 * m * r);
+    let mut b = Vec::with_capacity(2 * m);
+    for i in 0..m {
+        a.extend((0..r).map(|j| n[(i, j)]));
+        b.push(tp[i] - robot.cables[i].t_min);
+        a.extend((0..r).map(|j| -n[(i, j)]));
+        b.push(robot.cables[i].t_max - tp[i]);
+    }
+    if r == 0 {
+        return b.iter().copied().fold(f64::INFINITY, f64::min);
+    }
+    MaxMinSlack {
+        r,
+        a: &a,
+        b: &b,
+        bound: None,
+    }
+    .solve()
+    .unwrap_or(fail)
+}
+
+/// `∃ t ∈ [t_min, t_max]: J t + w = 0` for the scene's gravity and load.
+#[derive(Debug, Clone)]
+pub struct StaticFeasibility<'a> {
+    robot: &'a Robot,
+    load: Load,
+}
+
+impl<'a> StaticFeasibility<'a> {
+    /// The condition for `robot` under gravity and `load`.
+    pub fn new(robot: &'a Robot, load: &Load) -> Self {
+        StaticFeasibility {
+            robot,
+            load: load.clone(),
+        }
+    }
+}
+
+impl Condition for StaticFeasibility<'_> {
+    fn name(&self) -> &str {
+        "static"
+    }
+
+    /// ```
+    /// use cdpr_model::{Pose, Scene};
+    /// use cdpr_workspace::{Condition, StaticFeasibility};
+    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_story.json")).unwrap();
+    /// let c = StaticFeasibility::new(&scene.robot, &scene.load);
+    /// let v = c.evaluate(&scene.default_pose().unwrap());
+    /// assert!(v.feasible && v.margin > 0.0);
+    /// ```
+    fn evaluate(&self, pose: &Pose) -> Verdict {
+        let w = self.robot.external_wrench(pose, &self.load);
+        Verdict::from_margin(margin_for_wrench(self.robot, pose, w.as_slice()))
+    }
+}
+
+/// A convex set of external wrenches (rows of the motion pattern, N and N·m).
+#[derive(Debug, Clone, PartialEq)]
+pub enum WrenchSet {
+    /// The box `[min, max]` per component; its `2ⁿ` corners are the vertices.
+    Box {
+        /// Lower corner.
+        min: Vec<f64>,
+        /// Upper corner.
+        max: Vec<f64>,
+    },
+    /// The convex hull of these wrenches.
+    Vertices(Vec<Vec<f64>>),
+}
+
+impl WrenchSet {
+    /// The set's vertices, checked for length `n` and finiteness.
+    ///
+    /// # Errors
+    /// [`WorkspaceError::Length`] or [`WorkspaceError::NonFinite`] naming the entry.
+    ///
+    /// ```
+    /// use cdpr_workspace::WrenchSet;
+    /// let s = WrenchSet::Box { min: vec![-1.0, 0.0, 0.0], max: vec![1.0, 0.0, 2.0] };
+    /// assert_eq!(s.vertices(3).unwrap().len(), 8);
+    /// let bad = WrenchSet::Vertices(vec![vec![0.0, f64::NAN, 0.0]]);
+    /// assert!(bad.vertices(3).unwrap_err().to_string().contains("vertices[0][1]"));
+    /// ```
+    pub fn vertices(&self, n: usize) -> Result<Vec<Vec<f64>>, WorkspaceError> {
+        let check = |v: &[f64], field: &str| -> Result<(), WorkspaceError> {
+            if v.len() != n {
+                return Err(WorkspaceError::Length {
+                    field: field.into(),
+                    expected: n,
+                    got: v.len(),
+                });
+            }
+            match v.iter().position(|x| !x.is_finite()) {
+                Some(i) => Err(WorkspaceError::NonFinite {
+                    field: format!("{field}[{i}]"),
+                }),
+                None => Ok(()),
+            }
+        };
+        match self {
+            WrenchSet::Box { min, max } => {
+                check(min, "wrench_set.min")?;
+                check(max, "wrench_set.max")?;
+                Ok((0..1usize << n)
+                    .map(|bits| {
+                        (0..n)
+                            .map(|k| if bits >> k & 1 == 1 { max[k] } else { min[k] })
+                            .collect()
+                    })
+                    .collect())
+            }
+            WrenchSet::Vertices(vs) => {
+                for (i, v) in vs.iter().enumerate() {
+                    check(v, &format!("wrench_set.vertices[{i}]"))?;
+                }
+                Ok(vs.clone())
+            }
+        }
+    }
+}
+
+/// Feasible for every wrench of a set added to gravity and load (see the module docs).
+#[derive(Debug, Clone)]
+pub struct WrenchFeasibility<'a> {
+    robot: &'a Robot,
+    load: Load,
+    vertices: Vec<Vec<f64>>,
+}
+
+impl<'a> WrenchFeasibility<'a> {
+    /// The condition for `robot` with `set` added to the scene's gravity and load.
+    ///
+    /// # Errors
+    /// As [`WrenchSet::vertices`].
+    pub fn new(robot: &'a Robot, load: &Load, set: &WrenchSet) -> Result<Self, WorkspaceError> {
+        let vertices = set.vertices(robot.dof())?;
+        Ok(WrenchFeasibility {
+            robot,
+            load: load.clone(),
+            vertices,
+        })
+    }
+}
+
+impl Condition for WrenchFeasibility<'_> {
+    fn name(&self) -> &str {
+        "wrench-feasible"
+    }
+
+    /// ```
+    /// use cdpr_model::Scene;
+    /// use cdpr_workspace::{Condition, StaticFeasibility, WrenchFeasibility, WrenchSet};
+    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_story.json")).unwrap();
+    /// let pose = scene.default_pose().unwrap();
+    /// let zero = WrenchSet::Vertices(vec![vec![0.0; 3]]);
+    /// let wf = WrenchFeasibility::new(&scene.robot, &scene.load, &zero).unwrap();
+    /// let s = StaticFeasibility::new(&scene.robot, &scene.load);
+    /// assert!((wf.evaluate(&pose).margin - s.evaluate(&pose).margin).abs() < 1e-9);
+    /// ```
+    fn evaluate(&self, pose: &Pose) -> Verdict {
+        let w0 = self.robot.external_wrench(pose, &self.load);
+        let margin = self
+            .vertices
+            .iter()
+            .map(|v| {
+                let w: Vec<f64> = w0.iter().zip(v).map(|(a, b)| a + b).collect();
+                margin_for_wrench(self.robot, pose, &w)
+            })
+            .fold(f64::INFINITY, f64::min);
+        Verdict::from_margin(if margin.is_finite() { margin } else { 0.0 })
+    }
+}
