@@ -42,6 +42,8 @@ enum Command {
     Import(commands::import::Args),
     /// Write one self-contained HTML page showing the robot, cables, path and reconfigurations in 3-D.
     View(commands::view::Args),
+    /// A workspace map: feasible fraction, ray-bisected volume, per-pose verdicts and margins.
+    Workspace(commands::workspace::Args),
 }
 
 fn main() -> ExitCode {
@@ -56,6 +58,7 @@ fn main() -> ExitCode {
         Command::Run(args) => commands::run::run(&args),
         Command::Import(args) => commands::import::run(&args),
         Command::View(args) => commands::view::run(&args),
+        Command::Workspace(args) => commands::workspace::run(&args),
     };
     finish(result, cli.json)
 }

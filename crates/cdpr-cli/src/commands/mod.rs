@@ -10,6 +10,7 @@ pub mod run;
 pub mod stiffness;
 pub mod tension;
 pub mod view;
+pub mod workspace;
 pub mod wrench;
 
 use anyhow::{anyhow, bail};
