@@ -42,6 +42,8 @@ enum Command {
     Import(commands::import::Args),
     /// Write one self-contained HTML page showing the robot, cables, path and reconfigurations in 3-D.
     View(commands::view::Args),
+    /// One JSON line per input pose line (JSONL): J, tensions, stiffness, clearance.
+    Batch(commands::batch::Args),
     /// A workspace map: feasible fraction, ray-bisected volume, per-pose verdicts and margins.
     Workspace(commands::workspace::Args),
 }
@@ -59,6 +61,7 @@ fn main() -> ExitCode {
         Command::Import(args) => commands::import::run(&args),
         Command::View(args) => commands::view::run(&args),
         Command::Workspace(args) => commands::workspace::run(&args),
+        Command::Batch(args) => return commands::batch::run(&args),
     };
     finish(result, cli.json)
 }

@@ -65,3 +65,62 @@ fn bad_input_exits_2_naming_the_field() {
         );
     }
 }
+
+#[test]
+fn batch_prints_one_line_per_input_line_and_names_bad_lines() {
+    use std::io::Write;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_cdpr"))
+        .args(["batch", SCENE, "-"])
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let input =
+        "{\"pose\":[1,0.75,1]}\nnot json\n{\"pose\":[1,0.75]}\n{\"pose\":[1,0.75,1,0,0,0]}\n";
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(input.as_bytes())
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    assert!(out.status.success());
+    let lines: Vec<serde_json::Value> = String::from_utf8(out.stdout)
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(lines.len(), 4);
+    for (k, v) in lines.iter().enumerate() {
+        assert_eq!(v["line"].as_u64(), Some(k as u64 + 1));
+    }
+    for k in [1, 2] {
+        assert_eq!(lines[k]["status"], "bad_input");
+        assert!(
+            lines[k]["error"]
+                .as_str()
+                .unwrap()
+                .contains(&format!("line {}", k + 1))
+        );
+    }
+    // The feasible tensions balance the wrench: J t + w = 0 is re-checked by feeding them back.
+    let t = &lines[0]["tensions"];
+    assert_eq!(lines[0]["feasible"], true);
+    let again = format!("{{\"pose\":[1,0.75,1],\"tensions\":{t}}}\n");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_cdpr"))
+        .args(["batch", SCENE, "-"])
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(again.as_bytes())
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["feasible"], true);
+    assert!(v["stiffness_min_eig"].as_f64().is_some());
+}

@@ -1,6 +1,7 @@
 //! One module per subcommand, plus what they share: loading the scene, parsing poses and
 //! number lists, and the outcome type.
 
+pub mod batch;
 pub mod check;
 pub mod clearance;
 pub mod fingerprint;
