@@ -60,10 +60,7 @@ pub struct StaticFeasibility<'a> {
 impl<'a> StaticFeasibility<'a> {
     /// The condition for `robot` under gravity and `load`.
     pub fn new(robot: &'a Robot, load: &Load) -> Self {
-        StaticFeasibility {
-            robot,
-            load: load.clone(),
-        }
+        StaticFeasibility { robot, load: *load }
     }
 }
 
@@ -168,7 +165,7 @@ impl<'a> WrenchFeasibility<'a> {
         let vertices = set.vertices(robot.dof())?;
         Ok(WrenchFeasibility {
             robot,
-            load: load.clone(),
+            load: *load,
             vertices,
         })
     }

@@ -17,7 +17,7 @@ fn scene() -> Scene {
 #[test]
 fn bisected_ends_lie_within_a_fine_grid_spacing_of_its_transitions() {
     let scene = scene();
-    let ws = scene.workspace.clone().unwrap();
+    let ws = scene.workspace.unwrap();
     let c = StaticFeasibility::new(&scene.robot, &scene.load);
     let grid = PositionGrid::new(ws.min, ws.max, [6, 5, 5], Vector3::zeros()).unwrap();
     let map = grid.map(&c, 1e-7);
@@ -59,7 +59,7 @@ fn bisected_ends_lie_within_a_fine_grid_spacing_of_its_transitions() {
 #[test]
 fn volume_converges_as_the_grid_is_refined() {
     let scene = scene();
-    let ws = scene.workspace.clone().unwrap();
+    let ws = scene.workspace.unwrap();
     let c = StaticFeasibility::new(&scene.robot, &scene.load);
     let volumes: Vec<f64> = [5, 10, 20]
         .iter()

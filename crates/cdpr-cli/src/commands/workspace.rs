@@ -92,10 +92,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         }
         None => Vector3::zeros(),
     };
-    let grid = PositionGrid::new(min, max, cells, euler).map_err(|e| match e {
-        WorkspaceError::EmptyGrid { .. } => anyhow!("--{e}"),
-        e => anyhow!("--{e}"),
-    })?;
+    let grid = PositionGrid::new(min, max, cells, euler).map_err(|e| anyhow!("--{e}"))?;
     let static_c = StaticFeasibility::new(robot, &scene.load);
     let closure_c = WrenchClosure::new(robot);
     let mut chosen: Vec<&dyn Condition> = Vec::new();
