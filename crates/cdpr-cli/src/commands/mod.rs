@@ -1,6 +1,7 @@
 //! One module per subcommand, plus what they share: loading the scene, parsing poses and
 //! number lists, and the outcome type.
 
+pub mod batch;
 pub mod check;
 pub mod check_poses;
 pub mod clearance;
@@ -13,6 +14,7 @@ pub mod stiffness;
 pub mod tension;
 pub mod time_limit;
 pub mod view;
+pub mod workspace;
 pub mod wrench;
 
 use anyhow::{anyhow, bail};
