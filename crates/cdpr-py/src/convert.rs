@@ -196,7 +196,9 @@ pub fn value_to_py(py: Python<'_>, v: &Value) -> PyResult<Py<PyAny>> {
         }
         Value::Object(map) => {
             let dict = PyDict::new(py);
-            for (k, item) in map {
+            // A key whose value does not apply is absent, as in the CLI's JSON (never
+            // None), so both read the same.
+            for (k, item) in map.iter().filter(|(_, item)| !item.is_null()) {
                 dict.set_item(k, value_to_py(py, item)?)?;
             }
             dict.into_py_any(py)

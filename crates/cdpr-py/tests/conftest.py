@@ -48,6 +48,9 @@ def assert_same(ours, theirs, where=""):
     """Equal structures, numbers to 1e-12 (relative to max(1, |value|))."""
     if isinstance(theirs, dict):
         assert isinstance(ours, dict), where
+        # The CLI's envelope (its JSON schema's version and the units of its keys) is
+        # not part of the bindings' dicts.
+        theirs = {k: v for k, v in theirs.items() if k not in ("schema_version", "units")}
         assert set(ours) == set(theirs), (where, set(ours) ^ set(theirs))
         for k in theirs:
             assert_same(ours[k], theirs[k], f"{where}.{k}")

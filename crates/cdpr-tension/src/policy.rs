@@ -120,6 +120,25 @@ pub enum Policy {
 }
 
 impl Policy {
+    /// The policy `method` works with when the caller names none: min-norm for the QP
+    /// (the geometric defaults need a polygon or an interval), none for the closed forms
+    /// (they pick the tensions themselves), [`Policy::default_for`] the redundancy `r`
+    /// otherwise.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_tension::{Method, Policy};
+    /// assert_eq!(Policy::default_for_method(Method::Qp, 1), Some(Policy::MinNorm));
+    /// assert_eq!(Policy::default_for_method(Method::Clip, 2), Some(Policy::Centroid));
+    /// assert_eq!(Policy::default_for_method(Method::ClosedForm, 2), None);
+    /// ```
+    pub fn default_for_method(method: Method, r: usize) -> Option<Policy> {
+        match method {
+            Method::Qp => Some(Policy::MinNorm),
+            Method::ClosedForm | Method::ImprovedClosedForm => None,
+            _ => Some(Policy::default_for(r)),
+        }
+    }
     /// Every policy, in the order the command line lists them.
     pub const ALL: [Policy; 5] = [
         Self::Centroid,

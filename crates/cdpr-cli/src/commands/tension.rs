@@ -57,17 +57,6 @@ pub fn method_for(policy: Policy) -> Method {
     }
 }
 
-/// The policy a method works with when the user names none: min-norm for the QP
-/// (the default centroid and interval midpoint are geometric), the redundancy's default
-/// otherwise.
-fn policy_for(method: Method, redundancy: usize) -> Option<Policy> {
-    match method {
-        Method::Qp => Some(Policy::MinNorm),
-        _ => (!matches!(method, Method::ClosedForm | Method::ImprovedClosedForm))
-            .then(|| Policy::default_for(redundancy)),
-    }
-}
-
 /// What every answer shows, feasible or not.
 fn base_json(p: &TensionProblem, method: Method, pose: &cdpr_model::Pose) -> Value {
     json!({
@@ -214,7 +203,9 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
             method.name()
         )));
     }
-    let policy = args.policy.or_else(|| policy_for(method, ns.redundancy()));
+    let policy = args
+        .policy
+        .or_else(|| Policy::default_for_method(method, ns.redundancy()));
     match ns.clone().distribute(method, policy) {
         Ok(d) if d.feasible => Ok(Output {
             json: distribution_json(&d, &pose),

@@ -57,6 +57,17 @@ pub fn tension(
         }
         Err(e) => return Err(BadInput::at("pose", e)),
     };
+    if let (Method::ClosedForm | Method::ImprovedClosedForm, Some(p)) = (method, policy) {
+        return Err(BadInput {
+            message: format!(
+                "policy {}: the {} method picks the tensions itself; policy applies to method pairwise, clip and qp",
+                p.name(),
+                method.name()
+            ),
+            path: Some("policy".into()),
+        });
+    }
+    let policy = policy.or_else(|| Policy::default_for_method(method, ns.redundancy()));
     match ns.clone().distribute(method, policy) {
         Ok(d) => Ok(distribution_json(&d, pose)),
         Err(e @ TensionError::ClosedFormFailed { .. }) => {
