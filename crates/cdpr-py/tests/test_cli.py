@@ -89,12 +89,13 @@ def test_clearances(cli, scene_name, scene):
     for i, p in enumerate(ps):
         code, out, err = cli("clearance", fixture(scene_name), "--pose", pose_arg(p))
         assert code == 0, err
-        if out["platform"] is None:  # no obstacles
+        # No obstacles: the CLI's "unbounded", the array's +inf.
+        if out["platform"] in (None, "unbounded"):
             assert np.isinf(platform[i])
         else:
             assert_same(platform[i], out["platform"])
         for c, d in enumerate(out["cables"]):
-            if d is None:
+            if d in (None, "unbounded"):
                 assert np.isinf(cables[i, c])
             else:
                 assert_same(cables[i, c], d)
