@@ -409,7 +409,7 @@ pub fn campaign(fixtures: &Path, counts: Counts, seed: u64) -> anyhow::Result<Ta
         let base = &seeds[(i as usize) % seeds.len()];
         i += 1;
         // One in four unmutated-but-for-one-number keeps loadable scenes coming.
-        let bytes = if i % 4 == 0 {
+        let bytes = if i.is_multiple_of(4) {
             base.to_string().into_bytes()
         } else {
             mutate(base, &mut rng)

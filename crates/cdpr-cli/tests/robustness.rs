@@ -7,7 +7,6 @@ mod common;
 use common::*;
 
 use serde_json::{Value, json};
-use std::io::Read;
 use std::path::PathBuf;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
@@ -184,24 +183,18 @@ fn a_closed_or_full_stdout_ends_quietly_with_exit_3() {
         assert_eq!(out.status.code(), Some(3), "{}", stderr(&out));
         assert!(!stderr(&out).contains("panicked"), "{}", stderr(&out));
     }
-    // A pipe whose reader is gone before the writer writes.
-    let mut child = Command::new(env!("CARGO_BIN_EXE_cdpr"))
+    // A pipe whose reader is gone before the child even starts (so the write cannot
+    // land in the pipe's buffer first, which made an earlier version of this test race).
+    let (reader, writer) = std::io::pipe().unwrap();
+    drop(reader);
+    let out = Command::new(env!("CARGO_BIN_EXE_cdpr"))
         .args(["wrench", &fixture("s2_ipanema1.json"), "--json"])
-        .stdout(Stdio::piped())
+        .stdout(writer)
         .stderr(Stdio::piped())
-        .spawn()
+        .output()
         .unwrap();
-    drop(child.stdout.take());
-    let status = child.wait().unwrap();
-    let mut err = String::new();
-    child
-        .stderr
-        .take()
-        .unwrap()
-        .read_to_string(&mut err)
-        .unwrap();
-    assert_eq!(status.code(), Some(3), "{err}");
-    assert!(!err.contains("panicked"), "{err}");
+    assert_eq!(out.status.code(), Some(3), "{}", stderr(&out));
+    assert!(!stderr(&out).contains("panicked"), "{}", stderr(&out));
 }
 
 #[test]

@@ -35,7 +35,7 @@ impl TensionProblem {
         // Constraint k: row N_{k/2}, value lo (even k) or hi (odd k).
         let value = |k: usize| {
             let (lo, hi) = self.row_bounds(k / 2);
-            if k % 2 == 0 { lo } else { hi }
+            if k.is_multiple_of(2) { lo } else { hi }
         };
         let mut idx: Vec<usize> = (0..r).collect();
         let mut best: Option<(f64, Vec<f64>)> = None;

@@ -131,7 +131,7 @@ pub fn case(seed: u64, motion: MotionPattern, m: usize) -> Option<Case> {
     ]);
     let j = robot.wrench_matrix(&pose).ok()?;
     let n = j.dof();
-    let w = if g.next_u64() % 2 == 0 {
+    let w = if g.next_u64().is_multiple_of(2) {
         // Feasible by construction: w = −J·t* with t* inside the bounds.
         let t = DVector::from_fn(m, |_, _| g.uniform(t_min, t_max));
         -j.apply(&t).unwrap()
