@@ -151,11 +151,7 @@ fn static_margin_agrees_with_a_tension_space_lp() {
         MotionPattern::Planar3,
         MotionPattern::Spatial6,
     ] {
-        let n = if motion == MotionPattern::Spatial6 {
-            6
-        } else {
-            3
-        };
+        let n = motion.dof();
         let (mut compared, mut feasible, mut disagreements) = (0, 0, vec![]);
         for sample in 0..POSES_PER_PATTERN {
             let m = n + 1 + sample % 4;
@@ -210,11 +206,7 @@ fn wrench_closure_agrees_with_a_positive_null_vector_lp() {
         MotionPattern::Planar3,
         MotionPattern::Spatial6,
     ] {
-        let n = if motion == MotionPattern::Spatial6 {
-            6
-        } else {
-            3
-        };
+        let n = motion.dof();
         let (mut compared, mut closed) = (0, 0);
         for sample in 0..2_000 {
             let m = n + 1 + sample % 4;
