@@ -6,6 +6,7 @@ use cdpr_model::scene::{parse_json, read_file};
 use cdpr_model::{Aabb, Load, ModelError, NamedPose, Robot, Scene, SceneError, Task};
 use cdpr_plan::PlannerSettings;
 use cdpr_reconfig::ReconfigSettings;
+use cdpr_workspace::WorkspaceSettings;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -47,6 +48,8 @@ pub struct SceneFile {
     pub planner: Option<PlannerSettings>,
     /// The reconfiguration's settings (`reconfig`), when the file has them.
     pub reconfig: Option<ReconfigSettings>,
+    /// The workspace analysis's settings (`workspace_analysis`), when the file has them.
+    pub workspace_analysis: Option<WorkspaceSettings>,
 }
 
 /// The document as serde reads it: every top-level field listed, so that an unknown one
@@ -74,6 +77,8 @@ struct Document {
     planner: Option<PlannerSettings>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     reconfig: Option<ReconfigSettings>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    workspace_analysis: Option<WorkspaceSettings>,
 }
 
 impl From<Document> for SceneFile {
@@ -91,6 +96,7 @@ impl From<Document> for SceneFile {
             },
             planner: d.planner,
             reconfig: d.reconfig,
+            workspace_analysis: d.workspace_analysis,
         }
     }
 }
@@ -117,6 +123,7 @@ impl From<SceneFile> for Document {
             poses,
             planner: f.planner,
             reconfig: f.reconfig,
+            workspace_analysis: f.workspace_analysis,
         }
     }
 }
@@ -168,8 +175,9 @@ impl SceneFile {
 
     /// Checks every value: the robot and its world ([`Scene::validate`]) and its obstacles
     /// as collision shapes ([`ObstacleSet::from_specs`]), then the
-    /// planner's ([`PlannerSettings::validate`]) and the reconfiguration's
-    /// ([`ReconfigSettings::validate`]) settings.
+    /// planner's ([`PlannerSettings::validate`]), the reconfiguration's
+    /// ([`ReconfigSettings::validate`]) and the workspace analysis's
+    /// ([`WorkspaceSettings::validate`], for the robot's rows) settings.
     ///
     /// # Errors
     /// The first problem found, naming its field or pose.
@@ -201,6 +209,9 @@ impl SceneFile {
         if let Some(reconfig) = &self.reconfig {
             reconfig.validate()?;
         }
+        if let Some(analysis) = &self.workspace_analysis {
+            analysis.validate(self.scene.robot.dof())?;
+        }
         Ok(())
     }
 
@@ -212,6 +223,11 @@ impl SceneFile {
     /// The reconfiguration's settings, or the defaults when the file has none.
     pub fn reconfig_settings(&self) -> ReconfigSettings {
         self.reconfig.clone().unwrap_or_default()
+    }
+
+    /// The workspace analysis's settings, or the defaults when the file has none.
+    pub fn workspace_settings(&self) -> WorkspaceSettings {
+        self.workspace_analysis.clone().unwrap_or_default()
     }
 
     /// The clearance thresholds, each from its one home in the file: `x_lower` from

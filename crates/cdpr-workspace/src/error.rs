@@ -36,11 +36,44 @@ pub enum WorkspaceError {
         got: usize,
     },
     /// A condition name that does not exist.
-    #[error("{field}: unknown condition `{name}` (known: static, wrench-closure)")]
+    #[error(
+        "{field}: unknown condition `{name}` (known: {known})",
+        known = crate::settings::ConditionName::names()
+    )]
     UnknownCondition {
         /// The field.
         field: String,
         /// The name given.
         name: String,
     },
+    /// More poses or orientations than a map may hold.
+    #[error("{field}: {count} entries, more than the {max} a map may hold")]
+    TooMany {
+        /// The field.
+        field: String,
+        /// Entries asked for.
+        count: usize,
+        /// The most allowed.
+        max: usize,
+    },
+    /// The wall-time budget ran out before the map was complete.
+    #[error(
+        "time limit of {seconds} s reached before the map was complete (--time-limit, workspace_analysis.time_limit); use a coarser grid or a longer limit"
+    )]
+    TimeLimit {
+        /// The budget, s.
+        seconds: f64,
+    },
+}
+
+/// `count ≤ max`, else [`WorkspaceError::TooMany`] naming `field`.
+pub(crate) fn at_most(field: &str, count: usize, max: usize) -> Result<(), WorkspaceError> {
+    if count > max {
+        return Err(WorkspaceError::TooMany {
+            field: field.into(),
+            count,
+            max,
+        });
+    }
+    Ok(())
 }

@@ -177,7 +177,7 @@ impl PositionGrid {
         }
     }
 
-    fn line_intervals(
+    pub(crate) fn line_intervals(
         &self,
         condition: &dyn Condition,
         line: &[Verdict],

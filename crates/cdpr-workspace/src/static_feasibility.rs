@@ -83,8 +83,10 @@ impl Condition for StaticFeasibility<'_> {
     }
 }
 
-/// A convex set of external wrenches (rows of the motion pattern, N and N·m).
-#[derive(Debug, Clone, PartialEq)]
+/// A convex set of external wrenches (rows of the motion pattern, N and N·m); in a scene
+/// file `{"box": {"min": [..], "max": [..]}}` or `{"vertices": [[..], ..]}`.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum WrenchSet {
     /// The box `[min, max]` per component; its `2ⁿ` corners are the vertices.
     Box {

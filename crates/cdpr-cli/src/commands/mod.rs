@@ -9,12 +9,15 @@ pub mod fingerprint;
 pub mod forward;
 pub mod import;
 pub mod plan;
+pub mod progress;
 pub mod run;
 pub mod stiffness;
 pub mod tension;
 pub mod time_limit;
 pub mod view;
 pub mod workspace;
+pub mod workspace_output;
+pub mod workspace_svg;
 pub mod wrench;
 
 use anyhow::{anyhow, bail};

@@ -1,7 +1,8 @@
 //! `--time-limit SECONDS` of `plan` and `run` (default: the scene's `planner.time_limit`,
 //! 10 s): the planner stops itself at the limit, and a watchdog ends the whole command
 //! shortly after it (exit 1, status `time_limit`) whatever part is running, so that no
-//! input makes a command run on.
+//! input makes a command run on. `workspace` takes the same flag (default:
+//! `workspace_analysis.time_limit`, 10 s); its scan checks the budget itself.
 
 use std::sync::OnceLock;
 use std::time::Duration;
@@ -17,7 +18,8 @@ const GRACE: Duration = Duration::from_millis(500);
 #[derive(Debug, clap::Args)]
 pub struct TimeLimitArg {
     /// Wall-time budget in seconds, 0.001 to 86400 (default: the scene's
-    /// `planner.time_limit`, 10 s); the command stops there with exit 1.
+    /// `planner.time_limit`, for `workspace` its `workspace_analysis.time_limit`, 10 s);
+    /// the command stops there with exit 1.
     #[arg(long, value_name = "SECONDS", value_parser = parse_time_limit)]
     pub time_limit: Option<f64>,
 }

@@ -1,10 +1,26 @@
-//! `cdpr workspace SCENE --condition static[,…] --grid nx,ny,nz`: a workspace map over the
-//! scene's `workspace` box (or `--box`), its feasible fraction, ray-bisected volume and speed.
+//! `cdpr workspace SCENE --condition static|wrench-feasible|wrench-closure|interference|stiffness[,…]`:
+//! a workspace map and its feasible fraction, ray-bisected volume and speed.
+//!
+//! Three maps (`--map`): `position` (default) — a grid of `--grid nx,ny,nz` cells over
+//! the scene's `workspace` box (or `--box`) at `--orientation`; `orientation` — every
+//! orientation of `--orientations` at one `--position`; `total-orientation` — the position
+//! grid, a position counted when every orientation of `--orientations` is feasible there.
+//! `--orientations` is a grid `RMIN:RMAX:NR,PMIN:PMAX:NP,YMIN:YMAX:NY` (rad, inclusive
+//! ends; a count of 1 needs equal ends) or, without `:`, a JSON file holding the scene
+//! format's `orientations` value (`{"grid": …}` or `{"list": [[r, p, y], …]}`). Every flag
+//! left out takes the scene's `workspace_analysis` value, else its default.
 
+use super::progress::Progress;
+use super::time_limit::TimeLimitArg;
 use super::{Failure, Output, SceneArg, load_scene, parse_numbers};
 use anyhow::{Context, anyhow, bail};
+use cdpr_collide::Collider;
+use cdpr_model::budget::Budget;
+use cdpr_workspace::orientation::orientation_poses;
 use cdpr_workspace::{
-    All, Condition, PositionGrid, StaticFeasibility, WorkspaceError, WrenchClosure,
+    Condition, ConditionMap, ConditionName, Interference, MapKind, OrientationSet, PositionGrid,
+    Scan, StaticFeasibility, StiffnessCondition, TotalOrientation, WorkspaceError, WrenchClosure,
+    WrenchFeasibility, WrenchSet,
 };
 use nalgebra::Vector3;
 use serde_json::json;
@@ -16,12 +32,17 @@ use std::time::Instant;
 pub struct Args {
     #[command(flatten)]
     scene: SceneArg,
-    /// Conditions, all of which must hold: static, wrench-closure (comma-separated).
-    #[arg(long, default_value = "static")]
-    condition: String,
-    /// Cells along x, y, z: `nx,ny,nz`.
-    #[arg(long, default_value = "10,10,10")]
-    grid: String,
+    /// Conditions, all of which must hold (comma-separated): static, wrench-feasible,
+    /// wrench-closure, interference, stiffness [workspace_analysis.conditions, else static].
+    #[arg(long)]
+    condition: Option<String>,
+    /// Which poses: position, orientation or total-orientation [workspace_analysis.map,
+    /// else position].
+    #[arg(long)]
+    map: Option<MapKind>,
+    /// Cells along x, y, z: `nx,ny,nz` [workspace_analysis.grid, else 10,10,10].
+    #[arg(long)]
+    grid: Option<String>,
     /// The box `xmin,ymin,zmin,xmax,ymax,zmax` (m); default the scene's `workspace`.
     #[arg(
         long,
@@ -29,12 +50,36 @@ pub struct Args {
         value_name = "XMIN,YMIN,ZMIN,XMAX,YMAX,ZMAX"
     )]
     r#box: Option<String>,
-    /// Orientation `roll,pitch,yaw` (rad) of every pose; default zero.
+    /// Orientation `roll,pitch,yaw` (rad) of every pose of a position map
+    /// [workspace_analysis.orientation, else zero].
     #[arg(long, allow_hyphen_values = true)]
     orientation: Option<String>,
+    /// The orientation set of the orientation and total-orientation maps:
+    /// `RMIN:RMAX:NR,PMIN:PMAX:NP,YMIN:YMAX:NY` (rad) or a JSON file.
+    #[arg(long, allow_hyphen_values = true)]
+    orientations: Option<String>,
+    /// The position `x,y,z` (m) of an orientation map [workspace_analysis.position, else
+    /// the scene's default pose's].
+    #[arg(long, allow_hyphen_values = true)]
+    position: Option<String>,
+    /// The wrench box of wrench-feasible: the n lower then the n upper bounds (N, N·m).
+    #[arg(long, allow_hyphen_values = true, conflicts_with = "wrench_vertices")]
+    wrench_box: Option<String>,
+    /// The wrench vertices of wrench-feasible: `w1,…,wn;w1,…,wn;…` (N, N·m).
+    #[arg(long, allow_hyphen_values = true)]
+    wrench_vertices: Option<String>,
+    /// Least eigenvalue of K that stiffness asks for, N/m
+    /// [workspace_analysis.stiffness_threshold, else 0].
+    #[arg(long, allow_hyphen_values = true)]
+    stiffness_threshold: Option<f64>,
     /// Also write one CSV row per pose to this file.
     #[arg(long)]
     csv: Option<PathBuf>,
+    /// Also write one SVG slice per z plane into this folder (position maps).
+    #[arg(long)]
+    svg: Option<PathBuf>,
+    #[command(flatten)]
+    time_limit: TimeLimitArg,
 }
 
 fn parse_grid(text: &str) -> anyhow::Result<[usize; 3]> {
@@ -53,12 +98,99 @@ fn parse_grid(text: &str) -> anyhow::Result<[usize; 3]> {
     }
 }
 
+fn vector3(text: &str, flag: &str, what: &str) -> anyhow::Result<Vector3<f64>> {
+    match parse_numbers(text, flag)?[..] {
+        [a, b, c] => Ok(Vector3::new(a, b, c)),
+        ref v => bail!("--{flag}: expected {what}, got {} numbers", v.len()),
+    }
+}
+
+/// `--orientations`: the grid `A:B:N,A:B:N,A:B:N`, or a JSON file of an `OrientationSet`.
+fn parse_orientations(text: &str) -> anyhow::Result<OrientationSet> {
+    if !text.contains(':') {
+        let body = std::fs::read_to_string(text)
+            .with_context(|| format!("--orientations: cannot read {text}"))?;
+        return serde_json::from_str(&body)
+            .with_context(|| format!("--orientations: {text} is not an orientation set"));
+    }
+    let axes: Vec<&str> = text.split(',').collect();
+    if axes.len() != 3 {
+        bail!(
+            "--orientations: expected 3 ranges RMIN:RMAX:NR,PMIN:PMAX:NP,YMIN:YMAX:NY, got {}",
+            axes.len()
+        );
+    }
+    let (mut min, mut max, mut counts) = ([0.0; 3], [0.0; 3], [0; 3]);
+    for (a, axis) in axes.iter().enumerate() {
+        let parts: Vec<&str> = axis.split(':').map(str::trim).collect();
+        let [lo, hi, n] = parts[..] else {
+            bail!("--orientations: range {} `{axis}` is not MIN:MAX:N", a + 1);
+        };
+        let v = parse_numbers(&format!("{lo},{hi}"), "orientations")?;
+        (min[a], max[a]) = (v[0], v[1]);
+        counts[a] = n
+            .parse()
+            .map_err(|_| anyhow!("--orientations: range {} count `{n}` is not a count", a + 1))?;
+    }
+    Ok(OrientationSet::Grid { min, max, counts })
+}
+
+/// `--wrench-box` or `--wrench-vertices`, else the scene's `wrench_set`.
+fn wrench_set(args: &Args, dof: usize, scene: Option<&WrenchSet>) -> anyhow::Result<WrenchSet> {
+    if let Some(text) = &args.wrench_box {
+        let v = parse_numbers(text, "wrench-box")?;
+        if v.len() != 2 * dof {
+            bail!(
+                "--wrench-box: expected {} numbers (the {dof} lower, then the {dof} upper bounds), got {}",
+                2 * dof,
+                v.len()
+            );
+        }
+        return Ok(WrenchSet::Box {
+            min: v[..dof].to_vec(),
+            max: v[dof..].to_vec(),
+        });
+    }
+    if let Some(text) = &args.wrench_vertices {
+        let vertices = text
+            .split(';')
+            .map(|v| parse_numbers(v, "wrench-vertices"))
+            .collect::<anyhow::Result<_>>()?;
+        return Ok(WrenchSet::Vertices(vertices));
+    }
+    scene.cloned().ok_or_else(|| {
+        anyhow!("--condition wrench-feasible needs a wrench set: --wrench-box, --wrench-vertices or workspace_analysis.wrench_set")
+    })
+}
+
+fn bad(e: WorkspaceError) -> Failure {
+    Failure::BadInput(anyhow!("{e}"))
+}
+
 /// Runs `cdpr workspace`.
 pub fn run(args: &Args) -> Result<Output, Failure> {
     let file = load_scene(&args.scene.scene)?;
+    let settings = file.workspace_settings();
     let scene = &file.scene;
     let robot = &scene.robot;
-    let cells = parse_grid(&args.grid)?;
+    let names = match &args.condition {
+        Some(text) => ConditionName::parse_list(text, "--condition").map_err(bad)?,
+        None => settings.conditions.clone(),
+    };
+    let kind = args.map.unwrap_or(settings.map);
+    let cells = match &args.grid {
+        Some(text) => parse_grid(text)?,
+        None => settings.grid,
+    };
+    let threshold = args
+        .stiffness_threshold
+        .unwrap_or(settings.stiffness_threshold);
+    cdpr_model::limits::check_range(
+        "--stiffness-threshold",
+        threshold,
+        cdpr_workspace::settings::STIFFNESS_THRESHOLD,
+    )
+    .map_err(anyhow::Error::from)?;
     let (min, max) = match &args.r#box {
         Some(text) => {
             let v = parse_numbers(text, "box")?;
@@ -79,101 +211,163 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         }
     };
     let euler = match &args.orientation {
-        Some(text) => {
-            let v = parse_numbers(text, "orientation")?;
-            if v.len() != 3 {
-                return Err(anyhow!(
-                    "--orientation: expected roll,pitch,yaw, got {} numbers",
-                    v.len()
-                )
-                .into());
-            }
-            Vector3::new(v[0], v[1], v[2])
-        }
-        None => Vector3::zeros(),
+        Some(text) => vector3(text, "orientation", "roll,pitch,yaw")?,
+        None => Vector3::from(settings.orientation),
     };
-    let grid = PositionGrid::new(min, max, cells, euler).map_err(|e| anyhow!("--{e}"))?;
+    let orientations = match (&args.orientations, &settings.orientations) {
+        (Some(text), _) => Some(
+            parse_orientations(text)?
+                .orientations("--orientations")
+                .map_err(bad)?,
+        ),
+        (None, Some(set)) => Some(
+            set.orientations("workspace_analysis.orientations")
+                .map_err(bad)?,
+        ),
+        (None, None) => None,
+    };
+    if kind != MapKind::Position && orientations.is_none() {
+        return Err(anyhow!(
+            "--orientations: the {} map needs an orientation set (or workspace_analysis.orientations)",
+            kind.name()
+        )
+        .into());
+    }
+
+    // The conditions, each built once; the chosen ones in the order named.
     let static_c = StaticFeasibility::new(robot, &scene.load);
     let closure_c = WrenchClosure::new(robot);
-    let mut chosen: Vec<&dyn Condition> = Vec::new();
-    for (i, name) in args.condition.split(',').map(str::trim).enumerate() {
-        match name {
-            "static" => chosen.push(&static_c),
-            "wrench-closure" => chosen.push(&closure_c),
-            other => {
-                let e = WorkspaceError::UnknownCondition {
-                    field: format!("--condition[{i}]"),
-                    name: other.into(),
-                };
-                return Err(anyhow!("{e}").into());
-            }
-        }
-    }
-    let start = Instant::now();
-    let per: Vec<_> = chosen
-        .iter()
-        .map(|c| (c.name().to_string(), grid.map(*c, 1e-6)))
-        .collect();
-    let all = All {
-        conditions: chosen.clone(),
-    };
-    let total = if chosen.len() == 1 {
-        per[0].1.clone()
+    let stiffness_c = StiffnessCondition::new(
+        robot,
+        &scene.load,
+        file.reconfig_settings().tension_policy,
+        threshold,
+    );
+    let wrench_c = if names.contains(&ConditionName::WrenchFeasible) {
+        let set = wrench_set(args, robot.dof(), settings.wrench_set.as_ref())?;
+        Some(WrenchFeasibility::new(robot, &scene.load, &set).map_err(bad)?)
     } else {
-        grid.map(&all, 1e-6)
+        None
+    };
+    let collider = if names.contains(&ConditionName::Interference) {
+        Some(Collider::from_scene(scene).context("obstacles")?)
+    } else {
+        None
+    };
+    let interference_c = collider
+        .as_ref()
+        .map(|c| Interference::new(robot, c, file.clearances()));
+    let mut chosen: Vec<&dyn Condition> = Vec::new();
+    for name in &names {
+        chosen.push(match name {
+            ConditionName::Static => &static_c,
+            ConditionName::WrenchClosure => &closure_c,
+            ConditionName::Stiffness => &stiffness_c,
+            ConditionName::WrenchFeasible => {
+                wrench_c.as_ref().ok_or_else(|| anyhow!("wrench set"))?
+            }
+            ConditionName::Interference => interference_c
+                .as_ref()
+                .ok_or_else(|| anyhow!("obstacles"))?,
+        });
+    }
+    let totals: Vec<TotalOrientation> = match (&orientations, kind) {
+        (Some(set), MapKind::TotalOrientation) => chosen
+            .iter()
+            .map(|c| TotalOrientation::new(*c, set.clone()))
+            .collect(),
+        _ => Vec::new(),
+    };
+    if !totals.is_empty() {
+        chosen = totals.iter().map(|t| t as &dyn Condition).collect();
+    }
+
+    let grid = PositionGrid::new(min, max, cells, euler).map_err(|e| anyhow!("--{e}"))?;
+    let position = match (&args.position, settings.position) {
+        (Some(text), _) => vector3(text, "position", "x,y,z")?,
+        (None, Some(p)) => Vector3::from(p),
+        (None, None) => scene
+            .default_pose()
+            .map_or(0.5 * (min + max), |p| p.position),
+    };
+    let limit = args.time_limit.resolve(settings.time_limit);
+    let scan_total = match kind {
+        MapKind::Orientation => orientations.as_ref().map_or(0, Vec::len),
+        _ => cells.iter().fold(1usize, |a, &c| a.saturating_mul(c)),
+    };
+    let progress = Progress::start(scan_total);
+    let scan = Scan {
+        budget: Some(Budget::from_secs(limit)),
+        progress: Some(&progress.done),
+    };
+    let start = Instant::now();
+    let result = match kind {
+        MapKind::Orientation => ConditionMap::over_poses(
+            orientation_poses(&position, orientations.as_deref().unwrap_or_default()),
+            &chosen,
+            &scan,
+        ),
+        _ => grid.map_conditions(&chosen, settings.tolerance, &scan),
     };
     let elapsed = start.elapsed().as_secs_f64();
-    let n = grid.len();
-    let poses_per_second = (n as f64) / elapsed.max(1e-9);
-    let poses: Vec<[f64; 6]> = total.poses.iter().map(|p| p.to_array()).collect();
-    let mut conditions = serde_json::Map::new();
-    for (name, m) in &per {
-        conditions.insert(
-            name.clone(),
-            json!({
-                "feasible": m.verdicts.iter().map(|v| v.feasible).collect::<Vec<_>>(),
-                "margin": m.verdicts.iter().map(|v| v.margin).collect::<Vec<_>>(),
-            }),
-        );
-    }
-    if let Some(path) = &args.csv {
-        let mut text = String::from("x,y,z,roll,pitch,yaw");
-        for (name, _) in &per {
-            text.push_str(&format!(",{name}_feasible,{name}_margin"));
+    progress.finish();
+    let map = match result {
+        Ok(map) => map,
+        Err(e @ WorkspaceError::TimeLimit { .. }) => {
+            let reason = e.to_string();
+            return Err(Failure::NoSolution {
+                json: json!({ "status": "time_limit", "reason": reason }),
+                reason,
+            });
         }
-        text.push('\n');
-        for (i, p) in poses.iter().enumerate() {
-            let cols: Vec<String> = p.iter().map(|v| v.to_string()).collect();
-            text.push_str(&cols.join(","));
-            for (_, m) in &per {
-                text.push_str(&format!(
-                    ",{},{}",
-                    m.verdicts[i].feasible, m.verdicts[i].margin
-                ));
-            }
-            text.push('\n');
+        Err(e) => return Err(bad(e)),
+    };
+    super::workspace_output::write(args.csv.as_deref(), &chosen, &map)?;
+    if let Some(dir) = &args.svg {
+        if kind == MapKind::Orientation {
+            return Err(anyhow!(
+                "--svg: slices are drawn for position grids, not the orientation map"
+            )
+            .into());
         }
-        std::fs::write(path, text)
-            .with_context(|| format!("--csv: cannot write {}", path.display()))?;
+        let feasible: Vec<bool> = map.all.iter().map(|v| v.feasible).collect();
+        let label = format!("margin of {}", names[0]);
+        super::workspace_svg::write_slices(
+            dir,
+            cells,
+            (min.into(), max.into()),
+            &feasible,
+            &map.verdicts[0].iter().map(|v| v.margin).collect::<Vec<_>>(),
+            &label,
+        )?;
     }
-    let json = json!({
-        "status": "ok",
-        "poses": poses,
-        "conditions": conditions,
-        "feasible_fraction": total.feasible_fraction,
-        "volume_m3": total.volume_m3,
-        "elapsed_ms": elapsed * 1e3,
-        "poses_per_second": poses_per_second,
+    let n = map.poses.len();
+    let poses_per_second = n as f64 / elapsed.max(1e-9);
+    let mut o = super::workspace_output::json(&chosen, &map);
+    o.insert("map".into(), json!(kind));
+    if let Some(set) = &orientations {
+        let list: Vec<[f64; 3]> = set.iter().map(|o| [o.x, o.y, o.z]).collect();
+        o.insert("orientations".into(), json!(list));
+    }
+    o.insert("elapsed_ms".into(), json!(elapsed * 1e3));
+    o.insert("poses_per_second".into(), json!(poses_per_second));
+    let json = serde_json::Value::Object(o);
+    let shape = match kind {
+        MapKind::Orientation => format!(
+            "{n} orientations at ({:.3}, {:.3}, {:.3})",
+            position.x, position.y, position.z
+        ),
+        _ => format!("{}×{}×{} grid", cells[0], cells[1], cells[2]),
+    };
+    let volume = map.volume_m3.map_or(String::new(), |v| {
+        format!(", volume {v:.6} m³ (ray-bisected)")
     });
     let human = format!(
-        "workspace of {} ({}), {}×{}×{} grid: feasible fraction {:.4}, volume {:.6} m³ (ray-bisected), {:.0} poses/s\n",
+        "workspace of {} ({}; {} map), {shape}: feasible fraction {:.4}{volume}, {:.0} poses/s\n",
         robot.name,
-        args.condition,
-        cells[0],
-        cells[1],
-        cells[2],
-        total.feasible_fraction,
-        total.volume_m3,
+        names.iter().map(|c| c.name()).collect::<Vec<_>>().join(","),
+        kind.name(),
+        map.feasible_fraction,
         poses_per_second
     );
     Ok(Output { json, human })
