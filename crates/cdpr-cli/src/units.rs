@@ -43,6 +43,10 @@ const UNITS: &[(&str, &str)] = &[
     ("min_clearance", "m"),
     ("x_lower", "m"),
     ("elapsed_ms", "ms"),
+    ("poses", "[m, m, m, rad, rad, rad] per pose"),
+    ("orientations", "[rad, rad, rad] per orientation"),
+    ("volume_m3", "m³"),
+    ("poses_per_second", "1/s"),
     ("residual", "m"),
     ("final_anchors", "m"),
 ];

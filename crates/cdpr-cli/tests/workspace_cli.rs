@@ -288,6 +288,7 @@ fn svg_slices_colour_each_cell_by_its_verdict() {
         dir.to_str().unwrap(),
     ]);
     let feasible = bools(&v["feasible"]);
+    let first = bools(&v["conditions"]["static"]["feasible"]);
     let (nx, ny) = (5, 4);
     let mut seen = [0, 0];
     for k in 0..3 {
@@ -308,8 +309,18 @@ fn svg_slices_colour_each_cell_by_its_verdict() {
             let fill = attr("fill");
             let channel = |c: usize| u8::from_str_radix(&fill[1 + 2 * c..3 + 2 * c], 16).unwrap();
             let green = channel(1) > channel(0);
-            let want = feasible[i + nx * (j + ny * k)];
+            let idx = i + nx * (j + ny * k);
+            let want = feasible[idx];
             assert_eq!(green, want, "cell ({i}, {j}, {k}) is {fill}");
+            // Red shades where static fails, the fixed "another fails" colour where only
+            // interference does.
+            if !want {
+                assert_eq!(
+                    fill == "#b07aa1",
+                    first[idx],
+                    "cell ({i}, {j}, {k}) is {fill}"
+                );
+            }
             seen[usize::from(want)] += 1;
         }
     }

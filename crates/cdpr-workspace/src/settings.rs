@@ -51,6 +51,20 @@ impl ConditionName {
         }
     }
 
+    /// The unit of the condition's margin.
+    ///
+    /// ```
+    /// use cdpr_workspace::ConditionName;
+    /// assert_eq!(ConditionName::Interference.unit(), "m");
+    /// ```
+    pub fn unit(self) -> &'static str {
+        match self {
+            Self::Static | Self::WrenchFeasible | Self::WrenchClosure => "N",
+            Self::Interference => "m",
+            Self::Stiffness => "N/m",
+        }
+    }
+
     /// Every name, comma-separated (for messages).
     ///
     /// ```

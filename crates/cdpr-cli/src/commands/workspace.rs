@@ -331,13 +331,16 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
             .into());
         }
         let feasible: Vec<bool> = map.all.iter().map(|v| v.feasible).collect();
-        let label = format!("margin of {}", names[0]);
+        let first: Vec<bool> = map.verdicts[0].iter().map(|v| v.feasible).collect();
+        let margin: Vec<f64> = map.verdicts[0].iter().map(|v| v.margin).collect();
+        let label = format!("margin of {} ({})", names[0], names[0].unit());
         super::workspace_svg::write_slices(
             dir,
             cells,
             (min.into(), max.into()),
             &feasible,
-            &map.verdicts[0].iter().map(|v| v.margin).collect::<Vec<_>>(),
+            &first,
+            &margin,
             &label,
         )?;
     }

@@ -1,6 +1,7 @@
 //! `cdpr workspace --svg DIR`: one SVG per z plane of a position grid, a cell per grid
-//! pose, green where the conjunction holds and red where it does not, shaded by a margin
-//! (darker is farther from the boundary), with a colour bar for that margin.
+//! pose, green where the conjunction holds and red where the first condition fails,
+//! shaded by the first condition's margin (darker is farther from the boundary) with a
+//! colour bar for it, and mauve where the first condition holds but another fails.
 
 use anyhow::Context;
 use std::fmt::Write as _;
@@ -15,6 +16,8 @@ const MAX_SIDE: f64 = 600.0;
 const GREEN: ([f64; 3], [f64; 3]) = ([199.0, 233.0, 192.0], [0.0, 109.0, 44.0]);
 /// The infeasible ramp: light to dark red.
 const RED: ([f64; 3], [f64; 3]) = ([252.0, 187.0, 161.0], [165.0, 15.0, 21.0]);
+/// A cell the first condition admits but another does not.
+pub const OTHER: &str = "#b07aa1";
 
 /// One plane's cells: `nx × ny` verdicts and margins, x fastest.
 #[derive(Debug, Clone, Copy)]
@@ -25,9 +28,11 @@ pub struct Plane<'a> {
     pub extent: [f64; 4],
     /// Its height, m.
     pub z: f64,
-    /// Feasibility per cell.
+    /// The conjunction's feasibility per cell.
     pub feasible: &'a [bool],
-    /// Margin per cell (its unit in `label`).
+    /// The first condition's feasibility per cell.
+    pub first: &'a [bool],
+    /// The first condition's margin per cell (its unit in `label`).
     pub margin: &'a [f64],
 }
 
@@ -43,13 +48,16 @@ fn mix(ramp: ([f64; 3], [f64; 3]), s: f64) -> String {
     format!("#{:02x}{:02x}{:02x}", c[0], c[1], c[2])
 }
 
-/// The colour of a cell: the green ramp for feasible cells, by `margin / high`, and the
-/// red ramp for the others, by `|margin| / |low|`.
-pub fn colour(feasible: bool, margin: f64, low: f64, high: f64) -> String {
+/// The colour of a cell: the green ramp where every condition holds, by `margin / high`;
+/// the red ramp where the first condition fails, by `|margin| / |low|`; [`OTHER`] where
+/// the first holds and another fails.
+pub fn colour(feasible: bool, first: bool, margin: f64, low: f64, high: f64) -> String {
     if feasible {
         mix(GREEN, margin / high.max(f64::MIN_POSITIVE))
-    } else {
+    } else if !first {
         mix(RED, margin.abs() / low.abs().max(f64::MIN_POSITIVE))
+    } else {
+        OTHER.into()
     }
 }
 
@@ -60,7 +68,7 @@ pub fn plane_svg(plane: &Plane, range: (f64, f64), label: &str) -> String {
     let scale = (MAX_SIDE / (CELL * nx.max(ny) as f64)).min(1.0);
     let (w, h) = (CELL * scale, CELL * scale);
     let (left, top) = (60.0, 40.0);
-    let (width, height) = (left + w * nx as f64 + 140.0, top + h * ny as f64 + 50.0);
+    let (width, height) = (left + w * nx as f64 + 140.0, top + h * ny as f64 + 60.0);
     let (low, high) = (range.0.min(0.0), range.1.max(0.0));
     let mut s = String::new();
     let _ = writeln!(
@@ -69,7 +77,7 @@ pub fn plane_svg(plane: &Plane, range: (f64, f64), label: &str) -> String {
     );
     let _ = writeln!(
         s,
-        r#"<text x="{left}" y="20">z = {:.4} m: green feasible, red infeasible, shade = {}</text>"#,
+        r#"<text x="{left}" y="20">z = {:.4} m; shade: {}</text>"#,
         plane.z,
         escape(label)
     );
@@ -77,6 +85,7 @@ pub fn plane_svg(plane: &Plane, range: (f64, f64), label: &str) -> String {
         for i in 0..nx {
             let idx = i + nx * j;
             let (f, m) = (plane.feasible[idx], plane.margin[idx]);
+            let first = plane.first[idx];
             let x = left + w * i as f64;
             // y grows upward in the world, downward in SVG.
             let y = top + h * (ny - 1 - j) as f64;
@@ -84,7 +93,7 @@ pub fn plane_svg(plane: &Plane, range: (f64, f64), label: &str) -> String {
                 s,
                 r#"<rect class="cell {}" data-i="{i}" data-j="{j}" x="{x:.2}" y="{y:.2}" width="{w:.2}" height="{h:.2}" fill="{}" stroke="white" stroke-width="0.5"/>"#,
                 if f { "feasible" } else { "infeasible" },
-                colour(f, m, low, high)
+                colour(f, first, m, low, high)
             );
         }
     }
@@ -118,6 +127,15 @@ pub fn plane_svg(plane: &Plane, range: (f64, f64), label: &str) -> String {
         s,
         r#"<rect class="colour-bar" x="{bx:.1}" y="{top}" width="16" height="{bh:.1}" fill="url(#bar)" stroke="black" stroke-width="0.5"/>"#
     );
+    if plane.first.iter().zip(plane.feasible).any(|(a, b)| a != b) {
+        let _ = writeln!(
+            s,
+            r#"<rect class="other-key" x="{left}" y="{:.1}" width="12" height="12" fill="{OTHER}"/><text x="{:.1}" y="{:.1}">the first condition holds, another fails</text>"#,
+            bottom + 26.0,
+            left + 18.0,
+            bottom + 36.0
+        );
+    }
     for (v, at) in [(high, 0.0), (0.0, zero), (low, 1.0)] {
         let _ = writeln!(
             s,
@@ -156,6 +174,7 @@ pub fn write_slices(
     cells: [usize; 3],
     extent: ([f64; 3], [f64; 3]),
     feasible: &[bool],
+    first: &[bool],
     margin: &[f64],
     label: &str,
 ) -> anyhow::Result<Vec<PathBuf>> {
@@ -177,6 +196,7 @@ pub fn write_slices(
             extent: [min[0], min[1], max[0], max[1]],
             z: min[2] + (k as f64 + 0.5) * hz,
             feasible: &feasible[cut.clone()],
+            first: &first[cut.clone()],
             margin: &margin[cut],
         };
         let path = dir.join(format!("slice_z{k:03}.svg"));
@@ -194,7 +214,7 @@ mod tests {
     #[test]
     fn ramps_are_green_for_feasible_and_red_for_infeasible_cells() {
         for m in [0.0, 0.3, 1.0] {
-            let c = colour(true, m, -2.0, 1.0);
+            let c = colour(true, true, m, -2.0, 1.0);
             let (r, g) = (
                 u8::from_str_radix(&c[1..3], 16).unwrap(),
                 u8::from_str_radix(&c[3..5], 16).unwrap(),
@@ -202,7 +222,7 @@ mod tests {
             assert!(g > r, "{c}");
         }
         for m in [-0.0, -0.5, -2.0, -5.0] {
-            let c = colour(false, m, -2.0, 1.0);
+            let c = colour(false, false, m, -2.0, 1.0);
             let (r, g) = (
                 u8::from_str_radix(&c[1..3], 16).unwrap(),
                 u8::from_str_radix(&c[3..5], 16).unwrap(),
@@ -210,6 +230,7 @@ mod tests {
             assert!(r > g, "{c}");
         }
         // Deeper inside is darker.
-        assert!(colour(true, 1.0, -1.0, 1.0) < colour(true, 0.1, -1.0, 1.0));
+        assert!(colour(true, true, 1.0, -1.0, 1.0) < colour(true, true, 0.1, -1.0, 1.0));
+        assert_eq!(colour(false, true, 3.0, -1.0, 1.0), OTHER);
     }
 }
