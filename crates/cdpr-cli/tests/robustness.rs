@@ -307,6 +307,13 @@ fn no_subcommand_prints_null_or_a_non_finite_number_on_any_fixture() {
             vec!["tension", "--method", "qp"],
             vec!["stiffness", "--tensions", &t],
             vec!["clearance"],
+            vec![
+                "workspace",
+                "--grid",
+                "3,2,2",
+                "--condition",
+                "static,wrench-closure,interference,stiffness",
+            ],
         ];
         if scene.get("task").is_some() {
             runs.push(vec!["plan"]);
