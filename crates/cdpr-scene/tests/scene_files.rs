@@ -214,3 +214,53 @@ fn the_model_is_validated_before_the_settings() {
     });
     assert_eq!(e.path().as_deref(), Some("planner.step"), "{e}");
 }
+
+#[test]
+fn the_workspace_analysis_section_round_trips_and_names_its_paths() {
+    let mut v: Value = serde_json::from_str(&fixture_text("s1_paper.json")).unwrap();
+    v["workspace_analysis"] = json!({
+        "map": "total-orientation",
+        "grid": [4, 3, 2],
+        "conditions": ["static", "wrench-feasible", "interference"],
+        "orientations": {"grid": {"min": [0, 0, -0.1], "max": [0, 0, 0.1], "counts": [1, 1, 3]}},
+        "wrench_set": {"box": {"min": [-1, -1, -1], "max": [1, 1, 1]}},
+        "stiffness_threshold": 25.0,
+        "tolerance": 1e-5,
+        "time_limit": 3.0
+    });
+    let file = SceneFile::from_json_str(&v.to_string()).unwrap();
+    let ws = file.workspace_settings();
+    assert_eq!(
+        (ws.grid, ws.stiffness_threshold, ws.time_limit),
+        ([4, 3, 2], 25.0, 3.0)
+    );
+    let back = SceneFile::from_json_str(&file.to_json_string()).unwrap();
+    assert_eq!(back, file);
+    // Without the section, the layer's defaults.
+    assert_eq!(
+        fixture("s1_paper.json").workspace_settings(),
+        cdpr_workspace::WorkspaceSettings::default()
+    );
+    let e = parse_edited(|v| v["workspace_analysis"] = json!({"gird": [1, 1, 1]}));
+    assert_eq!(e.path().as_deref(), Some("workspace_analysis.gird"), "{e}");
+    let e = parse_edited(|v| v["workspace_analysis"] = json!({"conditions": ["statik"]}));
+    assert_eq!(
+        e.path().as_deref(),
+        Some("workspace_analysis.conditions[0]"),
+        "{e}"
+    );
+    // The wrench vectors have the robot's 3 rows.
+    let e = parse_edited(|v| {
+        v["workspace_analysis"] = json!({"wrench_set": {"vertices": [[0, 0, 0, 0, 0, 0]]}})
+    });
+    assert!(
+        e.to_string()
+            .contains("workspace_analysis.wrench_set.vertices[0]"),
+        "{e}"
+    );
+    let e = parse_edited(|v| v["workspace_analysis"] = json!({"tolerance": 0}));
+    assert!(
+        e.to_string().contains("workspace_analysis.tolerance"),
+        "{e}"
+    );
+}
