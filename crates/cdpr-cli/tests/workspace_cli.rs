@@ -273,6 +273,8 @@ fn every_condition_at_once_gives_each_its_verdicts_and_the_conjunction() {
     for key in ["volume_m3", "elapsed_ms", "poses_per_second"] {
         assert!(v[key].as_f64().unwrap() >= 0.0, "{key}");
     }
+    // The scene it was computed from, as plan and run name it (`cdpr view` checks it).
+    assert!(!v["scene_fingerprint"].as_str().unwrap().is_empty());
 }
 
 #[test]

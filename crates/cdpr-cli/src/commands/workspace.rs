@@ -348,6 +348,10 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
     let poses_per_second = n as f64 / elapsed.max(1e-9);
     let mut o = super::workspace_output::json(&chosen, &map);
     o.insert("map".into(), json!(kind));
+    o.insert(
+        "scene_fingerprint".into(),
+        json!(super::fingerprint::scene_fingerprint(&file)),
+    );
     if let Some(set) = &orientations {
         let list: Vec<[f64; 3]> = set.iter().map(|o| [o.x, o.y, o.z]).collect();
         o.insert("orientations".into(), json!(list));

@@ -4,7 +4,10 @@
 //! name → `{"feasible": [N bools], "margin": [N numbers]}`, margins in the condition's
 //! unit: N for static, wrench-feasible and wrench-closure, m for interference, N/m for
 //! stiffness), `feasible` (N bools, the conjunction), `feasible_fraction`, and
-//! `volume_m3` for the position and total-orientation maps. CSV: a header
+//! `volume_m3` for the position and total-orientation maps (`workspace.rs` adds `map`,
+//! `orientations`, `scene_fingerprint`, `elapsed_ms`, `poses_per_second`). In a
+//! total-orientation map the poses' angles are the grid's orientation, unused: every
+//! orientation of the set is evaluated at each position. CSV: a header
 //! `x,y,z,roll,pitch,yaw,<name>_feasible,<name>_margin,…,feasible`, then one row per pose.
 
 use anyhow::Context;
