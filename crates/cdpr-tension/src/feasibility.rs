@@ -192,6 +192,29 @@ fn by_elimination<const N: usize>(
     eliminate::<N>(cols, w, bounds)
 }
 
+/// One Gauss–Jordan step on the columns `cols` of `[J | −w]`: rows `k` and `pr` swapped,
+/// then row `k ← row k / pivot` and every other row `← row − f·row k`, so that column `c`
+/// becomes the unit vector `e_k`.
+#[inline(always)]
+#[allow(clippy::needless_range_loop)] // fixed-length row loops the compiler unrolls
+pub(crate) fn pivot<const N: usize>(cols: &mut [[f64; N]], k: usize, pr: usize, c: usize) {
+    if pr != k {
+        for col in cols.iter_mut() {
+            col.swap(k, pr);
+        }
+    }
+    let inv = 1.0 / cols[c][k];
+    let mut f = cols[c];
+    f[k] = 0.0;
+    for col in cols.iter_mut() {
+        let x = col[k] * inv;
+        for rr in 0..N {
+            col[rr] -= f[rr] * x;
+        }
+        col[k] = x;
+    }
+}
+
 /// The Gauss–Jordan reduction and the closed-form / dual active-set decision of
 /// [`is_wrench_feasible`] on `cols` = the `m` columns of `J` and one more (overwritten
 /// with `−w`).
@@ -237,22 +260,7 @@ fn eliminate<const N: usize>(
         if best <= threshold {
             continue;
         }
-        if pr != k {
-            for col in cols.iter_mut() {
-                col.swap(k, pr);
-            }
-        }
-        // Gauss–Jordan step: row k ← row k / pivot, other rows ← row − f·row k.
-        let inv = 1.0 / cols[c][k];
-        let mut f = cols[c];
-        f[k] = 0.0;
-        for col in cols.iter_mut() {
-            let x = col[k] * inv;
-            for rr in 0..N {
-                col[rr] -= f[rr] * x;
-            }
-            col[k] = x;
-        }
+        pivot(cols, k, pr, c);
         basic[k] = c;
         is_basic[c] = true;
         k += 1;

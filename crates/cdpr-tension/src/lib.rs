@@ -13,7 +13,8 @@
 //! - [`qp`]: `min ‖t − t_ref‖²` for any `r` by an exact dual active-set method;
 //!   [`closed_form`]: the (improved) closed-form methods; [`lp`]: minimum sum;
 //! - [`feasibility`]: the cheap yes/no queries [`TensionProblem::is_feasible`] and
-//!   [`is_wrench_feasible`];
+//!   [`is_wrench_feasible`]; [`free_tensions`]: the balancing tensions as an affine
+//!   function of `r` free ones, on the stack ([`FreeTensions`], for margin LPs);
 //! - [`policy`]: the [`Method`]s and [`Policy`]s; [`distribution`]:
 //!   [`TensionProblem::distribute`], returning a [`Distribution`].
 //!
@@ -67,6 +68,7 @@ pub mod closed_form;
 pub mod distribution;
 pub mod error;
 pub mod feasibility;
+pub mod free_tensions;
 pub mod halfplane;
 pub mod interval;
 pub mod lp;
@@ -81,6 +83,7 @@ mod scratch;
 pub use distribution::{ACTIVE_TOLERANCE, ActiveBound, Distribution};
 pub use error::TensionError;
 pub use feasibility::{is_feasible_at_pose, is_wrench_feasible};
+pub use free_tensions::FreeTensions;
 pub use halfplane::{HalfPlane, HalfPlanes};
 pub use interval::Interval;
 pub use lp::{LpSolution, LpSolver};

@@ -14,6 +14,7 @@ pub mod condition;
 pub mod error;
 pub mod lp;
 pub mod map;
+mod simplex;
 pub mod static_feasibility;
 
 pub use closure::WrenchClosure;

@@ -1,8 +1,11 @@
 //! The max–min slack LP behind every tension margin:
 //! `max s` over `(λ, s)` subject to `a_kᵀλ + b_k ≥ s` for every row `k` and, optionally,
-//! `|λ_j| ≤ B`. For `r = 1` it is solved exactly (the optimum of a concave piecewise-linear
-//! function lies where a rising and a falling line cross, or at an end of the box); for
-//! `r ≥ 2` by clarabel's interior-point method.
+//! `|λ_j| ≤ B`. Rows in opposite pairs without the box (`a_{2i+1} = −a_{2i}`: a cable's
+//! lower and upper bound, the margin's form) are solved exactly for `r ≤ 2` by the simplex
+//! method of `simplex`, on the stack; other rows with `r = 1` exactly too (the optimum of a
+//! concave piecewise-linear function lies where a rising and a falling line cross, or at
+//! an end of the box); the rest, and whatever the exact solvers refuse, by clarabel's
+//! interior-point method.
 
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
@@ -32,11 +35,39 @@ impl MaxMinSlack<'_> {
     /// assert!((lp.solve().unwrap() - 2.0).abs() < 1e-12);
     /// ```
     pub fn solve(&self) -> Option<f64> {
+        if self.bound.is_none() && self.r <= 2 && self.is_paired() {
+            if let Some(s) = crate::simplex::paired_max_min_slack(self.r, self.a, self.b) {
+                return Some(s);
+            }
+        }
         if self.r == 1 {
             self.solve_line()
         } else {
             self.solve_clarabel()
         }
+    }
+
+    /// Whether the rows come in opposite pairs, `a_{2i+1} = −a_{2i}`.
+    fn is_paired(&self) -> bool {
+        let r = self.r;
+        self.b.len() % 2 == 0
+            && self.a.len() == self.b.len() * r
+            && self
+                .a
+                .chunks_exact(2 * r)
+                .all(|p| (0..r).all(|j| p[r + j] == -p[j]))
+    }
+
+    /// The same optimum by clarabel alone, whatever the rows: the reference the exact
+    /// solvers are tested against.
+    ///
+    /// ```
+    /// use cdpr_workspace::lp::MaxMinSlack;
+    /// let lp = MaxMinSlack { r: 1, a: &[1.0, -1.0], b: &[1.0, 3.0], bound: None };
+    /// assert!((lp.solve_interior_point().unwrap() - 2.0).abs() < 1e-7);
+    /// ```
+    pub fn solve_interior_point(&self) -> Option<f64> {
+        self.solve_clarabel()
     }
 
     fn value_at(&self, l: f64) -> f64 {

@@ -15,18 +15,62 @@ use crate::condition::{Condition, Verdict};
 use crate::error::WorkspaceError;
 use crate::lp::MaxMinSlack;
 use cdpr_model::{Load, Pose, Robot};
-use cdpr_tension::NullSpace;
+use cdpr_tension::free_tensions::{MAX_CABLES, MAX_FREE};
+use cdpr_tension::{FreeTensions, NullSpace};
 
 /// The margin of `J t + w = 0`, `t_min ≤ t ≤ t_max` at `pose` (see the module docs), for
 /// the external wrench `w` (in the rows of the motion pattern).
-fn margin_for_wrench(robot: &Robot, pose: &Pose, w: &[f64]) -> f64 {
+///
+/// Solved in the free-tension coordinates of [`FreeTensions`] (no orthonormal basis, no
+/// heap): exactly by [`crate::simplex`] for `r ≤ 2`, by clarabel above. Where no
+/// well-conditioned basis of cables exists (near rank loss), or for more than
+/// [`cdpr_tension::free_tensions::MAX_CABLES`] cables, in the null space's coordinates
+/// instead — the same LP, since both parametrise the same affine set of tensions.
+pub(crate) fn margin_for_wrench(robot: &Robot, pose: &Pose, w: &[f64]) -> f64 {
     let fail = -robot.cables.iter().map(|c| c.t_max).fold(0.0, f64::max);
-    let Ok(j) = robot.wrench_matrix(pose) else {
-        return fail;
-    };
-    let Ok(ns) = NullSpace::new(&j, w, pose) else {
-        return fail;
-    };
+    match FreeTensions::at_pose(robot, pose, w) {
+        Ok(Some(free)) => free_margin(robot, &free).unwrap_or(fail),
+        Ok(None) => null_space_margin(robot, pose, w).unwrap_or(fail),
+        Err(_) => fail,
+    }
+}
+
+/// The margin LP's rows in free-tension coordinates: row `2i` is cable `i`'s lower bound
+/// (`a = a_i`, `b = offset_i − t_min,i`), row `2i + 1` its upper bound.
+fn free_margin(robot: &Robot, free: &FreeTensions) -> Option<f64> {
+    let (m, r) = (free.cable_count(), free.redundancy());
+    let mut a = [0.0; 2 * MAX_CABLES * MAX_FREE];
+    let mut b = [0.0; 2 * MAX_CABLES];
+    for (i, cable) in robot.cables.iter().enumerate() {
+        let coefficients = free.coefficients(i);
+        a[2 * i * r..(2 * i + 1) * r].copy_from_slice(coefficients);
+        for (dst, &c) in a[(2 * i + 1) * r..(2 * i + 2) * r]
+            .iter_mut()
+            .zip(coefficients)
+        {
+            *dst = -c;
+        }
+        b[2 * i] = free.offset(i) - cable.t_min;
+        b[2 * i + 1] = cable.t_max - free.offset(i);
+    }
+    let (a, b) = (&a[..2 * m * r], &b[..2 * m]);
+    if r == 0 {
+        return Some(b.iter().copied().fold(f64::INFINITY, f64::min));
+    }
+    MaxMinSlack {
+        r,
+        a,
+        b,
+        bound: None,
+    }
+    .solve()
+}
+
+/// The margin LP in the null space's coordinates `t = t_p + N·λ`; `None` where `J` loses
+/// rank.
+fn null_space_margin(robot: &Robot, pose: &Pose, w: &[f64]) -> Option<f64> {
+    let j = robot.wrench_matrix(pose).ok()?;
+    let ns = NullSpace::new(&j, w, pose).ok()?;
     let (tp, n) = (ns.t_particular(), ns.basis());
     let (m, r) = (n.nrows(), n.ncols());
     let mut a = Vec::with_capacity(2 * m * r);
@@ -38,7 +82,7 @@ fn margin_for_wrench(robot: &Robot, pose: &Pose, w: &[f64]) -> f64 {
         b.push(robot.cables[i].t_max - tp[i]);
     }
     if r == 0 {
-        return b.iter().copied().fold(f64::INFINITY, f64::min);
+        return Some(b.iter().copied().fold(f64::INFINITY, f64::min));
     }
     MaxMinSlack {
         r,
@@ -47,7 +91,17 @@ fn margin_for_wrench(robot: &Robot, pose: &Pose, w: &[f64]) -> f64 {
         bound: None,
     }
     .solve()
-    .unwrap_or(fail)
+}
+
+/// `w` of [`Robot::external_wrench`] on the stack: the first `n` entries, in the rows of
+/// the motion pattern.
+fn external_wrench(robot: &Robot, pose: &Pose, load: &Load) -> [f64; 6] {
+    let full = robot.spatial_external_wrench(pose, load);
+    let mut w = [0.0; 6];
+    for (wk, &k) in w.iter_mut().zip(robot.motion.spatial_components()) {
+        *wk = full[k];
+    }
+    w
 }
 
 /// `∃ t ∈ [t_min, t_max]: J t + w = 0` for the scene's gravity and load.
@@ -78,8 +132,9 @@ impl Condition for StaticFeasibility<'_> {
     /// assert!(v.feasible && v.margin > 0.0);
     /// ```
     fn evaluate(&self, pose: &Pose) -> Verdict {
-        let w = self.robot.external_wrench(pose, &self.load);
-        Verdict::from_margin(margin_for_wrench(self.robot, pose, w.as_slice()))
+        let w = external_wrench(self.robot, pose, &self.load);
+        let n = self.robot.dof();
+        Verdict::from_margin(margin_for_wrench(self.robot, pose, &w[..n]))
     }
 }
 
@@ -187,13 +242,17 @@ impl Condition for WrenchFeasibility<'_> {
     /// assert!((wf.evaluate(&pose).margin - s.evaluate(&pose).margin).abs() < 1e-9);
     /// ```
     fn evaluate(&self, pose: &Pose) -> Verdict {
-        let w0 = self.robot.external_wrench(pose, &self.load);
+        let w0 = external_wrench(self.robot, pose, &self.load);
+        let n = self.robot.dof();
         let margin = self
             .vertices
             .iter()
             .map(|v| {
-                let w: Vec<f64> = w0.iter().zip(v).map(|(a, b)| a + b).collect();
-                margin_for_wrench(self.robot, pose, &w)
+                let mut w = w0;
+                for (wk, vk) in w.iter_mut().zip(v) {
+                    *wk += vk;
+                }
+                margin_for_wrench(self.robot, pose, &w[..n])
             })
             .fold(f64::INFINITY, f64::min);
         Verdict::from_margin(if margin.is_finite() { margin } else { 0.0 })

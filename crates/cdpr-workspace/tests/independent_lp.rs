@@ -3,85 +3,18 @@
 //! `t_min + s ≤ t ≤ t_max − s`; and `max s` s.t. `J t = 0`, `s ≤ t ≤ 1`), for random
 //! robots of every motion pattern with m = n+1 … n+4 cables.
 
-use cdpr_model::{Cable, Load, MotionPattern, Platform, Pose, Robot};
+mod common;
+
+use cdpr_model::{Load, MotionPattern};
 use cdpr_workspace::{Condition, StaticFeasibility, WrenchClosure};
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
     DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
 };
-use nalgebra::{DMatrix, Vector3};
-use rand::{Rng, SeedableRng};
+use common::{random_pose, random_robot};
+use nalgebra::DMatrix;
+use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-
-fn random_robot(rng: &mut ChaCha8Rng, motion: MotionPattern, m: usize) -> Robot {
-    let planar = motion == MotionPattern::Planar3;
-    let cables = (0..m)
-        .map(|_| {
-            let mut anchor = Vector3::new(
-                rng.random_range(-2.0..2.0),
-                rng.random_range(-2.0..2.0),
-                rng.random_range(-2.0..2.0),
-            );
-            let mut attachment = match motion {
-                MotionPattern::Translational3 => Vector3::zeros(),
-                _ => Vector3::new(
-                    rng.random_range(-0.2..0.2),
-                    rng.random_range(-0.2..0.2),
-                    rng.random_range(-0.2..0.2),
-                ),
-            };
-            if planar {
-                anchor.z = 0.0;
-                attachment.z = 0.0;
-            }
-            Cable {
-                anchor,
-                attachment,
-                t_min: 1.0,
-                t_max: rng.random_range(20.0..200.0),
-                ea: Some(1e5),
-            }
-        })
-        .collect();
-    let gravity = if planar {
-        Vector3::new(0.0, -9.81, 0.0)
-    } else {
-        Vector3::new(0.0, 0.0, -9.81)
-    };
-    Robot {
-        name: "random".into(),
-        motion,
-        gravity,
-        platform: Platform {
-            mass: rng.random_range(0.1..3.0),
-            com: Vector3::zeros(),
-            box_size: None,
-        },
-        cables,
-        reach: None,
-    }
-}
-
-fn random_pose(rng: &mut ChaCha8Rng, motion: MotionPattern) -> Pose {
-    let mut p = Pose::from_array([
-        rng.random_range(-0.5..0.5),
-        rng.random_range(-0.5..0.5),
-        rng.random_range(-0.5..0.5),
-        rng.random_range(-0.3..0.3),
-        rng.random_range(-0.3..0.3),
-        rng.random_range(-0.3..0.3),
-    ]);
-    match motion {
-        MotionPattern::Translational3 => p.euler = Vector3::zeros(),
-        MotionPattern::Planar3 => {
-            p.position.z = 0.0;
-            p.euler.x = 0.0;
-            p.euler.y = 0.0;
-        }
-        MotionPattern::Spatial6 => {}
-    }
-    p
-}
 
 /// clarabel on `max s` over `x = (t, s)` s.t. `J t = rhs`, `lo + s ≤ t ≤ hi − s`
 /// (`hi = None`: `s ≤ t ≤ 1`, the closure form). `None` when J t = rhs has no solution.

@@ -1,0 +1,54 @@
+//! The static-feasibility margin allocates nothing for the fixed-size robots: a counting
+//! global allocator (`stats_alloc`) watches S1 (4 cables, 3-DOF, r = 1) and the IPAnema 1
+//! stand-in (8 cables, 6-DOF, r = 2) over a line of poses through each workspace box,
+//! feasible and infeasible ones. One test function, so no other test's allocations count.
+
+use cdpr_model::{Pose, Scene};
+use cdpr_workspace::{Condition, StaticFeasibility};
+use stats_alloc::{INSTRUMENTED_SYSTEM, Region, StatsAlloc};
+use std::alloc::System;
+
+#[global_allocator]
+static GLOBAL: &StatsAlloc<System> = &INSTRUMENTED_SYSTEM;
+
+#[test]
+fn static_margins_allocate_nothing() {
+    for doc in [
+        include_str!("../../../fixtures/s1_story.json"),
+        include_str!("../../../fixtures/s2_ipanema1.json"),
+    ] {
+        let scene = Scene::from_json_str(doc).unwrap();
+        let ws = scene.workspace.clone().unwrap();
+        // From 10 % outside the box on one side to 10 % outside on the other.
+        let poses: Vec<Pose> = (0..40)
+            .map(|k| {
+                let s = -0.1 + 1.2 * k as f64 / 39.0;
+                Pose::from_position(ws.min + (ws.max - ws.min) * s)
+            })
+            .collect();
+        let c = StaticFeasibility::new(&scene.robot, &scene.load);
+        let expected: Vec<f64> = poses.iter().map(|p| c.evaluate(p).margin).collect();
+        assert!(
+            expected.iter().any(|&m| m >= 0.0) && expected.iter().any(|&m| m < 0.0),
+            "{}: the line wants feasible and infeasible poses: {expected:?}",
+            scene.robot.name
+        );
+        let mut got = [0.0; 40];
+        let region = Region::new(GLOBAL);
+        for (g, p) in got.iter_mut().zip(&poses) {
+            *g = c.evaluate(p).margin;
+        }
+        let change = region.change();
+        assert_eq!(got.as_slice(), expected.as_slice());
+        assert_eq!(
+            (change.allocations, change.reallocations),
+            (0, 0),
+            "{}: the margin allocated: {change:?}",
+            scene.robot.name
+        );
+    }
+    // The counter does count.
+    let probe = Region::new(GLOBAL);
+    let v = vec![1.0; 3];
+    assert!(probe.change().allocations > 0 && v.len() == 3);
+}
