@@ -1,6 +1,7 @@
 //! `cargo xtask bench [--quick]`: the criterion benchmarks and, where python3 is there, the
 //! peer tools on the same problems in the same run (a virtual environment under
-//! `target/peers/` with ompl, quadprog, coal and pyswarms from PyPI), then one table of
+//! `target/peers/` with ompl, quadprog, coal, pyswarms and scipy from PyPI; scipy's
+//! linprog is the workspace margin's peer, labelled as a per-pose loop), then one table of
 //! task | cdpr median | peer median | ratio, and one of path lengths (cdpr's raw, greedy and
 //! taut paths beside OMPL RRT*'s), in `target/bench/report.md` and `.json`.
 
@@ -61,6 +62,38 @@ const ROWS: &[Row] = &[
         cdpr: "tension_s2/qp_min_norm_from_j_w",
         peer: Some(("qp_tension.py", "quadprog", "/solve_only_median_us")),
         peer_ns: 1e3,
+    },
+    Row {
+        task: "S1 static margin, 1000 grid poses (cdpr exact vs scipy linprog per pose)",
+        cdpr: "workspace/s1_margins_1000_poses",
+        peer: Some((
+            "linprog_workspace.py",
+            "scipy linprog loop",
+            "/s1/per_1000_poses_ms",
+        )),
+        peer_ns: 1e6,
+    },
+    Row {
+        task: "S1 static-margin map, 1000 grid poses + boundary search",
+        cdpr: "workspace/s1_map_1000_poses",
+        peer: None,
+        peer_ns: 1.0,
+    },
+    Row {
+        task: "S2 static margin, 1000 grid poses (cdpr exact vs scipy linprog per pose)",
+        cdpr: "workspace/s2_margins_1000_poses",
+        peer: Some((
+            "linprog_workspace.py",
+            "scipy linprog loop",
+            "/s2/per_1000_poses_ms",
+        )),
+        peer_ns: 1e6,
+    },
+    Row {
+        task: "S2 static-margin map, 1000 grid poses + boundary search",
+        cdpr: "workspace/s2_map_1000_poses",
+        peer: None,
+        peer_ns: 1.0,
     },
     Row {
         task: "GJK box-capsule",
@@ -255,11 +288,10 @@ fn peer_python(root: &Path) -> Option<PathBuf> {
     }
 }
 
-/// Runs the peer scripts; their JSON output by script name.
-fn run_peers(root: &Path, python: &Path, quick: bool) -> Vec<(&'static str, Value)> {
-    let peers = root.join("benches/peers");
-    let qp_file = target_dir(root).join("peers/s2_qp.json");
-    let made_qp = run_checked(
+/// Runs `cargo run --release -p PACKAGE --example EXAMPLE -- FILE`: the problems a peer
+/// script reads, written by cdpr.
+fn dump(root: &Path, package: &str, example: &str, file: &Path) -> Result<String> {
+    run_checked(
         Command::new(cargo())
             .current_dir(root)
             .args([
@@ -267,14 +299,21 @@ fn run_peers(root: &Path, python: &Path, quick: bool) -> Vec<(&'static str, Valu
                 "-q",
                 "--release",
                 "-p",
-                "cdpr-tension",
+                package,
                 "--example",
-                "s2_qp_problem",
+                example,
                 "--",
             ])
-            .arg(&qp_file),
-        "the S2 QP dump",
-    );
+            .arg(file),
+        example,
+    )
+}
+
+/// Runs the peer scripts; their JSON output by script name.
+fn run_peers(root: &Path, python: &Path, quick: bool) -> Vec<(&'static str, Value)> {
+    let peers = root.join("benches/peers");
+    let qp_file = target_dir(root).join("peers/s2_qp.json");
+    let made_qp = dump(root, "cdpr-tension", "s2_qp_problem", &qp_file);
     let runs = if quick { "3" } else { "7" };
     let mut jobs: Vec<(&'static str, Vec<String>)> = vec![
         ("pso_sphere.py", vec![]),
@@ -296,6 +335,15 @@ fn run_peers(root: &Path, python: &Path, quick: bool) -> Vec<(&'static str, Valu
     ];
     if made_qp.is_ok() {
         jobs.push(("qp_tension.py", vec![qp_file.display().to_string()]));
+    }
+    let ws_file = target_dir(root).join("peers/workspace_problems.json");
+    let made_ws = dump(root, "cdpr-benches", "workspace_problems", &ws_file);
+    if made_ws.is_ok() {
+        let reps = if quick { "1" } else { "3" };
+        jobs.push((
+            "linprog_workspace.py",
+            vec![ws_file.display().to_string(), "--reps".into(), reps.into()],
+        ));
     }
     let mut out = Vec::new();
     // The peers run in target/peers (pyswarms writes a report.log where it runs).

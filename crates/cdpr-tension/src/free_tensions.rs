@@ -17,7 +17,7 @@ use cdpr_model::{Pose, Robot};
 /// Most cables [`FreeTensions`] holds.
 pub const MAX_CABLES: usize = 16;
 /// Most free tensions (redundancy `r`) [`FreeTensions`] holds.
-pub const MAX_FREE: usize = 4;
+pub const MAX_FREE: usize = 2;
 
 /// A pivot at most this times `max|J_ij|` means no well-conditioned basis (the caller
 /// falls back to the null space's rank test).
@@ -58,6 +58,7 @@ impl FreeTensions {
     /// # Errors
     /// [`TensionError::Model`] when `J` cannot be built at `pose` (a zero-length cable,
     /// a non-finite pose).
+    #[inline]
     pub fn at_pose(robot: &Robot, pose: &Pose, w: &[f64]) -> Result<Option<Self>, TensionError> {
         let n = robot.motion.dof();
         let m = robot.cables.len();

@@ -5,7 +5,8 @@
 //! centre, index `i + n_x·(j + n_y·k)`. Along each x line (fixed `j, k`) the verdict is
 //! taken constant from the box face to the first centre and from the last centre to the
 //! other face; between two neighbouring centres whose verdicts differ the boundary is
-//! bisected to `tolerance`. The volume is `Σ_{j,k} (feasible length of line j,k)·h_y·h_z`,
+//! bracketed to `tolerance` (by the ITP method on the margins: at most the evaluations of
+//! bisection plus one, usually a third of them). The volume is `Σ_{j,k} (feasible length of line j,k)·h_y·h_z`,
 //! which, unlike counting cells, is exact in x for any workspace whose x lines cross the
 //! boundary at most once per cell (star-shaped or not).
 
@@ -193,17 +194,13 @@ impl PositionGrid {
             if line[i].feasible == line[i - 1].feasible {
                 continue;
             }
-            let (mut a, mut b) = (x_at(i - 1), x_at(i));
-            let a_feasible = line[i - 1].feasible;
-            while b - a > tolerance {
-                let mid = 0.5 * (a + b);
-                if condition.evaluate(&self.pose_at_x(mid, j, k)).feasible == a_feasible {
-                    a = mid;
-                } else {
-                    b = mid;
-                }
-            }
-            let edge = 0.5 * (a + b);
+            let at = |x: f64| condition.evaluate(&self.pose_at_x(x, j, k));
+            let edge = boundary(
+                &at,
+                (x_at(i - 1), line[i - 1]),
+                (x_at(i), line[i]),
+                tolerance,
+            );
             match start.take() {
                 Some(s) => out.push(LineInterval {
                     j,
@@ -223,5 +220,106 @@ impl PositionGrid {
             });
         }
         out
+    }
+}
+
+/// The boundary between `a` (feasible or not, with its margin) and `b` (the other
+/// verdict), to within `tolerance`, by the ITP method (Oliveira & Takahashi 2021): a
+/// bracketing search that steps towards the regula-falsi point of the margins (which are
+/// nearly linear near a boundary, so it converges superlinearly) but never takes more
+/// evaluations than bisection plus one. The side of each trial point is its verdict;
+/// where the margins do not change sign across the bracket it bisects. The middle of the
+/// final bracket (width ≤ `tolerance`).
+fn boundary(
+    at: &dyn Fn(f64) -> Verdict,
+    (mut a, va): (f64, Verdict),
+    (mut b, vb): (f64, Verdict),
+    tolerance: f64,
+) -> f64 {
+    let a_feasible = va.feasible;
+    // Signed so that the feasible side is positive, as the margins are.
+    let (mut fa, mut fb) = (va.margin, vb.margin);
+    let eps = 0.5 * tolerance;
+    let width = b - a;
+    if width <= 2.0 * eps {
+        return 0.5 * (a + b);
+    }
+    let n_max = (width / (2.0 * eps)).log2().ceil().max(0.0) as i32 + 1;
+    let kappa1 = 0.2 / width;
+    let mut step = 0;
+    // After `n_max` steps the bracket is ≤ 2ε (up to rounding, which the cap absorbs).
+    while b - a > 2.0 * eps && step < n_max {
+        let half = 0.5 * (a + b);
+        let radius = eps * 2f64.powi(n_max - step) - 0.5 * (b - a);
+        let delta = kappa1 * (b - a) * (b - a);
+        let falsi = (b * fa - a * fb) / (fa - fb);
+        let x = if (fa >= 0.0) != (fb >= 0.0) && falsi.is_finite() && falsi > a && falsi < b {
+            let sigma = (half - falsi).signum();
+            let truncated = if delta <= (half - falsi).abs() {
+                falsi + sigma * delta
+            } else {
+                half
+            };
+            if (truncated - half).abs() <= radius {
+                truncated
+            } else {
+                half - sigma * radius
+            }
+        } else {
+            half
+        };
+        let v = at(x);
+        if v.feasible == a_feasible {
+            (a, fa) = (x, v.margin);
+        } else {
+            (b, fb) = (x, v.margin);
+        }
+        step += 1;
+    }
+    0.5 * (a + b)
+}
+
+#[cfg(test)]
+mod test {
+    use super::*;
+    use std::cell::Cell;
+
+    /// Against the true root of margins that are linear, curved, kinked and flat-topped
+    /// (no sign change: bisection), from either side: within the tolerance, and never
+    /// more evaluations than bisection plus one.
+    #[test]
+    fn itp_brackets_the_root_within_bisection_s_budget() {
+        let root = 0.3137;
+        let cases: [&dyn Fn(f64) -> f64; 4] = [
+            &|x| root - x,
+            &|x| (root - x) * (1.0 + 5.0 * x * x),
+            &|x| {
+                if x < root {
+                    0.1 * (root - x)
+                } else {
+                    40.0 * (root - x)
+                }
+            },
+            &|x| if x < root { 1.0 } else { -1.0 },
+        ];
+        for f in cases {
+            for flip in [false, true] {
+                let calls = Cell::new(0);
+                let g = |x: f64| if flip { -f(x) } else { f(x) };
+                let at = |x: f64| {
+                    calls.set(calls.get() + 1);
+                    Verdict::from_margin(g(x))
+                };
+                let tol = 1e-7;
+                let edge = boundary(&at, (0.0, at(0.0)), (1.0, at(1.0)), tol);
+                let evaluations = calls.get() - 2;
+                assert!((edge - root).abs() <= tol, "{edge} vs {root}");
+                let bisection = (1.0 / tol).log2().ceil() as usize;
+                assert!(
+                    evaluations <= bisection + 1,
+                    "{evaluations} > {bisection} + 1"
+                );
+            }
+        }
     }
 }

@@ -42,10 +42,10 @@ pub(crate) fn paired_max_min_slack(r: usize, a: &[f64], b: &[f64]) -> Option<f64
         let ak = row(k);
         [1.0, -ak[0], -ak[1]]
     };
-    let norm = |v: [f64; 2]| v[0].hypot(v[1]);
+    let norm2 = |v: [f64; 2]| v[0] * v[0] + v[1] * v[1];
     let (mut p, mut best) = (0, 0.0);
     for i in 0..rows / 2 {
-        let l = norm(row(2 * i));
+        let l = norm2(row(2 * i));
         if l > best {
             (p, best) = (i, l);
         }
@@ -59,12 +59,14 @@ pub(crate) fn paired_max_min_slack(r: usize, a: &[f64], b: &[f64]) -> Option<f64
         let (mut q, mut cross) = (usize::MAX, 0.0);
         for i in 0..rows / 2 {
             let ai = row(2 * i);
-            let c = (ap[0] * ai[1] - ap[1] * ai[0]).abs() / norm(ai).max(f64::MIN_POSITIVE);
+            let x = ap[0] * ai[1] - ap[1] * ai[0];
+            // sin² of the angle between a_p and a_i, times |a_p|².
+            let c = x * x / norm2(ai).max(f64::MIN_POSITIVE);
             if c > cross {
                 (q, cross) = (i, c);
             }
         }
-        if q == usize::MAX || cross <= 1e-12 * best {
+        if q == usize::MAX || cross <= 1e-24 * best {
             return None;
         }
         basis[2] = 2 * q;
@@ -132,39 +134,39 @@ pub(crate) fn paired_max_min_slack(r: usize, a: &[f64], b: &[f64]) -> Option<f64
     None
 }
 
-/// `mat⁻¹` for the leading `d × d` block, by Gauss–Jordan with partial pivoting; `None`
-/// when a pivot is below `1e-14` of the largest entry.
-#[allow(clippy::needless_range_loop)] // d ≤ 3: index loops read as the algebra
+/// `mat⁻¹` for the leading `d × d` block (`d` = 2 or 3) by cofactors; `None` when the
+/// determinant is below `1e-14` of the product of the column norms (near singular).
 fn invert(mat: &Square, d: usize) -> Option<Square> {
-    let mut m = *mat;
+    let m = mat;
     let mut inv: Square = [[0.0; D]; D];
-    let mut big = 0.0f64;
-    for i in 0..d {
-        inv[i][i] = 1.0;
-        for j in 0..d {
-            big = big.max(m[i][j].abs());
-        }
-    }
-    for col in 0..d {
-        let pr = (col..d).max_by(|&x, &y| m[x][col].abs().total_cmp(&m[y][col].abs()))?;
-        if m[pr][col].abs() <= 1e-14 * big {
-            return None;
-        }
-        m.swap(col, pr);
-        inv.swap(col, pr);
-        let p = 1.0 / m[col][col];
-        for j in 0..d {
-            m[col][j] *= p;
-            inv[col][j] *= p;
-        }
-        for i in 0..d {
-            if i != col {
-                let f = m[i][col];
-                for j in 0..d {
-                    m[i][j] -= f * m[col][j];
-                    inv[i][j] -= f * inv[col][j];
-                }
+    let col_norms: f64 = (0..d)
+        .map(|j| (0..d).map(|i| m[i][j] * m[i][j]).sum::<f64>().sqrt())
+        .product();
+    let det = if d == 2 {
+        let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+        inv[0] = [m[1][1], -m[0][1], 0.0];
+        inv[1] = [-m[1][0], m[0][0], 0.0];
+        det
+    } else {
+        let c = |i: usize, j: usize| {
+            let (i1, i2) = ((i + 1) % 3, (i + 2) % 3);
+            let (j1, j2) = ((j + 1) % 3, (j + 2) % 3);
+            m[i1][j1] * m[i2][j2] - m[i1][j2] * m[i2][j1]
+        };
+        for (i, row) in inv.iter_mut().enumerate() {
+            for (j, v) in row.iter_mut().enumerate() {
+                *v = c(j, i); // the adjugate is the transposed cofactor matrix
             }
+        }
+        m[0][0] * inv[0][0] + m[0][1] * inv[1][0] + m[0][2] * inv[2][0]
+    };
+    if !(det.abs() > 1e-14 * col_norms) {
+        return None;
+    }
+    let f = 1.0 / det;
+    for row in inv.iter_mut().take(d) {
+        for v in row.iter_mut().take(d) {
+            *v *= f;
         }
     }
     Some(inv)
@@ -191,16 +193,15 @@ mod test {
             if (1..d).any(|i| pick[i] <= pick[i - 1]) {
                 continue;
             }
-            let mut mat: Square = [[0.0; D]; D];
-            for (i, &k) in pick.iter().enumerate() {
-                mat[i][0] = 1.0;
-                for j in 0..r {
-                    mat[i][j + 1] = -a[k * r + j];
-                }
-            }
-            let Some(inv) = invert(&mat, d) else { continue };
+            // nalgebra's inverse, not the solver's own.
+            let mat = nalgebra::DMatrix::from_fn(d, d, |i, j| {
+                if j == 0 { 1.0 } else { -a[pick[i] * r + j - 1] }
+            });
+            let Some(inv) = mat.try_inverse() else {
+                continue;
+            };
             let x: Vec<f64> = (0..d)
-                .map(|i| (0..d).map(|j| inv[i][j] * b[pick[j]]).sum())
+                .map(|i| (0..d).map(|j| inv[(i, j)] * b[pick[j]]).sum())
                 .collect();
             let ok = (0..rows).all(|k| {
                 let v: f64 = (0..r).map(|j| a[k * r + j] * x[j + 1]).sum::<f64>() + b[k];
