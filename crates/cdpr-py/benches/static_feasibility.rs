@@ -2,7 +2,8 @@
 //! rayon over the poses), on the IPAnema 1 stand-in (8 cables, 6-DOF) and S1 (4 cables,
 //! 3-DOF), with and without the margin. `examples/feasibility_rate.py` times the binding
 //! on the same poses (the same Kronecker sequence), so the two rates give the binding's
-//! overhead. Run with `cargo bench -p cdpr-py --bench static_feasibility`.
+//! overhead; `py_core/workspace` is what `cdpr.workspace` runs. Run with `cargo bench -p
+//! cdpr-py --bench static_feasibility`.
 
 use cdpr_py::core::{self, Pose, SceneFile};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
@@ -60,6 +61,18 @@ fn static_feasibility(c: &mut Criterion) {
         );
         group.bench_function(id, |b| {
             b.iter(|| core::static_feasibility(scene, black_box(&poses), margin).unwrap())
+        });
+    }
+    group.finish();
+    // What `cdpr.workspace(scene, grid=(n, n, n))` runs: the map of the static condition
+    // over the scene's box (margins at every cell, the boundary searches, the volume).
+    let mut group = c.benchmark_group("py_core/workspace");
+    group.sample_size(10);
+    for (name, scene) in [("s2", &s2), ("s1", &s1)] {
+        let n = 20;
+        group.throughput(Throughput::Elements((n * n * n) as u64));
+        group.bench_function(format!("{name}_static_map_{}_poses", n * n * n), |b| {
+            b.iter(|| core::workspace(scene, [n; 3], &[], None, None).unwrap())
         });
     }
     group.finish();

@@ -6,9 +6,11 @@ user would otherwise write: numpy for J and a loop of `scipy.optimize.linprog` p
 The poses are the Kronecker sequence of `benches/static_feasibility.rs` (coordinate k of
 pose i is lo_k + (hi_k − lo_k)·frac(i·√p_k), p = 2, 3, 5, 7, 11, 13), so the criterion
 figure of `cargo bench -p cdpr-py --bench static_feasibility` is the pure-Rust rate of
-the same computation. Runs from any working directory.
+the same computation; its `py_core/workspace/s2_static_map_*` row is the pure-Rust rate
+of the `cdpr.workspace` row (the map of the scene's workspace box). Runs from any
+working directory.
 
-    python feasibility_rate.py [--poses 1000000] [--lp-sample 1000]
+    python feasibility_rate.py [--poses 1000000] [--lp-sample 1000] [--grid 100]
 """
 
 import argparse
@@ -64,6 +66,7 @@ def main():
     ap.add_argument("--poses", type=int, default=10**6)
     ap.add_argument("--margin-poses", type=int, default=10**6)
     ap.add_argument("--lp-sample", type=int, default=1000)
+    ap.add_argument("--grid", type=int, default=100, help="cells per axis of the workspace map")
     args = ap.parse_args()
 
     scene = cdpr.Scene.load(ROOT / "fixtures" / "s2_ipanema1.json")
@@ -78,6 +81,13 @@ def main():
     f2, margin = cdpr.static_feasibility(scene, mp)
     rows.append(("cdpr.static_feasibility (margins)", len(mp), time.perf_counter() - t0, ""))
     assert np.array_equal(f2, feasible[: len(mp)])
+    g = args.grid
+    t0 = time.perf_counter()
+    ws = cdpr.workspace(scene, grid=(g, g, g))
+    rows.append((f"cdpr.workspace, static, {g}³ grid (margins + boundary search)", g**3,
+                 time.perf_counter() - t0, ""))
+    print(f"workspace: feasible fraction {ws['feasible_fraction']:.4f}, "
+          f"volume {ws['volume_m3']:.6f} m³")
 
     r = scene.robot
     w = scene.external_wrench([0, 0, 0, 0, 0, 0])  # gravity and the load; no lever (com = 0)

@@ -1,7 +1,8 @@
 //! The module's functions: `tension` at one pose; the vectorised `static_feasibility`,
 //! `tensions`, `clearances` and `cable_clearances` over an `(N, 6)` or `(N, 3)` array of
 //! poses (the GIL released, rayon over the poses, results in input order, the same on any
-//! number of threads); `plan` and `run`. Dicts mirror the CLI's `--json` objects.
+//! number of threads); `workspace` (a map over a grid); `plan` and `run`. Dicts mirror
+//! the CLI's `--json` objects.
 
 use crate::classes::Scene;
 use crate::convert::{self, dict_with_arrays, rows_out, vec_out};
@@ -168,6 +169,53 @@ fn cable_clearances<'py>(
     Ok(rows_out(py, clearance_rows(py, scene, poses, true)?, m))
 }
 
+/// The workspace map of `conditions` (a list of names, all of which must hold: `static`,
+/// `wrench-closure`; default `["static"]`) over a `grid` `(nx, ny, nz)` of cells spanning
+/// `box` (`(xmin, ymin, zmin, xmax, ymax, zmax)`, m; default the scene's `workspace`), at
+/// `orientation` (roll, pitch, yaw, rad; default zero): the dict of `cdpr workspace
+/// --json` — `poses` (N, 6) in m and rad, `conditions` {name: {`feasible`: bool (N,),
+/// `margin`: float (N,)}} (margins in N for `static`), `feasible_fraction`, `volume_m3`
+/// (ray-bisected, m³), `elapsed_ms`, `poses_per_second`. The GIL is released; rayon maps
+/// the grid.
+#[pyfunction]
+#[pyo3(signature = (scene, grid=(10, 10, 10), conditions=None, r#box=None, orientation=None))]
+fn workspace<'py>(
+    py: Python<'py>,
+    scene: &Bound<'py, Scene>,
+    grid: (usize, usize, usize),
+    conditions: Option<Vec<String>>,
+    r#box: Option<&Bound<'py, PyAny>>,
+    orientation: Option<&Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let s = scene.get();
+    let fixed = |v: Option<&Bound<'py, PyAny>>, what: &str, len: usize| {
+        v.map(|v| convert::vector(v, what, Some(len))).transpose()
+    };
+    let bbox = fixed(r#box, "box", 6)?.map(|v| std::array::from_fn(|i| v[i]));
+    let euler = fixed(orientation, "orientation", 3)?.map(|v| std::array::from_fn(|i| v[i]));
+    let conditions = conditions.unwrap_or_default();
+    let map = py
+        .detach(|| core::workspace(&s.scene, [grid.0, grid.1, grid.2], &conditions, bbox, euler))
+        .or_raise(py)?;
+    let dict = PyDict::new(py);
+    dict.set_item("status", "ok")?;
+    let flat: Vec<f64> = map.poses.iter().flatten().copied().collect();
+    dict.set_item("poses", rows_out(py, flat, 6))?;
+    let per = PyDict::new(py);
+    for c in map.conditions {
+        let entry = PyDict::new(py);
+        entry.set_item("feasible", c.feasible.into_pyarray(py))?;
+        entry.set_item("margin", vec_out(py, c.margin))?;
+        per.set_item(c.name, entry)?;
+    }
+    dict.set_item("conditions", per)?;
+    dict.set_item("feasible_fraction", map.feasible_fraction)?;
+    dict.set_item("volume_m3", map.volume_m3)?;
+    dict.set_item("elapsed_ms", map.elapsed_ms)?;
+    dict.set_item("poses_per_second", map.poses_per_second)?;
+    Ok(dict)
+}
+
 /// Plans the scene's task (`cdpr plan`): `seed`, `planner` (`rrt-star-apf`, `rrt-star`)
 /// and `shortcut` (`greedy`, `taut`) override the scene's. The dict of `cdpr plan
 /// --json` (paths as (k, 3) arrays in m); raises NoSolution when no path reaches the goal.
@@ -217,6 +265,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(tensions, m)?)?;
     m.add_function(wrap_pyfunction!(clearances, m)?)?;
     m.add_function(wrap_pyfunction!(cable_clearances, m)?)?;
+    m.add_function(wrap_pyfunction!(workspace, m)?)?;
     m.add_function(wrap_pyfunction!(plan, m)?)?;
     m.add_function(wrap_pyfunction!(run, m)?)?;
     Ok(())

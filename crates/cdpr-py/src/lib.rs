@@ -11,7 +11,8 @@
 //! - [`errors`]: `cdpr.BadInput` (a `ValueError`) and `cdpr.NoSolution`;
 //! - [`classes`]: `cdpr.Scene` and `cdpr.Robot`;
 //! - [`functions`]: `tension`, the vectorised `static_feasibility`, `tensions`,
-//!   `clearances`, `cable_clearances` (rayon, the GIL released), `plan` and `run`.
+//!   `clearances`, `cable_clearances` (rayon, the GIL released), `workspace` (the
+//!   workspace maps), `plan` and `run`.
 //!
 //! Units are the library's: m, rad, N, N·m, kg.
 #![warn(missing_docs)]
@@ -50,7 +51,14 @@ mod tests {
             let path = entry.unwrap().path();
             if path.extension().is_some_and(|e| e == "rs") {
                 let text = std::fs::read_to_string(&path).unwrap();
-                let crates = ["model", "tension", "collide", "plan", "reconfig"];
+                let crates = [
+                    "model",
+                    "tension",
+                    "collide",
+                    "plan",
+                    "reconfig",
+                    "workspace",
+                ];
                 if crates.iter().any(|c| text.contains(&format!("cdpr_{c}"))) {
                     offenders.push(path.display().to_string());
                 }

@@ -6,7 +6,7 @@
 //! [`WrenchClosure`] (margin in N for a unit-∞-norm null vector); [`All`] is their
 //! conjunction. [`PositionGrid`] maps a condition over a box of positions at a fixed
 //! orientation, rayon-parallel in a deterministic order, and measures the feasible volume
-//! by bisecting the feasible intervals along the x lines of the grid.
+//! by bracketing the ends of the feasible intervals along the x lines of the grid.
 #![warn(missing_docs)]
 
 pub mod closure;

@@ -1,5 +1,5 @@
 //! Maps over a grid of positions at a fixed orientation, and the feasible volume from
-//! ray bisection along the grid's x lines.
+//! the feasible intervals along the grid's x lines.
 //!
 //! The grid is cell-centred: `n_x × n_y × n_z` cells over the box, one pose at each cell
 //! centre, index `i + n_x·(j + n_y·k)`. Along each x line (fixed `j, k`) the verdict is
@@ -137,7 +137,7 @@ impl PositionGrid {
     }
 
     /// Maps `condition` over the grid (rayon-parallel; the result does not depend on the
-    /// thread count) and bisects line boundaries to `tolerance` (m).
+    /// thread count) and brackets line boundaries to `tolerance` (m).
     ///
     /// ```
     /// use cdpr_model::Scene;

@@ -97,7 +97,7 @@ pub(crate) fn paired_max_min_slack(r: usize, a: &[f64], b: &[f64]) -> Option<f64
         let mut entering = usize::MAX;
         let mut most = -tol;
         for k in 0..rows {
-            if basis[..d].contains(&k) {
+            if k == basis[0] || k == basis[1] || (d == 3 && k == basis[2]) {
                 continue;
             }
             let reduced = slack(k) - pi[0];

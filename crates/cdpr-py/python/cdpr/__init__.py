@@ -10,7 +10,7 @@ A pose is ``[x, y, z, roll, pitch, yaw]`` (m, rad; ``R = Rz(yaw)·Ry(pitch)·Rx(
 - :func:`tension` at one pose, the dict of ``cdpr tension --json``;
 - vectorised over poses, the GIL released and rayon over the poses:
   :func:`static_feasibility`, :func:`tensions`, :func:`clearances`,
-  :func:`cable_clearances`;
+  :func:`cable_clearances`; :func:`workspace`, a map over a grid (``cdpr workspace``);
 - :func:`plan` and :func:`run`, the dicts of ``cdpr plan|run --json``;
 - :class:`BadInput` (a ``ValueError``) and :class:`NoSolution`, with the CLI's messages.
 
@@ -31,6 +31,7 @@ from ._cdpr import (
     static_feasibility,
     tension,
     tensions,
+    workspace,
 )
 
 __all__ = [
@@ -46,4 +47,5 @@ __all__ = [
     "static_feasibility",
     "tension",
     "tensions",
+    "workspace",
 ]

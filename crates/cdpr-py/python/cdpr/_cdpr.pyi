@@ -6,7 +6,7 @@ numbers is accepted; a wrong shape or a NaN raises :class:`BadInput` (a ``ValueE
 """
 
 import os
-from typing import Any, Literal, Optional, Tuple, Union, final, overload
+from typing import Any, Literal, Optional, Sequence, Tuple, Union, final, overload
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -24,6 +24,7 @@ __all__ = [
     "static_feasibility",
     "tension",
     "tensions",
+    "workspace",
 ]
 
 __version__: str
@@ -227,7 +228,8 @@ def static_feasibility(
     scene's load (``J·t + w = 0``). ``margin[i]`` (N): ``max s`` such that tensions
     within ``[t_min + s, t_max − s]`` balance it — the largest least slack to a bound; >= 0
     where feasible, <= 0 where not (how far the bounds would have to widen), -inf where J
-    loses rank; found by bisection to 1e-9 × the problem's scale in N. ``margin=False``
+    loses rank; the exact LP optimum of the workspace layer (the numbers of ``cdpr
+    workspace`` and :func:`workspace`). ``margin=False``
     skips it (returns None) and is 10 to 35 times faster. The GIL is released; rayon runs
     the poses in parallel; results are in input order and independent of the thread count.
     """
@@ -254,6 +256,32 @@ def clearances(scene: Scene, poses: ArrayLike) -> _FloatArray:
 def cable_clearances(scene: Scene, poses: ArrayLike) -> _FloatArray:
     """(N, m) each cable's signed distance to the nearest obstacle, m, as ``cdpr
     clearance``'s ``cables``."""
+
+def workspace(
+    scene: Scene,
+    grid: Tuple[int, int, int] = (10, 10, 10),
+    conditions: Optional[Sequence[str]] = None,
+    box: Optional[ArrayLike] = None,
+    orientation: Optional[ArrayLike] = None,
+) -> dict[str, Any]:
+    """The workspace map of ``conditions`` over a grid, as ``cdpr workspace --json``.
+
+    ``conditions``: names that must all hold — ``"static"`` (tensions within the bounds
+    balance gravity and the load) and ``"wrench-closure"``; default ``["static"]``.
+    ``grid``: cells ``(nx, ny, nz)``, one pose at each cell centre, index
+    ``i + nx·(j + ny·k)``. ``box``: ``(xmin, ymin, zmin, xmax, ymax, zmax)`` in m, default
+    the scene's ``workspace``. ``orientation``: roll, pitch, yaw of every pose in rad,
+    default zero.
+
+    The dict: ``poses`` ((N, 6), m and rad), ``conditions`` ({name: {``"feasible"``: bool
+    (N,), ``"margin"``: float (N,)}}; the static margin in N — the largest least slack of
+    the balancing tensions to their bounds, >= 0 exactly where feasible; the closure
+    margin per unit null vector), ``feasible_fraction`` (cells where all hold),
+    ``volume_m3`` (m³, the feasible length of every x line, its ends bracketed to 1e-6 m,
+    times the cell's y–z area), ``elapsed_ms``, ``poses_per_second``, ``status``.
+    Raises BadInput for a zero cell count (``grid[i]``), an empty or non-finite box, an
+    unknown condition (``conditions[i]``). The GIL is released; rayon maps the grid.
+    """
 
 def plan(
     scene: Scene,

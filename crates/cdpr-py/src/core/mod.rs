@@ -1,7 +1,7 @@
 //! Every call the bindings make into the cdpr library crates, as plain Rust functions on
 //! Rust types — the PyO3 layer above names no other cdpr item. When a library API moves,
-//! this module (with `statics`: tensions and feasibility, and `tasks`: clearances,
-//! planning, the pipeline) is the one to re-point.
+//! this module (with `statics`: tensions and feasibility, `tasks`: clearances,
+//! planning, the pipeline, and `workspace`: the workspace maps) is the one to re-point.
 //!
 //! Conventions (those of the CLI, so that the same input gives the same numbers and the
 //! same messages): poses `[x, y, z, roll, pitch, yaw]` in m and rad (or `[x, y, z]`),
@@ -11,6 +11,7 @@
 
 mod statics;
 mod tasks;
+mod workspace;
 
 use nalgebra::{DMatrix, DVector, Vector3};
 use rayon::prelude::*;
@@ -19,8 +20,9 @@ use std::path::Path;
 
 pub use cdpr_model::{Load, Pose, Robot};
 pub use cdpr_scene::SceneFile;
-pub use statics::{MARGIN_TOLERANCE, static_feasibility, tension, tensions};
+pub use statics::{static_feasibility, tension, tensions};
 pub use tasks::{clearances, plan, run};
+pub use workspace::{ConditionMap, WorkspaceMap, workspace};
 
 /// Input the library rejects (the CLI's exit status 2).
 #[derive(Debug, Clone, PartialEq)]

@@ -3,8 +3,9 @@
 
 use super::{BadInput, Pose, SceneFile, per_pose};
 use cdpr_tension::{
-    Distribution, Method, Policy, TensionError, TensionProblem, is_wrench_feasible,
+    Distribution, Method, Policy, TensionError, TensionProblem, is_feasible_at_pose,
 };
+use cdpr_workspace::{Condition, StaticFeasibility};
 use serde_json::{Value, json};
 
 /// The method named `text` (a [`Method::name`] or alias, `_` read as `-`; default `clip`).
@@ -123,12 +124,13 @@ fn distribution_json(d: &Distribution, pose: &Pose) -> Value {
 }
 
 /// Static feasibility at every pose: whether tensions within the bounds balance the
-/// scene's gravity and load (`is_wrench_feasible`), and with `with_margin` the margin
+/// scene's gravity and load (`is_feasible_at_pose`), and with `with_margin` the margin
 /// `μ = max { s : J·t + w = 0, t_min + s ≤ t ≤ t_max − s }` in N, the largest least slack
 /// to a bound over the balancing tensions (≥ 0 where feasible, ≤ 0 where not: how much
-/// the bounds would have to widen). `μ` is found by bisection on `s` with the null-space
-/// feasibility query, to [`MARGIN_TOLERANCE`]` · scale` (the proven lower end is
-/// returned); `−∞` where `J` loses rank.
+/// the bounds would have to widen): the workspace layer's exact margin
+/// (`cdpr_workspace::StaticFeasibility`, the same numbers as `cdpr workspace`), moved to
+/// 0 in the rare case that its sign and the verdict disagree (within the verdict's
+/// tolerance, 1e-12 × the scale); `−∞` where `J` loses rank.
 ///
 /// # Errors
 /// A pose at which a cable has zero length (as `cdpr tension`, exit 2).
@@ -149,9 +151,9 @@ pub fn static_feasibility(
     with_margin: bool,
 ) -> Result<Vec<(bool, f64)>, BadInput> {
     let (scene, robot) = (&file.scene, &file.scene.robot);
+    let condition = StaticFeasibility::new(robot, &scene.load);
     per_pose(poses, |p| {
-        let w = robot.external_wrench(p, &scene.load);
-        let feasible = match is_wrench_feasible(robot, p, w.as_slice()) {
+        let feasible = match is_feasible_at_pose(robot, p, &scene.load) {
             Ok(f) => f,
             Err(TensionError::RankDeficient { .. }) => return Ok((false, f64::NEG_INFINITY)),
             Err(e) => return Err(e.to_string()),
@@ -159,59 +161,16 @@ pub fn static_feasibility(
         if !with_margin {
             return Ok((feasible, 0.0));
         }
-        match TensionProblem::at_pose(robot, p, &scene.load) {
-            Ok(problem) => Ok((feasible, margin(&problem, feasible))),
-            Err(TensionError::RankDeficient { .. }) => Ok((false, f64::NEG_INFINITY)),
-            Err(e) => Err(e.to_string()),
-        }
+        let margin = condition.evaluate(p).margin;
+        Ok((
+            feasible,
+            if feasible {
+                margin.max(0.0)
+            } else {
+                margin.min(0.0)
+            },
+        ))
     })
-}
-
-/// The bisection's stopping width, relative to the problem's scale (its largest bound
-/// relative to `t_p`, at least 1 N).
-pub const MARGIN_TOLERANCE: f64 = 1e-9;
-
-/// See [`static_feasibility`]: `μ` by bisection, bracketed by the least slack at
-/// `λ = Nᵀ·(t_min + t_max)/2` (any `λ` bounds `μ` from below) and by half the narrowest
-/// bound interval (above it no `t` fits); the verdict fixes the side of zero.
-fn margin(problem: &TensionProblem, feasible: bool) -> f64 {
-    let (t_min, t_max) = (problem.t_min(), problem.t_max());
-    let (t_p, basis) = (
-        problem.null_space().t_particular(),
-        problem.null_space().basis(),
-    );
-    let mid = (t_min + t_max) * 0.5;
-    let t = t_p + basis * basis.tr_mul(&mid);
-    let slack = (0..t.len()).map(|i| (t[i] - t_min[i]).min(t_max[i] - t[i]));
-    let s0 = slack.fold(f64::INFINITY, f64::min);
-    let cap = (0..t.len())
-        .map(|i| 0.5 * (t_max[i] - t_min[i]))
-        .fold(f64::INFINITY, f64::min);
-    let tol = MARGIN_TOLERANCE * problem.scale();
-    let (j, w, pose) = (
-        problem.wrench_matrix(),
-        problem.wrench().as_slice(),
-        problem.pose(),
-    );
-    // The same J and w with the bounds narrowed by s on both sides (empty bounds: no fit).
-    let fits = |s: f64| {
-        let lo: Vec<f64> = t_min.iter().map(|v| v + s).collect();
-        let hi: Vec<f64> = t_max.iter().map(|v| v - s).collect();
-        TensionProblem::new(j, w, &lo, &hi, pose).is_ok_and(|p| p.is_feasible())
-    };
-    let (mut lo, mut hi) = if feasible {
-        (s0.max(0.0), cap)
-    } else {
-        (s0.min(0.0), 0.0)
-    };
-    if feasible && fits(cap) {
-        return cap;
-    }
-    while hi - lo > tol {
-        let s = 0.5 * (lo + hi);
-        if fits(s) { lo = s } else { hi = s }
-    }
-    lo
 }
 
 /// The tensions of [`tension`] at every pose (`m` per pose, N), `None` where none exist
