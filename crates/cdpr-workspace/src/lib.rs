@@ -7,8 +7,8 @@
 //! (margin in m) and [`StiffnessCondition`] (margin in N/m); [`All`] is their conjunction,
 //! and [`TotalOrientation`] holds a condition at every orientation of a set.
 //! [`PositionGrid`] maps a condition over a box of positions at a fixed orientation,
-//! rayon-parallel in a deterministic order, and measures the feasible volume by bisecting
-//! the feasible intervals along the x lines of the grid; [`scan`] maps several conditions
+//! rayon-parallel in a deterministic order, and measures the feasible volume by bracketing
+//! the ends of the feasible intervals along the x lines of the grid (ITP method); [`scan`] maps several conditions
 //! at once within a wall-time budget. [`WorkspaceSettings`] is the scene file's
 //! `workspace_analysis` section.
 #![warn(missing_docs)]
@@ -22,6 +22,7 @@ pub mod map;
 pub mod orientation;
 pub mod scan;
 pub mod settings;
+mod simplex;
 pub mod static_feasibility;
 pub mod stiffness;
 
