@@ -10,10 +10,53 @@
 //! | [`BandRegime::Attraction`] | `x_mid < ρ < x_upper` | `unit(F_goal + F_rand − η·ρ·∇ρ)` (eq. 14) |
 //! | [`BandRegime::Repulsion`] | `x_lower < ρ ≤ x_mid` | `unit(F_goal + F_rand + k·(1/ρ − 1/x_mid)·∇ρ/ρ²)` (eqs. 11–12, 15) |
 //! | [`BandRegime::Blocked`] | `ρ ≤ x_lower` | none: `x_near` is not expanded |
+//!
+//! That is [`ApfMode::Paper`]. In SI units its forces are not comparable with the unit
+//! vectors `F_goal`, `F_rand`: with the printed band and step `η·ρ ≈ 0.015` (inert) and
+//! `F_rep` up to about 1e5. [`ApfMode::Dimensionless`] (the default) measures the
+//! attraction's clearance in steps and the repulsion's in band widths `w = x_upper −
+//! x_lower`, i.e. the same potentials in the dimensionless lengths `ρ/v_step` and `ρ/w`:
+//!
+//! `F_att = −η·(ρ/v_step)·∇ρ`, `F_rep = k·(w/ρ − w/x_mid)·(w/ρ)²·∇ρ`
+//!
+//! (`F_att` of \[P1\] divided by `v_step`, `F_rep` of \[P1\] times `w³`), both of order 1
+//! in the band: with the printed band and step `F_att` is 1 to 1.33 and `F_rep` at most
+//! `k·(1 − x_lower/x_mid)·(w/x_lower)³`, 1/3 for the printed band.
 
 use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
 
-/// The band `[x_lower, x_upper]` (m) and the gains η (attraction) and k (repulsion).
+/// How the field's forces are scaled (docs/conventions.md, "Path planning").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ApfMode {
+    /// The forces in the dimensionless lengths `ρ/v_step` (attraction) and `ρ/w`
+    /// (repulsion, `w` the band's width), of order 1 beside the unit `F_goal` and
+    /// `F_rand`. The default.
+    #[default]
+    Dimensionless,
+    /// \[P1\]'s eqs. 11–15 as printed, in SI units.
+    Paper,
+}
+
+impl ApfMode {
+    /// The name in scene files and reports.
+    ///
+    /// # Example
+    /// ```
+    /// assert_eq!(cdpr_plan::ApfMode::Paper.name(), "paper");
+    /// assert_eq!(cdpr_plan::ApfMode::default().name(), "dimensionless");
+    /// ```
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Dimensionless => "dimensionless",
+            Self::Paper => "paper",
+        }
+    }
+}
+
+/// The band `[x_lower, x_upper]` (m), the gains η (attraction) and k (repulsion), the
+/// step `v_step` (m) and how the forces are scaled.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ApfParams {
     /// Lower limit of the safe band, m.
@@ -24,6 +67,10 @@ pub struct ApfParams {
     pub eta: f64,
     /// Repulsion gain k of `U_rep = ½·k·(1/ρ − 1/x_mid)²`.
     pub k: f64,
+    /// The step `v_step`, m: the attraction's length scale in [`ApfMode::Dimensionless`].
+    pub step: f64,
+    /// How the forces are scaled.
+    pub mode: ApfMode,
 }
 
 /// Which part of the band a clearance falls in.
@@ -54,8 +101,8 @@ impl ApfParams {
     ///
     /// # Example
     /// ```
-    /// use cdpr_plan::{ApfParams, BandRegime};
-    /// let p = ApfParams { x_lower: 0.01, x_upper: 0.02, eta: 1.0, k: 1.0 };
+    /// use cdpr_plan::{ApfMode, ApfParams, BandRegime};
+    /// let p = ApfParams { x_lower: 0.01, x_upper: 0.02, eta: 1.0, k: 1.0, step: 0.015, mode: ApfMode::Paper };
     /// assert_eq!(p.regime(0.02), BandRegime::Free);
     /// assert_eq!(p.regime(0.016), BandRegime::Attraction);
     /// assert_eq!(p.regime(0.015), BandRegime::Repulsion);
@@ -73,25 +120,49 @@ impl ApfParams {
         }
     }
 
-    /// The attraction force `F_att = −η·ρ·∇ρ` (the negative gradient of `½·η·ρ²`).
-    pub fn attraction(&self, rho: f64, grad: &Vector3<f64>) -> Vector3<f64> {
-        -grad * (self.eta * rho)
-    }
-
-    /// The repulsion force `F_rep = k·(1/ρ − 1/x_mid)·(1/ρ²)·∇ρ` (the negative gradient of
-    /// `½·k·(1/ρ − 1/x_mid)²`).
+    /// The attraction force: `F_att = −η·ρ·∇ρ` (the negative gradient of `½·η·ρ²`) in
+    /// [`ApfMode::Paper`], `−η·(ρ/v_step)·∇ρ` in [`ApfMode::Dimensionless`].
     ///
     /// # Example
     /// ```
-    /// use cdpr_plan::ApfParams;
+    /// use cdpr_plan::{ApfMode, ApfParams};
     /// use nalgebra::Vector3;
-    /// let p = ApfParams { x_lower: 0.01, x_upper: 0.02, eta: 1.0, k: 1.0 };
+    /// let paper = ApfParams { x_lower: 0.01, x_upper: 0.02, eta: 1.0, k: 1.0, step: 0.015, mode: ApfMode::Paper };
+    /// let unitless = ApfParams { mode: ApfMode::Dimensionless, ..paper };
+    /// assert!((paper.attraction(0.018, &Vector3::x()).x + 0.018).abs() < 1e-15);
+    /// assert!((unitless.attraction(0.018, &Vector3::x()).x + 1.2).abs() < 1e-12);
+    /// ```
+    pub fn attraction(&self, rho: f64, grad: &Vector3<f64>) -> Vector3<f64> {
+        let scale = match self.mode {
+            ApfMode::Paper => 1.0,
+            ApfMode::Dimensionless => 1.0 / self.step,
+        };
+        -grad * (self.eta * rho * scale)
+    }
+
+    /// The repulsion force `F_rep = k·(1/ρ − 1/x_mid)·(1/ρ²)·∇ρ` (the negative gradient of
+    /// `½·k·(1/ρ − 1/x_mid)²`) in [`ApfMode::Paper`]; in [`ApfMode::Dimensionless`] the
+    /// same in the length `ρ/w`, `w = x_upper − x_lower`: `k·(w/ρ − w/x_mid)·(w/ρ)²·∇ρ`,
+    /// i.e. \[P1\]'s times `w³`.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_plan::{ApfMode, ApfParams};
+    /// use nalgebra::Vector3;
+    /// let p = ApfParams { x_lower: 0.01, x_upper: 0.02, eta: 1.0, k: 1.0, step: 0.015, mode: ApfMode::Paper };
     /// // ρ = 0.0125: (80 − 66.67)/1.5625e-4 = 85 333.3 along ∇ρ.
     /// let f = p.repulsion(0.0125, &Vector3::x());
     /// assert!((f.x - (1.0 / 0.0125 - 1.0 / 0.015) / (0.0125 * 0.0125)).abs() < 1e-9);
+    /// // Dimensionless: w = 0.01, (0.8 − 0.6667)·0.64 = 0.08533.
+    /// let f = ApfParams { mode: ApfMode::Dimensionless, ..p }.repulsion(0.0125, &Vector3::x());
+    /// assert!((f.x - (0.8 - 0.01 / 0.015) * 0.64).abs() < 1e-12);
     /// ```
     pub fn repulsion(&self, rho: f64, grad: &Vector3<f64>) -> Vector3<f64> {
-        grad * (self.k * (1.0 / rho - 1.0 / self.x_mid()) / (rho * rho))
+        let scale = match self.mode {
+            ApfMode::Paper => 1.0,
+            ApfMode::Dimensionless => (self.x_upper - self.x_lower).powi(3),
+        };
+        grad * (self.k * (1.0 / rho - 1.0 / self.x_mid()) / (rho * rho) * scale)
     }
 
     /// The step direction at `x_near` (a unit vector), and its regime; `None` when the
@@ -104,9 +175,9 @@ impl ApfParams {
     ///
     /// # Example
     /// ```
-    /// use cdpr_plan::{ApfParams, BandRegime};
+    /// use cdpr_plan::{ApfMode, ApfParams, BandRegime};
     /// use nalgebra::Vector3;
-    /// let p = ApfParams { x_lower: 0.01, x_upper: 0.02, eta: 1.0, k: 1.0 };
+    /// let p = ApfParams { x_lower: 0.01, x_upper: 0.02, eta: 1.0, k: 1.0, step: 0.015, mode: ApfMode::Paper };
     /// // Far from every obstacle the sample is ignored: straight to the goal.
     /// let (f, r) = p.step_direction(0.5, &Vector3::x(), &Vector3::new(0.0, 0.0, 2.0), &Vector3::y()).unwrap();
     /// assert_eq!((f, r), (Vector3::z(), BandRegime::Free));
@@ -140,6 +211,8 @@ mod test {
         x_upper: 0.02,
         eta: 1.0,
         k: 1.0,
+        step: 0.015,
+        mode: ApfMode::Paper,
     };
 
     #[test]

@@ -23,7 +23,9 @@
 //! bit for bit.
 //!
 //! The planners' settings are the scene file's `planner` section as it is:
-//! [`PlannerSettings`] (with [`PlannerAlgorithm`] and [`ShortcutMethod`]).
+//! [`PlannerSettings`] (with [`PlannerAlgorithm`], [`ApfMode`] and [`ShortcutMethod`]).
+//! [`success`] measures a planner's success rate over seeds on a scene and draws seeded
+//! clutter scenes to measure it on.
 //!
 //! # Example
 //! ```
@@ -42,7 +44,7 @@
 //!   "workspace": {"min": [0, 0, 0], "max": [2, 1.5, 1.8]},
 //!   "task": {"start": [1.0, 0.75, 0.15], "goal": [1.0, 0.75, 1.0]}
 //! }"#).unwrap();
-//! let settings = PlannerSettings { uniform_share: 0.1, shortcut: ShortcutMethod::Taut, ..Default::default() };
+//! let settings = PlannerSettings { shortcut: ShortcutMethod::Taut, ..Default::default() };
 //! let report = plan_scene(&scene, &settings).unwrap();
 //! assert_eq!(report.status, PlannerStatus::ExactSolution);
 //! let path = report.path.unwrap();
@@ -63,11 +65,12 @@ pub mod rrt_star;
 pub mod scene_plan;
 pub mod settings;
 pub mod space;
+pub mod success;
 pub mod taut;
 pub mod termination;
 pub mod validity;
 
-pub use apf::{ApfParams, BandRegime};
+pub use apf::{ApfMode, ApfParams, BandRegime};
 pub use checker::{CdprChecker, space_of};
 pub use error::PlanError;
 pub use nearest::NearestIndex;

@@ -12,7 +12,8 @@
 //!    valid (none: `x_new` dropped), then rewiring of those neighbours through `x_new`;
 //! 6. within `r_g` of the goal, the goal joins the tree (by the same step 5).
 //!
-//! Option `uniform_share` (default 0, the printed algorithm): that share of iterations
+//! Option `uniform_share` (default 0.1 in the default `dimensionless` mode of the field,
+//! 0 — the printed algorithm — in the `paper` mode): that share of iterations
 //! are plain RRT\* iterations instead (the goal with probability `goal_bias`, else a
 //! uniform sample in the workspace; an extension of at most `range` toward it; RRT\*'s
 //! neighbourhood). As
@@ -242,8 +243,8 @@ impl<C: StateValidityChecker + MotionValidator> RrtStar<C> {
     /// One APF iteration: the new node's position, and a node already known to reach it.
     fn apf_step(&mut self) -> Option<(Vector3<f64>, Option<usize>, f64)> {
         let goal = self.problem.goal;
-        let explore = self.settings.uniform_share > 0.0
-            && self.rng.random::<f64>() < self.settings.uniform_share;
+        let share = self.settings.effective_uniform_share();
+        let explore = share > 0.0 && self.rng.random::<f64>() < share;
         if explore {
             self.stats.uniform_steps += 1;
             return self.uniform_step();

@@ -29,6 +29,10 @@ pub struct PlanReport {
     pub raw_path: Option<Path>,
     /// The raw path after shortening ([`PlannerSettings::shortcut`]: greedy or taut).
     pub path: Option<Path>,
+    /// How `path` was shortened: [`PlannerSettings::shortcut`], or the greedy shortcut
+    /// when a piece of the taut path failed the planner's own motion check (a checker
+    /// with conditions the taut pass does not model, such as the cables').
+    pub shortcut: ShortcutMethod,
     /// The raw path's length, m (the tree's cost-to-come of its end).
     pub cost: Option<f64>,
     /// The shortcut path's least clearance, sampled every millimetre, m.
@@ -191,9 +195,22 @@ pub fn run_planner<C: StateValidityChecker + MotionValidator>(
         PlannerStatus::InvalidStart | PlannerStatus::InvalidGoal => None,
         _ => planner.solution(),
     };
-    let path = raw_path
+    let mut shortcut = settings.shortcut;
+    let mut path = raw_path
         .as_ref()
         .map(|p| shorten(p, planner.checker(), settings.shortcut));
+    // Every piece re-checked with the planner's checker; a taut path that fails is
+    // replaced by the greedy one, whose pieces that check accepted.
+    if let (Some(raw), Some(p)) = (&raw_path, &path)
+        && shortcut == ShortcutMethod::Taut
+        && !p
+            .waypoints
+            .windows(2)
+            .all(|w| planner.checker().check_motion(&w[0], &w[1]))
+    {
+        shortcut = ShortcutMethod::Greedy;
+        path = Some(raw.shortcut(planner.checker()));
+    }
     let elapsed = started.elapsed();
     let cost = raw_path.as_ref().map(Path::length);
     let min_clearance = path
@@ -204,6 +221,7 @@ pub fn run_planner<C: StateValidityChecker + MotionValidator>(
         settings,
         raw_path,
         path,
+        shortcut,
         cost,
         min_clearance,
         stats: planner.stats().clone(),

@@ -3,7 +3,7 @@
 //! [`plan_scene`](crate::plan_scene). Every field has a default (docs/scene-format.md's example
 //! values); distances in metres.
 
-use crate::apf::ApfParams;
+use crate::apf::{ApfMode, ApfParams};
 use cdpr_model::ModelError;
 use cdpr_model::check::check_share;
 use cdpr_model::limits::{self, Limit, check_count_range, check_range};
@@ -98,6 +98,11 @@ pub struct PlannerSettings {
     pub eta: f64,
     /// APF repulsion gain k.
     pub k: f64,
+    /// How the APF forces are scaled ([`crate::apf`]): `dimensionless` (the default,
+    /// `F_att = −η·(ρ/v_step)·∇ρ`, `F_rep = k·(w/ρ − w/x_mid)·(w/ρ)²·∇ρ` with the band's
+    /// width `w = x_upper − x_lower`) or `paper` (\[P1\]'s eqs. 11–15 as printed,
+    /// `F_att = −η·ρ·∇ρ`, `F_rep = k·(1/ρ − 1/x_mid)·∇ρ/ρ²`, in SI units).
+    pub apf_mode: ApfMode,
     /// RRT\*-APF neighbourhood radius, m.
     pub neighbour_radius: f64,
     /// Iteration budget.
@@ -105,9 +110,12 @@ pub struct PlannerSettings {
     /// RRT\*-APF only: the share of iterations (0…1) that are plain RRT\* iterations (the
     /// goal with probability `goal_bias`, else a uniform sample in the workspace; an
     /// extension of at most `range` toward it) instead of sampling in the goal ball and
-    /// following the potential field. Default 0: the algorithm as printed in \[P1\] (the
-    /// crate's tests show it is not complete on blocked scenes).
-    pub uniform_share: f64,
+    /// following the potential field. Default (none): [`DEFAULT_UNIFORM_SHARE`] in the
+    /// `dimensionless` mode, 0 in the `paper` mode — the algorithm as printed in \[P1\],
+    /// which the crate's tests show is not complete on blocked scenes
+    /// ([`PlannerSettings::effective_uniform_share`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub uniform_share: Option<f64>,
     /// RRT\* (and RRT\*-APF's uniform iterations): the probability (0…1) of sampling the
     /// goal itself. Default 0.05 (OMPL's).
     pub goal_bias: f64,
@@ -143,13 +151,14 @@ impl Default for PlannerSettings {
             k: 1.0,
             neighbour_radius: 0.05,
             max_iterations: 20_000,
-            uniform_share: 0.0,
+            uniform_share: None,
             goal_bias: 0.05,
             range: None,
             anytime: false,
             shortcut: ShortcutMethod::Greedy,
             rewire_factor: 1.1,
             time_limit: cdpr_model::budget::DEFAULT_TIME_LIMIT,
+            apf_mode: ApfMode::Dimensionless,
         }
     }
 }
@@ -166,12 +175,33 @@ impl PlannerSettings {
         self.band[0]
     }
 
-    /// The potential field's band and gains.
+    /// The share of RRT\*-APF's iterations that are plain RRT\* iterations: `uniform_share`
+    /// as set, else [`DEFAULT_UNIFORM_SHARE`] in the `dimensionless` mode and 0 (\[P1\] as
+    /// printed) in the `paper` mode.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_plan::{ApfMode, PlannerSettings};
+    /// let s = PlannerSettings::default();
+    /// assert_eq!(s.effective_uniform_share(), cdpr_plan::settings::DEFAULT_UNIFORM_SHARE);
+    /// let paper = PlannerSettings { apf_mode: ApfMode::Paper, ..s };
+    /// assert_eq!(paper.effective_uniform_share(), 0.0);
+    /// assert_eq!(paper.with_uniform_share(0.3).effective_uniform_share(), 0.3);
+    /// ```
+    pub fn effective_uniform_share(&self) -> f64 {
+        self.uniform_share.unwrap_or(match self.apf_mode {
+            ApfMode::Dimensionless => DEFAULT_UNIFORM_SHARE,
+            ApfMode::Paper => 0.0,
+        })
+    }
+
+    /// The potential field's band, gains, step and mode.
     ///
     /// # Example
     /// ```
     /// let apf = cdpr_plan::PlannerSettings::default().apf();
-    /// assert_eq!((apf.x_lower, apf.x_upper, apf.eta, apf.k), (0.01, 0.02, 1.0, 1.0));
+    /// assert_eq!((apf.x_lower, apf.x_upper, apf.eta, apf.k, apf.step), (0.01, 0.02, 1.0, 1.0, 0.015));
+    /// assert_eq!(apf.mode, cdpr_plan::ApfMode::Dimensionless);
     /// ```
     pub fn apf(&self) -> ApfParams {
         ApfParams {
@@ -179,6 +209,8 @@ impl PlannerSettings {
             x_upper: self.band[1],
             eta: self.eta,
             k: self.k,
+            step: self.step,
+            mode: self.apf_mode,
         }
     }
 
@@ -210,7 +242,7 @@ impl PlannerSettings {
 
     /// With `uniform_share` (0…1) of plain RRT\* iterations in RRT\*-APF.
     pub fn with_uniform_share(mut self, share: f64) -> Self {
-        self.uniform_share = share;
+        self.uniform_share = Some(share);
         self
     }
 
@@ -256,7 +288,9 @@ impl PlannerSettings {
                 ),
             });
         }
-        check_share("planner.uniform_share", self.uniform_share)?;
+        if let Some(share) = self.uniform_share {
+            check_share("planner.uniform_share", share)?;
+        }
         check_share("planner.goal_bias", self.goal_bias)?;
         if let Some(range) = self.range {
             check_range("planner.range", range, limits::SIZE)?;
@@ -275,6 +309,11 @@ impl PlannerSettings {
         )
     }
 }
+
+/// The share of plain RRT\* iterations in RRT\*-APF's `dimensionless` mode when
+/// `uniform_share` is not set: 0.1, the share S3 and S4 were solved with (50 of 50 seeds
+/// each in the paper mode; `cargo xtask bench` prints the table for both modes).
+pub const DEFAULT_UNIFORM_SHARE: f64 = 0.1;
 
 /// The range of the APF gains `eta` and `k`.
 pub const APF_GAIN: Limit = Limit {

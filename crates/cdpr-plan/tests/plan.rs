@@ -135,7 +135,7 @@ fn rrt_star_apf_as_printed_does_not_get_around_the_cylinder() {
     // the tree heads straight into the cylinder.
     let (scene, cfg) = fixture("s3_blocked.json");
     let mut cfg = cfg.clone();
-    cfg.uniform_share = 0.0;
+    cfg.uniform_share = Some(0.0);
     cfg.max_iterations = 1500;
     for seed in 0..3 {
         cfg.seed = seed;
@@ -248,7 +248,7 @@ fn a_sealed_goal_gives_no_path_within_the_budget_and_no_panic() {
     for algorithm in [PlannerAlgorithm::RrtStarApf, PlannerAlgorithm::RrtStar] {
         let mut cfg = cfg.clone();
         cfg.algorithm = algorithm;
-        cfg.uniform_share = 0.1;
+        cfg.uniform_share = Some(0.1);
         cfg.max_iterations = 1000;
         let (status, path, stats) = run(&scene, &cfg, &first(&cfg));
         assert_eq!(
@@ -340,7 +340,7 @@ fn sphere_world_paths_verify_against_the_analytic_distance() {
             let cfg = PlannerSettings {
                 algorithm,
                 seed,
-                uniform_share: share,
+                uniform_share: Some(share),
                 step: 0.02,
                 ..Default::default()
             };
@@ -473,7 +473,10 @@ fn s1_reconfigurable_as_printed_hugs_the_band_past_the_cylinder() {
     // the S1 finding, docs/conventions.md: the straight segment grazes the cylinder (−0.002 m), so the band and the
     // field do work; the printed algorithm (uniform_share 0) solves it.
     let (scene, cfg) = fixture("s1_reconfigurable.json");
-    assert_eq!(cfg.uniform_share, 0.0);
+    assert_eq!(
+        (cfg.apf_mode, cfg.effective_uniform_share()),
+        (ApfMode::Paper, 0.0)
+    );
     let [x_lower, x_upper] = cfg.band;
     for seed in [1, 2, 3] {
         let report = plan(&scene, &cfg, None, Some(seed));

@@ -9,7 +9,12 @@
 //! the path inside the region where a reconfiguration can exist.
 //!
 //! The robot with those anchors (for each cable the clear one nearest its current
-//! anchor) must also be able to hold the platform there (feasible tensions).
+//! anchor) must also be able to hold the platform there (feasible tensions), unless the
+//! check is switched off ([`CableAwareChecker::with_tensions`]).
+//!
+//! A robot without reach boxes has one candidate per cable, its fixed anchor: the test is
+//! then exact — the cable's segment at a state, the triangle `(a, B(p), B(q))` it sweeps
+//! along a translation — and is what `cdpr plan --cables` plans with.
 //!
 //! The cable test is a necessary condition checked on a grid: for cable `i` at platform position
 //! `p`, some anchor of a `grid × grid` [`lattice`] over its reach box (one point per flat axis)
@@ -33,6 +38,7 @@ pub struct CableAwareChecker {
     resolution: f64,
     orientation: Vector3<f64>,
     load: Load,
+    tensions: bool,
 }
 
 impl CableAwareChecker {
@@ -71,7 +77,14 @@ impl CableAwareChecker {
             resolution,
             orientation,
             load: *load,
+            tensions: true,
         }
+    }
+
+    /// With (the default) or without the static-feasibility test of the tensions.
+    pub fn with_tensions(mut self, tensions: bool) -> Self {
+        self.tensions = tensions;
+        self
     }
 
     fn collider(&self) -> &Collider {
@@ -117,6 +130,9 @@ impl CableAwareChecker {
                 None => return false,
             }
         }
+        if !self.tensions {
+            return true;
+        }
         let Ok(robot) = self.robot.with_anchors(&chosen) else {
             return false;
         };
@@ -160,4 +176,43 @@ impl MotionValidator for CableAwareChecker {
             self.cables_reachable_along(&a.lerp(b, u), &a.lerp(b, v))
         })
     }
+}
+
+/// The least distance, m, from the obstacles of the triangle each cable sweeps with the
+/// robot's own anchors while the platform follows `path` (at the fixed `orientation`,
+/// rad): exact for the path's straight, translational segments; `+∞` without obstacles.
+///
+/// # Errors
+/// [`cdpr_collide::CollideError`] for a non-finite waypoint.
+///
+/// # Example
+/// ```
+/// use cdpr_collide::Collider;
+/// use cdpr_model::Scene;
+/// use cdpr_reconfig::cable_aware::least_cable_clearance;
+/// use nalgebra::Vector3;
+/// let scene = Scene::from_json_str(cdpr_model::examples::S1_PAPER).unwrap();
+/// let collider = Collider::from_scene(&scene).unwrap();
+/// let path = [Vector3::new(1.0, 0.75, 1.2), Vector3::new(1.2, 0.75, 1.2)];
+/// let d = least_cable_clearance(&collider, &scene.robot, &path, &Vector3::zeros()).unwrap();
+/// let at_start = collider.cables(&scene.robot, &cdpr_model::Pose::new(path[0], Vector3::zeros())).unwrap();
+/// assert!(at_start.iter().all(|n| n.unwrap().distance() >= d - 1e-12));
+/// ```
+pub fn least_cable_clearance(
+    collider: &Collider,
+    robot: &Robot,
+    path: &[Vector3<f64>],
+    orientation: &Vector3<f64>,
+) -> Result<f64, cdpr_collide::CollideError> {
+    let mut least = f64::INFINITY;
+    for pair in path.windows(2) {
+        let (a, b) = (
+            Pose::new(pair[0], *orientation),
+            Pose::new(pair[1], *orientation),
+        );
+        for near in collider.cables_motion(robot, &a, &b)?.into_iter().flatten() {
+            least = least.min(near.distance());
+        }
+    }
+    Ok(least)
 }

@@ -28,7 +28,7 @@ pub mod settings;
 pub mod walk;
 
 pub use error::{ReconfigError, Unsolvable};
-pub use pipeline::{Run, RunError, plan_for_run, run_scene};
+pub use pipeline::{Run, RunError, plan_for_run, plan_with_cables, run_scene};
 pub use problem::{Assessment, Constraint, Margin, Reachable, SegmentProblem};
 pub use pso::{Evaluation, Objective, Parallelism, ParticleSwarm, PsoError, PsoResult, StopReason};
 pub use settings::ReconfigSettings;

@@ -126,6 +126,24 @@ pub fn plan_for_run(
     if !reconfig.cable_aware_planning {
         return plan_scene(scene, planner);
     }
+    plan_with_cables(scene, planner, reconfig, true)
+}
+
+/// [`plan_scene`] with the [`CableAwareChecker`] around the exact-box checker: every
+/// state and motion — the planner's, the shortcut's and the taut pass's — keeps each
+/// cable `d_min + cable_slack` from the obstacles with an anchor of its reach box, or with
+/// its fixed anchor when the robot has no reach boxes (`cdpr plan --cables`); with
+/// `tensions` the robot must also hold the platform (static feasibility) at both ends of
+/// every piece of `segment_length`.
+///
+/// # Errors
+/// As [`plan_scene`].
+pub fn plan_with_cables(
+    scene: &Scene,
+    planner: &PlannerSettings,
+    reconfig: &ReconfigSettings,
+    tensions: bool,
+) -> Result<PlanReport, PlanError> {
     plan_scene_with(scene, planner, |platform| {
         CableAwareChecker::new(
             platform,
@@ -135,5 +153,6 @@ pub fn plan_for_run(
             8,
             reconfig.segment_length,
         )
+        .with_tensions(tensions)
     })
 }

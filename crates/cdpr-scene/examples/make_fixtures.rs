@@ -26,7 +26,7 @@ fn main() {
     task.start = Vector3::new(1.0, 0.75, 0.15);
     task.goal = Vector3::new(1.0, 0.75, 1.0);
     let planner = s3.planner.as_mut().expect("s1 has a planner section");
-    planner.uniform_share = 0.1;
+    planner.uniform_share = Some(0.1);
     planner.shortcut = ShortcutMethod::Taut;
     s3.scene.notes = vec![
         "S3 (issue 5): the S1 robot, cylinder, workspace and band [0.01, 0.02] m of fixtures/s1_paper.json ([P1] section V), with start (1.0, 0.75, 0.15) above the cylinder and goal (1.0, 0.75, 1.0) below it (z is depth), so the straight segment runs through the cylinder.".into(),

@@ -93,7 +93,7 @@ fn fixtures_hold_their_settings() {
     assert_eq!(s1.reconfig_settings().tension_policy, Policy::MinNorm);
     let s3 = fixture("s3_blocked.json");
     assert_eq!(s3.planner_settings().shortcut, ShortcutMethod::Taut);
-    assert_eq!(s3.planner_settings().uniform_share, 0.1);
+    assert_eq!(s3.planner_settings().uniform_share, Some(0.1));
     let story = fixture("s1_story.json").reconfig_settings();
     assert!(story.cable_aware_planning);
     assert_eq!(story.cable_slack, 0.015);

@@ -13,6 +13,7 @@ pub mod run;
 pub mod stiffness;
 pub mod tension;
 pub mod time_limit;
+pub mod unused;
 pub mod view;
 pub mod workspace;
 pub mod wrench;

@@ -1,6 +1,11 @@
-//! `cdpr plan SCENE [--planner rrt-star-apf|rrt-star] [--seed N] [--shortcut greedy|taut]`:
-//! plan the scene's task with RRT*-APF or the RRT* baseline, shorten the path (\[P1\]'s
-//! greedy shortcut, or pulled taut), and report it (docs/conventions.md, "Path planning", §7).
+//! `cdpr plan SCENE [--planner rrt-star-apf|rrt-star] [--seed N] [--shortcut greedy|taut]
+//! [--cables [--static-feasibility]]`: plan the scene's task with RRT*-APF or the RRT*
+//! baseline, shorten the path (\[P1\]'s greedy shortcut, or pulled taut), and report it
+//! (docs/conventions.md, "Path planning", §7). With `--cables` (or the scene's
+//! `reconfig.cable_aware_planning`) every state and motion also keeps each cable's swept
+//! triangle `reconfig.d_min + reconfig.cable_slack` from the obstacles (its fixed anchor,
+//! or some anchor of its reach box), and with `--static-feasibility` the tensions
+//! feasible along the path.
 
 use super::{Failure, Output, SceneArg, absent_if_null, distance_json, load_scene};
 use anyhow::anyhow;
@@ -56,6 +61,16 @@ pub struct Args {
     /// (m).
     #[arg(long, value_name = "FILE")]
     path: Option<std::path::PathBuf>,
+    /// Keep every cable clear of the obstacles too: each cable's swept triangle at least
+    /// `reconfig.d_min + reconfig.cable_slack` from them, with its fixed anchor (or some
+    /// anchor of its reach box), on every state and motion of the planner and the
+    /// shortcut (default: the scene's `reconfig.cable_aware_planning`).
+    #[arg(long)]
+    cables: bool,
+    /// With the cables: the robot must also hold the platform (feasible tensions within
+    /// the bounds) at both ends of every piece of `reconfig.segment_length`.
+    #[arg(long, requires = "cables")]
+    static_feasibility: bool,
     #[command(flatten)]
     time_limit: super::time_limit::TimeLimitArg,
 }
@@ -84,11 +99,36 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
     settings.time_limit = args.time_limit.resolve(settings.time_limit);
     super::time_limit::start_watchdog(settings.time_limit, "plan");
     let name = args.scene.scene.display();
-    let report = plan_scene(&file.scene, &settings).map_err(|e| anyhow!("{name}: {e}"))?;
+    let reconfig = file.reconfig_settings();
+    let cables = args.cables || reconfig.cable_aware_planning;
+    let report = if cables {
+        cdpr_reconfig::plan_with_cables(&file.scene, &settings, &reconfig, args.static_feasibility)
+    } else {
+        plan_scene(&file.scene, &settings)
+    }
+    .map_err(|e| anyhow!("{name}: {e}"))?;
+    let unused = super::unused::for_plan(&args.scene.scene, &settings, cables)?;
     let algorithm = report.settings.algorithm.name();
     let raw = report.raw_path.as_ref().map(to_arrays);
     let path = report.path.as_ref().map(to_arrays);
-    let shortcut = report.settings.shortcut.name();
+    let shortcut = report.shortcut.name();
+    let cable_clearance = match &report.path {
+        Some(p) => Some(
+            cdpr_reconfig::cable_aware::least_cable_clearance(
+                &cdpr_collide::Collider::from_scene(&file.scene)
+                    .map_err(|e| anyhow!("{name}: {e}"))?,
+                &file.scene.robot,
+                &p.waypoints,
+                &cdpr_plan::space_of(&file.scene)
+                    .map_err(|e| anyhow!("{name}: {e}"))?
+                    .pose(&nalgebra::Vector3::zeros())
+                    .euler,
+            )
+            .map_err(|e| anyhow!("{name}: {e}"))?,
+        ),
+        None => None,
+    };
+    let cable_required = cables.then(|| reconfig.d_min + reconfig.cable_slack);
     let s = &report.stats;
     let json = json!({
         "status": report.status.name(),
@@ -103,6 +143,13 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         "path_length": report.path.as_ref().map(|p| p.length()),
         "min_clearance": report.min_clearance.map(distance_json),
         "x_lower": report.settings.x_lower(),
+        "cable_clearance": cable_clearance.map(distance_json),
+        "cables_checked": cables,
+        "cable_clearance_required": cable_required,
+        "tensions_checked": cables && args.static_feasibility,
+        "apf_mode": report.settings.apf_mode.name(),
+        "uniform_share": report.settings.effective_uniform_share(),
+        "unused_settings": unused.json(),
         "elapsed_ms": report.elapsed.as_secs_f64() * 1e3,
         "first_solution_iteration": s.first_solution_iteration,
         "cost_history": s.cost_history,
@@ -118,6 +165,8 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
             "cost",
             "path_length",
             "min_clearance",
+            "cable_clearance",
+            "cable_clearance_required",
             "first_solution_iteration",
         ],
     );
@@ -170,6 +219,12 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         report.min_clearance.unwrap_or(f64::INFINITY),
         report.settings.x_lower(),
     );
+    if let Some(d) = cable_clearance {
+        human.push_str(&format!(
+            "least cable clearance along the path (the scene's anchors): {d:.4} m{}\n",
+            cable_required.map_or(String::new(), |r| format!(" (cables checked, >= {r} m)"))
+        ));
+    }
     human.push_str(&waypoint_lines(&waypoints));
     Ok(Output { json, human })
 }

@@ -52,7 +52,9 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
     super::plan::PlannerArg::override_settings(args.planner, &mut planner, args.seed);
     planner.time_limit = args.time_limit.resolve(planner.time_limit);
     super::time_limit::start_watchdog(planner.time_limit, "run");
-    let run = match run_scene(&scene.scene, &planner, &scene.reconfig_settings(), mode) {
+    let reconfig = scene.reconfig_settings();
+    let unused = super::unused::for_run(&args.scene.scene, &planner, &reconfig)?;
+    let run = match run_scene(&scene.scene, &planner, &reconfig, mode) {
         Ok(run) => run,
         Err(e) if e.is_no_solution() => {
             let failure = match &e {
@@ -86,6 +88,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         "reconfigurations": walk.reconfigurations,
         "final_anchors": walk.final_anchors,
         "segments": walk.segments,
+        "unused_settings": unused.json(),
         "scene_fingerprint": fingerprint,
     });
     let json = super::absent_if_null(json, &["raw_path", "path"]);
