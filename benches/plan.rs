@@ -8,7 +8,10 @@
 //! `target/bench/plan_lengths.json` (for `cargo xtask bench`): the median time to the first
 //! solution, the raw length, the length after the greedy shortcut and pulled taut (and the
 //! time that takes), and — for a 1 s anytime run of each planner — the length after the
-//! budget, raw, greedy and taut (`--no-table` skips it).
+//! budget, raw, greedy and taut (`--no-table` skips it). Then the success rate of
+//! RRT\*-APF over [`SUCCESS_SEEDS`] seeds in both force modes (`paper` as printed,
+//! `dimensionless` the default, each with its default `uniform_share`) on S3, S4 and the
+//! two seeded clutter scenes, written to `target/bench/plan_success.json`.
 
 use cdpr_benches::{fixture, target_dir};
 use cdpr_plan::{
@@ -32,6 +35,8 @@ const PLANNERS: [(&str, PlannerAlgorithm); 2] = [
     ("rrt_star", PlannerAlgorithm::RrtStar),
 ];
 const SEEDS: u64 = 21;
+/// Seeds of the success-rate table.
+const SUCCESS_SEEDS: u64 = 50;
 const BUDGET_SEEDS: u64 = 3;
 const BUDGET: Duration = Duration::from_secs(1);
 
@@ -141,9 +146,59 @@ fn table() {
     }
 }
 
+/// The success-rate table (module docs).
+fn success_table() {
+    use cdpr_plan::ApfMode;
+    use cdpr_plan::success::{clutter_scenes, in_mode, success_rate};
+    let s3 = fixture("s3_blocked.json");
+    let s4 = fixture("s4_clutter.json");
+    let [(boxes_name, boxes), (cylinders_name, cylinders)] =
+        clutter_scenes(&s4.scene).expect("clutter scenes");
+    let settings = s4.planner_settings();
+    let scenes = [
+        ("s3_blocked", &s3.scene, s3.planner_settings()),
+        ("s4_clutter", &s4.scene, settings.clone()),
+        (boxes_name, &boxes, settings.clone()),
+        (cylinders_name, &cylinders, settings),
+    ];
+    println!("plan: success rate of rrt_star_apf over {SUCCESS_SEEDS} seeds");
+    let mut out = Vec::new();
+    for (name, scene, settings) in scenes {
+        for mode in [ApfMode::Paper, ApfMode::Dimensionless] {
+            let cfg = in_mode(&settings, mode);
+            let rate = success_rate(scene, &cfg, 0..SUCCESS_SEEDS).expect("plannable");
+            println!(
+                "  {name:16} {:13} uniform_share {}: solved {}/{}",
+                mode.name(),
+                cfg.effective_uniform_share(),
+                rate.solved,
+                rate.seeds
+            );
+            out.push(json!({
+                "scene": name, "apf_mode": mode.name(),
+                "uniform_share": cfg.effective_uniform_share(),
+                "max_iterations": cfg.max_iterations,
+                "solved": rate.solved, "seeds": rate.seeds,
+                "median_iterations": rate.median_iterations,
+            }));
+        }
+    }
+    let dir = target_dir().join("bench");
+    let written = std::fs::create_dir_all(&dir).and_then(|()| {
+        std::fs::write(
+            dir.join("plan_success.json"),
+            serde_json::to_string_pretty(&out).unwrap_or_default(),
+        )
+    });
+    if let Err(e) = written {
+        println!("plan: could not write {}: {e}", dir.display());
+    }
+}
+
 fn plan(c: &mut Criterion) {
     if std::env::args().all(|a| a != "--no-table") {
         table();
+        success_table();
     }
     for (tag, file) in SCENES {
         let scene = fixture(file);

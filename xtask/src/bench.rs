@@ -2,7 +2,8 @@
 //! peer tools on the same problems in the same run (a virtual environment under
 //! `target/peers/` with ompl, quadprog, coal and pyswarms from PyPI), then one table of
 //! task | cdpr median | peer median | ratio, and one of path lengths (cdpr's raw, greedy and
-//! taut paths beside OMPL RRT*'s), in `target/bench/report.md` and `.json`.
+//! taut paths beside OMPL RRT*'s), and RRT*-APF's success rate over 50 seeds in both force
+//! modes, in `target/bench/report.md` and `.json`.
 
 use anyhow::{Context, Result, bail};
 use serde_json::Value;
@@ -401,6 +402,39 @@ fn lengths_table(root: &Path, peers: &[(&'static str, Value)]) -> String {
     md
 }
 
+/// The success-rate table from `target/bench/plan_success.json` (written by the plan
+/// benchmark in this run): RRT\*-APF's solved seeds per scene in both force modes.
+fn success_table(root: &Path) -> String {
+    let file = target_dir(root).join("bench/plan_success.json");
+    let Some(rows) = std::fs::read_to_string(&file)
+        .ok()
+        .and_then(|t| serde_json::from_str::<Vec<Value>>(&t).ok())
+    else {
+        return format!("\nNo success rates: {} is missing.\n", file.display());
+    };
+    let mut md = String::from(
+        "\n## RRT*-APF success rate (solved seeds within max_iterations)\n\n`paper`: [P1]'s force rule as printed (uniform_share 0); `dimensionless`: the default (docs/conventions.md, \"Path planning\"), uniform_share 0.1. The clutter scenes are `cdpr_plan::success::clutter_scenes` on S4's robot and task.\n\n| scene | apf_mode | uniform_share | solved | median iterations |\n|---|---|---|---|---|\n",
+    );
+    for r in &rows {
+        let s = |k: &str| {
+            r.get(k)
+                .map_or("—".into(), |v| v.to_string().trim_matches('"').to_owned())
+        };
+        md.push_str(&format!(
+            "| {} | {} | {} | {}/{} | {} |\n",
+            s("scene"),
+            s("apf_mode"),
+            s("uniform_share"),
+            s("solved"),
+            s("seeds"),
+            r.get("median_iterations")
+                .and_then(Value::as_u64)
+                .map_or("—".into(), |i| i.to_string()),
+        ));
+    }
+    md
+}
+
 /// Runs `cargo xtask bench`.
 pub fn run(root: &Path, args: &[String]) -> Result<()> {
     let quick = args.iter().any(|a| a == "--quick");
@@ -455,6 +489,7 @@ pub fn run(root: &Path, args: &[String]) -> Result<()> {
         rows.push(serde_json::json!({ "task": r.task, "cdpr_id": r.cdpr, "cdpr_ns": ours, "peer": peer_name, "peer_ns": theirs }));
     }
     md.push_str(&lengths_table(root, &peers));
+    md.push_str(&success_table(root));
     let dir = target_dir(root).join("bench");
     std::fs::create_dir_all(&dir)?;
     std::fs::write(dir.join("report.md"), &md)?;

@@ -46,8 +46,11 @@ fn v3(v: &Value) -> Vector3<f64> {
     Vector3::new(n[0], n[1], n[2])
 }
 
+/// A cable's fixed anchor and its attachment on the platform, m.
+type Cable = (Vector3<f64>, Vector3<f64>);
+
 /// The fixture's anchors and attachments, and its one cylinder.
-fn s6() -> (Vec<(Vector3<f64>, Vector3<f64>)>, Column) {
+fn s6() -> (Vec<Cable>, Column) {
     let text = std::fs::read_to_string(fixture("s6_column.json")).unwrap();
     let doc: Value = serde_json::from_str(&text).unwrap();
     let cables = doc["robot"]["cables"]

@@ -1,15 +1,13 @@
-//! Success rate of RRT\*-APF over seeds on S3, S4 and two seeded clutter scenes (S4's
-//! robot and task with 25 random boxes or cylinders, [`cdpr_plan::success::cluttered`]
-//! with seed [`CLUTTER_SEED`]), for both force modes with and without the uniform share,
-//! and the RRT\* baseline: `cargo run --release -p cdpr-plan --example completeness [SEEDS]`.
+//! Success rate of RRT\*-APF over seeds on S3, S4 and the two seeded clutter scenes
+//! ([`cdpr_plan::success::clutter_scenes`] on S4's robot and task), for both force modes
+//! with and without the uniform share, and the RRT\* baseline:
+//! `cargo run --release -p cdpr-plan --example completeness [SEEDS]` (`cargo xtask bench`
+//! prints the two default rows of each mode).
 
 use cdpr_model::Scene;
 use cdpr_model::scene::{parse_section, read_file};
-use cdpr_plan::success::{Clutter, cluttered, success_rate};
+use cdpr_plan::success::{clutter_scenes, in_mode, success_rate};
 use cdpr_plan::{ApfMode, PlannerAlgorithm, PlannerSettings};
-
-/// The seed of the clutter scenes (as the crate's success-rate test).
-const CLUTTER_SEED: u64 = 13;
 
 fn main() {
     let seeds: u64 = std::env::args()
@@ -26,15 +24,15 @@ fn main() {
     };
     let (s3, s3_settings) = read("s3_blocked.json");
     let (s4, s4_settings) = read("s4_clutter.json");
-    let boxes = cluttered(&s4, Clutter::Boxes, 25, CLUTTER_SEED).expect("boxes");
-    let cylinders = cluttered(&s4, Clutter::Cylinders, 25, CLUTTER_SEED).expect("cylinders");
+    let [(boxes_name, boxes), (cylinders_name, cylinders)] =
+        clutter_scenes(&s4).expect("clutter scenes");
     let scenes = [
         ("s3_blocked", &s3, &s3_settings),
         ("s4_clutter", &s4, &s4_settings),
-        ("random boxes", &boxes, &s4_settings),
-        ("random cylinders", &cylinders, &s4_settings),
+        (boxes_name, &boxes, &s4_settings),
+        (cylinders_name, &cylinders, &s4_settings),
     ];
-    println!("| scene | planner | mode | uniform_share | solved | median iterations |");
+    println!("| scene | planner | apf_mode | uniform_share | solved | median iterations |");
     println!("|---|---|---|---|---|---|");
     for (name, scene, settings) in scenes {
         for (algorithm, mode, share) in [
@@ -50,9 +48,8 @@ fn main() {
         ] {
             let cfg = PlannerSettings {
                 algorithm,
-                apf_mode: mode,
                 uniform_share: share,
-                ..settings.clone()
+                ..in_mode(settings, mode)
             };
             let rate = success_rate(scene, &cfg, 0..seeds).expect("plannable");
             println!(

@@ -2,6 +2,7 @@
 //! seeded clutter scenes to measure it on beside the fixtures ([`cluttered`]), so that a
 //! test and `cargo xtask bench` measure the same thing.
 
+use crate::apf::ApfMode;
 use crate::error::PlanError;
 use crate::planner::{Planner, PlannerStatus};
 use crate::scene_plan::{planner_for, termination_for};
@@ -58,6 +59,49 @@ pub fn success_rate(
         seeds: tried,
         median_iterations: iterations.get(iterations.len() / 2).copied(),
     })
+}
+
+/// The seed of the two clutter scenes the success rates are measured on
+/// ([`clutter_scenes`]).
+pub const CLUTTER_SEED: u64 = 13;
+/// How many obstacles each of them has.
+pub const CLUTTER_COUNT: usize = 25;
+
+/// `settings` in force mode `mode` with that mode's default `uniform_share` (0.1 for
+/// [`ApfMode::Dimensionless`], 0 — \[P1\] as printed — for [`ApfMode::Paper`]): the two
+/// rows of the success-rate table.
+///
+/// # Example
+/// ```
+/// use cdpr_plan::{ApfMode, PlannerSettings, success::in_mode};
+/// let fixture = PlannerSettings::default().with_uniform_share(0.3);
+/// assert_eq!(in_mode(&fixture, ApfMode::Paper).effective_uniform_share(), 0.0);
+/// assert_eq!(in_mode(&fixture, ApfMode::Dimensionless), PlannerSettings::default());
+/// ```
+pub fn in_mode(settings: &PlannerSettings, mode: ApfMode) -> PlannerSettings {
+    PlannerSettings {
+        apf_mode: mode,
+        uniform_share: None,
+        ..settings.clone()
+    }
+}
+
+/// The two clutter scenes on `base`'s robot, workspace and task: [`CLUTTER_COUNT`] random
+/// boxes and as many random cylinders, both drawn with [`CLUTTER_SEED`].
+///
+/// # Errors
+/// As [`cluttered`].
+pub fn clutter_scenes(base: &Scene) -> Result<[(&'static str, Scene); 2], PlanError> {
+    Ok([
+        (
+            "random boxes",
+            cluttered(base, Clutter::Boxes, CLUTTER_COUNT, CLUTTER_SEED)?,
+        ),
+        (
+            "random cylinders",
+            cluttered(base, Clutter::Cylinders, CLUTTER_COUNT, CLUTTER_SEED)?,
+        ),
+    ])
 }
 
 /// The obstacles of a [`cluttered`] scene.

@@ -6,13 +6,11 @@
 use cdpr_collide::Collider;
 use cdpr_model::scene::{parse_section, read_file};
 use cdpr_model::{Pose, Scene};
-use cdpr_plan::success::{Clutter, cluttered, success_rate};
+use cdpr_plan::success::{clutter_scenes, in_mode, success_rate};
 use cdpr_plan::{ApfMode, PlannerSettings, PlannerStatus, plan_scene};
 
 /// Seeds per scene here (the bench runs 50).
 const SEEDS: u64 = 8;
-/// The clutter scenes' seed, as in the bench and `examples/completeness.rs`.
-const CLUTTER_SEED: u64 = 13;
 
 fn fixture(name: &str) -> (Scene, PlannerSettings) {
     let file = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -23,20 +21,10 @@ fn fixture(name: &str) -> (Scene, PlannerSettings) {
     (Scene::from_json_str(&text).unwrap(), planner)
 }
 
-/// The fixture's settings in the default mode: `apf_mode` and `uniform_share` reset.
-fn default_mode(cfg: &PlannerSettings) -> PlannerSettings {
-    PlannerSettings {
-        apf_mode: ApfMode::default(),
-        uniform_share: None,
-        ..cfg.clone()
-    }
-}
-
 fn scenes() -> Vec<(&'static str, Scene, PlannerSettings)> {
     let (s3, c3) = fixture("s3_blocked.json");
     let (s4, c4) = fixture("s4_clutter.json");
-    let boxes = cluttered(&s4, Clutter::Boxes, 25, CLUTTER_SEED).unwrap();
-    let cylinders = cluttered(&s4, Clutter::Cylinders, 25, CLUTTER_SEED).unwrap();
+    let [(_, boxes), (_, cylinders)] = clutter_scenes(&s4).unwrap();
     vec![
         ("s3", s3, c3.clone()),
         ("s4", s4, c4.clone()),
@@ -65,7 +53,7 @@ fn the_clutter_scenes_are_blocked_and_their_ends_clear() {
 #[test]
 fn the_default_mode_solves_nearly_every_seed_and_its_paths_keep_the_band() {
     for (name, scene, cfg) in scenes() {
-        let cfg = default_mode(&cfg);
+        let cfg = in_mode(&cfg, ApfMode::default());
         let rate = success_rate(&scene, &cfg, 0..SEEDS).unwrap();
         assert!(
             rate.solved + 1 >= SEEDS,
@@ -99,10 +87,8 @@ fn as_printed_the_field_does_not_get_around_the_cylinder() {
     // budget, where the default mode above solves (the two rows of the bench's table).
     let (s3, cfg) = fixture("s3_blocked.json");
     let printed = PlannerSettings {
-        apf_mode: ApfMode::Paper,
-        uniform_share: None,
         max_iterations: 2000,
-        ..cfg
+        ..in_mode(&cfg, ApfMode::Paper)
     };
     assert_eq!(printed.effective_uniform_share(), 0.0);
     let rate = success_rate(&s3, &printed, 0..3).unwrap();

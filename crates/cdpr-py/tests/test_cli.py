@@ -101,7 +101,7 @@ def test_clearances(cli, scene_name, scene):
                 assert_same(cables[i, c], d)
 
 
-TASKS = ["s1_paper", "s1_reconfigurable", "s1_story", "s3_blocked", "s4_clutter"]
+TASKS = ["s1_paper", "s1_reconfigurable", "s1_story", "s3_blocked", "s4_clutter", "s6_column"]
 
 
 @pytest.mark.parametrize("name", TASKS)
@@ -117,8 +117,10 @@ def test_plan(cli, name, planner):
         assert code == 1 and err == f"no solution: {e}"
         ours = e.result
     ours.pop("elapsed_ms"), out.pop("elapsed_ms")
-    # The CLI's scene_fingerprint (for `cdpr view`) is not computed by the bindings.
+    # The CLI's scene_fingerprint (for `cdpr view`) is not computed by the bindings, nor
+    # its unused_settings (about the file as written; the bindings take a loaded scene).
     out.pop("scene_fingerprint", None)
+    out.pop("unused_settings", None)
     assert_same(ours, out, name)
 
 
@@ -136,6 +138,7 @@ def test_run(cli, name, mode):
         assert e.status == out["status"]
         ours = e.result
     out.pop("scene_fingerprint", None)  # as in test_plan
+    out.pop("unused_settings", None)
     assert_same(ours, out, f"{name} {mode}")
 
 

@@ -84,6 +84,24 @@ pub enum ShortcutArg {
     Taut,
 }
 
+/// Plans `file`'s task with `settings` as `cdpr plan` does: with the cables (and, with
+/// `tensions`, their static feasibility) when `cables`, else the platform alone.
+///
+/// # Errors
+/// As [`plan_scene`].
+pub fn plan_file(
+    file: &cdpr_scene::SceneFile,
+    settings: &PlannerSettings,
+    cables: bool,
+    tensions: bool,
+) -> Result<cdpr_plan::PlanReport, cdpr_plan::PlanError> {
+    if cables {
+        cdpr_reconfig::plan_with_cables(&file.scene, settings, &file.reconfig_settings(), tensions)
+    } else {
+        plan_scene(&file.scene, settings)
+    }
+}
+
 /// Runs `cdpr plan`.
 pub fn run(args: &Args) -> Result<Output, Failure> {
     let file = load_scene(&args.scene.scene)?;
@@ -101,12 +119,8 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
     let name = args.scene.scene.display();
     let reconfig = file.reconfig_settings();
     let cables = args.cables || reconfig.cable_aware_planning;
-    let report = if cables {
-        cdpr_reconfig::plan_with_cables(&file.scene, &settings, &reconfig, args.static_feasibility)
-    } else {
-        plan_scene(&file.scene, &settings)
-    }
-    .map_err(|e| anyhow!("{name}: {e}"))?;
+    let report = plan_file(&file, &settings, cables, args.static_feasibility)
+        .map_err(|e| anyhow!("{name}: {e}"))?;
     let unused = super::unused::for_plan(&args.scene.scene, &settings, cables)?;
     let algorithm = report.settings.algorithm.name();
     let raw = report.raw_path.as_ref().map(to_arrays);
@@ -128,7 +142,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         ),
         None => None,
     };
-    let cable_required = cables.then(|| reconfig.d_min + reconfig.cable_slack);
+    let cable_required = cables.then_some(reconfig.d_min + reconfig.cable_slack);
     let s = &report.stats;
     let json = json!({
         "status": report.status.name(),

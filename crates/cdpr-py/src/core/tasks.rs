@@ -87,13 +87,37 @@ pub fn plan(
     let (c, s) = (&report.settings, &report.stats);
     let algorithm = c.algorithm.name();
     let x_lower = c.x_lower();
+    let bad = |e: &dyn std::fmt::Display| BadInput {
+        message: e.to_string(),
+        path: None,
+    };
+    let cable_clearance = match &report.path {
+        Some(p) => {
+            let collider = cdpr_collide::Collider::from_scene(&file.scene).map_err(|e| bad(&e))?;
+            let euler = cdpr_plan::space_of(&file.scene)
+                .map_err(|e| bad(&e))?
+                .pose(&nalgebra::Vector3::zeros())
+                .euler;
+            let d = cdpr_reconfig::cable_aware::least_cable_clearance(
+                &collider,
+                &file.scene.robot,
+                &p.waypoints,
+                &euler,
+            )
+            .map_err(|e| bad(&e))?;
+            Some(d)
+        }
+        None => None,
+    };
     let json = json!({
         "status": report.status.name(), "planner": algorithm, "seed": c.seed,
         "raw_path": report.raw_path.as_ref().map(to_arrays), "path": report.path.as_ref().map(to_arrays),
-        "shortcut": c.shortcut.name(),
+        "shortcut": report.shortcut.name(),
         "iterations": s.iterations, "tree_size": s.tree_size, "cost": report.cost,
         "path_length": report.path.as_ref().map(|p| p.length()), "min_clearance": report.min_clearance,
         "x_lower": x_lower, "elapsed_ms": report.elapsed.as_secs_f64() * 1e3,
+        "cable_clearance": cable_clearance, "cables_checked": false, "tensions_checked": false,
+        "apf_mode": c.apf_mode.name(), "uniform_share": c.effective_uniform_share(),
         "first_solution_iteration": s.first_solution_iteration, "cost_history": s.cost_history,
         "validity_checks": report.checks.clearance, "motion_checks": report.checks.motion,
     });

@@ -4,7 +4,7 @@
 
 use anyhow::{Context, anyhow, bail};
 use cdpr_model::{Pose, Robot};
-use cdpr_plan::{plan_scene, to_arrays};
+use cdpr_plan::to_arrays;
 use cdpr_scene::SceneFile;
 use nalgebra::Vector3;
 use serde::Deserialize;
@@ -183,9 +183,11 @@ pub fn read_plan(file: &Path, fingerprint: &str) -> anyhow::Result<Plan> {
     })
 }
 
-/// Plans the scene here, as `cdpr plan SCENE` does (the scene's planner settings).
+/// Plans the scene here, as `cdpr plan SCENE` does (the scene's planner settings, with
+/// the cables when `reconfig.cable_aware_planning`).
 pub fn plan_here(doc: &SceneFile, file: &Path) -> anyhow::Result<Plan> {
-    let report = plan_scene(&doc.scene, &doc.planner_settings())
+    let cables = doc.reconfig_settings().cable_aware_planning;
+    let report = crate::commands::plan::plan_file(doc, &doc.planner_settings(), cables, false)
         .map_err(|e| anyhow!("{}: {e}", file.display()))?;
     if report.path.is_none() {
         eprintln!(
@@ -194,7 +196,7 @@ pub fn plan_here(doc: &SceneFile, file: &Path) -> anyhow::Result<Plan> {
             report.status.name()
         );
     }
-    let shortcut = serde_json::to_value(report.settings.shortcut)
+    let shortcut = serde_json::to_value(report.shortcut)
         .ok()
         .and_then(|v| v.as_str().map(String::from))
         .unwrap_or_default();
