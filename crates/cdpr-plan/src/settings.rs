@@ -311,8 +311,9 @@ impl PlannerSettings {
 }
 
 /// The share of plain RRT\* iterations in RRT\*-APF's `dimensionless` mode when
-/// `uniform_share` is not set: 0.1, the share S3 and S4 were solved with (50 of 50 seeds
-/// each in the paper mode; `cargo xtask bench` prints the table for both modes).
+/// `uniform_share` is not set: 0.1, the share the S3 and S4 fixtures are solved with
+/// (`cargo xtask bench` prints the success rates of both modes; the crate's
+/// `tests/success.rs` holds the default to nearly every seed).
 pub const DEFAULT_UNIFORM_SHARE: f64 = 0.1;
 
 /// The range of the APF gains `eta` and `k`.
