@@ -38,6 +38,9 @@ use std::cell::Cell;
 /// assert!((c.direction - Vector3::z()).norm() < 1e-9);
 /// // Straight up through the cylinder: invalid.
 /// assert!(!checker.check_motion(&Vector3::new(1.0, 0.75, 0.15), &Vector3::new(1.0, 0.75, 1.0)));
+/// // Sliding under the cylinder along y: least clearance 0.2 m, at y = 0.75.
+/// let d = checker.motion_clearance(&Vector3::new(1.0, 0.2, 1.0), &Vector3::new(1.0, 1.3, 1.0));
+/// assert!((d - 0.2).abs() < 1e-12);
 /// ```
 #[derive(Debug, Clone)]
 pub struct CdprChecker {
@@ -156,5 +159,16 @@ impl MotionValidator for CdprChecker {
             .pieces()
             .iter()
             .all(|piece| !self.collider.obstacles.any_closer_than(piece, limit))
+    }
+
+    /// The swept body's distance ([`Collider::platform_motion`]): the hull of the box at
+    /// both ends, exact for a translation (the planner's motions); `−∞` for a position
+    /// that cannot be placed.
+    fn motion_clearance(&self, a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
+        let (pa, pb) = (self.space.pose(a), self.space.pose(b));
+        match self.collider.platform_motion(&pa, &pb) {
+            Ok(near) => near.map_or(f64::INFINITY, |n| n.distance()),
+            Err(_) => f64::NEG_INFINITY,
+        }
     }
 }

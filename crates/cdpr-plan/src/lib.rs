@@ -76,8 +76,8 @@ pub use planner::{Planner, PlannerStats, PlannerStatus};
 pub use problem::ProblemDefinition;
 pub use rrt_star::RrtStar;
 pub use scene_plan::{
-    CLEARANCE_RESOLUTION, PlanReport, plan_scene, plan_scene_with, planner_for, planner_with,
-    run_planner, shorten, termination_for,
+    PlanReport, plan_scene, plan_scene_with, planner_for, planner_with, run_planner, shorten,
+    termination_for,
 };
 pub use settings::{PlannerAlgorithm, PlannerSettings, ShortcutMethod};
 pub use space::StateSpace;

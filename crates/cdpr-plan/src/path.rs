@@ -109,18 +109,34 @@ impl Path {
         Path::new(out)
     }
 
-    /// The least clearance of the platform over points sampled along the path at most
-    /// `resolution` apart (m), with `checker`'s static clearance; `+∞` for an empty path.
-    pub fn min_clearance<C: StateValidityChecker + ?Sized>(
+    /// The least clearance of the platform along the whole path, m: the minimum over its
+    /// segments of [`MotionValidator::motion_clearance`], the distance of the body each
+    /// straight motion sweeps — exact, not sampled; `+∞` without obstacles or for an empty
+    /// path, and the state's clearance for a single waypoint.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_model::Aabb;
+    /// use cdpr_plan::{Path, SphereWorld};
+    /// use nalgebra::Vector3;
+    /// let ws = Aabb::new(Vector3::repeat(-2.0), Vector3::repeat(2.0));
+    /// let world = SphereWorld::new(ws, vec![(Vector3::zeros(), 0.5)], 0.0, 0.0);
+    /// // Past the ball 0.7 m from its centre, half-way along the second segment.
+    /// let p = Path::new(vec![Vector3::new(-1.0, 1.0, 0.0), Vector3::new(-1.0, 0.7, 0.0), Vector3::new(1.0, 0.7, 0.0)]);
+    /// assert!((p.min_clearance(&world) - 0.2).abs() < 1e-15);
+    /// ```
+    pub fn min_clearance<C: StateValidityChecker + MotionValidator + ?Sized>(
         &self,
         checker: &C,
-        resolution: f64,
     ) -> f64 {
-        self.discretise(resolution)
-            .waypoints
-            .iter()
-            .map(|p| checker.clearance(p).distance)
-            .fold(f64::INFINITY, f64::min)
+        match self.waypoints.as_slice() {
+            [] => f64::INFINITY,
+            [p] => checker.clearance(p).distance,
+            w => w
+                .windows(2)
+                .map(|w| checker.motion_clearance(&w[0], &w[1]))
+                .fold(f64::INFINITY, f64::min),
+        }
     }
 }
 

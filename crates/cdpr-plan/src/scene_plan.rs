@@ -15,9 +15,6 @@ use crate::validity::{CheckCounts, MotionValidator, StateValidityChecker};
 use cdpr_model::Scene;
 use std::time::{Duration, Instant};
 
-/// Sampling step of the clearance reported along a path, m (1 mm).
-pub const CLEARANCE_RESOLUTION: f64 = 1e-3;
-
 /// What [`plan_scene`] found.
 #[derive(Debug, Clone)]
 pub struct PlanReport {
@@ -31,7 +28,8 @@ pub struct PlanReport {
     pub path: Option<Path>,
     /// The raw path's length, m (the tree's cost-to-come of its end).
     pub cost: Option<f64>,
-    /// The shortcut path's least clearance, sampled every millimetre, m.
+    /// The shortcut path's least clearance, m: exact over every segment
+    /// ([`Path::min_clearance`]).
     pub min_clearance: Option<f64>,
     /// The planner's counters.
     pub stats: PlannerStats,
@@ -196,9 +194,7 @@ pub fn run_planner<C: StateValidityChecker + MotionValidator>(
         .map(|p| shorten(p, planner.checker(), settings.shortcut));
     let elapsed = started.elapsed();
     let cost = raw_path.as_ref().map(Path::length);
-    let min_clearance = path
-        .as_ref()
-        .map(|p| p.min_clearance(planner.checker(), CLEARANCE_RESOLUTION));
+    let min_clearance = path.as_ref().map(|p| p.min_clearance(planner.checker()));
     PlanReport {
         status,
         settings,

@@ -46,6 +46,10 @@ pub trait MotionValidator {
     /// swept body keeps `min_clearance` from every obstacle and both ends are in the
     /// workspace.
     fn check_motion(&self, a: &Vector3<f64>, b: &Vector3<f64>) -> bool;
+    /// The platform's least signed distance to the obstacles over the whole straight
+    /// motion from `a` to `b`, m: `min_{s ∈ [0, 1]} ρ((1 − s)·a + s·b)`, the distance of
+    /// the body it sweeps (exact, not sampled); `+∞` without obstacles.
+    fn motion_clearance(&self, a: &Vector3<f64>, b: &Vector3<f64>) -> f64;
 }
 
 /// How many queries a checker has answered.
@@ -75,6 +79,9 @@ pub struct CheckCounts {
 /// // The segment passes 0.3 from the centre: the ball penetrates by 0.3.
 /// assert!(!world.check_motion(&Vector3::new(-1.0, 0.3, 0.0), &Vector3::new(1.0, 0.3, 0.0)));
 /// assert!(world.check_motion(&Vector3::new(-1.0, 0.7, 0.0), &Vector3::new(1.0, 0.7, 0.0)));
+/// // The least clearance along that motion: 0.7 − 0.5 − 0.1 at x = 0.
+/// let d = world.motion_clearance(&Vector3::new(-1.0, 0.7, 0.0), &Vector3::new(1.0, 0.7, 0.0));
+/// assert!((d - 0.1).abs() < 1e-15);
 /// ```
 #[derive(Debug, Clone)]
 pub struct SphereWorld {
@@ -167,5 +174,9 @@ impl MotionValidator for SphereWorld {
         self.in_workspace(a)
             && self.in_workspace(b)
             && self.segment_clearance(a, b) >= self.min_clearance
+    }
+
+    fn motion_clearance(&self, a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
+        self.segment_clearance(a, b)
     }
 }

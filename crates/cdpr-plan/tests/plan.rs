@@ -516,6 +516,9 @@ impl MotionValidator for SealedGoal {
     fn check_motion(&self, a: &Vector3<f64>, b: &Vector3<f64>) -> bool {
         *a != self.goal && *b != self.goal && self.world.check_motion(a, b)
     }
+    fn motion_clearance(&self, a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
+        self.world.motion_clearance(a, b)
+    }
 }
 
 #[test]

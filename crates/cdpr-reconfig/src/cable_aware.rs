@@ -160,4 +160,8 @@ impl MotionValidator for CableAwareChecker {
             self.cables_reachable_along(&a.lerp(b, u), &a.lerp(b, v))
         })
     }
+
+    fn motion_clearance(&self, a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
+        self.inner.motion_clearance(a, b)
+    }
 }
