@@ -4,11 +4,10 @@
 
 use super::Run;
 use crate::claims::{Claim, Comparison, Value, Verdict};
-use crate::measure::{cable_distance, least};
-use cdpr_model::Pose;
+use crate::measure::least;
+use crate::walk_check::{SAMPLES, WalkCheck, check_walk};
 use cdpr_reconfig::certify::Certificate;
 use cdpr_reconfig::{Constraint, ReconfigError, Walk};
-use nalgebra::Vector3;
 
 /// The claims of `run`, in the report's order.
 ///
@@ -95,15 +94,22 @@ fn initial_anchors_row(run: &Run<'_>) -> Claim {
 fn walk_rows<'r>(run: &'r Run<'_>) -> Result<Vec<Claim>, &'r ReconfigError> {
     let d_min = run.d_min;
     let (least_clear, story_text) = match &run.walk {
-        Ok(w) => {
-            let least = verify_walk(run, w);
-            (
-                Some(least),
-                format!(
-                    "re-checked: least cable clearance {least:.4} m over every segment ({VERIFY_SAMPLES} samples each) with the walk's anchors"
-                ),
-            )
-        }
+        Ok(w) => match verify_walk(run, w) {
+            Ok(check) if check.holds() => {
+                let least = check.cable_obstacle;
+                (
+                    Some(least),
+                    format!(
+                        "re-checked: least cable clearance {least:.4} m, every constraint and margin agrees ({SAMPLES} samples a segment)"
+                    ),
+                )
+            }
+            Ok(check) => (
+                None,
+                format!("the re-check disagrees: {}", check.problems.join("; ")),
+            ),
+            Err(e) => (None, format!("the re-check could not read the walk: {e}")),
+        },
         Err(ReconfigError::Unsolvable(u)) => (None, u.to_string()),
         Err(e) => return Err(e),
     };
@@ -121,9 +127,9 @@ fn walk_rows<'r>(run: &'r Run<'_>) -> Result<Vec<Claim>, &'r ReconfigError> {
         paper_story.holds = Verdict::DoesNotHold;
     }
     let mut claims = vec![match run.tag {
-        "paper" => paper_story.informational().note("does not hold as printed (the S1 finding, docs/conventions.md): no anchor in cable 1's box clears the cylinder at the goal"),
-        "moved" => paper_story.informational().note("[P1] expects this to hold; the walk's failure is in 'ours', and the cable-1 map shows the platform-only path crossing where no anchor in cable 1's box clears the cylinder (s1_story.json works around it)"),
-        _ => paper_story.note("independent re-check: each cable's segment sampled along every segment with the reported anchors"),
+        "paper" => paper_story.informational().note("does not hold as printed (the S1 finding, docs/conventions.md): proven, no anchor in cable 1's box clears the cylinder at the goal (paper_goal_unreachable_for_cable_1)"),
+        "moved" => paper_story.informational().note("[P1] expects this to hold; the walk's failure is in 'ours', and the cable-1 map shows the platform-only path crossing where no anchor of its lattice over cable 1's box clears the cylinder (s1_story.json works around it)"),
+        _ => paper_story.note("independent re-check (xtask walk_check): cable sweeps, cable pairs, cables in the platform, tensions, anchors in their boxes, anchor moves and the platform, sampled along every segment with the reported anchors, each margin compared"),
     }];
     if let Ok(w) = &run.walk {
         let first = w
@@ -209,36 +215,11 @@ fn walk_rows<'r>(run: &'r Run<'_>) -> Result<Vec<Claim>, &'r ReconfigError> {
     Ok(claims)
 }
 
-/// Samples per segment in [`verify_walk`].
-const VERIFY_SAMPLES: usize = 51;
-
-/// Re-checks a successful walk independently of its own code: each cable's segment,
-/// sampled [`VERIFY_SAMPLES`] times along every segment with the anchors the walk reports
-/// for it; the least clearance found, m (`−∞` for anchors that cannot be placed).
-fn verify_walk(run: &Run<'_>, walk: &Walk) -> f64 {
-    let poses = &run.poses;
-    let mut least = f64::INFINITY;
-    for s in &walk.segments {
-        let anchors: Vec<Vector3<f64>> = s
-            .anchors
-            .iter()
-            .map(|a| Vector3::new(a[0], a[1], a[2]))
-            .collect();
-        let Ok(robot) = run.scene.robot.with_anchors(&anchors) else {
-            return f64::NEG_INFINITY;
-        };
-        for j in 0..VERIFY_SAMPLES {
-            let f = j as f64 / (VERIFY_SAMPLES - 1) as f64;
-            let p = Pose::new(
-                poses[s.index]
-                    .position
-                    .lerp(&poses[s.index + 1].position, f),
-                poses[s.index].euler,
-            );
-            for i in 0..robot.cables.len() {
-                least = least.min(cable_distance(&run.collider, &robot, i, &p));
-            }
-        }
-    }
-    least
+/// Re-checks a successful walk independently of its own code ([`crate::walk_check`]: its
+/// own sampling, geometry and statics on the walk's JSON): every constraint `cdpr run`
+/// promises, and every reported margin against it.
+fn verify_walk(run: &Run<'_>, walk: &Walk) -> Result<WalkCheck, String> {
+    let segments = serde_json::to_value(&walk.segments).map_err(|e| e.to_string())?;
+    let segments = segments.as_array().cloned().unwrap_or_default();
+    check_walk(&run.json, &segments, run.thresholds)
 }

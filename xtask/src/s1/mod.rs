@@ -32,6 +32,10 @@ struct Run<'a> {
     tag: &'a str,
     /// The scenario's title.
     scenario: &'a str,
+    /// The fixture's JSON, for the walk's independent re-check.
+    json: serde_json::Value,
+    /// The re-check's thresholds.
+    thresholds: crate::walk_check::Thresholds,
     collider: Collider,
     /// The task's start and goal positions, m, and its fixed orientation, rad.
     start: Vector3<f64>,
@@ -47,9 +51,8 @@ struct Run<'a> {
     /// The platform's clearance (arc length, m) along each, every `step` metres.
     raw_clear: Vec<(f64, f64)>,
     short_clear: Vec<(f64, f64)>,
-    /// The shortened path discretised for the walk: points and poses.
+    /// The shortened path discretised for the walk.
     points: Vec<Vector3<f64>>,
-    poses: Vec<Pose>,
     /// Per cable, its distance at each pose with the initial anchors, m.
     initial: Vec<Vec<f64>>,
     /// The walk in \[P1\]'s mode.
@@ -147,10 +150,17 @@ pub fn run(
         .walk(&poses)
     });
 
+    let json = serde_json::from_str(&std::fs::read_to_string(fixtures.join(name))?)?;
+    let thresholds = crate::walk_check::Thresholds {
+        d_min: clearances.cable,
+        d_cable: reconfig.cable_pair_clearance(),
+    };
     let run = Run {
         scene,
         tag,
         scenario,
+        json,
+        thresholds,
         start: task.start,
         goal: task.goal,
         orientation,
@@ -162,7 +172,6 @@ pub fn run(
         raw_clear,
         short_clear,
         points,
-        poses,
         initial,
         walk,
         ahead,
