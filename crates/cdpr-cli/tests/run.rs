@@ -85,6 +85,13 @@ fn the_printed_goal_exits_1_naming_cable_1() {
         .as_f64()
         .unwrap();
     assert!((-0.12..-0.09).contains(&best), "best clearance {best}");
+    // The "none" is proven, and both outputs carry the bound it proved.
+    let cert = &v["failure"]["reachable"][0]["certificate"];
+    assert_eq!(cert["outcome"], "none_exists", "{cert}");
+    let bound = cert["bound"].as_f64().unwrap();
+    assert!(best <= bound && bound < 0.02, "bound {bound}");
+    let proven = format!("proven: no anchor in the box has clearance above {bound:.4} m");
+    assert!(stderr.contains(&proven), "{stderr}");
 }
 
 #[test]

@@ -3,8 +3,8 @@
 //! still be kept clear of the obstacles by some anchor position in its reach box**.
 //!
 //! \[P1\] plans the platform alone and reconfigures afterwards. In S1 with the moved goal
-//! the shortest way round the cylinder passes where no anchor in cable 1's box keeps the
-//! cable off the cylinder (the S1 finding, docs/conventions.md reading; `cargo xtask reproduce` shows the map), so
+//! the shortest way round the cylinder passes where no anchor of a lattice over cable 1's
+//! box keeps the cable off the cylinder (the S1 finding, docs/conventions.md reading; `cargo xtask reproduce` shows the map), so
 //! the walk must fail there whatever the swarm does. Planning with this checker keeps
 //! the path inside the region where a reconfiguration can exist.
 //!

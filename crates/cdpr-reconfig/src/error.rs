@@ -25,7 +25,9 @@ pub enum ReconfigError {
         /// Points given.
         points: usize,
     },
-    /// No anchor positions inside the reach boxes meet every constraint of a segment.
+    /// The search found no anchor positions inside the reach boxes that meet every
+    /// constraint of a segment (each cable-obstacle constraint's [`Reachable`] says whether
+    /// that part is proven).
     #[error("{0}")]
     Unsolvable(Box<Unsolvable>),
     /// A certifier's setting out of range ([`crate::certify::certify_no_anchor`]).
@@ -51,9 +53,9 @@ pub struct Unsolvable {
     pub to: Pose,
     /// The constraints the best candidate found still violates.
     pub violated: Vec<Margin>,
-    /// For each violated cable-obstacle constraint, the best clearance a search over
-    /// that cable's own reach box could reach: below `required`, no anchor position in the
-    /// box meets it.
+    /// For each violated cable-obstacle constraint that no anchor of that cable's own reach
+    /// box was found to meet, the best clearance found and the certifier's verdict: proven
+    /// impossible (with its bound), or only not found.
     pub reachable: Vec<Reachable>,
 }
 
@@ -77,7 +79,7 @@ fn unsolvable_message(
     reachable: &[Reachable],
 ) -> String {
     let mut s = format!(
-        "segment {segment} (point {segment} {from} → point {} {to}): no anchor positions inside the reach boxes meet every constraint",
+        "segment {segment} (point {segment} {from} → point {} {to}): the search found no anchor positions inside the reach boxes that meet every constraint",
         segment + 1
     );
     for r in reachable {

@@ -154,44 +154,45 @@ pub struct Reachable {
 }
 
 impl std::fmt::Display for Reachable {
+    /// `proven: … (bound …): so no anchor position … exists …` when the certifier proved
+    /// it, `none found by the search: no anchor position … was found …` otherwise: a
+    /// swarm's failure is never worded as a fact.
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let what = match self.constraint {
-            Constraint::CableSweep { cable } => {
-                format!(
-                    "no anchor position in cable {}'s reach box keeps its swept triangle",
-                    cable + 1
-                )
-            }
-            Constraint::AnchorMove { cable } => {
-                format!(
-                    "no anchor position in cable {}'s reach box keeps its anchor's move",
-                    cable + 1
-                )
-            }
-            Constraint::CableAtPoint { cable, point } => {
-                format!(
-                    "at point {point} (the path's end), no anchor position in cable {}'s reach box keeps the cable",
-                    cable + 1
-                )
-            }
-            other => format!("{other}:"),
+            Constraint::CableSweep { cable } => format!(
+                "anchor position in cable {}'s reach box that keeps its swept triangle",
+                cable + 1
+            ),
+            Constraint::AnchorMove { cable } => format!(
+                "anchor position in cable {}'s reach box that keeps its anchor's move",
+                cable + 1
+            ),
+            Constraint::CableAtPoint { cable, point } => format!(
+                "anchor position in cable {}'s reach box that keeps the cable, at point {point} (the path's end),",
+                cable + 1
+            ),
+            other => format!("anchor position that meets {other}, keeping it"),
         };
-        let how = match &self.certificate {
-            Some(c @ crate::certify::Certificate::NoneExists { .. }) => format!("{c}: "),
-            _ => "none found by the search: ".to_string(),
-        };
-        write!(
-            f,
-            "{how}{what} D_min = {} m from the obstacles (best clearance {:.4} m{})",
-            self.required,
-            self.best_clearance,
-            self.obstacle
-                .map(|o| format!(
+        let to = self
+            .obstacle
+            .map(|o| {
+                format!(
                     ", to obstacles[{o}] ({})",
                     self.obstacle_kind.unwrap_or("obstacle")
-                ))
-                .unwrap_or_default()
-        )
+                )
+            })
+            .unwrap_or_default();
+        let (d, best) = (self.required, self.best_clearance);
+        match &self.certificate {
+            Some(c @ crate::certify::Certificate::NoneExists { .. }) => write!(
+                f,
+                "{c}: so no {what} D_min = {d} m from the obstacles exists (best clearance {best:.4} m{to})"
+            ),
+            _ => write!(
+                f,
+                "none found by the search: no {what} D_min = {d} m from the obstacles was found (best clearance {best:.4} m{to}; not proven)"
+            ),
+        }
     }
 }
 

@@ -257,13 +257,8 @@ impl<'a> Context<'a> {
                 self.best_clearance_in_box(&bounds, i, &current, &clearance)?;
             if best_clearance < d_min {
                 // The swarm found none: prove it (or find one) over the cable's own box.
-                let own = &bounds[3 * i..3 * i + 3];
-                let reach = Aabb::new(
-                    Vector3::new(own[0].0, own[1].0, own[2].0),
-                    Vector3::new(own[0].1, own[1].1, own[2].1),
-                );
                 let certificate = certify_no_anchor(
-                    &reach,
+                    &own_box(&bounds, i),
                     d_min,
                     |a: &Vector3<f64>| clearance(&[a.x, a.y, a.z]).0,
                     &CertifyOptions::default(),
@@ -403,20 +398,35 @@ impl<'a> Context<'a> {
                     })
             };
             let found = self.best_clearance_in_box(&bounds, cable, &best[cable], &clearance);
-            if let Ok((best_clearance, obstacle)) = found {
-                if best_clearance >= self.config.d_min {
-                    // This cable alone can be cleared; it is the combination that fails.
-                    continue;
-                }
-                reachable.push(Reachable {
-                    constraint: m.constraint,
-                    best_clearance,
-                    required: self.config.d_min,
-                    obstacle,
-                    obstacle_kind: self.kind(obstacle),
-                    certificate: None,
-                });
+            let Ok((best_clearance, obstacle)) = found else {
+                continue;
+            };
+            if best_clearance >= self.config.d_min {
+                // This cable alone can be cleared; it is the combination that fails.
+                continue;
             }
+            // The swarm found none: prove it over the cable's box, or find one.
+            let certificate = certify_no_anchor(
+                &own_box(&bounds, cable),
+                self.config.d_min,
+                |a: &Vector3<f64>| one_cable_clearance(problem, best, cable, m.constraint, a),
+                &CertifyOptions::default(),
+            );
+            let certificate = match certificate {
+                Ok(Certificate::Found { .. }) => continue,
+                Ok(c) => Some(c),
+                Err(_) => None,
+            };
+            reachable.push(Reachable {
+                constraint: m.constraint,
+                best_clearance: certificate
+                    .as_ref()
+                    .map_or(best_clearance, |c| best_clearance.max(c.best())),
+                required: self.config.d_min,
+                obstacle,
+                obstacle_kind: self.kind(obstacle),
+                certificate,
+            });
         }
         ReconfigError::Unsolvable(Box::new(Unsolvable {
             segment: problem.index,
@@ -426,6 +436,53 @@ impl<'a> Context<'a> {
             reachable,
         }))
     }
+}
+
+/// Cable `cable`'s own part of a search box of 3 coordinates per cable, as a box.
+fn own_box(bounds: &[(f64, f64)], cable: usize) -> Aabb {
+    let own = &bounds[3 * cable..3 * cable + 3];
+    Aabb::new(
+        Vector3::new(own[0].0, own[1].0, own[2].0),
+        Vector3::new(own[0].1, own[1].1, own[2].1),
+    )
+}
+
+/// The clearance of `constraint` (a [`Constraint::CableSweep`] or
+/// [`Constraint::AnchorMove`] of `cable`) with `cable`'s anchor at `anchor` and the others
+/// at `others`: its swept triangle's distance to the obstacles, 1-Lipschitz in `anchor`
+/// ([`crate::certify`]); NaN where it cannot be computed (which proves nothing).
+fn one_cable_clearance(
+    problem: &SegmentProblem<'_>,
+    others: &[Vector3<f64>],
+    cable: usize,
+    constraint: Constraint,
+    anchor: &Vector3<f64>,
+) -> f64 {
+    let collider = problem.collider;
+    let near = match constraint {
+        Constraint::CableSweep { .. } => {
+            let mut anchors = others.to_vec();
+            anchors[cable] = *anchor;
+            problem.robot.with_anchors(&anchors).ok().and_then(|robot| {
+                cdpr_collide::cable::swept_by_platform(
+                    &robot,
+                    cable,
+                    &problem.from,
+                    &problem.to,
+                    &collider.options,
+                )
+                .ok()
+                .map(|swept| collider.obstacles.nearest_swept(&swept))
+            })
+        }
+        Constraint::AnchorMove { .. } => {
+            cdpr_collide::cable::swept_by_anchor(problem.robot, cable, &problem.from, anchor)
+                .ok()
+                .map(|body| collider.obstacles.nearest(&body))
+        }
+        _ => None,
+    };
+    near.map_or(f64::NAN, |n| n.map_or(f64::INFINITY, |n| n.distance()))
 }
 
 /// The look-ahead objective: `(horizon − valid following segments) + F / (1 + F)`, so that
@@ -453,3 +510,6 @@ impl Objective for LookAhead<'_, '_> {
         Evaluation::feasible((self.horizon - ahead) as f64 + e.objective / (1.0 + e.objective))
     }
 }
+
+#[cfg(test)]
+mod tests;

@@ -437,8 +437,8 @@ fn on_the_moved_goal_cables_1_and_2_break_d_min_with_the_initial_anchors() {
     let scene = fixture("s1_reconfigurable.json");
     let points = planned_points(&scene);
     assert_eq!(cables_breaking_d_min(&scene, &points), vec![1, 2]);
-    // And the pipeline then stops where no anchor in cable 1's box clears the cylinder
-    // beside its lower half (the finding s1_story.json works around).
+    // And the pipeline then stops where the search finds no anchor in cable 1's box that
+    // clears the cylinder beside its lower half (the finding s1_story.json works around).
     let err = run_scene(&scene, Mode::Paper).unwrap_err();
     assert!(err.is_no_solution(), "{err}");
     assert!(err.to_string().contains("cable 1's reach box"), "{err}");
