@@ -7,7 +7,7 @@ use cdpr_collide::Collider;
 use cdpr_model::obstacle::Obstacle;
 use cdpr_model::scene::{parse_section, read_file};
 use cdpr_model::{Pose, Scene};
-use cdpr_plan::{PlannerSettings, PlannerStatus, plan_scene};
+use cdpr_plan::{PlannerSettings, PlannerStatus, ShortcutMethod, plan_scene};
 use nalgebra::{Matrix3, Vector3};
 use parry3d_f64::math::{Mat3, Pose as Iso, Rotation, Vector};
 use parry3d_f64::shape::Cuboid;
@@ -47,13 +47,30 @@ fn s4_min_clearance_is_the_exact_swept_minimum() {
     let text = read_file(&file).unwrap();
     let settings: PlannerSettings = parse_section(&text, "planner").unwrap().unwrap_or_default();
     let scene = Scene::from_json_str(&text).unwrap();
-    let report = plan_scene(&scene, &settings).unwrap();
+    // The fixture's settings (taut, seed 1: the samples miss by 0.05 µm), and greedy
+    // shortcutting with seed 3, whose corner the 1 mm samples miss by 12 µm.
+    let greedy = PlannerSettings {
+        shortcut: ShortcutMethod::Greedy,
+        seed: 3,
+        ..settings.clone()
+    };
+    let gaps: Vec<f64> = [settings, greedy]
+        .iter()
+        .map(|s| check(&scene, s))
+        .collect();
+    assert!(gaps[1] > 1e-6, "the samples do miss the minimum: {gaps:?}");
+}
+
+/// Plans with `settings` and checks the reported least clearance against 1 mm samples and
+/// the dense re-check; the samples' excess over it, m.
+fn check(scene: &Scene, settings: &PlannerSettings) -> f64 {
+    let report = plan_scene(scene, settings).unwrap();
     assert_eq!(report.status, PlannerStatus::ExactSolution);
     let path = report.path.unwrap();
     let exact = report.min_clearance.unwrap();
 
     // 1 mm samples along every segment (the former report), with the static box distance.
-    let collider = Collider::from_scene(&scene).unwrap();
+    let collider = Collider::from_scene(scene).unwrap();
     let euler = scene.task.as_ref().unwrap().euler_deg.map(f64::to_radians);
     let pose = |p: Vector3<f64>| Pose::new(p, euler);
     let mut sampled = f64::INFINITY;
@@ -111,4 +128,5 @@ fn s4_min_clearance_is_the_exact_swept_minimum() {
         "dense re-check {dense} vs exact {exact}: {}",
         dense - exact
     );
+    gap
 }

@@ -56,7 +56,8 @@ pub struct Run {
 ///
 /// # Errors
 /// [`RunError::NoPath`] when the planner finds none; [`RunError::Reconfig`] with
-/// [`ReconfigError::Unsolvable`] naming the segment and constraint that no anchors meet;
+/// [`ReconfigError::Unsolvable`] naming the segment and the constraints the search found
+/// no anchors for (each proven impossible or only not found, as it says);
 /// the other variants for bad input.
 ///
 /// # Example

@@ -146,8 +146,8 @@ impl<'a> Context<'a> {
     /// Walks `path`, reconfiguring where the trigger fires.
     ///
     /// # Errors
-    /// [`ReconfigError::Unsolvable`] naming the segment and the constraints no anchor
-    /// position meets; [`ReconfigError::ShortPath`]; errors of the layers below for bad
+    /// [`ReconfigError::Unsolvable`] naming the segment and the constraints the search
+    /// found no anchor positions for (proven impossible where the certifier proved it); [`ReconfigError::ShortPath`]; errors of the layers below for bad
     /// input.
     pub fn walk(&self, path: &[Pose]) -> Result<Walk, ReconfigError> {
         if path.len() < 2 {
