@@ -3,8 +3,8 @@
 //! still be kept clear of the obstacles by some anchor position in its reach box**.
 //!
 //! \[P1\] plans the platform alone and reconfigures afterwards. In S1 with the moved goal
-//! the shortest way round the cylinder passes where no anchor in cable 1's box keeps the
-//! cable off the cylinder (the S1 finding, docs/conventions.md reading; `cargo xtask reproduce` shows the map), so
+//! the shortest way round the cylinder passes where no anchor of a lattice over cable 1's
+//! box keeps the cable off the cylinder (the S1 finding, docs/conventions.md reading; `cargo xtask reproduce` shows the map), so
 //! the walk must fail there whatever the swarm does. Planning with this checker keeps
 //! the path inside the region where a reconfiguration can exist.
 //!
@@ -175,6 +175,10 @@ impl MotionValidator for CableAwareChecker {
             let (u, v) = (s as f64 / n as f64, (s + 1) as f64 / n as f64);
             self.cables_reachable_along(&a.lerp(b, u), &a.lerp(b, v))
         })
+    }
+
+    fn motion_clearance(&self, a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
+        self.inner.motion_clearance(a, b)
     }
 }
 
