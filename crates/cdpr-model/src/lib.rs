@@ -46,6 +46,7 @@
 #[doc = include_str!("../../../README.md")]
 pub struct ReadmeDoctest;
 
+pub mod arrays;
 pub mod budget;
 pub mod check;
 pub mod error;

@@ -28,8 +28,10 @@ pub enum Obstacle {
 #[serde(deny_unknown_fields)]
 pub struct CylinderSpec {
     /// One end of the axis.
+    #[serde(deserialize_with = "crate::arrays::position")]
     pub a: Vector3<f64>,
     /// The other end of the axis.
+    #[serde(deserialize_with = "crate::arrays::position")]
     pub b: Vector3<f64>,
     /// Radius (> 0).
     pub radius: f64,
@@ -41,11 +43,16 @@ pub struct CylinderSpec {
 #[serde(deny_unknown_fields)]
 pub struct CuboidSpec {
     /// Centre.
+    #[serde(deserialize_with = "crate::arrays::position")]
     pub center: Vector3<f64>,
     /// Half side lengths along the box's own axes (each > 0).
+    #[serde(deserialize_with = "crate::arrays::position")]
     pub half_extents: Vector3<f64>,
     /// Orientation `(α, β, γ)`, degrees. Default zero.
-    #[serde(default = "Vector3::zeros")]
+    #[serde(
+        default = "Vector3::zeros",
+        deserialize_with = "crate::arrays::angles_deg"
+    )]
     pub euler_deg: Vector3<f64>,
 }
 
@@ -54,6 +61,7 @@ pub struct CuboidSpec {
 #[serde(deny_unknown_fields)]
 pub struct SphereSpec {
     /// Centre.
+    #[serde(deserialize_with = "crate::arrays::position")]
     pub center: Vector3<f64>,
     /// Radius (> 0).
     pub radius: f64,
@@ -64,8 +72,10 @@ pub struct SphereSpec {
 #[serde(deny_unknown_fields)]
 pub struct CapsuleSpec {
     /// One end of the core segment.
+    #[serde(deserialize_with = "crate::arrays::position")]
     pub a: Vector3<f64>,
     /// The other end.
+    #[serde(deserialize_with = "crate::arrays::position")]
     pub b: Vector3<f64>,
     /// Radius (> 0).
     pub radius: f64,
@@ -76,6 +86,7 @@ pub struct CapsuleSpec {
 #[serde(deny_unknown_fields)]
 pub struct ConvexSpec {
     /// The points.
+    #[serde(deserialize_with = "crate::arrays::positions")]
     pub points: Vec<Vector3<f64>>,
 }
 

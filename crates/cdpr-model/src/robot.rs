@@ -22,8 +22,10 @@ use serde::{Deserialize, Serialize};
 #[serde(deny_unknown_fields)]
 pub struct Cable {
     /// Anchor point `a_i` in the world frame, metres (the exit point of the pulley).
+    #[serde(deserialize_with = "crate::arrays::position")]
     pub anchor: Vector3<f64>,
     /// Attachment point `b_i` in the platform frame, metres.
+    #[serde(deserialize_with = "crate::arrays::position")]
     pub attachment: Vector3<f64>,
     /// Lowest admissible tension, newtons (≥ 0).
     pub t_min: f64,
@@ -45,11 +47,19 @@ pub struct Platform {
     /// Mass, kilograms (> 0).
     pub mass: f64,
     /// Centre of mass in the platform frame, metres.
-    #[serde(default = "Vector3::zeros")]
+    #[serde(
+        default = "Vector3::zeros",
+        deserialize_with = "crate::arrays::position"
+    )]
     pub com: Vector3<f64>,
     /// Full side lengths of the platform's box along its X, Y, Z axes, metres; the box is
     /// centred on the platform frame's origin.
-    #[serde(rename = "box", default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        rename = "box",
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "crate::arrays::optional_position"
+    )]
     pub box_size: Option<Vector3<f64>>,
 }
 
@@ -68,8 +78,10 @@ pub struct Platform {
 #[serde(deny_unknown_fields)]
 pub struct Aabb {
     /// Lower corner, metres.
+    #[serde(deserialize_with = "crate::arrays::position")]
     pub min: Vector3<f64>,
     /// Upper corner, metres.
+    #[serde(deserialize_with = "crate::arrays::position")]
     pub max: Vector3<f64>,
 }
 
@@ -148,7 +160,10 @@ pub struct Robot {
     /// The motion pattern.
     pub motion: MotionPattern,
     /// Gravitational acceleration in the world frame, m/s². Default `(0, 0, −9.81)` (z up).
-    #[serde(default = "default_gravity")]
+    #[serde(
+        default = "default_gravity",
+        deserialize_with = "crate::arrays::acceleration"
+    )]
     pub gravity: Vector3<f64>,
     /// The platform.
     pub platform: Platform,

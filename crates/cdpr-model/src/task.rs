@@ -10,11 +10,16 @@ use serde::{Deserialize, Serialize};
 #[serde(deny_unknown_fields)]
 pub struct Task {
     /// Start position, metres.
+    #[serde(deserialize_with = "crate::arrays::position")]
     pub start: Vector3<f64>,
     /// Goal position, metres.
+    #[serde(deserialize_with = "crate::arrays::position")]
     pub goal: Vector3<f64>,
     /// Platform orientation `(α, β, γ)` held along the task, degrees. Default zero.
-    #[serde(default = "Vector3::zeros")]
+    #[serde(
+        default = "Vector3::zeros",
+        deserialize_with = "crate::arrays::angles_deg"
+    )]
     pub euler_deg: Vector3<f64>,
 }
 
@@ -37,9 +42,13 @@ pub struct NamedPose {
     /// What the pose is.
     pub name: String,
     /// Position, metres.
+    #[serde(deserialize_with = "crate::arrays::position")]
     pub position: Vector3<f64>,
     /// Orientation `(α, β, γ)`, degrees. Default zero.
-    #[serde(default = "Vector3::zeros")]
+    #[serde(
+        default = "Vector3::zeros",
+        deserialize_with = "crate::arrays::angles_deg"
+    )]
     pub euler_deg: Vector3<f64>,
 }
 

@@ -100,10 +100,10 @@ impl WrenchMatrix {
 #[serde(deny_unknown_fields)]
 pub struct Load {
     /// Force, newtons.
-    #[serde(default = "Vector3::zeros")]
+    #[serde(default = "Vector3::zeros", deserialize_with = "crate::arrays::force")]
     pub force: Vector3<f64>,
     /// Moment about the platform's reference point, newton-metres.
-    #[serde(default = "Vector3::zeros")]
+    #[serde(default = "Vector3::zeros", deserialize_with = "crate::arrays::moment")]
     pub moment: Vector3<f64>,
 }
 

@@ -93,6 +93,7 @@ pub struct PlannerSettings {
     /// Safe band `[x_lower, x_upper]` of platform–obstacle distance, m. Its lower edge is
     /// the least platform–obstacle distance `x_lower` every layer keeps
     /// ([`PlannerSettings::x_lower`]).
+    #[serde(deserialize_with = "read_band")]
     pub band: [f64; 2],
     /// APF attraction gain η.
     pub eta: f64,
@@ -152,6 +153,11 @@ impl Default for PlannerSettings {
             time_limit: cdpr_model::budget::DEFAULT_TIME_LIMIT,
         }
     }
+}
+
+/// The band `[x_lower, x_upper]`, with a message in the user's terms for a wrong count.
+fn read_band<'de, D: serde::Deserializer<'de>>(d: D) -> Result<[f64; 2], D::Error> {
+    cdpr_model::arrays::read_array(d, "[x_lower, x_upper] in m")
 }
 
 impl PlannerSettings {
