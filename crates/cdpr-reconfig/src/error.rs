@@ -28,6 +28,19 @@ pub enum ReconfigError {
     /// No anchor positions inside the reach boxes meet every constraint of a segment.
     #[error("{0}")]
     Unsolvable(Box<Unsolvable>),
+    /// The wall-time budget ran out during the walk (`planner.time_limit`,
+    /// `--time-limit`; [`crate::Context::walk_within`]).
+    #[error(
+        "time limit of {limit} s reached at segment {segment} of {segments} (planner.time_limit)"
+    )]
+    TimeLimit {
+        /// The budget, s.
+        limit: f64,
+        /// The segment being worked on when it ran out.
+        segment: usize,
+        /// Segments on the path.
+        segments: usize,
+    },
     /// A certifier's setting out of range ([`crate::certify::certify_no_anchor`]).
     #[error(
         "certify: {field} = {value} is out of range (finite and positive; a box needs min ≤ max)"

@@ -20,6 +20,7 @@
 //! evaluations run in parallel (rayon), and they are pure. So the result is the same,
 //! bit for bit, on any number of threads and in any [`Parallelism`] mode.
 
+use cdpr_model::budget::Budget;
 use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::{RngCore, SeedableRng};
 use rayon::prelude::*;
@@ -135,6 +136,10 @@ pub enum StopReason {
     /// The global best did not improve by more than the tolerance for `patience`
     /// iterations in a row.
     Stagnation,
+    /// The wall-time budget ([`ParticleSwarm::with_budget`]) was spent: the result is the
+    /// best so far, and depends on the machine's speed — a caller reports it, it does not
+    /// use it as an answer.
+    TimeLimit,
 }
 
 /// What [`ParticleSwarm::minimize`] found.
@@ -219,6 +224,7 @@ pub struct ParticleSwarm {
     seed: u64,
     initial: Vec<Vec<f64>>,
     parallelism: Parallelism,
+    budget: Option<Budget>,
 }
 
 struct Particle {
@@ -256,7 +262,28 @@ impl ParticleSwarm {
             seed: 0,
             initial: Vec::new(),
             parallelism: Parallelism::Auto,
+            budget: None,
         }
+    }
+
+    /// Stops after the iteration during which `budget` ran out, with
+    /// [`StopReason::TimeLimit`] (default: no budget). A budget spent before the start
+    /// still evaluates the initial swarm once.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_model::budget::Budget;
+    /// use cdpr_reconfig::{Evaluation, ParticleSwarm, StopReason};
+    /// let spent = Budget::new(std::time::Duration::ZERO);
+    /// let r = ParticleSwarm::new(vec![(-1.0, 1.0)], 5)
+    ///     .with_budget(spent)
+    ///     .minimize(&|x: &[f64]| Evaluation::feasible(x[0] * x[0]))
+    ///     .unwrap();
+    /// assert_eq!((r.stop, r.iterations, r.evaluations), (StopReason::TimeLimit, 0, 5));
+    /// ```
+    pub fn with_budget(mut self, budget: Budget) -> Self {
+        self.budget = Some(budget);
+        self
     }
 
     /// Inertia weight `w` (default 0.729).
@@ -449,6 +476,10 @@ impl ParticleSwarm {
         let mut stop = StopReason::MaxIterations;
         let mut iterations = 0;
         while iterations < self.max_iterations {
+            if self.budget.is_some_and(|b| b.exceeded()) {
+                stop = StopReason::TimeLimit;
+                break;
+            }
             iterations += 1;
             for p in &mut swarm {
                 for d in 0..dims {

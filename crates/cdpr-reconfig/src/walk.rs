@@ -11,9 +11,10 @@ use crate::certify::{Certificate, CertifyOptions, certify_no_anchor};
 use crate::error::{ReconfigError, Unsolvable};
 use crate::margins::{SegmentMargins, segment_margins};
 use crate::problem::{Assessment, Constraint, Margin, Reachable, SegmentProblem};
-use crate::pso::{Evaluation, Objective, ParticleSwarm, PsoError};
+use crate::pso::{Evaluation, Objective, ParticleSwarm, PsoError, StopReason};
 use crate::settings::ReconfigSettings;
 use cdpr_collide::Collider;
+use cdpr_model::budget::Budget;
 use cdpr_model::{Aabb, Load, Pose, Robot};
 use nalgebra::Vector3;
 use serde::Serialize;
@@ -104,6 +105,32 @@ pub struct Context<'a> {
     pub mode: Mode,
 }
 
+/// The walk's wall-time budget, if any, and the path's segment count for the message.
+struct Deadline {
+    budget: Option<Budget>,
+    segments: usize,
+}
+
+impl Deadline {
+    /// [`ReconfigError::TimeLimit`] at `segment` once the budget is spent.
+    fn check(&self, segment: usize) -> Result<(), ReconfigError> {
+        match self.budget {
+            Some(b) if b.exceeded() => Err(self.spent(segment)),
+            _ => Ok(()),
+        }
+    }
+
+    fn spent(&self, segment: usize) -> ReconfigError {
+        ReconfigError::TimeLimit {
+            limit: self
+                .budget
+                .map_or(f64::INFINITY, |b| b.limit().as_secs_f64()),
+            segment,
+            segments: self.segments,
+        }
+    }
+}
+
 /// Poses along each segment, both ends included, at which the walk checks the tensions
 /// its policy picks against their bounds ([`SegmentMargins::tension_low`], `_high`).
 pub const TENSION_SAMPLES: usize = 5;
@@ -150,14 +177,54 @@ impl<'a> Context<'a> {
     /// position meets; [`ReconfigError::ShortPath`]; errors of the layers below for bad
     /// input.
     pub fn walk(&self, path: &[Pose]) -> Result<Walk, ReconfigError> {
+        self.walk_bounded(path, None)
+    }
+
+    /// [`Context::walk`] within a wall-time budget: the budget is checked before each
+    /// segment, between the goal check's searches and between the swarm's iterations, so
+    /// the walk stops soon after it runs out — with [`ReconfigError::TimeLimit`], never
+    /// with a partial walk (what a walk finds within its budget does not depend on the
+    /// machine's speed).
+    ///
+    /// # Errors
+    /// As [`Context::walk`], and [`ReconfigError::TimeLimit`].
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_collide::Collider;
+    /// use cdpr_model::{Scene, budget::Budget, examples};
+    /// use cdpr_reconfig::{Context, Mode, ReconfigError, ReconfigSettings};
+    /// let scene = Scene::from_json_str(examples::S1_PAPER).unwrap();
+    /// let collider = Collider::from_scene(&scene).unwrap();
+    /// let config = ReconfigSettings::default();
+    /// let context = Context { robot: &scene.robot, collider: &collider, load: &scene.load,
+    ///     config: &config, mode: Mode::Paper };
+    /// let task = scene.task.as_ref().unwrap();
+    /// let path = [task.start_pose(), task.goal_pose()];
+    /// // A budget already spent: the walk stops before its first segment.
+    /// let spent = Budget::new(std::time::Duration::ZERO);
+    /// let e = context.walk_within(&path, spent).unwrap_err();
+    /// assert!(matches!(e, ReconfigError::TimeLimit { segment: 0, segments: 1, .. }), "{e}");
+    /// assert_eq!(e.to_string(), "time limit of 0 s reached at segment 0 of 1 (planner.time_limit)");
+    /// ```
+    pub fn walk_within(&self, path: &[Pose], budget: Budget) -> Result<Walk, ReconfigError> {
+        self.walk_bounded(path, Some(budget))
+    }
+
+    fn walk_bounded(&self, path: &[Pose], budget: Option<Budget>) -> Result<Walk, ReconfigError> {
         if path.len() < 2 {
             return Err(ReconfigError::ShortPath { points: path.len() });
         }
-        self.check_goal(path)?;
+        let deadline = Deadline {
+            budget,
+            segments: path.len() - 1,
+        };
+        self.check_goal(path, &deadline)?;
         let mut robot = self.robot.clone();
         let mut segments = Vec::with_capacity(path.len() - 1);
         let mut reconfigurations = 0;
         for k in 0..path.len() - 1 {
+            deadline.check(k)?;
             let problem = self.problem(&robot, path, k);
             let current: Vec<Vector3<f64>> = robot.cables.iter().map(|c| c.anchor).collect();
             let mut margins = segment_margins(&problem, &current, false, TENSION_SAMPLES)?;
@@ -165,7 +232,7 @@ impl<'a> Context<'a> {
             // The trigger, and every other constraint's margin with the current anchors:
             // no segment is served with a negative margin.
             if problem.triggers()? || !margins.all_hold() {
-                let (anchors, found) = self.reconfigure(&problem, path)?;
+                let (anchors, found) = self.reconfigure(&problem, path, &deadline)?;
                 margins = segment_margins(&problem, &anchors, true, TENSION_SAMPLES)?;
                 if !margins.all_hold() {
                     let a = problem.assess(&anchors)?;
@@ -229,7 +296,7 @@ impl<'a> Context<'a> {
     /// Fails early when, at the path's last point, some cable cannot be kept `D_min` from
     /// the obstacles by any anchor position in its reach box: then no path ending there
     /// can be served, whatever the reconfigurations on the way.
-    fn check_goal(&self, path: &[Pose]) -> Result<(), ReconfigError> {
+    fn check_goal(&self, path: &[Pose], deadline: &Deadline) -> Result<(), ReconfigError> {
         let last = path.len() - 1;
         let goal = &path[last];
         let problem = self.problem(self.robot, path, last - 1);
@@ -237,6 +304,7 @@ impl<'a> Context<'a> {
         let d_min = self.config.d_min;
         let mut reachable = Vec::new();
         for i in 0..self.robot.cables.len() {
+            deadline.check(last - 1)?;
             let clearance = |x: &[f64]| -> (f64, Option<usize>) {
                 let mut anchors: Vec<Vector3<f64>> =
                     self.robot.cables.iter().map(|c| c.anchor).collect();
@@ -334,11 +402,15 @@ impl<'a> Context<'a> {
         &self,
         problem: &SegmentProblem<'_>,
         path: &[Pose],
+        deadline: &Deadline,
     ) -> Result<(Vec<Vector3<f64>>, Search), ReconfigError> {
-        let swarm = ParticleSwarm::new(problem.bounds(), self.config.particles)
+        let mut swarm = ParticleSwarm::new(problem.bounds(), self.config.particles)
             .with_max_iterations(self.config.iterations)
             .with_seed(self.config.seed.wrapping_add(problem.index as u64))
             .with_initial_positions(vec![problem.current()]);
+        if let Some(b) = deadline.budget {
+            swarm = swarm.with_budget(b);
+        }
         let result = match self.mode {
             Mode::Paper => swarm.minimize(problem)?,
             // No look-ahead reaches past the path's end: clamping there changes the
@@ -350,6 +422,10 @@ impl<'a> Context<'a> {
                 horizon: horizon.min(path.len()),
             })?,
         };
+        if result.stop == StopReason::TimeLimit {
+            // What a swarm cut short found depends on the machine's speed: not an answer.
+            return Err(deadline.spent(problem.index));
+        }
         let anchors = SegmentProblem::anchors(&result.position);
         let assessment = problem.assess(&anchors)?;
         if !assessment.is_feasible() {
