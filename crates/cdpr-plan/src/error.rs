@@ -8,7 +8,7 @@ use cdpr_collide::CollideError;
 #[non_exhaustive]
 pub enum PlanError {
     /// The scene lacks a section planning needs.
-    #[error("the scene has no `{field}`, which planning needs")]
+    #[error("{field}: absent, and planning needs it")]
     Missing {
         /// The missing top-level field (`workspace`, `task`).
         field: &'static str,

@@ -6,7 +6,8 @@ use crate::error::ReconfigError;
 use crate::settings::ReconfigSettings;
 use crate::walk::{Context, Mode, Walk};
 use cdpr_collide::Collider;
-use cdpr_model::{Pose, Scene};
+use cdpr_model::budget::Budget;
+use cdpr_model::{ModelError, Pose, Scene};
 use cdpr_plan::{
     PlanError, PlanReport, PlannerSettings, PlannerStatus, plan_scene, plan_scene_with,
 };
@@ -24,6 +25,9 @@ pub enum RunError {
         /// The planner's status.
         status: PlannerStatus,
     },
+    /// The task goes nowhere (`task.goal` = `task.start`): the path has no segment to walk.
+    #[error("task.goal: the same point as task.start, so the path has no segment to walk")]
+    NoSegment,
     /// The walk failed (no anchors for some segment, or bad input).
     #[error(transparent)]
     Reconfig(#[from] ReconfigError),
@@ -52,12 +56,15 @@ pub struct Run {
 }
 
 /// Plans, shortcuts, discretises and walks the scene's task with the planner's and the
-/// reconfiguration's settings; `mode` says how anchors are chosen.
+/// reconfiguration's settings; `mode` says how anchors are chosen. The whole run keeps
+/// within `planner.time_limit` seconds of wall time ([`Budget`]).
 ///
 /// # Errors
-/// [`RunError::NoPath`] when the planner finds none; [`RunError::Reconfig`] with
-/// [`ReconfigError::Unsolvable`] naming the segment and constraint that no anchors meet;
-/// the other variants for bad input.
+/// [`RunError::NoPath`] when the planner finds none (its status `Timeout` when the
+/// budget ran out while planning); [`RunError::Reconfig`] with
+/// [`ReconfigError::Unsolvable`] naming the segment and constraint that no anchors meet,
+/// or with [`ReconfigError::TimeLimit`] when the budget ran out during the walk; the
+/// other variants for bad input.
 ///
 /// # Example
 /// ```no_run
@@ -79,6 +86,14 @@ pub fn run_scene(
     reconfig: &ReconfigSettings,
     mode: Mode,
 ) -> Result<Run, RunError> {
+    // One budget for the whole run: the planner stops itself at `time_limit`, and the walk
+    // gets what is left of the same budget.
+    let budget = Budget::from_secs(planner.time_limit);
+    // The objective Σt/‖K‖ needs the stiffness, and so every cable's EA: without one, every
+    // candidate would score alike and the walk would pick anchors by constraints alone.
+    if let Some(cable) = scene.robot.cables.iter().position(|c| c.ea.is_none()) {
+        return Err(ReconfigError::Model(ModelError::MissingEa { cable }).into());
+    }
     let plan = plan_for_run(scene, planner, reconfig)?;
     let path = match (&plan.status, &plan.path) {
         (PlannerStatus::ExactSolution, Some(p)) => p.clone(),
@@ -99,6 +114,9 @@ pub fn run_scene(
         .iter()
         .map(|p| Pose::new(*p, orientation))
         .collect();
+    if points.len() < 2 {
+        return Err(RunError::NoSegment);
+    }
     let collider = Collider::from_scene(scene).map_err(ReconfigError::from)?;
     let context = Context {
         robot: &scene.robot,
@@ -107,7 +125,7 @@ pub fn run_scene(
         config: reconfig,
         mode,
     };
-    let walk = context.walk(&points)?;
+    let walk = context.walk_within(&points, budget)?;
     Ok(Run { plan, points, walk })
 }
 

@@ -256,6 +256,15 @@ impl SceneFile {
         if scene.workspace.is_none() {
             planning.push("needs a `workspace`");
         }
+        // The stiffness (and the reconfiguration's objective Σt/‖K‖) needs every `ea`.
+        let missing_ea = scene
+            .robot
+            .cables
+            .iter()
+            .position(|c| c.ea.is_none())
+            .map(|i| {
+                format!("needs `robot.cables[{i}].ea` (the stiffness needs every cable's EA)")
+            });
         let mut running = planning.clone();
         // A walk needs two points: a task that goes nowhere has no segment to walk.
         if let Some(task) = &scene.task
@@ -263,11 +272,18 @@ impl SceneFile {
         {
             running.push("needs `task.start` != `task.goal`");
         }
+        if let Some(ea) = &missing_ea {
+            running.push(ea);
+        }
         let joined = |v: Vec<&str>| (!v.is_empty()).then(|| v.join("; "));
+        let stiffness = match (&pose, &missing_ea) {
+            (Some(p), Some(ea)) => Some(format!("{p}; {ea}")),
+            (p, ea) => p.clone().or(ea.clone()),
+        };
         vec![
             ("wrench", pose.clone()),
             ("tension", pose.clone()),
-            ("stiffness", pose.clone()),
+            ("stiffness", stiffness),
             ("clearance", pose),
             ("plan", joined(planning)),
             ("run", joined(running)),

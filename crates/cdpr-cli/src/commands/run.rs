@@ -25,7 +25,12 @@ pub struct Args {
     #[arg(long, value_enum, default_value = "paper")]
     mode: ModeArg,
     /// Look-ahead horizon in segments, 1 to 100000.
-    #[arg(long, default_value_t = 40, value_parser = clap::value_parser!(u64).range(1..=100_000))]
+    #[arg(
+        long,
+        default_value_t = 40,
+        value_parser = clap::value_parser!(u64).range(1..=100_000),
+        allow_hyphen_values = true
+    )]
     horizon: u64,
     /// The planner (default: the scene's `planner.algorithm`).
     #[arg(long, value_enum)]
@@ -54,6 +59,19 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
     super::time_limit::start_watchdog(planner.time_limit, "run");
     let run = match run_scene(&scene.scene, &planner, &scene.reconfig_settings(), mode) {
         Ok(run) => run,
+        Err(RunError::Reconfig(ReconfigError::TimeLimit {
+            limit,
+            segment,
+            segments,
+        })) => {
+            let reason = format!(
+                "run: time limit of {limit} s reached at segment {segment} of {segments} (--time-limit, planner.time_limit)"
+            );
+            return Err(Failure::NoSolution {
+                json: json!({ "status": "time_limit", "reason": reason }),
+                reason,
+            });
+        }
         Err(e) if e.is_no_solution() => {
             let failure = match &e {
                 RunError::Reconfig(ReconfigError::Unsolvable(u)) => json!({
