@@ -31,7 +31,7 @@ pub struct Args {
     #[arg(long)]
     deg: bool,
     /// The residual ‖l(x) − l‖ accepted as converged, metres.
-    #[arg(long, default_value_t = 1e-9)]
+    #[arg(long, default_value_t = 1e-9, allow_hyphen_values = true)]
     tolerance: f64,
 }
 

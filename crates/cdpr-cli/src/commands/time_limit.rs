@@ -18,7 +18,7 @@ const GRACE: Duration = Duration::from_millis(500);
 pub struct TimeLimitArg {
     /// Wall-time budget in seconds, 0.001 to 86400 (default: the scene's
     /// `planner.time_limit`, 10 s); the command stops there with exit 1.
-    #[arg(long, value_name = "SECONDS", value_parser = parse_time_limit)]
+    #[arg(long, value_name = "SECONDS", value_parser = parse_time_limit, allow_hyphen_values = true)]
     pub time_limit: Option<f64>,
 }
 

@@ -19,8 +19,8 @@ pub struct Args {
     /// Conditions, all of which must hold: static, wrench-closure (comma-separated).
     #[arg(long, default_value = "static")]
     condition: String,
-    /// Cells along x, y, z: `nx,ny,nz`.
-    #[arg(long, default_value = "10,10,10")]
+    /// Cells along x, y, z: `nx,ny,nz`, each 1 to 1000, at most 10^6 in all.
+    #[arg(long, default_value = "10,10,10", allow_hyphen_values = true)]
     grid: String,
     /// The box `xmin,ymin,zmin,xmax,ymax,zmax` (m); default the scene's `workspace`.
     #[arg(
@@ -47,11 +47,32 @@ fn parse_grid(text: &str) -> anyhow::Result<[usize; 3]> {
                 .map_err(|_| anyhow!("--grid: entry {} `{}` is not a count", i + 1, s.trim()))
         })
         .collect::<anyhow::Result<_>>()?;
-    match v[..] {
-        [a, b, c] => Ok([a, b, c]),
+    let cells = match v[..] {
+        [a, b, c] => [a, b, c],
         _ => bail!("--grid: expected 3 counts nx,ny,nz, got {}", v.len()),
+    };
+    // Each pose is kept in the map: the count bounds the memory (and with it the time).
+    if let Some(i) = cells
+        .iter()
+        .position(|c| !(1..=MAX_CELLS_PER_AXIS).contains(c))
+    {
+        bail!(
+            "--grid: entry {} must be in [1, {MAX_CELLS_PER_AXIS}], got {}",
+            i + 1,
+            cells[i]
+        );
     }
+    let poses: usize = cells.iter().product();
+    if poses > MAX_POSES {
+        bail!("--grid: {text} is {poses} poses, more than {MAX_POSES}");
+    }
+    Ok(cells)
 }
+
+/// The most cells `--grid` may ask for along one axis.
+const MAX_CELLS_PER_AXIS: usize = 1000;
+/// The most poses (`nx·ny·nz`, one per cell) `--grid` may ask for.
+const MAX_POSES: usize = 1_000_000;
 
 /// Runs `cdpr workspace`.
 pub fn run(args: &Args) -> Result<Output, Failure> {
