@@ -357,15 +357,164 @@ fn check_refuses_what_other_subcommands_refuse() {
     }
 }
 
+/// A valid scene followed by a second document (or any other text) is refused by every
+/// subcommand that reads a scene. Before 006357d ("Settings live with the layer that uses
+/// them", which made `parse_json` call serde_json's `Deserializer::end`) the parser
+/// stopped after the first document: 637b788's `cdpr check` printed "ok" with exit 0 on
+/// this very file, and `wrench`, `tension` and `clearance` used the first document.
 #[test]
 fn a_trailing_second_document_is_an_error() {
     let mut text = std::fs::read(fixture("s1_paper.json")).unwrap();
     text.extend_from_slice(b"\n{\"robot\": {}}\n");
     let file = write_scratch("trailing.json", &text);
+    let file = file.to_str().unwrap();
+    for args in [
+        vec!["check", file],
+        vec!["wrench", file],
+        vec!["tension", file],
+        vec!["clearance", file],
+        vec!["stiffness", file, "--tensions", "10,10,10,10"],
+        vec!["plan", file],
+        vec!["run", file],
+    ] {
+        let out = cdpr(&args);
+        assert_bad_input(&out, "(the document): trailing characters at line");
+    }
+    // Text that is not a document is refused alike.
+    let mut text = std::fs::read(fixture("s1_paper.json")).unwrap();
+    text.extend_from_slice(b" garbage");
+    let file = write_scratch("trailing-text.json", &text);
     assert_bad_input(
         &cdpr(&["check", file.to_str().unwrap()]),
         "trailing characters",
     );
+}
+
+/// The message after `error: FILE: `.
+fn message_of(out: &std::process::Output, file: &std::path::Path) -> String {
+    let err = stderr(out);
+    let prefix = format!("error: {}: ", file.display());
+    err.strip_prefix(&prefix)
+        .unwrap_or_else(|| panic!("`{prefix}` does not start: {err}"))
+        .to_owned()
+}
+
+#[test]
+fn a_fixed_size_array_of_the_wrong_length_names_the_field_the_counts_and_the_unit() {
+    // serde said "invalid length 3, expected a matrix array" for four numbers.
+    let cases: [(&str, fn(&mut Value), &str); 5] = [
+        (
+            "anchor4.json",
+            |v| v["robot"]["cables"][2]["anchor"] = json!([1, 2, 3, 4]),
+            "robot.cables[2].anchor: expected 3 numbers [x, y, z] in m, got 4",
+        ),
+        (
+            "euler2.json",
+            |v| v["task"]["euler_deg"] = json!([0, 0]),
+            "task.euler_deg: expected 3 numbers [α, β, γ] in degrees, got 2",
+        ),
+        (
+            "gravity1.json",
+            |v| v["robot"]["gravity"] = json!([9.81]),
+            "robot.gravity: expected 3 numbers [x, y, z] in m/s², got 1",
+        ),
+        (
+            "band3.json",
+            |v| v["planner"]["band"] = json!([0.01, 0.02, 0.03]),
+            "planner.band: expected 2 numbers [x_lower, x_upper] in m, got 3",
+        ),
+        (
+            "points.json",
+            |v| v["obstacles"] = json!([{"convex": {"points": [[0, 0, 0], [1, 0]]}}]),
+            "obstacles[0].convex.points[1]: expected 3 numbers [x, y, z] in m, got 2",
+        ),
+    ];
+    for (name, edit, expected) in cases {
+        let file = edited("s1_paper.json", name, edit);
+        for sub in ["check", "run"] {
+            let out = cdpr(&[sub, file.to_str().unwrap()]);
+            assert_eq!(out.status.code(), Some(2), "{sub} {name}: {}", stderr(&out));
+            let message = message_of(&out, &file);
+            assert!(message.starts_with(expected), "{sub} {name}: {message}");
+        }
+    }
+}
+
+#[test]
+fn every_run_error_names_its_json_path() {
+    // Each edit makes `run` refuse the scene; the message starts with the path at fault.
+    let cases: [(&str, fn(&mut Value), &str); 6] = [
+        (
+            "no-task.json",
+            |v| drop(v.as_object_mut().unwrap().remove("task")),
+            "task: absent",
+        ),
+        (
+            "no-workspace.json",
+            |v| drop(v.as_object_mut().unwrap().remove("workspace")),
+            "workspace: absent",
+        ),
+        (
+            "goal-is-start.json",
+            |v| v["task"]["goal"] = v["task"]["start"].clone(),
+            "task.goal: the same point as task.start",
+        ),
+        (
+            "particles.json",
+            |v| v["reconfig"]["particles"] = json!(0),
+            "reconfig.particles: must be in",
+        ),
+        (
+            "reach.json",
+            |v| v["robot"]["reach"][1]["min"] = json!([3, 0, 0]),
+            "robot.reach[1]",
+        ),
+        (
+            "segment.json",
+            |v| v["reconfig"]["segment_length"] = json!(1e-300),
+            "reconfig.segment_length: must be in",
+        ),
+    ];
+    for (name, edit, expected) in cases {
+        let file = edited("s1_paper.json", name, edit);
+        let out = cdpr(&["run", file.to_str().unwrap()]);
+        assert_eq!(out.status.code(), Some(2), "{name}: {}", stderr(&out));
+        let message = message_of(&out, &file);
+        assert!(message.starts_with(expected), "{name}: {message}");
+        // `check` lists what `run` lacks, or refuses the scene with the same path.
+        let out = cdpr(&["--json", "check", file.to_str().unwrap()]);
+        let listed = json(&out)["subcommands"]["run"]
+            .as_str()
+            .map(str::to_owned)
+            .unwrap_or_else(|| stderr(&out));
+        assert_ne!(listed, "ok", "{name}: check says run is fine");
+    }
+}
+
+#[test]
+fn negative_numbers_for_numeric_flags_name_the_flag_and_huge_grids_are_refused() {
+    // clap read `-1` as an unknown flag ("unexpected argument '-1' found").
+    let s1 = fixture("s1_paper.json");
+    for args in [
+        vec!["plan", &s1, "--time-limit", "-1"],
+        vec!["run", &s1, "--horizon", "-1"],
+        vec!["workspace", &s1, "--grid", "-1,2,2"],
+        vec!["forward", &s1, "--lengths", "1,1,1,1", "--tolerance", "-1"],
+    ] {
+        let flag = args[args.len() - 2];
+        let out = cdpr(&args);
+        assert_bad_input(&out, flag);
+        assert!(
+            !stderr(&out).contains("unexpected argument"),
+            "{}",
+            stderr(&out)
+        );
+    }
+    // A grid of 10^15 poses asked for 48 PB and aborted; now the range is in the message.
+    let out = cdpr(&["workspace", &s1, "--grid", "100000,100000,100000"]);
+    assert_bad_input(&out, "--grid: entry 1 must be in [1, 1000]");
+    let out = cdpr(&["workspace", &s1, "--grid", "1000,1000,2"]);
+    assert_bad_input(&out, "more than 1000000");
 }
 
 #[test]
@@ -440,4 +589,34 @@ fn plan_and_run_stop_at_the_time_limit() {
         );
         assert_eq!(first_null(&json(&out), ""), None);
     }
+}
+
+/// The campaign's one finding on the first full run: a cable without `ea` passed `check`
+/// as fine for `stiffness` (which then refused it), and `run` walked with an objective
+/// that scored every candidate alike (Σt/‖K‖ needs K).
+#[test]
+fn check_says_stiffness_and_run_need_every_ea_and_they_name_it() {
+    let file = edited("s1_paper.json", "no-ea.json", |v| {
+        drop(
+            v["robot"]["cables"][1]
+                .as_object_mut()
+                .unwrap()
+                .remove("ea"),
+        )
+    });
+    let file = file.to_str().unwrap();
+    let v = json_of(&cdpr(&["--json", "check", file]));
+    for sub in ["stiffness", "run"] {
+        let need = v["subcommands"][sub].as_str().unwrap();
+        assert!(need.contains("robot.cables[1].ea"), "{sub}: {v}");
+    }
+    for sub in ["wrench", "tension", "clearance", "plan"] {
+        assert_eq!(v["subcommands"][sub], "ok", "{sub}: {v}");
+    }
+    assert_bad_input(
+        &cdpr(&["stiffness", file, "--tensions", "10,10,10,10"]),
+        "robot.cables[1].ea",
+    );
+    let out = cdpr(&["run", file]);
+    assert_bad_input(&out, "robot.cables[1].ea");
 }
