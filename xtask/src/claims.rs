@@ -305,18 +305,17 @@ pub fn write_reports(
     figures: &[String],
     tables: serde_json::Value,
 ) -> Result<()> {
-    std::fs::write(dir.join("report.md"), markdown(claims, figures)).context("report.md")?;
+    let md = dir.join("report.md");
+    std::fs::write(&md, markdown(claims, figures)).with_context(|| md.display().to_string())?;
     let json = serde_json::json!({
         "claims": claims,
         "figures": figures,
         "tables": tables,
         "failed": claims.iter().filter(|c| c.fails()).map(|c| c.id.clone()).collect::<Vec<_>>(),
     });
-    std::fs::write(
-        dir.join("report.json"),
-        serde_json::to_string_pretty(&json)?,
-    )
-    .context("report.json")?;
+    let file = dir.join("report.json");
+    std::fs::write(&file, serde_json::to_string_pretty(&json)?)
+        .with_context(|| file.display().to_string())?;
     Ok(())
 }
 

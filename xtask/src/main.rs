@@ -24,7 +24,8 @@ tasks:
   tidy                          check the architecture doc, crate docs and lints
   fuzz [--parse N] [--analysis N] [--plan N] [--seed S]
                                 mutate the fixtures, run every entry point, count findings
-  reproduce [--quick] [--out D] regenerate the papers' figures and check their claims
+  reproduce [--quick] [--out D] [--force]
+                                regenerate the papers' figures and check their claims
   bench [--quick]               criterion benchmarks and the peers, one table";
 
 fn main() -> ExitCode {

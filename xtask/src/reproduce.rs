@@ -28,19 +28,26 @@ pub struct Options {
     pub quick: bool,
     /// Output folder.
     pub out: PathBuf,
+    /// Replace an `--out` folder that holds something other than an earlier output.
+    pub force: bool,
 }
 
 impl Options {
-    /// Parses `--quick` and `--out DIR`.
+    /// Parses `--quick`, `--out DIR` and `--force`. Publishing replaces the output folder
+    /// whole, so an `--out` whose replacement would delete other files is refused: empty,
+    /// a file, the current folder or one above it, or a non-empty folder that is no
+    /// earlier output (has no `report.json`) unless `--force`.
     pub fn parse(args: &[String], root: &Path) -> Result<Self> {
         let mut opts = Options {
             quick: false,
             out: root.join("target/reproduce"),
+            force: false,
         };
         let mut it = args.iter();
         while let Some(a) = it.next() {
             match a.as_str() {
                 "--quick" => opts.quick = true,
+                "--force" => opts.force = true,
                 "--out" => {
                     let dir = it.next().context("--out needs a folder")?;
                     if dir.trim().is_empty() {
@@ -49,20 +56,47 @@ impl Options {
                     opts.out = PathBuf::from(dir);
                 }
                 other => {
-                    bail!("reproduce: unknown argument `{other}` (expected --quick, --out DIR)")
+                    bail!(
+                        "reproduce: unknown argument `{other}` (expected --quick, --out DIR, --force)"
+                    )
                 }
             }
         }
-        if opts.out.exists() && !opts.out.is_dir() {
-            bail!(
-                "--out: {} exists and is not a folder",
-                std::path::absolute(&opts.out)
-                    .unwrap_or_else(|_| opts.out.clone())
-                    .display()
-            );
-        }
+        refuse_unsafe_out(&opts.out, opts.force)?;
         Ok(opts)
     }
+}
+
+/// Fails when replacing `out` whole would delete what is not an earlier output
+/// ([`Options::parse`]); messages name the full path.
+fn refuse_unsafe_out(out: &Path, force: bool) -> Result<()> {
+    let full = std::fs::canonicalize(out)
+        .or_else(|_| std::path::absolute(out))
+        .unwrap_or_else(|_| out.to_owned());
+    if !out.exists() {
+        return Ok(());
+    }
+    if !out.is_dir() {
+        bail!("--out: {} exists and is not a folder", full.display());
+    }
+    let here = std::env::current_dir().and_then(std::fs::canonicalize)?;
+    if here.starts_with(&full) {
+        bail!(
+            "--out: {} is the current folder or holds it; the output replaces its folder whole, so give a folder of its own",
+            full.display()
+        );
+    }
+    let empty = std::fs::read_dir(out)
+        .with_context(|| full.display().to_string())?
+        .next()
+        .is_none();
+    if !empty && !out.join("report.json").exists() && !force {
+        bail!(
+            "--out: {} holds files and no earlier output (no report.json); the output replaces the folder whole — give --force to replace it anyway",
+            full.display()
+        );
+    }
+    Ok(())
 }
 
 /// A progress bar on a terminal, nothing otherwise.
@@ -90,6 +124,7 @@ pub fn run(root: &Path, opts: &Options) -> Result<Vec<Claim>> {
     let staged = Options {
         quick: opts.quick,
         out: staging.clone(),
+        force: opts.force,
     };
     match run_into(root, &staged) {
         Ok(claims) => {
@@ -230,6 +265,38 @@ mod tests {
         assert!(e.to_string().contains(file.to_str().unwrap()), "{e}");
         std::fs::remove_file(&file).unwrap();
         assert_eq!(parse(&["--out", "x/y"]).unwrap().out, PathBuf::from("x/y"));
+    }
+
+    #[test]
+    fn an_out_whose_replacement_would_delete_other_files_is_refused() {
+        // Publishing replaces the folder whole: `--out .` would delete the current folder.
+        let here = std::env::current_dir().unwrap().canonicalize().unwrap();
+        for dir in [".", "..", "/"] {
+            let e = parse(&["--out", dir, "--force"]).unwrap_err().to_string();
+            assert!(e.contains("current folder"), "{dir}: {e}");
+        }
+        let e = parse(&["--out", "."]).unwrap_err().to_string();
+        assert!(e.contains(here.to_str().unwrap()), "{e}");
+        // A folder with other files: refused without --force, named in full.
+        let base = std::env::temp_dir().join(format!("xtask-out-busy-{}", std::process::id()));
+        std::fs::create_dir_all(&base).unwrap();
+        std::fs::write(base.join("notes.txt"), "mine").unwrap();
+        let e = parse(&["--out", base.to_str().unwrap()])
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("--force") && e.contains(base.to_str().unwrap()),
+            "{e}"
+        );
+        assert!(
+            parse(&["--out", base.to_str().unwrap(), "--force"])
+                .unwrap()
+                .force
+        );
+        // An earlier output is replaced without asking.
+        std::fs::write(base.join("report.json"), "{}").unwrap();
+        assert!(!parse(&["--out", base.to_str().unwrap()]).unwrap().force);
+        std::fs::remove_dir_all(&base).unwrap();
     }
 
     #[test]
