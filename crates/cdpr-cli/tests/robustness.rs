@@ -390,6 +390,10 @@ fn a_trailing_second_document_is_an_error() {
     );
 }
 
+/// A scratch file's name, the edit of a fixture that makes it, and the start of the
+/// message expected.
+type Case = (&'static str, fn(&mut Value), &'static str);
+
 /// The message after `error: FILE: `.
 fn message_of(out: &std::process::Output, file: &std::path::Path) -> String {
     let err = stderr(out);
@@ -402,7 +406,7 @@ fn message_of(out: &std::process::Output, file: &std::path::Path) -> String {
 #[test]
 fn a_fixed_size_array_of_the_wrong_length_names_the_field_the_counts_and_the_unit() {
     // serde said "invalid length 3, expected a matrix array" for four numbers.
-    let cases: [(&str, fn(&mut Value), &str); 5] = [
+    let cases: [Case; 5] = [
         (
             "anchor4.json",
             |v| v["robot"]["cables"][2]["anchor"] = json!([1, 2, 3, 4]),
@@ -443,7 +447,7 @@ fn a_fixed_size_array_of_the_wrong_length_names_the_field_the_counts_and_the_uni
 #[test]
 fn every_run_error_names_its_json_path() {
     // Each edit makes `run` refuse the scene; the message starts with the path at fault.
-    let cases: [(&str, fn(&mut Value), &str); 6] = [
+    let cases: [Case; 6] = [
         (
             "no-task.json",
             |v| drop(v.as_object_mut().unwrap().remove("task")),
