@@ -40,8 +40,8 @@ pub struct Args {
     /// else position].
     #[arg(long)]
     map: Option<MapKind>,
-    /// Cells along x, y, z: `nx,ny,nz` [workspace_analysis.grid, else 10,10,10].
-    #[arg(long)]
+    /// Cells along x, y, z: `nx,ny,nz`, each 1 to 1000 [workspace_analysis.grid, else 10,10,10].
+    #[arg(long, allow_hyphen_values = true)]
     grid: Option<String>,
     /// The box `xmin,ymin,zmin,xmax,ymax,zmax` (m); default the scene's `workspace`.
     #[arg(
@@ -92,10 +92,26 @@ fn parse_grid(text: &str) -> anyhow::Result<[usize; 3]> {
                 .map_err(|_| anyhow!("--grid: entry {} `{}` is not a count", i + 1, s.trim()))
         })
         .collect::<anyhow::Result<_>>()?;
-    match v[..] {
-        [a, b, c] => Ok([a, b, c]),
+    let cells = match v[..] {
+        [a, b, c] => [a, b, c],
         _ => bail!("--grid: expected 3 counts nx,ny,nz, got {}", v.len()),
+    };
+    // Each pose is kept in the map: the count bounds the memory (and with it the time).
+    if let Some(i) = cells
+        .iter()
+        .position(|c| !(1..=MAX_CELLS_PER_AXIS).contains(c))
+    {
+        bail!(
+            "--grid: entry {} must be in [1, {MAX_CELLS_PER_AXIS}], got {}",
+            i + 1,
+            cells[i]
+        );
     }
+    let poses: usize = cells.iter().product();
+    if poses > MAX_POSES {
+        bail!("--grid: {text} is {poses} poses, more than {MAX_POSES}");
+    }
+    Ok(cells)
 }
 
 fn vector3(text: &str, flag: &str, what: &str) -> anyhow::Result<Vector3<f64>> {
@@ -166,6 +182,12 @@ fn wrench_set(args: &Args, dof: usize, scene: Option<&WrenchSet>) -> anyhow::Res
 fn bad(e: WorkspaceError) -> Failure {
     Failure::BadInput(anyhow!("{e}"))
 }
+
+/// The most cells `--grid` may ask for along one axis.
+const MAX_CELLS_PER_AXIS: usize = 1000;
+/// The most poses (`nx·ny·nz`, one per cell) `--grid` may ask for: the workspace
+/// layer's own limit, so the flag and `workspace_analysis.grid` agree.
+use cdpr_workspace::scan::MAX_POSES;
 
 /// Runs `cdpr workspace`.
 pub fn run(args: &Args) -> Result<Output, Failure> {
