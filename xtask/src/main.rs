@@ -1,6 +1,7 @@
 //! `cargo xtask TASK`: the repository's own tasks, wired by `.cargo/config.toml`.
 //!
 //! - `tidy`: the repository checks of [`tidy`] (also run as tests by `cargo test`);
+//! - `schema`: writes `docs/scene.schema.json` from the scene types (tidy checks it);
 //! - `fuzz [--parse N] [--analysis N] [--plan N] [--seed S]`: the fuzz harness ([`fuzz`]);
 //! - `reproduce [--quick] [--out DIR]`: the papers' figures and claims ([`reproduce`]);
 //! - `bench [--quick]`: criterion benchmarks beside the peer tools ([`mod@bench`]).
@@ -22,6 +23,7 @@ const USAGE: &str = "usage: cargo xtask <task>
 
 tasks:
   tidy                          check the architecture doc, crate docs and lints
+  schema                        write docs/scene.schema.json from the scene types
   fuzz [--parse N] [--analysis N] [--plan N] [--seed S]
                                 mutate the fixtures, run every entry point, count findings
   reproduce [--quick] [--out D] regenerate the papers' figures and check their claims
@@ -43,6 +45,16 @@ fn main() -> ExitCode {
                 ExitCode::FAILURE
             }
         }
+        Some("schema") => match tidy::write_scene_schema(&root) {
+            Ok(()) => {
+                println!("schema: wrote docs/scene.schema.json");
+                ExitCode::SUCCESS
+            }
+            Err(e) => {
+                eprintln!("schema: cannot write docs/scene.schema.json: {e}");
+                ExitCode::FAILURE
+            }
+        },
         Some("fuzz") => match fuzz::run(&root, &args[1..]) {
             Ok(true) => ExitCode::SUCCESS,
             Ok(false) => ExitCode::FAILURE,

@@ -5,10 +5,14 @@
 //! `t/l + EA/l` and its singular values all stay far inside `f64`).
 //!
 //! A value outside its range is bad input: [`check_range`] fails with a
-//! [`ModelError::OutOfRange`] naming the JSON path and the range.
+//! [`ModelError::OutOfRange`] naming the JSON path and the range. The scene file's JSON
+//! Schema (`docs/scene.schema.json`) states the same ranges as `minimum` and `maximum`:
+//! a field's `#[schemars(transform = limits::SIZE.schema_range())]` puts them there.
 
 use crate::error::ModelError;
 use nalgebra::Vector3;
+use schemars::Schema;
+use serde_json::Value;
 
 /// A closed range `[min, max]` of valid values with its unit, for messages.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -81,6 +85,53 @@ pub const MOMENT: Limit = Limit {
     max: 1e10,
     unit: "N*m",
 };
+
+impl Limit {
+    /// The JSON Schema transform that states this range: `minimum` and `maximum` where
+    /// the schema admits a number — on the schema itself, on its `items` (a vector of
+    /// coordinates, a list of them) and on each alternative of an `anyOf` (an optional
+    /// value) — so one limit serves a number, an optional number, a 3-vector and a list
+    /// of 3-vectors. A field's `#[schemars(transform = limits::SIZE.schema_range())]`.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_model::limits::SIZE;
+    /// let mut schema = schemars::json_schema!({"type": "array", "items": {"type": "number"}});
+    /// SIZE.schema_range()(&mut schema);
+    /// assert_eq!(schema.get("items").unwrap()["minimum"], 1e-6);
+    /// assert_eq!(schema.get("items").unwrap()["maximum"], 1e4);
+    /// ```
+    pub fn schema_range(self) -> impl FnMut(&mut Schema) {
+        move |schema| bound_schema(schema, self)
+    }
+}
+
+/// [`Limit::schema_range`] on `schema` and the schemas inside it.
+fn bound_schema(schema: &mut Schema, limit: Limit) {
+    let numeric = |t: &Value| matches!(t.as_str(), Some("number" | "integer"));
+    let is_number = match schema.get("type") {
+        Some(Value::Array(types)) => types.iter().any(numeric),
+        Some(t) => numeric(t),
+        None => false,
+    };
+    if is_number {
+        schema.insert("minimum".into(), limit.min.into());
+        schema.insert("maximum".into(), limit.max.into());
+    }
+    if let Some(items) = schema
+        .get_mut("items")
+        .and_then(|i| <&mut Schema>::try_from(i).ok())
+    {
+        bound_schema(items, limit);
+    }
+    if let Some(Value::Array(alternatives)) = schema.get_mut("anyOf") {
+        for a in alternatives {
+            if let Ok(a) = <&mut Schema>::try_from(a) {
+                bound_schema(a, limit);
+            }
+        }
+    }
+}
 
 /// `value` is finite and inside `limit`.
 ///

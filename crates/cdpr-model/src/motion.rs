@@ -1,5 +1,6 @@
 //! Motion patterns: which components of the platform's twist and wrench a robot controls.
 
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -19,7 +20,7 @@ use std::fmt;
 /// assert_eq!(MotionPattern::Planar3.dof(), 3);
 /// assert_eq!(MotionPattern::Planar3.spatial_components(), &[0, 1, 5]);
 /// ```
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum MotionPattern {
     /// Full 6-DOF motion: three translations and three rotations.

@@ -4,10 +4,11 @@
 use crate::error::ModelError;
 use crate::limits::{self, check_range, check_range_vec};
 use nalgebra::Vector3;
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 /// An obstacle shape (docs/scene-format.md). In JSON each is an object with one key naming the shape.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum Obstacle {
     /// A solid cylinder from the end points of its axis and its radius.
@@ -24,58 +25,70 @@ pub enum Obstacle {
 }
 
 /// `{ "a": [..], "b": [..], "radius": r }`: a solid cylinder, metres.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct CylinderSpec {
     /// One end of the axis.
+    #[schemars(with = "[f64; 3]", transform = limits::COORDINATE.schema_range())]
     pub a: Vector3<f64>,
     /// The other end of the axis.
+    #[schemars(with = "[f64; 3]", transform = limits::COORDINATE.schema_range())]
     pub b: Vector3<f64>,
     /// Radius (> 0).
+    #[schemars(transform = limits::SIZE.schema_range())]
     pub radius: f64,
 }
 
 /// `{ "center": [..], "half_extents": [..], "euler_deg": [..] }`: an oriented box, metres;
 /// orientation `Rz(γ)·Ry(β)·Rx(α)` in degrees.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct CuboidSpec {
     /// Centre.
+    #[schemars(with = "[f64; 3]", transform = limits::COORDINATE.schema_range())]
     pub center: Vector3<f64>,
     /// Half side lengths along the box's own axes (each > 0).
+    #[schemars(with = "[f64; 3]", transform = limits::SIZE.schema_range())]
     pub half_extents: Vector3<f64>,
     /// Orientation `(α, β, γ)`, degrees. Default zero.
-    #[serde(default = "Vector3::zeros")]
+    #[serde(default = "Vector3::<f64>::zeros")]
+    #[schemars(with = "[f64; 3]", transform = limits::ANGLE_DEG.schema_range())]
     pub euler_deg: Vector3<f64>,
 }
 
 /// `{ "center": [..], "radius": r }`, metres.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct SphereSpec {
     /// Centre.
+    #[schemars(with = "[f64; 3]", transform = limits::COORDINATE.schema_range())]
     pub center: Vector3<f64>,
     /// Radius (> 0).
+    #[schemars(transform = limits::SIZE.schema_range())]
     pub radius: f64,
 }
 
 /// `{ "a": [..], "b": [..], "radius": r }`, metres.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct CapsuleSpec {
     /// One end of the core segment.
+    #[schemars(with = "[f64; 3]", transform = limits::COORDINATE.schema_range())]
     pub a: Vector3<f64>,
     /// The other end.
+    #[schemars(with = "[f64; 3]", transform = limits::COORDINATE.schema_range())]
     pub b: Vector3<f64>,
     /// Radius (> 0).
+    #[schemars(transform = limits::SIZE.schema_range())]
     pub radius: f64,
 }
 
 /// `{ "points": [[..], ..] }`: the convex hull of at least four non-coplanar points, metres.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ConvexSpec {
     /// The points.
+    #[schemars(with = "Vec<[f64; 3]>", transform = limits::COORDINATE.schema_range(), length(min = 4))]
     pub points: Vec<Vector3<f64>>,
 }
 

@@ -11,6 +11,7 @@ use crate::pose::Pose;
 use crate::stiffness::{CableLength, Stiffness};
 use crate::wrench::{self, Load, WrenchMatrix};
 use nalgebra::{DVector, Matrix3, Vector3};
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 /// One cable: where it leaves the frame, where it is tied to the platform, its tension
@@ -18,38 +19,46 @@ use serde::{Deserialize, Serialize};
 ///
 /// In scene files: `{ "anchor": [x, y, z], "attachment": [x, y, z], "t_min": N, "t_max": N,
 /// "ea": N }`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Cable {
     /// Anchor point `a_i` in the world frame, metres (the exit point of the pulley).
+    #[schemars(with = "[f64; 3]", transform = limits::COORDINATE.schema_range())]
     pub anchor: Vector3<f64>,
     /// Attachment point `b_i` in the platform frame, metres.
+    #[schemars(with = "[f64; 3]", transform = limits::COORDINATE.schema_range())]
     pub attachment: Vector3<f64>,
     /// Lowest admissible tension, newtons (≥ 0).
+    #[schemars(transform = limits::TENSION.schema_range())]
     pub t_min: f64,
     /// Highest admissible tension, newtons (> `t_min`).
+    #[schemars(transform = limits::TENSION.schema_range())]
     pub t_max: f64,
     /// Axial stiffness `E·A` (Young's modulus times cross-section), newtons. The cable's
     /// spring constant is `k_i = E·A / l_i`. Needed only by the stiffness (and what uses
     /// it, the reconfiguration's objective); absent, those say
     /// [`ModelError::MissingEa`].
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(transform = limits::AXIAL_STIFFNESS.schema_range())]
     pub ea: Option<f64>,
 }
 
 /// The moving platform: a rigid body with a mass, a centre of mass and, for collision
 /// checks, an optional box shape centred on the platform frame's origin.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Platform {
     /// Mass, kilograms (> 0).
+    #[schemars(transform = limits::MASS.schema_range())]
     pub mass: f64,
     /// Centre of mass in the platform frame, metres.
-    #[serde(default = "Vector3::zeros")]
+    #[serde(default = "Vector3::<f64>::zeros")]
+    #[schemars(with = "[f64; 3]", transform = limits::COORDINATE.schema_range())]
     pub com: Vector3<f64>,
     /// Full side lengths of the platform's box along its X, Y, Z axes, metres; the box is
     /// centred on the platform frame's origin.
     #[serde(rename = "box", default, skip_serializing_if = "Option::is_none")]
+    #[schemars(with = "Option<[f64; 3]>", transform = limits::SIZE.schema_range())]
     pub box_size: Option<Vector3<f64>>,
 }
 
@@ -64,12 +73,14 @@ pub struct Platform {
 /// assert!(b.contains(&Vector3::new(0.5, 0.5, 0.0), 0.0));
 /// assert!(!b.contains(&Vector3::new(0.5, 0.8, 0.0), 1e-9));
 /// ```
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Aabb {
     /// Lower corner, metres.
+    #[schemars(with = "[f64; 3]", transform = limits::COORDINATE.schema_range())]
     pub min: Vector3<f64>,
     /// Upper corner, metres.
+    #[schemars(with = "[f64; 3]", transform = limits::COORDINATE.schema_range())]
     pub max: Vector3<f64>,
 }
 
@@ -140,7 +151,7 @@ impl Aabb {
 /// robot.validate().unwrap();
 /// assert_eq!(robot.redundancy(), 1);
 /// ```
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Robot {
     /// A human-readable name.
@@ -149,10 +160,12 @@ pub struct Robot {
     pub motion: MotionPattern,
     /// Gravitational acceleration in the world frame, m/s². Default `(0, 0, −9.81)` (z up).
     #[serde(default = "default_gravity")]
+    #[schemars(with = "[f64; 3]", transform = limits::GRAVITY.schema_range())]
     pub gravity: Vector3<f64>,
     /// The platform.
     pub platform: Platform,
     /// The cables, in order; cable `i` of the papers is `cables[i - 1]`.
+    #[schemars(length(min = 3))]
     pub cables: Vec<Cable>,
     /// For a reconfigurable robot: the box each anchor may move in, one per cable.
     #[serde(default, skip_serializing_if = "Option::is_none")]

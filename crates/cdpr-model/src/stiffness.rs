@@ -36,6 +36,7 @@ use crate::motion::MotionPattern;
 use crate::pose::{Pose, skew};
 use crate::robot::Robot;
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix6};
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 /// Which length the cable spring constant `k_i = E·A / ℓ` uses.
@@ -51,7 +52,7 @@ pub enum CableLength {
 }
 
 /// A scalar measure of a stiffness matrix, for optimisation.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum StiffnessMeasure {
     /// Frobenius norm `‖K‖_F = (Σ K_ij²)^½` (\[P1\] eq. 17). The default.

@@ -11,6 +11,7 @@ use crate::motion::MotionPattern;
 use crate::pose::Pose;
 use crate::robot::Robot;
 use nalgebra::{DMatrix, DVector, Matrix3xX, Matrix6xX, Vector3};
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 /// The wrench matrix `J` (`n × m`): column `i` is the unit wrench that cable `i` applies
@@ -96,14 +97,16 @@ impl WrenchMatrix {
 
 /// A wrench `(f, μ)` given in a scene file besides gravity: force (N) at the platform's
 /// reference point and moment (N·m), both in the world frame.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Load {
     /// Force, newtons.
-    #[serde(default = "Vector3::zeros")]
+    #[serde(default = "Vector3::<f64>::zeros")]
+    #[schemars(with = "[f64; 3]", transform = crate::limits::FORCE.schema_range())]
     pub force: Vector3<f64>,
     /// Moment about the platform's reference point, newton-metres.
-    #[serde(default = "Vector3::zeros")]
+    #[serde(default = "Vector3::<f64>::zeros")]
+    #[schemars(with = "[f64; 3]", transform = crate::limits::MOMENT.schema_range())]
     pub moment: Vector3<f64>,
 }
 

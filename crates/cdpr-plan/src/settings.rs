@@ -7,10 +7,11 @@ use crate::apf::ApfParams;
 use cdpr_model::ModelError;
 use cdpr_model::check::check_share;
 use cdpr_model::limits::{self, Limit, check_count_range, check_range};
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 /// The path planner to run.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum PlannerAlgorithm {
     /// RRT\* guided by an artificial potential field inside a safe-distance band (\[P1\]):
@@ -41,7 +42,7 @@ impl PlannerAlgorithm {
 
 /// How the planner's raw path is shortened before it is used (docs/conventions.md, "Path planning", `cdpr plan`'s
 /// `path`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum ShortcutMethod {
     /// \[P1\]'s greedy shortcut: from each waypoint to the farthest later one in view.
@@ -77,7 +78,7 @@ impl ShortcutMethod {
 /// assert_eq!((s.step, s.x_lower(), s.algorithm), (0.05, 0.01, PlannerAlgorithm::RrtStarApf));
 /// assert_eq!(s.seed, PlannerSettings::default().seed); // the rest are the defaults
 /// ```
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct PlannerSettings {
     /// Which planner.
@@ -85,35 +86,46 @@ pub struct PlannerSettings {
     /// RNG seed.
     pub seed: u64,
     /// RRT\*-APF step length `v_step`, m.
+    #[schemars(transform = limits::SIZE.schema_range())]
     pub step: f64,
     /// Goal threshold `r_g`, m.
+    #[schemars(transform = limits::SIZE.schema_range())]
     pub goal_radius: f64,
     /// RRT\*-APF: radius `r_s` of the sampling ball around the goal, m.
+    #[schemars(transform = limits::SIZE.schema_range())]
     pub sample_radius: f64,
     /// Safe band `[x_lower, x_upper]` of platform–obstacle distance, m. Its lower edge is
     /// the least platform–obstacle distance `x_lower` every layer keeps
     /// ([`PlannerSettings::x_lower`]).
+    #[schemars(transform = limits::DISTANCE.schema_range())]
     pub band: [f64; 2],
     /// APF attraction gain η.
+    #[schemars(transform = APF_GAIN.schema_range())]
     pub eta: f64,
     /// APF repulsion gain k.
+    #[schemars(transform = APF_GAIN.schema_range())]
     pub k: f64,
     /// RRT\*-APF neighbourhood radius, m.
+    #[schemars(transform = limits::SIZE.schema_range())]
     pub neighbour_radius: f64,
     /// Iteration budget.
+    #[schemars(range(min = 1, max = MAX_ITERATIONS))]
     pub max_iterations: u64,
     /// RRT\*-APF only: the share of iterations (0…1) that are plain RRT\* iterations (the
     /// goal with probability `goal_bias`, else a uniform sample in the workspace; an
     /// extension of at most `range` toward it) instead of sampling in the goal ball and
     /// following the potential field. Default 0: the algorithm as printed in \[P1\] (the
     /// crate's tests show it is not complete on blocked scenes).
+    #[schemars(range(min = 0.0, max = 1.0))]
     pub uniform_share: f64,
     /// RRT\* (and RRT\*-APF's uniform iterations): the probability (0…1) of sampling the
     /// goal itself. Default 0.05 (OMPL's).
+    #[schemars(range(min = 0.0, max = 1.0))]
     pub goal_bias: f64,
     /// RRT\*: the longest edge, m; also the largest neighbourhood radius. Default none:
     /// 0.2 × the workspace's diagonal (OMPL's `range`).
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[schemars(transform = limits::SIZE.schema_range())]
     pub range: Option<f64>,
     /// Keep improving the path until `max_iterations` instead of stopping at the first
     /// solution (\[P1\] stops). Default false.
@@ -124,9 +136,11 @@ pub struct PlannerSettings {
     /// `min(range, γ·(ln n / n)^(1/3))`, `γ = f·(2·(1 + 1/3)·μ/ζ₃)^(1/3)` (μ the
     /// workspace's volume, `ζ₃ = 4π/3`); `f > 1` keeps RRT\* asymptotically optimal.
     /// Default 1.1 (OMPL's).
+    #[schemars(transform = REWIRE_FACTOR.schema_range())]
     pub rewire_factor: f64,
     /// Wall-time budget of planning (and of a whole `cdpr run`), s, in
     /// `[0.001, 86400]`; planning stops there with no path. Default 10.
+    #[schemars(transform = cdpr_model::budget::TIME_LIMIT.schema_range())]
     pub time_limit: f64,
 }
 

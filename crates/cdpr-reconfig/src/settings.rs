@@ -4,6 +4,7 @@
 use cdpr_model::limits::{self, Limit, check_count_range, check_range};
 use cdpr_model::{ModelError, StiffnessMeasure};
 use cdpr_tension::Policy;
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 /// The reconfiguration's settings: the scene's `reconfig` section.
@@ -17,14 +18,17 @@ use serde::{Deserialize, Serialize};
 /// // Without its own value, the cable–cable clearance is D_min.
 /// assert_eq!(s.cable_pair_clearance(), 0.03);
 /// ```
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct ReconfigSettings {
     /// Least cable–obstacle distance `D_min`, m (\[P1\] gives none; default 0.02 m).
+    #[schemars(transform = limits::DISTANCE.schema_range())]
     pub d_min: f64,
     /// PSO swarm size.
+    #[schemars(range(min = 1, max = MAX_PARTICLES))]
     pub particles: usize,
     /// PSO iterations.
+    #[schemars(range(min = 1, max = MAX_ITERATIONS))]
     pub iterations: usize,
     /// RNG seed.
     pub seed: u64,
@@ -33,10 +37,12 @@ pub struct ReconfigSettings {
     /// Which norm of `K` the objective `Σt / ‖K‖` divides by.
     pub stiffness_measure: StiffnessMeasure,
     /// Longest segment of the discretised path, m.
+    #[schemars(transform = SEGMENT_LENGTH.schema_range())]
     pub segment_length: f64,
     /// Least cable–cable distance, m; `None` (the default) means `d_min`
     /// ([`ReconfigSettings::cable_pair_clearance`]).
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[schemars(transform = limits::DISTANCE.schema_range())]
     pub cable_clearance: Option<f64>,
     /// Beyond \[P1\]: plan only through platform positions where every cable can be kept
     /// `d_min` (plus `cable_slack`) from the obstacles by some anchor in its reach box.
@@ -44,6 +50,7 @@ pub struct ReconfigSettings {
     pub cable_aware_planning: bool,
     /// Extra clearance the cable-aware planner asks of each cable beyond `d_min`, m
     /// (default 0.005), leaving room for the swept triangles and the tension constraints.
+    #[schemars(transform = limits::DISTANCE.schema_range())]
     pub cable_slack: f64,
 }
 

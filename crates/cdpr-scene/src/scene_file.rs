@@ -6,6 +6,7 @@ use cdpr_model::scene::{parse_json, read_file};
 use cdpr_model::{Aabb, Load, ModelError, NamedPose, Robot, Scene, SceneError, Task};
 use cdpr_plan::PlannerSettings;
 use cdpr_reconfig::ReconfigSettings;
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -34,7 +35,7 @@ use std::path::Path;
 /// let e = SceneFile::from_json_str(text).unwrap_err();
 /// assert!(e.to_string().starts_with("plannr: unknown field `plannr`"), "{e}");
 /// ```
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(from = "Document", into = "Document")]
 pub struct SceneFile {
     /// The scene format's version the file declares (`version`); absent means
@@ -52,26 +53,46 @@ pub struct SceneFile {
 /// The document as serde reads it: every top-level field listed, so that an unknown one
 /// is rejected with its name and the error paths and line numbers are serde's own (a
 /// flattened [`Scene`] would lose both). The model's fields carry [`Scene`]'s attributes.
-#[derive(Debug, Clone, Serialize, Deserialize)]
+/// Its JSON Schema is the scene file's ([`SceneFile::json_schema`]), so the comments on
+/// its fields are the schema's descriptions.
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
+#[schemars(
+    title = "cdpr scene file",
+    description = "A cable-driven parallel robot and its world, with the settings of the analyses that read it (docs/scene-format.md)."
+)]
 struct Document {
+    /// The JSON Schema the file follows, for editors (read and ignored; not written back).
+    #[serde(rename = "$schema", default, skip_serializing)]
+    _schema: Option<String>,
+    /// The scene format's version; absent means the current one. Another version is refused.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(range(min = SCENE_FORMAT_VERSION, max = SCENE_FORMAT_VERSION))]
     version: Option<u32>,
+    /// Where the data comes from and every departure from the source.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     notes: Vec<String>,
+    /// The robot.
     robot: Robot,
+    /// The load on the platform besides gravity (N, N·m, world frame). Default none.
     #[serde(default)]
     load: Load,
+    /// The obstacles, each an object with one key naming its shape.
     #[serde(default)]
     obstacles: Vec<Obstacle>,
+    /// The box the platform's reference point must stay in, m.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     workspace: Option<Aabb>,
+    /// A point-to-point task.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     task: Option<Task>,
+    /// Named poses for analysis.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     poses: Vec<NamedPose>,
+    /// The planner's settings (`cdpr plan`, `cdpr run`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     planner: Option<PlannerSettings>,
+    /// The reconfiguration's settings (`cdpr run`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     reconfig: Option<ReconfigSettings>,
 }
@@ -107,6 +128,7 @@ impl From<SceneFile> for Document {
             poses,
         } = f.scene;
         Self {
+            _schema: None,
             version: f.version,
             notes,
             robot,
@@ -139,6 +161,39 @@ impl From<SceneFile> for Document {
 pub const SCENE_FORMAT_VERSION: u32 = 1;
 
 impl SceneFile {
+    /// The JSON Schema (draft 2020-12) of a scene file: what [`SceneFile::from_json_str`]
+    /// parses — every field with its type, unknown fields refused
+    /// (`additionalProperties: false`), numbers with the ranges of
+    /// [`cdpr_model::limits`] as `minimum` and `maximum`. The checks that relate fields
+    /// (`t_min < t_max`, one reach box per cable, no cable of zero length) are
+    /// [`SceneFile::validate`]'s alone. `docs/scene.schema.json` is this, pretty-printed
+    /// (`cargo xtask schema` writes it).
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_scene::SceneFile;
+    /// let schema = SceneFile::json_schema();
+    /// assert_eq!(schema["additionalProperties"], false);
+    /// assert_eq!(schema["required"], serde_json::json!(["robot"]));
+    /// let mass = &schema["$defs"]["Platform"]["properties"]["mass"];
+    /// assert_eq!((mass["minimum"].as_f64(), mass["maximum"].as_f64()), (Some(1e-3), Some(1e6)));
+    /// ```
+    pub fn json_schema() -> serde_json::Value {
+        // A type's description is its doc comment up to its example, which is Rust.
+        let prose_only = |schema: &mut schemars::Schema| {
+            if let Some(serde_json::Value::String(d)) = schema.get_mut("description")
+                && let Some(end) = d.find("\n\n# Example")
+            {
+                d.truncate(end);
+            }
+        };
+        schemars::generate::SchemaSettings::draft2020_12()
+            .with_transform(schemars::transform::RecursiveTransform(prose_only))
+            .into_generator()
+            .into_root_schema_for::<SceneFile>()
+            .to_value()
+    }
+
     /// Parses and validates a scene document.
     ///
     /// # Errors

@@ -5,6 +5,7 @@
 //! scene files as the snake_case spelling (`"min_norm"`).
 
 use crate::error::TensionError;
+use schemars::JsonSchema;
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 use std::fmt;
 use std::str::FromStr;
@@ -104,7 +105,7 @@ impl Method {
 /// assert_eq!(p, Policy::IntervalMidpoint);
 /// assert_eq!(serde_json::to_string(&Policy::MinNorm).unwrap(), "\"min_norm\"");
 /// ```
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum Policy {
     /// The polygon's centroid (\[P2\] eqs. 30–31; `r = 2`; the midpoint for `r = 1`).

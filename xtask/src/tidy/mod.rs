@@ -4,10 +4,12 @@
 
 mod citations;
 mod layers;
+mod schema;
 mod shipped;
 
 pub use citations::no_file_cites_the_private_reading;
 pub use layers::{layers_depend_only_downwards, layers_match_the_diagram};
+pub use schema::{scene_schema_is_current, write_scene_schema};
 pub use shipped::shipped_scenes_match_the_fixtures;
 
 use std::fs;
@@ -43,6 +45,7 @@ pub fn check_all(root: &Path) -> Vec<String> {
     problems.extend(viewer_bundle_matches_the_lock(root));
     problems.extend(no_file_cites_the_private_reading(root));
     problems.extend(shipped_scenes_match_the_fixtures(root));
+    problems.extend(scene_schema_is_current(root));
     problems
 }
 
