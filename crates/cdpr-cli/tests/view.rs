@@ -364,6 +364,7 @@ fn a_workspace_map_becomes_a_point_cloud_with_its_verdicts() {
 fn every_obstacle_kind_reaches_the_page_in_three_js_terms_and_the_data_is_escaped() {
     let mut v = read_fixture("s1_story.json");
     v["robot"]["name"] = json!("robot </script><!-- \u{2028} & co");
+    v["robot"]["platform"]["box_center"] = json!([0.0, 0.01, -0.02]);
     v["obstacles"] = json!([
         { "box": { "center": [1.0, 0.5, 1.0], "half_extents": [0.1, 0.2, 0.3], "euler_deg": [0.0, 0.0, 90.0] } },
         { "cylinder": { "a": [0.5, 0.75, 0.5], "b": [1.5, 0.75, 0.5], "radius": 0.25 } },
@@ -385,6 +386,9 @@ fn every_obstacle_kind_reaches_the_page_in_three_js_terms_and_the_data_is_escape
     assert!(!data.contains('\u{2028}') && !data.contains('<') && data.contains("\\u2028"));
     let b = blob(&page);
     assert_eq!(b["title"], v["robot"]["name"]);
+    // The platform box as the collision layer places it: its size and its centre.
+    assert_eq!(b["platform_box"], v["robot"]["platform"]["box"]);
+    assert_eq!(b["platform_box_center"], json!([0.0, 0.01, -0.02]));
     let o = b["obstacles"].as_array().unwrap();
     let kinds: Vec<&str> = o.iter().map(|o| o["kind"].as_str().unwrap()).collect();
     assert_eq!(kinds, ["box", "cylinder", "capsule", "sphere", "convex"]);

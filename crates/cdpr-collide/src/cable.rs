@@ -229,9 +229,10 @@ pub fn platform_interference(
     let Some(h) = platform.half_extents() else {
         return Ok(0.0);
     };
+    // In the frame of the box: the platform frame moved to the box's centre.
     let rt = pose.rotation().transpose();
-    let a = rt * (attachment - pose.position);
-    let b = rt * (anchor - pose.position);
+    let a = rt * (attachment - pose.position) - platform.center();
+    let b = rt * (anchor - pose.position) - platform.center();
     let d = b - a;
     let (mut t0, mut t1) = (0.0f64, 1.0f64);
     for k in 0..3 {

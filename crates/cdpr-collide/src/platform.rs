@@ -1,10 +1,11 @@
 //! The platform's shape at a pose and swept between two poses (\[P1\] §III-B, Fig. 3).
 //!
 //! The platform is the box of the scene file (`robot.platform.box`, full side lengths,
-//! centred on the platform frame's origin), or its reference point when the file gives no
-//! box. Its swept body is the convex hull of its vertices at both poses — exact for a
-//! translation — and, for a rotation, the subdivision of [`crate::swept`] with margin
-//! `δ = ρ·(θ/k)²/8`, `ρ` the half-diagonal of the box.
+//! centred at `robot.platform.box_center` in the platform frame, by default its origin), or
+//! its reference point when the file gives no box. Its swept body is the convex hull of its
+//! vertices at both poses — exact for a translation — and, for a rotation, the subdivision
+//! of [`crate::swept`] with margin `δ = ρ·(θ/k)²/8`, `ρ` the largest distance of a vertex
+//! from the platform frame's origin (the centre of the rotation).
 
 use crate::body::Body;
 use crate::convert::vec;
@@ -14,7 +15,8 @@ use cdpr_model::{Pose, Robot};
 use nalgebra::{Matrix3, Vector3};
 use parry3d_f64::math::Vector;
 
-/// The platform's collision shape: a box centred on the platform frame's origin, or a point.
+/// The platform's collision shape: a box aligned with the platform frame and centred at a
+/// point of it (by default its origin), or the frame's origin alone.
 ///
 /// # Example
 /// ```
@@ -27,6 +29,7 @@ use parry3d_f64::math::Vector;
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PlatformShape {
     half_extents: Option<Vector3<f64>>,
+    center: Vector3<f64>,
 }
 
 impl PlatformShape {
@@ -40,12 +43,45 @@ impl PlatformShape {
         }
         Ok(Self {
             half_extents: Some(size * 0.5),
+            center: Vector3::zeros(),
+        })
+    }
+
+    /// This box moved to be centred at `center` (m, platform frame); a point stays the
+    /// frame's origin.
+    ///
+    /// # Errors
+    /// [`CollideError::NonFiniteInput`] (`robot.platform.box_center`) for a NaN or
+    /// infinite coordinate.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_collide::PlatformShape;
+    /// use nalgebra::Vector3;
+    /// let p = PlatformShape::cuboid(Vector3::new(0.2, 0.2, 0.1)).unwrap();
+    /// let p = p.centered_at(Vector3::new(0.0, 0.0, 0.05)).unwrap();
+    /// // The corners now span z ∈ [0, 0.1]; the farthest is √(0.1² + 0.1² + 0.1²) away.
+    /// assert!(p.vertices().iter().all(|v| v.z == 0.0 || v.z == 0.1));
+    /// assert!((p.circumradius() - 0.03f64.sqrt()).abs() < 1e-15);
+    /// ```
+    pub fn centered_at(self, center: Vector3<f64>) -> Result<Self, CollideError> {
+        if !center.iter().all(|c| c.is_finite()) {
+            return Err(CollideError::NonFiniteInput {
+                what: "robot.platform.box_center".into(),
+            });
+        }
+        Ok(match self.half_extents {
+            Some(_) => Self { center, ..self },
+            None => self,
         })
     }
 
     /// The platform's reference point only.
     pub fn point() -> Self {
-        Self { half_extents: None }
+        Self {
+            half_extents: None,
+            center: Vector3::zeros(),
+        }
     }
 
     /// The robot's platform box, or its reference point when it has none.
@@ -64,7 +100,7 @@ impl PlatformShape {
     /// ```
     pub fn from_robot(robot: &Robot) -> Result<Self, CollideError> {
         match robot.platform.box_size {
-            Some(size) => Self::cuboid(size),
+            Some(size) => Self::cuboid(size)?.centered_at(robot.platform.box_center),
             None => Ok(Self::point()),
         }
     }
@@ -74,25 +110,33 @@ impl PlatformShape {
         self.half_extents
     }
 
-    /// The vertices in the platform frame, m: the 8 corners `(±hx, ±hy, ±hz)`, or the origin.
+    /// The box's centre `c` in the platform frame, m (the origin for a point).
+    pub fn center(&self) -> Vector3<f64> {
+        self.center
+    }
+
+    /// The vertices in the platform frame, m: the 8 corners `c + (±hx, ±hy, ±hz)`, or the
+    /// origin.
     pub fn vertices(&self) -> Vec<Vector3<f64>> {
         match self.half_extents {
             None => vec![Vector3::zeros()],
             Some(h) => (0..8)
                 .map(|i| {
                     let sign = |bit: usize| if i & bit == 0 { -1.0 } else { 1.0 };
-                    Vector3::new(sign(1) * h.x, sign(2) * h.y, sign(4) * h.z)
+                    self.center + Vector3::new(sign(1) * h.x, sign(2) * h.y, sign(4) * h.z)
                 })
                 .collect(),
         }
     }
 
-    /// `ρ`: the largest distance of a vertex from the platform frame's origin, m.
+    /// `ρ`: the largest distance of a vertex from the platform frame's origin,
+    /// `‖(|c_k| + h_k)_k‖`, m.
     pub fn circumradius(&self) -> f64 {
-        self.half_extents.map_or(0.0, |h| h.norm())
+        self.half_extents
+            .map_or(0.0, |h| (self.center.abs() + h).norm())
     }
 
-    /// The platform at `pose`: the box `p + R·x`, `|x_k| ≤ h_k`.
+    /// The platform at `pose`: the box `p + R·(c + x)`, `|x_k| ≤ h_k`.
     ///
     /// # Errors
     /// [`CollideError::NonFinitePose`].
@@ -113,7 +157,8 @@ impl PlatformShape {
 
     fn at_rotation(&self, p: &Vector3<f64>, r: &Matrix3<f64>) -> Body {
         match self.half_extents {
-            Some(h) => Body::cuboid(p, &h, r).unwrap_or_else(|_| Body::from_glam_points(&[vec(p)])),
+            Some(h) => Body::cuboid(&(p + r * self.center), &h, r)
+                .unwrap_or_else(|_| Body::from_glam_points(&[vec(p)])),
             None => Body::from_glam_points(&[vec(p)]),
         }
     }

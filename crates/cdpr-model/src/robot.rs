@@ -44,7 +44,8 @@ pub struct Cable {
 }
 
 /// The moving platform: a rigid body with a mass, a centre of mass and, for collision
-/// checks, an optional box shape centred on the platform frame's origin.
+/// checks, an optional box shape aligned with the platform frame, centred on its origin or
+/// at `box_center`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Platform {
@@ -56,10 +57,20 @@ pub struct Platform {
     #[schemars(with = "[f64; 3]", transform = limits::COORDINATE.schema_range())]
     pub com: Vector3<f64>,
     /// Full side lengths of the platform's box along its X, Y, Z axes, metres; the box is
-    /// centred on the platform frame's origin.
+    /// centred at [`Platform::box_center`].
     #[serde(rename = "box", default, skip_serializing_if = "Option::is_none")]
     #[schemars(with = "Option<[f64; 3]>", transform = limits::SIZE.schema_range())]
     pub box_size: Option<Vector3<f64>>,
+    /// Centre of the platform's box in the platform frame, metres (`box_center`; default
+    /// the origin): the box is the points `box_center + x`, `|x_k| ≤ box[k]/2`. Without a
+    /// box it has no effect.
+    #[serde(default = "Vector3::<f64>::zeros", skip_serializing_if = "is_origin")]
+    #[schemars(with = "[f64; 3]", transform = limits::COORDINATE.schema_range())]
+    pub box_center: Vector3<f64>,
+}
+
+fn is_origin(v: &Vector3<f64>) -> bool {
+    *v == Vector3::zeros()
 }
 
 /// An axis-aligned box `[min, max]` in the world frame, metres. A flat side
@@ -144,7 +155,7 @@ impl Aabb {
 ///     name: "point robot".into(),
 ///     motion: MotionPattern::Translational3,
 ///     gravity: Vector3::new(0.0, 0.0, 9.81),
-///     platform: Platform { mass: 1.0, com: Vector3::zeros(), box_size: None },
+///     platform: Platform { mass: 1.0, com: Vector3::zeros(), box_size: None, box_center: Vector3::zeros() },
 ///     cables: vec![corner(0.0, 0.0), corner(2.0, 0.0), corner(2.0, 1.5), corner(0.0, 1.5)],
 ///     reach: None,
 /// };
@@ -235,6 +246,11 @@ impl Robot {
         if let Some(size) = &p.box_size {
             check_range_vec("robot.platform.box", size, limits::SIZE)?;
         }
+        check_range_vec(
+            "robot.platform.box_center",
+            &p.box_center,
+            limits::COORDINATE,
+        )?;
         if self.cables.len() < self.dof() {
             return Err(ModelError::TooFewCables {
                 cables: self.cables.len(),

@@ -42,6 +42,7 @@ fn robot(motion: MotionPattern, jitter: &[[f64; 6]]) -> Robot {
             mass: 1.0,
             com: Vector3::zeros(),
             box_size: None,
+            box_center: Vector3::zeros(),
         },
         cables,
         reach: None,

@@ -62,6 +62,7 @@ fn case() -> impl Strategy<Value = Case> {
                         mass,
                         com,
                         box_size: None,
+                        box_center: Vector3::zeros(),
                     },
                     cables,
                     reach: None,
@@ -318,6 +319,7 @@ fn zero_length_cable_names_the_cable_and_the_pose() {
             mass: 1.0,
             com: Vector3::zeros(),
             box_size: None,
+            box_center: Vector3::zeros(),
         },
         cables: (0..4)
             .map(|i| Cable {

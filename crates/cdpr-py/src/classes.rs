@@ -141,10 +141,10 @@ impl Robot {
     /// frame, attachments in the platform frame), `mass` (kg), tension bounds `t_min`,
     /// `t_max` (N; one number or one per cable), `ea` (E·A, N; one or per cable; default
     /// 1e5; only the cable stiffness K₂ uses it), `motion` (`spatial6`, `translational3`,
-    /// `planar3`), `com` and `box` (m), `gravity` (m/s²). Validated as a scene file's
-    /// robot.
+    /// `planar3`), `com`, `box` and `box_center` (m; the box's side lengths and its centre
+    /// in the platform frame), `gravity` (m/s²). Validated as a scene file's robot.
     #[new]
-    #[pyo3(signature = (anchors, attachments, *, mass, t_min, t_max, ea=None, motion="spatial6", com=None, r#box=None, gravity=None, name="robot"))]
+    #[pyo3(signature = (anchors, attachments, *, mass, t_min, t_max, ea=None, motion="spatial6", com=None, r#box=None, box_center=None, gravity=None, name="robot"))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -157,6 +157,7 @@ impl Robot {
         motion: &str,
         com: Option<&Bound<'_, PyAny>>,
         r#box: Option<&Bound<'_, PyAny>>,
+        box_center: Option<&Bound<'_, PyAny>>,
         gravity: Option<&Bound<'_, PyAny>>,
         name: &str,
     ) -> PyResult<Self> {
@@ -175,6 +176,7 @@ impl Robot {
             mass,
             com: three(com, "com", [0.0; 3])?,
             box_size: r#box.map(|b| three(Some(b), "box", [0.0; 3])).transpose()?,
+            box_center: three(box_center, "box_center", [0.0; 3])?,
             gravity: three(gravity, "gravity", [0.0, 0.0, -9.81])?,
             anchors,
         };

@@ -137,7 +137,7 @@ fn unknown_fields_are_named_with_their_path() {
     assert_eq!(e.path().as_deref(), Some("plannr"), "{e}");
     assert!(
         e.to_string()
-            .contains("expected one of `version`, `notes`, `robot`"),
+            .contains("expected one of `$schema`, `version`, `notes`, `robot`"),
         "{e}"
     );
     let e = parse_edited(|v| v["planner"]["stepp"] = json!(0.1));

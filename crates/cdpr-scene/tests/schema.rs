@@ -70,11 +70,13 @@ fn accepted_by_both(validator: &jsonschema::Validator, doc: &Value) {
 }
 
 #[test]
-fn the_base_scene_and_a_schema_key_are_accepted() {
+fn the_base_scene_a_schema_key_and_a_box_center_are_accepted() {
     let validator = validator();
     let mut doc = scene();
     accepted_by_both(&validator, &doc);
     doc["$schema"] = json!("../docs/scene.schema.json");
+    accepted_by_both(&validator, &doc);
+    doc["robot"]["platform"]["box_center"] = json!([0, 0, 0.1]);
     accepted_by_both(&validator, &doc);
 }
 

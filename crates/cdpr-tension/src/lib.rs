@@ -44,7 +44,7 @@
 //!     name: "IPAnema-like".into(),
 //!     motion: MotionPattern::Spatial6,
 //!     gravity: Vector3::new(0.0, 0.0, -9.81),
-//!     platform: Platform { mass: 1.0, com: Vector3::zeros(), box_size: None },
+//!     platform: Platform { mass: 1.0, com: Vector3::zeros(), box_size: None, box_center: Vector3::zeros() },
 //!     cables,
 //!     reach: None,
 //! };

@@ -182,7 +182,7 @@ impl TensionProblem {
     /// let robot = Robot {
     ///     name: "hanging point".into(), motion: MotionPattern::Translational3,
     ///     gravity: Vector3::new(0.0, 0.0, -9.81),
-    ///     platform: Platform { mass: 1.0, com: Vector3::zeros(), box_size: None },
+    ///     platform: Platform { mass: 1.0, com: Vector3::zeros(), box_size: None, box_center: Vector3::zeros() },
     ///     cables: vec![cable(1.0, 1.0), cable(-1.0, 1.0), cable(-1.0, -1.0), cable(1.0, -1.0)],
     ///     reach: None,
     /// };
@@ -216,7 +216,7 @@ impl TensionProblem {
     /// let robot = Robot {
     ///     name: "hanging point".into(), motion: MotionPattern::Translational3,
     ///     gravity: Vector3::new(0.0, 0.0, -9.81),
-    ///     platform: Platform { mass: 1.0, com: Vector3::zeros(), box_size: None },
+    ///     platform: Platform { mass: 1.0, com: Vector3::zeros(), box_size: None, box_center: Vector3::zeros() },
     ///     cables: vec![cable(1.0, 1.0), cable(-1.0, 1.0), cable(-1.0, -1.0), cable(1.0, -1.0)],
     ///     reach: None,
     /// };

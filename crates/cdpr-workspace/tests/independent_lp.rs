@@ -56,6 +56,7 @@ fn random_robot(rng: &mut ChaCha8Rng, motion: MotionPattern, m: usize) -> Robot 
             mass: rng.random_range(0.1..3.0),
             com: Vector3::zeros(),
             box_size: None,
+            box_center: Vector3::zeros(),
         },
         cables,
         reach: None,

@@ -209,12 +209,15 @@
     marker(data.task.goal, COLOURS.goal);
   }
 
-  // The platform: a box (or a small ball) with its frame's axes.
+  // The platform: a box centred at platform_box_center in its frame (the collision
+  // layer's box, robot.platform.box_center), or a small ball, with the frame's axes.
   const platform = new THREE.Group();
   if (data.platform_box) {
     const b = data.platform_box;
     const g = new THREE.BoxGeometry(b[0], b[1], b[2]);
     const body = new THREE.Mesh(g, new THREE.MeshStandardMaterial({ color: COLOURS.platform, roughness: 0.6 }));
+    const c = data.platform_box_center || [0, 0, 0];
+    body.position.set(c[0], c[1], c[2]);
     body.add(new THREE.LineSegments(new THREE.EdgesGeometry(g),
       new THREE.LineBasicMaterial({ color: COLOURS.platformEdge })));
     platform.add(body);

@@ -222,6 +222,7 @@ fn robot(
             mass: body.mass,
             com: axes * body.com,
             box_size: Some(box_size),
+            box_center: Vector3::zeros(),
         },
         cables,
         reach: None,

@@ -67,6 +67,7 @@ class Robot:
         motion: Literal["spatial6", "translational3", "planar3"] = "spatial6",
         com: Optional[ArrayLike] = None,
         box: Optional[ArrayLike] = None,
+        box_center: Optional[ArrayLike] = None,
         gravity: Optional[ArrayLike] = None,
         name: str = "robot",
     ) -> Robot:
@@ -80,6 +81,7 @@ class Robot:
         motion: the motion pattern (6, 3 and 3 degrees of freedom).
         com: centre of mass in the platform frame, m (default 0).
         box: the platform box's side lengths, m (for clearances; default none).
+        box_center: the box's centre in the platform frame, m (default the origin).
         gravity: m/s² in the world frame (default (0, 0, -9.81)).
         """
 

@@ -156,6 +156,8 @@ pub struct RobotParts {
     pub com: [f64; 3],
     /// The platform box's side lengths, m.
     pub box_size: Option<[f64; 3]>,
+    /// The platform box's centre in the platform frame, m.
+    pub box_center: [f64; 3],
     /// Gravity, m/s².
     pub gravity: [f64; 3],
 }
@@ -215,6 +217,7 @@ pub fn robot_from_parts(p: &RobotParts) -> Result<Robot, BadInput> {
         ("com", Some(p.com)),
         ("gravity", Some(p.gravity)),
         ("box", p.box_size),
+        ("box_center", Some(p.box_center)),
     ];
     for (what, v) in vectors {
         numbers.extend(
@@ -239,6 +242,9 @@ pub fn robot_from_parts(p: &RobotParts) -> Result<Robot, BadInput> {
     if let Some(b) = p.box_size {
         platform["box"] = json!(b);
     }
+    if p.box_center != [0.0; 3] {
+        platform["box_center"] = json!(p.box_center);
+    }
     let robot = json!({ "name": p.name, "motion": p.motion, "gravity": p.gravity,
                         "platform": platform, "cables": cables });
     let file = scene_from_json(&json!({ "robot": robot }).to_string())?;
@@ -259,6 +265,7 @@ pub fn robot_parts(r: &Robot) -> RobotParts {
         mass: r.platform.mass,
         com: v(&r.platform.com),
         box_size: r.platform.box_size.as_ref().map(v),
+        box_center: v(&r.platform.box_center),
         gravity: v(&r.gravity),
     }
 }

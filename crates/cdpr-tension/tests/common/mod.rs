@@ -117,6 +117,7 @@ pub fn case(seed: u64, motion: MotionPattern, m: usize) -> Option<Case> {
             mass: 1.0,
             com: Vector3::zeros(),
             box_size: None,
+            box_center: Vector3::zeros(),
         },
         cables,
         reach: None,

@@ -206,6 +206,7 @@ impl Blob<'_> {
             "up": up.as_slice(),
             "workspace": scene.workspace.as_ref().map(aabb),
             "platform_box": robot.platform.box_size.map(|b| b.as_slice().to_vec()),
+            "platform_box_center": robot.platform.box_center.as_slice(),
             "cables": robot.cable_count(),
             "t_bounds": robot.cables.iter().map(|c| [c.t_min, c.t_max]).collect::<Vec<_>>(),
             "reach": robot.reach.as_ref().map(|r| r.iter().map(aabb).collect::<Vec<_>>()),
