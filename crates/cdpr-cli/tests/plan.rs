@@ -174,3 +174,54 @@ fn bad_input_exits_2() {
         String::from_utf8_lossy(&out.stderr)
     );
 }
+
+/// S1 without `planner.step` and `planner.neighbour_radius`, written to a scratch file.
+fn s1_without_lengths() -> String {
+    let text = std::fs::read_to_string(fixture("s1_paper.json")).unwrap();
+    let mut v: Value = serde_json::from_str(&text).unwrap();
+    let planner = v["planner"].as_object_mut().unwrap();
+    planner.remove("step").unwrap();
+    planner.remove("neighbour_radius").unwrap();
+    let dir = std::env::temp_dir().join(format!("cdpr-plan-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("s1_scaled_defaults.json");
+    std::fs::write(&file, v.to_string()).unwrap();
+    file.display().to_string()
+}
+
+#[test]
+fn plan_reports_the_step_and_neighbour_radius_it_used() {
+    // The fixture's own values.
+    let v = json(&cdpr(&["plan", &fixture("s1_paper.json"), "--json"]));
+    assert_eq!(
+        (v["step"].as_f64(), v["neighbour_radius"].as_f64()),
+        (Some(0.015), Some(0.05))
+    );
+    assert_eq!(
+        (&v["units"]["step"], &v["units"]["neighbour_radius"]),
+        (&"m".into(), &"m".into())
+    );
+    // Left out: shares of the workspace's diagonal, √(2² + 1.5² + 1.8²) m.
+    let scene = s1_without_lengths();
+    let v = json(&cdpr(&["plan", &scene, "--json"]));
+    let l = (2.0f64 * 2.0 + 1.5 * 1.5 + 1.8 * 1.8).sqrt();
+    assert_eq!(v["status"], "exact_solution");
+    assert!(
+        (v["step"].as_f64().unwrap() - 0.0075 * l).abs() < 1e-15,
+        "{}",
+        v["step"]
+    );
+    assert!((v["neighbour_radius"].as_f64().unwrap() - 0.025 * l).abs() < 1e-15);
+    let out = cdpr(&["plan", &scene]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("(both scaled from the workspace's diagonal: 0.0075·L, 0.025·L)"),
+        "{text}"
+    );
+    let out = cdpr(&["plan", &fixture("s1_paper.json")]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("step 0.015 m, neighbour radius 0.05 m\n"),
+        "{text}"
+    );
+}

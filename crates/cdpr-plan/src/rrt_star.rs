@@ -92,6 +92,8 @@ pub struct RrtStar<C> {
     status: Option<PlannerStatus>,
     gamma: f64,
     range: f64,
+    step: f64,
+    neighbour_radius: f64,
 }
 
 impl<C: StateValidityChecker + MotionValidator> RrtStar<C> {
@@ -106,7 +108,12 @@ impl<C: StateValidityChecker + MotionValidator> RrtStar<C> {
         let zeta = 4.0 / 3.0 * std::f64::consts::PI;
         let gamma =
             settings.rewire_factor * (2.0 * (1.0 + 1.0 / d) * space.volume() / zeta).powf(1.0 / d);
-        let range = settings.range.unwrap_or(0.2 * space.max_extent());
+        let settings = settings.resolved_for(space.max_extent());
+        let (range, step, neighbour_radius) = (
+            settings.range.unwrap_or_default(),
+            settings.step.unwrap_or_default(),
+            settings.neighbour_radius.unwrap_or_default(),
+        );
         Self {
             rng: ChaCha8Rng::seed_from_u64(settings.seed),
             apf: settings.apf(),
@@ -123,6 +130,8 @@ impl<C: StateValidityChecker + MotionValidator> RrtStar<C> {
             status: None,
             gamma,
             range,
+            step,
+            neighbour_radius,
         }
     }
 
@@ -136,7 +145,8 @@ impl<C: StateValidityChecker + MotionValidator> RrtStar<C> {
         &self.problem
     }
 
-    /// The settings.
+    /// The settings planned with: the given ones with the lengths the scene leaves out
+    /// filled in from the workspace's diagonal ([`PlannerSettings::resolved_for`]).
     pub fn settings(&self) -> &PlannerSettings {
         &self.settings
     }
@@ -270,9 +280,9 @@ impl<C: StateValidityChecker + MotionValidator> RrtStar<C> {
                 _ => 2,
             };
             self.stats.regimes[r] += 1;
-            x_near + f * self.settings.step
+            x_near + f * self.step
         };
-        Some((x_new, None, self.settings.neighbour_radius))
+        Some((x_new, None, self.neighbour_radius))
     }
 
     /// One RRT\* iteration.

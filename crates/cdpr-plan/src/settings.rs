@@ -1,7 +1,9 @@
 //! The planner's settings (docs/conventions.md, "Path planning"): the scene file's `planner` section, read as it is by
 //! serde and handed as it is to [`RrtStar`](crate::RrtStar) and
 //! [`plan_scene`](crate::plan_scene). Every field has a default (docs/scene-format.md's example
-//! values); distances in metres.
+//! values); distances in metres. The lengths that must grow with the robot — `step`,
+//! `neighbour_radius`, `range` — default to shares of the workspace's diagonal `L`
+//! ([`PlannerSettings::resolved_for`]), so that a 15 m frame plans as a 2 m one does.
 
 use crate::apf::ApfParams;
 use cdpr_model::ModelError;
@@ -75,7 +77,7 @@ impl ShortcutMethod {
 /// ```
 /// use cdpr_plan::{PlannerAlgorithm, PlannerSettings};
 /// let s: PlannerSettings = serde_json::from_str(r#"{"step": 0.05, "band": [0.01, 0.03]}"#).unwrap();
-/// assert_eq!((s.step, s.x_lower(), s.algorithm), (0.05, 0.01, PlannerAlgorithm::RrtStarApf));
+/// assert_eq!((s.step, s.x_lower(), s.algorithm), (Some(0.05), 0.01, PlannerAlgorithm::RrtStarApf));
 /// assert_eq!(s.seed, PlannerSettings::default().seed); // the rest are the defaults
 /// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
@@ -85,9 +87,11 @@ pub struct PlannerSettings {
     pub algorithm: PlannerAlgorithm,
     /// RNG seed.
     pub seed: u64,
-    /// RRT\*-APF step length `v_step`, m.
+    /// RRT\*-APF step length `v_step`, m. Default none: `0.0075·L`, `L` the workspace's
+    /// diagonal ([`STEP_SHARE`]; 0.015 m for a 2 m diagonal).
+    #[serde(skip_serializing_if = "Option::is_none")]
     #[schemars(transform = limits::SIZE.schema_range())]
-    pub step: f64,
+    pub step: Option<f64>,
     /// Goal threshold `r_g`, m.
     #[schemars(transform = limits::SIZE.schema_range())]
     pub goal_radius: f64,
@@ -105,9 +109,11 @@ pub struct PlannerSettings {
     /// APF repulsion gain k.
     #[schemars(transform = APF_GAIN.schema_range())]
     pub k: f64,
-    /// RRT\*-APF neighbourhood radius, m.
+    /// RRT\*-APF neighbourhood radius, m. Default none: `0.025·L`, `L` the workspace's
+    /// diagonal ([`NEIGHBOUR_SHARE`]; 0.05 m for a 2 m diagonal).
+    #[serde(skip_serializing_if = "Option::is_none")]
     #[schemars(transform = limits::SIZE.schema_range())]
-    pub neighbour_radius: f64,
+    pub neighbour_radius: Option<f64>,
     /// Iteration budget.
     #[schemars(range(min = 1, max = MAX_ITERATIONS))]
     pub max_iterations: u64,
@@ -149,13 +155,13 @@ impl Default for PlannerSettings {
         Self {
             algorithm: PlannerAlgorithm::RrtStarApf,
             seed: 1,
-            step: 0.015,
+            step: None,
             goal_radius: 0.02,
             sample_radius: 1.0,
             band: [0.01, 0.02],
             eta: 1.0,
             k: 1.0,
-            neighbour_radius: 0.05,
+            neighbour_radius: None,
             max_iterations: 20_000,
             uniform_share: 0.0,
             goal_bias: 0.05,
@@ -218,7 +224,32 @@ impl PlannerSettings {
 
     /// With RRT\*-APF step `v_step` = `step`, m.
     pub fn with_step(mut self, step: f64) -> Self {
-        self.step = step;
+        self.step = Some(step);
+        self
+    }
+
+    /// These settings with every length that defaults to a share of the workspace's
+    /// diagonal `L` (m) filled in where they leave it out: `step = 0.0075·L`
+    /// ([`STEP_SHARE`]), `neighbour_radius = 0.025·L` ([`NEIGHBOUR_SHARE`]),
+    /// `range = 0.2·L` ([`RANGE_SHARE`], OMPL's). Values the settings give are kept.
+    /// [`RrtStar::new`](crate::RrtStar::new) plans with these, and its
+    /// [`settings`](crate::RrtStar::settings) (and so a [`PlanReport`](crate::PlanReport))
+    /// are the resolved ones.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_plan::PlannerSettings;
+    /// let s = PlannerSettings::default().resolved_for(2.0);
+    /// assert_eq!((s.step, s.neighbour_radius, s.range), (Some(0.015), Some(0.05), Some(0.4)));
+    /// // Ten times the frame, ten times the lengths; a given value stays.
+    /// let s = PlannerSettings::default().with_step(0.02).resolved_for(20.0);
+    /// assert_eq!((s.step, s.neighbour_radius, s.range), (Some(0.02), Some(0.5), Some(4.0)));
+    /// ```
+    pub fn resolved_for(mut self, diagonal: f64) -> Self {
+        self.step.get_or_insert(STEP_SHARE * diagonal);
+        self.neighbour_radius
+            .get_or_insert(NEIGHBOUR_SHARE * diagonal);
+        self.range.get_or_insert(RANGE_SHARE * diagonal);
         self
     }
 
@@ -251,11 +282,14 @@ impl PlannerSettings {
     pub fn validate(&self) -> Result<(), ModelError> {
         for (path, value) in [
             ("planner.step", self.step),
-            ("planner.goal_radius", self.goal_radius),
-            ("planner.sample_radius", self.sample_radius),
+            ("planner.goal_radius", Some(self.goal_radius)),
+            ("planner.sample_radius", Some(self.sample_radius)),
             ("planner.neighbour_radius", self.neighbour_radius),
+            ("planner.range", self.range),
         ] {
-            check_range(path, value, limits::SIZE)?;
+            if let Some(value) = value {
+                check_range(path, value, limits::SIZE)?;
+            }
         }
         check_range("planner.eta", self.eta, APF_GAIN)?;
         check_range("planner.k", self.k, APF_GAIN)?;
@@ -272,9 +306,6 @@ impl PlannerSettings {
         }
         check_share("planner.uniform_share", self.uniform_share)?;
         check_share("planner.goal_bias", self.goal_bias)?;
-        if let Some(range) = self.range {
-            check_range("planner.range", range, limits::SIZE)?;
-        }
         check_count_range(
             "planner.max_iterations",
             self.max_iterations,
@@ -289,6 +320,13 @@ impl PlannerSettings {
         )
     }
 }
+
+/// `step`'s default share of the workspace's diagonal: `v_step = 0.0075·L`.
+pub const STEP_SHARE: f64 = 0.0075;
+/// `neighbour_radius`'s default share of the workspace's diagonal: `0.025·L`.
+pub const NEIGHBOUR_SHARE: f64 = 0.025;
+/// `range`'s default share of the workspace's diagonal: `0.2·L` (OMPL's).
+pub const RANGE_SHARE: f64 = 0.2;
 
 /// The range of the APF gains `eta` and `k`.
 pub const APF_GAIN: Limit = Limit {

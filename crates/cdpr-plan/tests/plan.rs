@@ -341,7 +341,7 @@ fn sphere_world_paths_verify_against_the_analytic_distance() {
                 algorithm,
                 seed,
                 uniform_share: share,
-                step: 0.02,
+                step: Some(0.02),
                 ..Default::default()
             };
             let mut planner =

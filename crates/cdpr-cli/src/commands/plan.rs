@@ -103,6 +103,8 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         "path_length": report.path.as_ref().map(|p| p.length()),
         "min_clearance": report.min_clearance.map(distance_json),
         "x_lower": report.settings.x_lower(),
+        "step": report.settings.step,
+        "neighbour_radius": report.settings.neighbour_radius,
         "elapsed_ms": report.elapsed.as_secs_f64() * 1e3,
         "first_solution_iteration": s.first_solution_iteration,
         "cost_history": s.cost_history,
@@ -158,7 +160,8 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
     let mut human = format!(
         "{algorithm} (seed {}): {} after {} iterations, tree of {} nodes, {:.1} ms\n\
          raw path: {} waypoints, length {:.4} m\n\
-         shortcut path ({shortcut}): {path} waypoints, length {:.4} m, least clearance {:.4} m (x_lower {})\n",
+         shortcut path ({shortcut}): {path} waypoints, length {:.4} m, least clearance {:.4} m (x_lower {})\n\
+         step {} m, neighbour radius {} m{}\n",
         report.settings.seed,
         report.status.name(),
         s.iterations,
@@ -169,9 +172,24 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         report.path.as_ref().map_or(f64::NAN, |p| p.length()),
         report.min_clearance.unwrap_or(f64::INFINITY),
         report.settings.x_lower(),
+        report.settings.step.unwrap_or_default(),
+        report.settings.neighbour_radius.unwrap_or_default(),
+        scaled_note(&file),
     );
     human.push_str(&waypoint_lines(&waypoints));
     Ok(Output { json, human })
+}
+
+/// Which of `step` and `neighbour_radius` came from the workspace's size rather than the
+/// scene file, for the human output.
+fn scaled_note(file: &cdpr_scene::SceneFile) -> &'static str {
+    let s = file.planner_settings();
+    match (s.step.is_none(), s.neighbour_radius.is_none()) {
+        (true, true) => " (both scaled from the workspace's diagonal: 0.0075·L, 0.025·L)",
+        (true, false) => " (step scaled from the workspace's diagonal: 0.0075·L)",
+        (false, true) => " (neighbour radius scaled from the workspace's diagonal: 0.025·L)",
+        (false, false) => "",
+    }
 }
 
 /// The human listing of a path's waypoints, one a line: `  k: (x, y, z) m`, with the

@@ -93,7 +93,7 @@ pub fn plan(
         "shortcut": c.shortcut.name(),
         "iterations": s.iterations, "tree_size": s.tree_size, "cost": report.cost,
         "path_length": report.path.as_ref().map(|p| p.length()), "min_clearance": report.min_clearance,
-        "x_lower": x_lower, "elapsed_ms": report.elapsed.as_secs_f64() * 1e3,
+        "x_lower": x_lower, "step": c.step, "neighbour_radius": c.neighbour_radius, "elapsed_ms": report.elapsed.as_secs_f64() * 1e3,
         "first_solution_iteration": s.first_solution_iteration, "cost_history": s.cost_history,
         "validity_checks": report.checks.clearance, "motion_checks": report.checks.motion,
     });
