@@ -11,6 +11,7 @@ use crate::pose::Pose;
 use crate::stiffness::{CableLength, Stiffness};
 use crate::wrench::{self, Load, WrenchMatrix};
 use nalgebra::{DVector, Matrix3, Vector3};
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 /// One cable: where it leaves the frame, where it is tied to the platform, its tension
@@ -18,49 +19,72 @@ use serde::{Deserialize, Serialize};
 ///
 /// In scene files: `{ "anchor": [x, y, z], "attachment": [x, y, z], "t_min": N, "t_max": N,
 /// "ea": N }`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Cable {
     /// Anchor point `a_i` in the world frame, metres (the exit point of the pulley).
     #[serde(deserialize_with = "crate::arrays::position")]
+    #[schemars(with = "[f64; 3]", transform = limits::COORDINATE.schema_range())]
     pub anchor: Vector3<f64>,
     /// Attachment point `b_i` in the platform frame, metres.
     #[serde(deserialize_with = "crate::arrays::position")]
+    #[schemars(with = "[f64; 3]", transform = limits::COORDINATE.schema_range())]
     pub attachment: Vector3<f64>,
     /// Lowest admissible tension, newtons (≥ 0).
+    #[schemars(transform = limits::TENSION.schema_range())]
     pub t_min: f64,
     /// Highest admissible tension, newtons (> `t_min`).
+    #[schemars(transform = limits::TENSION.schema_range())]
     pub t_max: f64,
     /// Axial stiffness `E·A` (Young's modulus times cross-section), newtons. The cable's
     /// spring constant is `k_i = E·A / l_i`. Needed only by the stiffness (and what uses
     /// it, the reconfiguration's objective); absent, those say
     /// [`ModelError::MissingEa`].
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(transform = limits::AXIAL_STIFFNESS.schema_range())]
     pub ea: Option<f64>,
 }
 
 /// The moving platform: a rigid body with a mass, a centre of mass and, for collision
-/// checks, an optional box shape centred on the platform frame's origin.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// checks, an optional box shape aligned with the platform frame, centred on its origin or
+/// at `box_center`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Platform {
     /// Mass, kilograms (> 0).
+    #[schemars(transform = limits::MASS.schema_range())]
     pub mass: f64,
     /// Centre of mass in the platform frame, metres.
     #[serde(
-        default = "Vector3::zeros",
+        default = "Vector3::<f64>::zeros",
         deserialize_with = "crate::arrays::position"
     )]
+    #[schemars(with = "[f64; 3]", transform = limits::COORDINATE.schema_range())]
     pub com: Vector3<f64>,
     /// Full side lengths of the platform's box along its X, Y, Z axes, metres; the box is
-    /// centred on the platform frame's origin.
+    /// centred at [`Platform::box_center`].
     #[serde(
         rename = "box",
         default,
         skip_serializing_if = "Option::is_none",
         deserialize_with = "crate::arrays::optional_position"
     )]
+    #[schemars(with = "Option<[f64; 3]>", transform = limits::SIZE.schema_range())]
     pub box_size: Option<Vector3<f64>>,
+    /// Centre of the platform's box in the platform frame, metres (`box_center`; default
+    /// the origin): the box is the points `box_center + x`, `|x_k| ≤ box[k]/2`. Without a
+    /// box it has no effect.
+    #[serde(
+        default = "Vector3::<f64>::zeros",
+        skip_serializing_if = "is_origin",
+        deserialize_with = "crate::arrays::position"
+    )]
+    #[schemars(with = "[f64; 3]", transform = limits::COORDINATE.schema_range())]
+    pub box_center: Vector3<f64>,
+}
+
+fn is_origin(v: &Vector3<f64>) -> bool {
+    *v == Vector3::zeros()
 }
 
 /// An axis-aligned box `[min, max]` in the world frame, metres. A flat side
@@ -74,14 +98,16 @@ pub struct Platform {
 /// assert!(b.contains(&Vector3::new(0.5, 0.5, 0.0), 0.0));
 /// assert!(!b.contains(&Vector3::new(0.5, 0.8, 0.0), 1e-9));
 /// ```
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Aabb {
     /// Lower corner, metres.
     #[serde(deserialize_with = "crate::arrays::position")]
+    #[schemars(with = "[f64; 3]", transform = limits::COORDINATE.schema_range())]
     pub min: Vector3<f64>,
     /// Upper corner, metres.
     #[serde(deserialize_with = "crate::arrays::position")]
+    #[schemars(with = "[f64; 3]", transform = limits::COORDINATE.schema_range())]
     pub max: Vector3<f64>,
 }
 
@@ -145,14 +171,14 @@ impl Aabb {
 ///     name: "point robot".into(),
 ///     motion: MotionPattern::Translational3,
 ///     gravity: Vector3::new(0.0, 0.0, 9.81),
-///     platform: Platform { mass: 1.0, com: Vector3::zeros(), box_size: None },
+///     platform: Platform { mass: 1.0, com: Vector3::zeros(), box_size: None, box_center: Vector3::zeros() },
 ///     cables: vec![corner(0.0, 0.0), corner(2.0, 0.0), corner(2.0, 1.5), corner(0.0, 1.5)],
 ///     reach: None,
 /// };
 /// robot.validate().unwrap();
 /// assert_eq!(robot.redundancy(), 1);
 /// ```
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Robot {
     /// A human-readable name.
@@ -164,10 +190,12 @@ pub struct Robot {
         default = "default_gravity",
         deserialize_with = "crate::arrays::acceleration"
     )]
+    #[schemars(with = "[f64; 3]", transform = limits::GRAVITY.schema_range())]
     pub gravity: Vector3<f64>,
     /// The platform.
     pub platform: Platform,
     /// The cables, in order; cable `i` of the papers is `cables[i - 1]`.
+    #[schemars(length(min = 3))]
     pub cables: Vec<Cable>,
     /// For a reconfigurable robot: the box each anchor may move in, one per cable.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -237,6 +265,11 @@ impl Robot {
         if let Some(size) = &p.box_size {
             check_range_vec("robot.platform.box", size, limits::SIZE)?;
         }
+        check_range_vec(
+            "robot.platform.box_center",
+            &p.box_center,
+            limits::COORDINATE,
+        )?;
         if self.cables.len() < self.dof() {
             return Err(ModelError::TooFewCables {
                 cables: self.cables.len(),

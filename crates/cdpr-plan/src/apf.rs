@@ -27,7 +27,9 @@ use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
 /// How the field's forces are scaled (docs/conventions.md, "Path planning").
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, schemars::JsonSchema,
+)]
 #[serde(rename_all = "snake_case")]
 pub enum ApfMode {
     /// The forces in the dimensionless lengths `ρ/v_step` (attraction) and `ρ/w`

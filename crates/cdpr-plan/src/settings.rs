@@ -1,16 +1,19 @@
 //! The planner's settings (docs/conventions.md, "Path planning"): the scene file's `planner` section, read as it is by
 //! serde and handed as it is to [`RrtStar`](crate::RrtStar) and
 //! [`plan_scene`](crate::plan_scene). Every field has a default (docs/scene-format.md's example
-//! values); distances in metres.
+//! values); distances in metres. The lengths that must grow with the robot — `step`,
+//! `neighbour_radius`, `range` — default to shares of the workspace's diagonal `L`
+//! ([`PlannerSettings::resolved_for`]), so that a 15 m frame plans as a 2 m one does.
 
 use crate::apf::{ApfMode, ApfParams};
 use cdpr_model::ModelError;
 use cdpr_model::check::check_share;
 use cdpr_model::limits::{self, Limit, check_count_range, check_range};
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 /// The path planner to run.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum PlannerAlgorithm {
     /// RRT\* guided by an artificial potential field inside a safe-distance band (\[P1\]):
@@ -41,7 +44,7 @@ impl PlannerAlgorithm {
 
 /// How the planner's raw path is shortened before it is used (docs/conventions.md, "Path planning", `cdpr plan`'s
 /// `path`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum ShortcutMethod {
     /// \[P1\]'s greedy shortcut: from each waypoint to the farthest later one in view.
@@ -74,39 +77,51 @@ impl ShortcutMethod {
 /// ```
 /// use cdpr_plan::{PlannerAlgorithm, PlannerSettings};
 /// let s: PlannerSettings = serde_json::from_str(r#"{"step": 0.05, "band": [0.01, 0.03]}"#).unwrap();
-/// assert_eq!((s.step, s.x_lower(), s.algorithm), (0.05, 0.01, PlannerAlgorithm::RrtStarApf));
+/// assert_eq!((s.step, s.x_lower(), s.algorithm), (Some(0.05), 0.01, PlannerAlgorithm::RrtStarApf));
 /// assert_eq!(s.seed, PlannerSettings::default().seed); // the rest are the defaults
 /// ```
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct PlannerSettings {
     /// Which planner.
     pub algorithm: PlannerAlgorithm,
     /// RNG seed.
     pub seed: u64,
-    /// RRT\*-APF step length `v_step`, m.
-    pub step: f64,
+    /// RRT\*-APF step length `v_step`, m. Default none: `0.0075·L`, `L` the workspace's
+    /// diagonal ([`STEP_SHARE`]; 0.015 m for a 2 m diagonal).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[schemars(transform = limits::SIZE.schema_range())]
+    pub step: Option<f64>,
     /// Goal threshold `r_g`, m.
+    #[schemars(transform = limits::SIZE.schema_range())]
     pub goal_radius: f64,
     /// RRT\*-APF: radius `r_s` of the sampling ball around the goal, m.
+    #[schemars(transform = limits::SIZE.schema_range())]
     pub sample_radius: f64,
     /// Safe band `[x_lower, x_upper]` of platform–obstacle distance, m. Its lower edge is
     /// the least platform–obstacle distance `x_lower` every layer keeps
     /// ([`PlannerSettings::x_lower`]).
     #[serde(deserialize_with = "read_band")]
+    #[schemars(transform = limits::DISTANCE.schema_range())]
     pub band: [f64; 2],
     /// APF attraction gain η.
+    #[schemars(transform = APF_GAIN.schema_range())]
     pub eta: f64,
     /// APF repulsion gain k.
+    #[schemars(transform = APF_GAIN.schema_range())]
     pub k: f64,
     /// How the APF forces are scaled ([`crate::apf`]): `dimensionless` (the default,
     /// `F_att = −η·(ρ/v_step)·∇ρ`, `F_rep = k·(w/ρ − w/x_mid)·(w/ρ)²·∇ρ` with the band's
     /// width `w = x_upper − x_lower`) or `paper` (\[P1\]'s eqs. 11–15 as printed,
     /// `F_att = −η·ρ·∇ρ`, `F_rep = k·(1/ρ − 1/x_mid)·∇ρ/ρ²`, in SI units).
     pub apf_mode: ApfMode,
-    /// RRT\*-APF neighbourhood radius, m.
-    pub neighbour_radius: f64,
+    /// RRT\*-APF neighbourhood radius, m. Default none: `0.025·L`, `L` the workspace's
+    /// diagonal ([`NEIGHBOUR_SHARE`]; 0.05 m for a 2 m diagonal).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[schemars(transform = limits::SIZE.schema_range())]
+    pub neighbour_radius: Option<f64>,
     /// Iteration budget.
+    #[schemars(range(min = 1, max = MAX_ITERATIONS))]
     pub max_iterations: u64,
     /// RRT\*-APF only: the share of iterations (0…1) that are plain RRT\* iterations (the
     /// goal with probability `goal_bias`, else a uniform sample in the workspace; an
@@ -115,14 +130,17 @@ pub struct PlannerSettings {
     /// `dimensionless` mode, 0 in the `paper` mode — the algorithm as printed in \[P1\],
     /// which the crate's tests show is not complete on blocked scenes
     /// ([`PlannerSettings::effective_uniform_share`]).
+    #[schemars(range(min = 0.0, max = 1.0))]
     #[serde(skip_serializing_if = "Option::is_none")]
     pub uniform_share: Option<f64>,
     /// RRT\* (and RRT\*-APF's uniform iterations): the probability (0…1) of sampling the
     /// goal itself. Default 0.05 (OMPL's).
+    #[schemars(range(min = 0.0, max = 1.0))]
     pub goal_bias: f64,
     /// RRT\*: the longest edge, m; also the largest neighbourhood radius. Default none:
     /// 0.2 × the workspace's diagonal (OMPL's `range`).
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[schemars(transform = limits::SIZE.schema_range())]
     pub range: Option<f64>,
     /// Keep improving the path until `max_iterations` instead of stopping at the first
     /// solution (\[P1\] stops). Default false.
@@ -133,9 +151,11 @@ pub struct PlannerSettings {
     /// `min(range, γ·(ln n / n)^(1/3))`, `γ = f·(2·(1 + 1/3)·μ/ζ₃)^(1/3)` (μ the
     /// workspace's volume, `ζ₃ = 4π/3`); `f > 1` keeps RRT\* asymptotically optimal.
     /// Default 1.1 (OMPL's).
+    #[schemars(transform = REWIRE_FACTOR.schema_range())]
     pub rewire_factor: f64,
     /// Wall-time budget of planning (and of a whole `cdpr run`), s, in
     /// `[0.001, 86400]`; planning stops there with no path. Default 10.
+    #[schemars(transform = cdpr_model::budget::TIME_LIMIT.schema_range())]
     pub time_limit: f64,
 }
 
@@ -144,13 +164,13 @@ impl Default for PlannerSettings {
         Self {
             algorithm: PlannerAlgorithm::RrtStarApf,
             seed: 1,
-            step: 0.015,
+            step: None,
             goal_radius: 0.02,
             sample_radius: 1.0,
             band: [0.01, 0.02],
             eta: 1.0,
             k: 1.0,
-            neighbour_radius: 0.05,
+            neighbour_radius: None,
             max_iterations: 20_000,
             uniform_share: None,
             goal_bias: 0.05,
@@ -201,21 +221,22 @@ impl PlannerSettings {
         })
     }
 
-    /// The potential field's band, gains, step and mode.
+    /// The potential field's band, gains and mode, with the step `step` (m): the resolved
+    /// `step` ([`PlannerSettings::resolved_for`]), which these settings may leave out.
     ///
     /// # Example
     /// ```
-    /// let apf = cdpr_plan::PlannerSettings::default().apf();
+    /// let apf = cdpr_plan::PlannerSettings::default().apf(0.015);
     /// assert_eq!((apf.x_lower, apf.x_upper, apf.eta, apf.k, apf.step), (0.01, 0.02, 1.0, 1.0, 0.015));
     /// assert_eq!(apf.mode, cdpr_plan::ApfMode::Dimensionless);
     /// ```
-    pub fn apf(&self) -> ApfParams {
+    pub fn apf(&self, step: f64) -> ApfParams {
         ApfParams {
             x_lower: self.band[0],
             x_upper: self.band[1],
             eta: self.eta,
             k: self.k,
-            step: self.step,
+            step,
             mode: self.apf_mode,
         }
     }
@@ -242,7 +263,32 @@ impl PlannerSettings {
 
     /// With RRT\*-APF step `v_step` = `step`, m.
     pub fn with_step(mut self, step: f64) -> Self {
-        self.step = step;
+        self.step = Some(step);
+        self
+    }
+
+    /// These settings with every length that defaults to a share of the workspace's
+    /// diagonal `L` (m) filled in where they leave it out: `step = 0.0075·L`
+    /// ([`STEP_SHARE`]), `neighbour_radius = 0.025·L` ([`NEIGHBOUR_SHARE`]),
+    /// `range = 0.2·L` ([`RANGE_SHARE`], OMPL's). Values the settings give are kept.
+    /// [`RrtStar::new`](crate::RrtStar::new) plans with these, and its
+    /// [`settings`](crate::RrtStar::settings) (and so a [`PlanReport`](crate::PlanReport))
+    /// are the resolved ones.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_plan::PlannerSettings;
+    /// let s = PlannerSettings::default().resolved_for(2.0);
+    /// assert_eq!((s.step, s.neighbour_radius, s.range), (Some(0.015), Some(0.05), Some(0.4)));
+    /// // Ten times the frame, ten times the lengths; a given value stays.
+    /// let s = PlannerSettings::default().with_step(0.02).resolved_for(20.0);
+    /// assert_eq!((s.step, s.neighbour_radius, s.range), (Some(0.02), Some(0.5), Some(4.0)));
+    /// ```
+    pub fn resolved_for(mut self, diagonal: f64) -> Self {
+        self.step.get_or_insert(STEP_SHARE * diagonal);
+        self.neighbour_radius
+            .get_or_insert(NEIGHBOUR_SHARE * diagonal);
+        self.range.get_or_insert(RANGE_SHARE * diagonal);
         self
     }
 
@@ -275,11 +321,14 @@ impl PlannerSettings {
     pub fn validate(&self) -> Result<(), ModelError> {
         for (path, value) in [
             ("planner.step", self.step),
-            ("planner.goal_radius", self.goal_radius),
-            ("planner.sample_radius", self.sample_radius),
+            ("planner.goal_radius", Some(self.goal_radius)),
+            ("planner.sample_radius", Some(self.sample_radius)),
             ("planner.neighbour_radius", self.neighbour_radius),
+            ("planner.range", self.range),
         ] {
-            check_range(path, value, limits::SIZE)?;
+            if let Some(value) = value {
+                check_range(path, value, limits::SIZE)?;
+            }
         }
         check_range("planner.eta", self.eta, APF_GAIN)?;
         check_range("planner.k", self.k, APF_GAIN)?;
@@ -298,9 +347,6 @@ impl PlannerSettings {
             check_share("planner.uniform_share", share)?;
         }
         check_share("planner.goal_bias", self.goal_bias)?;
-        if let Some(range) = self.range {
-            check_range("planner.range", range, limits::SIZE)?;
-        }
         check_count_range(
             "planner.max_iterations",
             self.max_iterations,
@@ -321,6 +367,12 @@ impl PlannerSettings {
 /// (`cargo xtask bench` prints the success rates of both modes; the crate's
 /// `tests/success.rs` holds the default to nearly every seed).
 pub const DEFAULT_UNIFORM_SHARE: f64 = 0.1;
+/// `step`'s default share of the workspace's diagonal: `v_step = 0.0075·L`.
+pub const STEP_SHARE: f64 = 0.0075;
+/// `neighbour_radius`'s default share of the workspace's diagonal: `0.025·L`.
+pub const NEIGHBOUR_SHARE: f64 = 0.025;
+/// `range`'s default share of the workspace's diagonal: `0.2·L` (OMPL's).
+pub const RANGE_SHARE: f64 = 0.2;
 
 /// The range of the APF gains `eta` and `k`.
 pub const APF_GAIN: Limit = Limit {

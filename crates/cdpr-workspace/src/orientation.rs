@@ -20,7 +20,7 @@ use serde::{Deserialize, Serialize};
 pub const MAX_ORIENTATIONS: usize = 100_000;
 
 /// A set of orientations `(roll, pitch, yaw)`, rad.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum OrientationSet {
     /// `counts[a]` angles evenly from `min[a]` to `max[a]` inclusive along each of roll,

@@ -15,7 +15,7 @@ use std::fmt;
 use std::str::FromStr;
 
 /// A condition by name, as `--condition` and `workspace_analysis.conditions` spell it.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "kebab-case")]
 pub enum ConditionName {
     /// [`crate::StaticFeasibility`].
@@ -116,7 +116,9 @@ impl FromStr for ConditionName {
 }
 
 /// Which poses a map covers.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, schemars::JsonSchema,
+)]
 #[serde(rename_all = "kebab-case")]
 pub enum MapKind {
     /// A grid of positions at one orientation (default).
@@ -178,7 +180,7 @@ pub const TOLERANCE: Limit = Limit {
 /// let e = WorkspaceSettings { grid: [4, 0, 2], ..s }.validate(3).unwrap_err();
 /// assert!(e.to_string().starts_with("workspace_analysis.grid[1]:"), "{e}");
 /// ```
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct WorkspaceSettings {
     /// Which poses: `"position"` [default], `"orientation"`, `"total-orientation"`.

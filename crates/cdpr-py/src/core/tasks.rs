@@ -115,7 +115,7 @@ pub fn plan(
         "shortcut": report.shortcut.name(),
         "iterations": s.iterations, "tree_size": s.tree_size, "cost": report.cost,
         "path_length": report.path.as_ref().map(|p| p.length()), "min_clearance": report.min_clearance,
-        "x_lower": x_lower, "elapsed_ms": report.elapsed.as_secs_f64() * 1e3,
+        "x_lower": x_lower, "step": c.step, "neighbour_radius": c.neighbour_radius, "elapsed_ms": report.elapsed.as_secs_f64() * 1e3,
         "cable_clearance": cable_clearance, "cables_checked": false, "tensions_checked": false,
         "apf_mode": c.apf_mode.name(), "uniform_share": c.effective_uniform_share(),
         "first_solution_iteration": s.first_solution_iteration, "cost_history": s.cost_history,

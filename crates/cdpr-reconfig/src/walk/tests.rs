@@ -86,7 +86,7 @@ fn a_narrow_pocket_the_swarm_misses_is_found_by_the_certifier_not_denied() {
         "{c}"
     );
     // So the goal check lets the walk go on: it does not claim "none".
-    assert_eq!(context.check_goal(&path), Ok(()));
+    assert_eq!(context.check_goal(&path, &unbounded(&path)), Ok(()));
     // And the decoy alone (hole closed) is proven impossible, with its bound.
     let mut closed = plate.clone();
     closed.push(slab(0.75 - s, 0.75 + s, 0.5 - s, 0.5 + s));
@@ -98,7 +98,7 @@ fn a_narrow_pocket_the_swarm_misses_is_found_by_the_certifier_not_denied() {
         collider: &collider,
         ..context
     };
-    let Err(ReconfigError::Unsolvable(u)) = context.check_goal(&path) else {
+    let Err(ReconfigError::Unsolvable(u)) = context.check_goal(&path, &unbounded(&path)) else {
         panic!("the closed plate leaves no anchor")
     };
     let proof = u.reachable[0].certificate.unwrap();
@@ -112,4 +112,12 @@ fn a_narrow_pocket_the_swarm_misses_is_found_by_the_certifier_not_denied() {
             .contains("proven: no anchor in the box has clearance above"),
         "{u}"
     );
+}
+
+/// No time limit, for tests that call the goal check alone.
+fn unbounded(path: &[Pose]) -> Deadline {
+    Deadline {
+        budget: None,
+        segments: path.len() - 1,
+    }
 }
