@@ -42,6 +42,8 @@ const UNITS: &[(&str, &str)] = &[
     ("path_length", "m"),
     ("min_clearance", "m"),
     ("x_lower", "m"),
+    ("cable_clearance", "m"),
+    ("cable_clearance_required", "m"),
     ("elapsed_ms", "ms"),
     ("residual", "m"),
     ("final_anchors", "m"),
