@@ -80,7 +80,15 @@ pub fn plan(
     if let Some(s) = shortcut {
         settings.shortcut = parse_name(s, &[Greedy, Taut], ShortcutMethod::name, "shortcut")?;
     }
-    let report = plan_scene(&file.scene, &settings).map_err(|e| BadInput {
+    // As `cdpr plan`: with the cables when the scene asks (`reconfig.cable_aware_planning`).
+    let reconfig = file.reconfig_settings();
+    let cables = reconfig.cable_aware_planning;
+    let report = if cables {
+        cdpr_reconfig::plan_with_cables(&file.scene, &settings, &reconfig, false)
+    } else {
+        plan_scene(&file.scene, &settings)
+    }
+    .map_err(|e| BadInput {
         message: e.to_string(),
         path: None,
     })?;
@@ -116,7 +124,8 @@ pub fn plan(
         "iterations": s.iterations, "tree_size": s.tree_size, "cost": report.cost,
         "path_length": report.path.as_ref().map(|p| p.length()), "min_clearance": report.min_clearance,
         "x_lower": x_lower, "elapsed_ms": report.elapsed.as_secs_f64() * 1e3,
-        "cable_clearance": cable_clearance, "cables_checked": false, "tensions_checked": false,
+        "cable_clearance": cable_clearance, "cables_checked": cables, "tensions_checked": false,
+        "cable_clearance_required": cables.then_some(reconfig.d_min + reconfig.cable_slack),
         "apf_mode": c.apf_mode.name(), "uniform_share": c.effective_uniform_share(),
         "first_solution_iteration": s.first_solution_iteration, "cost_history": s.cost_history,
         "validity_checks": report.checks.clearance, "motion_checks": report.checks.motion,
