@@ -44,6 +44,8 @@ const UNITS: &[(&str, &str)] = &[
     ("x_lower", "m"),
     ("step", "m"),
     ("neighbour_radius", "m"),
+    ("cable_clearance", "m"),
+    ("cable_clearance_required", "m"),
     ("elapsed_ms", "ms"),
     ("poses", "[m, m, m, rad, rad, rad] per pose"),
     ("orientations", "[rad, rad, rad] per orientation"),
