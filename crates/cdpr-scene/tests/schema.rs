@@ -80,12 +80,15 @@ fn the_base_scene_a_schema_key_and_a_box_center_are_accepted() {
     accepted_by_both(&validator, &doc);
 }
 
+/// One way to break a scene.
+type Edit = fn(&mut Value);
+
 /// Each edit breaks the scene's form; both the schema and `SceneFile` refuse the result,
 /// `SceneFile` naming the field.
 #[test]
 fn broken_scenes_are_refused_by_the_schema_and_by_scene_file() {
     let validator = validator();
-    let cases: Vec<(&str, fn(&mut Value))> = vec![
+    let cases: Vec<(&str, Edit)> = vec![
         ("plannr", |d| d["plannr"] = json!({})),
         ("robot.platform.mas", |d| {
             d["robot"]["platform"]["mas"] = json!(1)
