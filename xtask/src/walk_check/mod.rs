@@ -229,21 +229,25 @@ pub fn check_walk(scene: &Value, segments: &[Value], th: Thresholds) -> Result<W
             }
         }
         let moved = anchors.iter().zip(&previous).any(|(a, b)| a != b);
-        if moved != (s["reconfigured"] == true) {
-            problem(format!(
-                "anchors moved: {moved}, but reconfigured = {}",
-                s["reconfigured"]
-            ));
+        let reconfigured = s["reconfigured"] == true;
+        if moved && !reconfigured {
+            problem("anchors moved without a reconfiguration".to_string());
         }
 
-        // Anchor moves: each moving anchor at SAMPLES positions, the platform at `from`.
+        // Anchor moves, where the walk reconfigured: each anchor at SAMPLES positions on
+        // its way (one for an anchor that stays), the platform at `from`.
         let rot0 = rotation(e0);
         let mut move_least = f64::INFINITY;
         let mut move_step = 0.0f64;
-        for i in (0..m).filter(|&i| anchors[i] != previous[i]) {
+        for i in (0..m).filter(|_| reconfigured) {
             let b = add(p0, apply(&rot0, cables[i].attachment));
+            let n = if anchors[i] == previous[i] {
+                1
+            } else {
+                SAMPLES
+            };
             move_step = move_step.max(norm(sub(anchors[i], previous[i])) / (SAMPLES - 1) as f64);
-            for j in 0..SAMPLES {
+            for j in 0..n {
                 let a = lerp(previous[i], anchors[i], j as f64 / (SAMPLES - 1) as f64);
                 for shape in &shapes {
                     move_least = move_least.min(segment_distance(a, b, shape));
@@ -257,7 +261,7 @@ pub fn check_walk(scene: &Value, segments: &[Value], th: Thresholds) -> Result<W
                 "an anchor move comes {move_least} m from an obstacle"
             ));
         }
-        if moved && !shapes.is_empty() {
+        if reconfigured && !shapes.is_empty() {
             let r = move_least - th.d_min;
             if !(m_move <= r + TOL && r <= m_move + move_step / 2.0 + TOL) {
                 problem(format!("anchor_move reported {m_move}, re-checked {r}"));
