@@ -516,7 +516,7 @@ fn negative_numbers_for_numeric_flags_name_the_flag_and_huge_grids_are_refused()
     }
     // A grid of 10^15 poses asked for 48 PB and aborted; now the range is in the message.
     let out = cdpr(&["workspace", &s1, "--grid", "100000,100000,100000"]);
-    assert_bad_input(&out, "--grid: entry 1 must be in [1, 1000]");
+    assert_bad_input(&out, "--grid[0]: must be in [1, 1000]");
     let out = cdpr(&["workspace", &s1, "--grid", "1000,1000,2"]);
     assert_bad_input(&out, "more than 1000000");
 }

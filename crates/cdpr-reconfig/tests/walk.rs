@@ -50,9 +50,16 @@ fn fixture(name: &str) -> Fixture {
     }
 }
 
-/// The whole pipeline on a fixture with its own settings.
+/// The whole pipeline on a fixture with its own settings, but for a time limit (the
+/// run's whole budget) that a debug build on a loaded machine does not reach: these
+/// fixtures' planners stop at their iteration count, not at the clock.
 fn run_scene(f: &Fixture, mode: Mode) -> Result<cdpr_reconfig::Run, cdpr_reconfig::RunError> {
-    cdpr_reconfig::run_scene(&f.scene, &f.planner, &f.reconfig, mode)
+    assert!(!f.planner.anytime);
+    let planner = PlannerSettings {
+        time_limit: 3600.0,
+        ..f.planner.clone()
+    };
+    cdpr_reconfig::run_scene(&f.scene, &planner, &f.reconfig, mode)
 }
 
 /// A polyline through `corners`, cut into pieces no longer than `step`.

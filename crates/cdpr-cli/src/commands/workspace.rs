@@ -57,8 +57,7 @@ fn parse_grid(text: &str) -> anyhow::Result<[usize; 3]> {
         .position(|c| !(1..=MAX_CELLS_PER_AXIS).contains(c))
     {
         bail!(
-            "--grid: entry {} must be in [1, {MAX_CELLS_PER_AXIS}], got {}",
-            i + 1,
+            "--grid[{i}]: must be in [1, {MAX_CELLS_PER_AXIS}], got {}",
             cells[i]
         );
     }
