@@ -525,8 +525,12 @@ fn negative_numbers_for_numeric_flags_name_the_flag_and_huge_grids_are_refused()
     // A grid of 10^15 poses asked for 48 PB and aborted; now the range is in the message.
     let out = cdpr(&["workspace", &s1, "--grid", "100000,100000,100000"]);
     assert_bad_input(&out, "--grid[0]: must be in [1, 1000]");
-    let out = cdpr(&["workspace", &s1, "--grid", "1000,1000,2"]);
-    assert_bad_input(&out, "more than 1000000");
+    // The pose cap is the workspace layer's, the same for `workspace_analysis.grid`.
+    let out = cdpr(&["workspace", &s1, "--grid", "1000,1000,5"]);
+    assert_bad_input(
+        &out,
+        &format!("more than {}", cdpr_workspace::scan::MAX_POSES),
+    );
 }
 
 #[test]
