@@ -259,7 +259,7 @@ def cable_clearances(scene: Scene, poses: ArrayLike) -> _FloatArray:
 
 def workspace(
     scene: Scene,
-    grid: Tuple[int, int, int] = (10, 10, 10),
+    grid: Tuple[int, int, int] = ...,
     conditions: Optional[Sequence[str]] = None,
     box: Optional[ArrayLike] = None,
     orientation: Optional[ArrayLike] = None,
@@ -268,7 +268,7 @@ def workspace(
 
     ``conditions``: names that must all hold — ``"static"`` (tensions within the bounds
     balance gravity and the load) and ``"wrench-closure"``; default ``["static"]``.
-    ``grid``: cells ``(nx, ny, nz)``, one pose at each cell centre, index
+    ``grid``: cells ``(nx, ny, nz)`` (default ``(10, 10, 10)``), one pose at each cell centre, index
     ``i + nx·(j + ny·k)``. ``box``: ``(xmin, ymin, zmin, xmax, ymax, zmax)`` in m, default
     the scene's ``workspace``. ``orientation``: roll, pitch, yaw of every pose in rad,
     default zero.
