@@ -21,7 +21,7 @@ fn main() {
     let s1_scene = fixture("s1_story.json").scene;
     let s1_pose = s1_scene.default_pose().expect("S1 names a pose");
     let grid = |scene: &cdpr_model::Scene, n: usize| {
-        let ws = scene.workspace.clone().expect("a workspace box");
+        let ws = scene.workspace.expect("a workspace box");
         PositionGrid::new(ws.min, ws.max, [n, n, n], Vector3::zeros()).expect("a grid")
     };
     let mut sink = 0.0;

@@ -16,7 +16,7 @@ fn main() {
     let mut doc = serde_json::Map::new();
     for (tag, name) in [("s1", "s1_story.json"), ("s2", "s2_ipanema1.json")] {
         let scene = fixture(name).scene;
-        let ws = scene.workspace.clone().expect("a workspace box");
+        let ws = scene.workspace.expect("a workspace box");
         let grid =
             PositionGrid::new(ws.min, ws.max, [10, 10, 10], Vector3::zeros()).expect("a grid");
         let cond = StaticFeasibility::new(&scene.robot, &scene.load);

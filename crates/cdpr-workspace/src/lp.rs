@@ -50,7 +50,7 @@ impl MaxMinSlack<'_> {
     /// Whether the rows come in opposite pairs, `a_{2i+1} = −a_{2i}`.
     fn is_paired(&self) -> bool {
         let r = self.r;
-        self.b.len() % 2 == 0
+        self.b.len().is_multiple_of(2)
             && self.a.len() == self.b.len() * r
             && self
                 .a

@@ -27,7 +27,7 @@ type Square = [[f64; D]; D];
 /// then not the cables' problem: the caller falls back), or when the pivots stall.
 pub(crate) fn paired_max_min_slack(r: usize, a: &[f64], b: &[f64]) -> Option<f64> {
     let rows = b.len();
-    if !(r == 1 || r == 2) || a.len() != rows * r || rows < 2 || rows % 2 != 0 {
+    if !(r == 1 || r == 2) || a.len() != rows * r || rows < 2 || !rows.is_multiple_of(2) {
         return None;
     }
     let d = r + 1;
@@ -160,7 +160,7 @@ fn invert(mat: &Square, d: usize) -> Option<Square> {
         }
         m[0][0] * inv[0][0] + m[0][1] * inv[1][0] + m[0][2] * inv[2][0]
     };
-    if !(det.abs() > 1e-14 * col_norms) {
+    if det.abs() <= 1e-14 * col_norms || !det.is_finite() {
         return None;
     }
     let f = 1.0 / det;

@@ -18,7 +18,7 @@ fn static_margins_allocate_nothing() {
         include_str!("../../../fixtures/s2_ipanema1.json"),
     ] {
         let scene = Scene::from_json_str(doc).unwrap();
-        let ws = scene.workspace.clone().unwrap();
+        let ws = scene.workspace.unwrap();
         // From 10 % outside the box on one side to 10 % outside on the other.
         let poses: Vec<Pose> = (0..40)
             .map(|k| {
@@ -49,6 +49,6 @@ fn static_margins_allocate_nothing() {
     }
     // The counter does count.
     let probe = Region::new(GLOBAL);
-    let v = vec![1.0; 3];
-    assert!(probe.change().allocations > 0 && v.len() == 3);
+    let v = std::hint::black_box(Vec::<f64>::with_capacity(3));
+    assert!(probe.change().allocations > 0 && v.capacity() >= 3);
 }
