@@ -7,7 +7,7 @@
 //! zero-length sweep, a flat triangle) are handled exactly.
 
 use crate::convert::{iso, na, vec};
-use crate::error::{CollideError, check_point, check_positive, usable};
+use crate::error::{CollideError, MAX_COORDINATE, check_point, check_positive, usable};
 use nalgebra::{Matrix3, Vector3};
 use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::math::{Pose as Iso, Vector};
@@ -178,8 +178,14 @@ impl Body {
         half_extents: &Vector3<f64>,
         rotation: &Matrix3<f64>,
     ) -> Result<Self, CollideError> {
-        for k in 0..3 {
-            check_positive(&format!("half_extents[{k}]"), half_extents[k])?;
+        // The names are formatted only on failure: this runs on every clearance query.
+        if !half_extents
+            .iter()
+            .all(|x| *x > 0.0 && *x <= MAX_COORDINATE)
+        {
+            for k in 0..3 {
+                check_positive(&format!("half_extents[{k}]"), half_extents[k])?;
+            }
         }
         check_point("box centre", center)?;
         if !rotation.iter().all(|x| x.is_finite()) {
