@@ -469,6 +469,37 @@ fn s4_pulled_taut_is_valid_and_never_longer() {
 }
 
 #[test]
+fn the_default_taut_pass_is_as_short_as_the_precise_one_on_s4() {
+    // The default reuses curvatures and gallops in its final shortcut; the precise
+    // settings do neither (the pass as it was). Same raw paths, same length to 5·10⁻⁴ of
+    // it (the differences are which waypoints the last shortcut keeps, and the next
+    // round's string pulling that follows from them).
+    let (scene, cfg) = fixture("s4_clutter.json");
+    for seed in [1, 9] {
+        let mut planner = planner_for(
+            &scene,
+            &PlannerSettings {
+                seed,
+                ..cfg.clone()
+            },
+        )
+        .unwrap();
+        planner.solve(&termination_for(planner.settings()));
+        let raw = planner.solution().unwrap();
+        let checker = planner.checker();
+        let fast = raw.pull_taut(checker, &TautSettings::default());
+        let precise = raw.pull_taut(checker, &TautSettings::precise());
+        verify(&scene, &cfg, &fast);
+        assert!(
+            fast.length() <= precise.length() * (1.0 + 5e-4),
+            "seed {seed}: {} vs {}",
+            fast.length(),
+            precise.length()
+        );
+    }
+}
+
+#[test]
 fn s1_reconfigurable_as_printed_hugs_the_band_past_the_cylinder() {
     // the S1 finding, docs/conventions.md: the straight segment grazes the cylinder (−0.002 m), so the band and the
     // field do work; the printed algorithm (uniform_share 0) solves it.

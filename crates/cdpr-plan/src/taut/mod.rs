@@ -27,12 +27,16 @@
 //!    step starts where the first waypoint would meet its bound along the tangent of `ρ`
 //!    (the distance to a convex obstacle is convex, so it stays above its tangent) and
 //!    backtracks until `F_μ` falls (Armijo) with every waypoint above its bound and in the
-//!    workspace.
+//!    workspace. A waypoint's `∇²ρ` is reused until it has moved `curvature_reuse`.
 //! 3. **Checking**: every piece goes to the motion validator (the platform's swept body). A
 //!    chord cuts into the band by up to `h²/(8R)` where the band's edge bends with radius
 //!    `R`; a rejected piece gets waypoints pushed out from its midpoint, bisecting.
-//! 4. The greedy shortcut, forward and backward, drops the waypoints a straight valid
-//!    piece can skip.
+//! 4. A shortcut, forward and backward, drops the waypoints a straight valid piece can
+//!    skip; it gallops (tries skips of 2, 4, 8, … waypoints, then bisects), so it checks
+//!    short pieces rather than every later waypoint from the far end.
+//!
+//! [`TautSettings::precise`] turns off the reuse and the gallop: the reference the
+//! default is tested against.
 //!
 //! String pulling of a taut path can still find a shorter homotopy class, so stages 1–4
 //! repeat while a round shortens the path by more than 10⁻⁴ of its length (three rounds at
@@ -48,12 +52,18 @@ use nalgebra::{Matrix3, Vector3};
 /// (a chord of length `h` on a bend of radius `R` cuts `h²/(8R)` into the band, which the
 /// margin and the repair absorb) at the cost of more waypoints to move.
 ///
+/// The default reuses a waypoint's curvature until it has moved `curvature_reuse` and
+/// gallops in the final shortcut; [`TautSettings::precise`] computes fresh curvatures
+/// every Newton step and shortcuts from the far end, the reference the default is
+/// checked against.
+///
 /// # Example
 /// ```
 /// use cdpr_plan::TautSettings;
 /// let fine = TautSettings { piece: 0.005, ..TautSettings::default() };
 /// assert_eq!(TautSettings::default().piece, 0.02);
 /// assert!(fine.piece < fine.coarse_piece);
+/// assert_eq!(TautSettings::precise().curvature_reuse, 0.0);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TautSettings {
@@ -69,12 +79,31 @@ pub struct TautSettings {
     pub margin: f64,
     /// Newton steps per barrier weight at most.
     pub newton_steps: usize,
+    /// A waypoint's `∇²ρ` (three clearance queries) is computed again once it has moved
+    /// this far from where it was last computed, m; zero: every Newton step.
+    pub curvature_reuse: f64,
+    /// Whether the final shortcut gallops forward (checks short pieces first) rather
+    /// than trying every later waypoint from the far end ([`Path::shortcut`]).
+    pub gallop: bool,
 }
 
 impl Default for TautSettings {
     /// Pieces of 0.02 m for both stages, at most 10 rounds of string pulling and 2000
-    /// pieces, margin 2·10⁻⁴ m, at most 100 Newton steps per barrier weight.
+    /// pieces, margin 2·10⁻⁴ m, at most 100 Newton steps per barrier weight, curvatures
+    /// reused within 1 mm, the final shortcut galloping.
     fn default() -> Self {
+        Self {
+            curvature_reuse: 1e-3,
+            gallop: true,
+            ..Self::precise()
+        }
+    }
+}
+
+impl TautSettings {
+    /// The default pieces and margin, every Newton iteration to the decrement `10⁻¹⁶` m²
+    /// with fresh curvatures each step: slower, the reference for the default.
+    pub fn precise() -> Self {
         Self {
             coarse_piece: 0.02,
             coarse_rounds: 10,
@@ -82,6 +111,8 @@ impl Default for TautSettings {
             max_pieces: 2000,
             margin: 2e-4,
             newton_steps: 100,
+            curvature_reuse: 0.0,
+            gallop: false,
         }
     }
 }
@@ -176,10 +207,17 @@ fn newton_step(
     Some((step, slope))
 }
 
+/// Where a waypoint's unscaled `∇²ρ` was computed, and what it was (`None`: no finite
+/// clearance at a moved point).
+type CachedCurvature = (Vector3<f64>, Option<Matrix3<f64>>);
+
 /// `∇²ρ` at the waypoints within `near` of their bounds, by forward differences of the
 /// checker's gradient (steps of 10⁻⁶ m, symmetrised), scaled down where the barrier's
 /// multiplier `μ/s` times it would exceed 2 (half the energy's diagonal): the rest of `H`
-/// then stays positive definite block by block.
+/// then stays positive definite block by block. `cache[i]` holds where `w[i + 1]`'s
+/// unscaled `∇²ρ` was last computed and what it was; it is reused while the waypoint is
+/// within `reuse` of that point.
+#[allow(clippy::too_many_arguments)]
 fn curvatures<C: StateValidityChecker + ?Sized>(
     checker: &C,
     w: &[Vector3<f64>],
@@ -187,45 +225,67 @@ fn curvatures<C: StateValidityChecker + ?Sized>(
     b: &[f64],
     mu: f64,
     near: f64,
+    reuse: f64,
+    cache: &mut [Option<CachedCurvature>],
 ) -> Vec<Option<Matrix3<f64>>> {
     const EPS: f64 = 1e-6;
     k.iter()
         .zip(b)
+        .zip(cache.iter_mut())
         .enumerate()
-        .map(|(i, (q, bi))| {
+        .map(|(i, ((q, bi), cached))| {
             let slack = q.distance - bi;
             if !(q.distance.is_finite() && slack < near) {
                 return None;
             }
             let p = w[i + 1];
-            let mut m = Matrix3::zeros();
-            for axis in 0..3 {
-                let mut e = Vector3::zeros();
-                e[axis] = EPS;
-                let moved = checker.clearance(&(p + e));
-                if !moved.distance.is_finite() {
-                    return None;
+            let h = match cached {
+                Some((at, h)) if reuse > 0.0 && (p - *at).norm() <= reuse => *h,
+                _ => {
+                    let h = difference_hessian(checker, &p, q, EPS);
+                    *cached = Some((p, h));
+                    h
                 }
-                m.set_column(axis, &((moved.direction - q.direction) / EPS));
-            }
-            let h = (m + m.transpose()) * 0.5;
+            }?;
             let size = h.norm() * mu / slack;
             Some(if size > 2.0 { h * (2.0 / size) } else { h })
         })
         .collect()
 }
 
+/// The symmetrised forward-difference `∇²ρ` at `p` (`q` its clearance) with step `eps`;
+/// `None` where a moved point has no finite clearance.
+fn difference_hessian<C: StateValidityChecker + ?Sized>(
+    checker: &C,
+    p: &Vector3<f64>,
+    q: &Clearance,
+    eps: f64,
+) -> Option<Matrix3<f64>> {
+    let mut m = Matrix3::zeros();
+    for axis in 0..3 {
+        let mut e = Vector3::zeros();
+        e[axis] = eps;
+        let moved = checker.clearance(&(p + e));
+        if !moved.distance.is_finite() {
+            return None;
+        }
+        m.set_column(axis, &((moved.direction - q.direction) / eps));
+    }
+    Some((m + m.transpose()) * 0.5)
+}
+
 /// Stage 2 in place: the interior waypoints of `w` minimise `E` above the bounds
 /// `b_i = min(c_i, ρ_i − 10⁻⁹)` (`c[i]` for `w[i + 1]`; a waypoint that starts nearer
 /// than its target may not come nearer), by a log-barrier continuation: Newton steps on
-/// `F_μ` for `μ = τ·h²`, `τ` = 10⁻², 10⁻³, 10⁻⁴, each with a backtracking (Armijo) line search
+/// `F_μ` for `μ = τ·h²`, `τ` in `taus`, each with a backtracking (Armijo) line search
 /// that keeps every waypoint above its bound and inside the workspace.
 fn minimise<C: StateValidityChecker + ?Sized>(
     checker: &C,
     w: &mut [Vector3<f64>],
     c: &[f64],
     h: f64,
-    newton_steps: usize,
+    settings: &TautSettings,
+    taus: &[f64],
 ) {
     let n = w.len();
     if n < 3 {
@@ -237,13 +297,23 @@ fn minimise<C: StateValidityChecker + ?Sized>(
         .zip(c)
         .map(|(q, ci)| ci.min(q.distance - 1e-9))
         .collect();
-    for tau in TAUS {
+    let mut cache = vec![None; k.len()];
+    for &tau in taus {
         let mu = tau * h * h;
         let mut f = barrier_merit(w, &k, &b, mu);
-        for _ in 0..newton_steps {
+        for _ in 0..settings.newton_steps {
             // Newton with ρ's curvature where the waypoints touch their bounds; if that
             // is not a descent direction, Gauss–Newton.
-            let curv = curvatures(checker, w, &k, &b, mu, h);
+            let curv = curvatures(
+                checker,
+                w,
+                &k,
+                &b,
+                mu,
+                h,
+                settings.curvature_reuse,
+                &mut cache,
+            );
             let none = vec![None; k.len()];
             let Some((step, slope)) = newton_step(w, &k, &b, mu, &curv)
                 .filter(|(_, slope)| *slope < 0.0)
@@ -349,6 +419,50 @@ fn shortcut_both_ways<M: MotionValidator + ?Sized>(p: &Path, validator: &M) -> P
     q
 }
 
+/// Drops the waypoints a valid straight piece can skip, galloping forward: from waypoint
+/// `i`, the skips `j = i + 2, i + 4, i + 8, …` are tried while the validator accepts
+/// them, then the last accepted and the first rejected are bisected. A taut path is
+/// straight between its bends, so this checks `O(log)` short pieces per kept waypoint
+/// where [`Path::shortcut`] tries every later waypoint from the far end (long pieces
+/// that sweep much of the scene). Never longer (triangle inequality); every piece of
+/// the result was accepted, or is a piece of `p`.
+fn gallop_shortcut<M: MotionValidator + ?Sized>(p: &Path, validator: &M) -> Path {
+    let w = &p.waypoints;
+    if w.len() <= 2 {
+        return p.clone();
+    }
+    let last = w.len() - 1;
+    let mut out = vec![w[0]];
+    let mut i = 0;
+    while i < last {
+        // `good`: a skip known valid (a piece of `p` itself), `bad`: one rejected.
+        let (mut good, mut bad) = (i + 1, None);
+        let mut skip = 2;
+        while bad.is_none() && good < last {
+            let j = (i + skip).min(last);
+            if validator.check_motion(&w[i], &w[j]) {
+                good = j;
+            } else {
+                bad = Some(j);
+            }
+            skip *= 2;
+        }
+        if let Some(mut bad) = bad {
+            while bad - good > 1 {
+                let mid = good + (bad - good) / 2;
+                if validator.check_motion(&w[i], &w[mid]) {
+                    good = mid;
+                } else {
+                    bad = mid;
+                }
+            }
+        }
+        out.push(w[good]);
+        i = good;
+    }
+    Path::new(out)
+}
+
 /// Stage 1: string pulling over pieces of at most `piece`, while it gains over 1e-9 m.
 fn string_pull<M: MotionValidator + ?Sized>(
     p: &Path,
@@ -406,7 +520,7 @@ impl Path {
                 settings.coarse_piece,
                 settings.coarse_rounds,
             );
-            let taut = minimise_energy(&pulled, checker, settings).unwrap_or(pulled);
+            let taut = minimise_energy(&pulled, checker, settings, &TAUS).unwrap_or(pulled);
             let gain = best.length() - taut.length();
             if gain > 0.0 {
                 best = taut;
@@ -425,6 +539,7 @@ fn minimise_energy<C: StateValidityChecker + MotionValidator + ?Sized>(
     path: &Path,
     checker: &C,
     settings: &TautSettings,
+    taus: &[f64],
 ) -> Option<Path> {
     if path.len() <= 2 {
         return None;
@@ -434,7 +549,7 @@ fn minimise_energy<C: StateValidityChecker + MotionValidator + ?Sized>(
     let h = length / pieces as f64;
     let mut w = path.discretise(h).waypoints;
     let c = vec![checker.min_clearance() + settings.margin; w.len() - 2];
-    minimise(checker, &mut w, &c, h, settings.newton_steps);
+    minimise(checker, &mut w, &c, h, settings, taus);
     let rejected: Vec<usize> = (0..w.len() - 1)
         .filter(|&i| !checker.check_motion(&w[i], &w[i + 1]))
         .collect();
@@ -447,109 +562,15 @@ fn minimise_energy<C: StateValidityChecker + MotionValidator + ?Sized>(
             return None;
         }
     }
-    Some(shortcut_both_ways(&Path::new(valid), checker))
+    if !settings.gallop {
+        return Some(shortcut_both_ways(&Path::new(valid), checker));
+    }
+    let forward = gallop_shortcut(&Path::new(valid), checker);
+    let mut backward = Path::new(forward.waypoints.into_iter().rev().collect());
+    backward = gallop_shortcut(&backward, checker);
+    backward.waypoints.reverse();
+    Some(backward)
 }
 
 #[cfg(test)]
-mod test {
-    use super::*;
-
-    #[test]
-    fn block_thomas_solves_a_random_tridiagonal_system() {
-        // Diagonal blocks 4I + a symmetric PSD part, off-diagonal −2I: check H·x = r by
-        // multiplying back.
-        let n = 7;
-        let d: Vec<Matrix3<f64>> = (0..n)
-            .map(|i| {
-                let v = Vector3::new(1.0, f64::from(i as u32) * 0.3, -0.5);
-                Matrix3::identity() * 4.0 + v * v.transpose() * (1.0 + f64::from(i as u32))
-            })
-            .collect();
-        let r: Vec<Vector3<f64>> = (0..n)
-            .map(|i| Vector3::new(f64::from(i as u32), 1.0, -2.0 * f64::from(i as u32)))
-            .collect();
-        let x = solve_tridiagonal(&d, &r).unwrap();
-        for i in 0..n {
-            let mut hx = d[i] * x[i];
-            if i > 0 {
-                hx -= x[i - 1] * 2.0;
-            }
-            if i + 1 < n {
-                hx -= x[i + 1] * 2.0;
-            }
-            assert!(
-                (hx - r[i]).norm() < 1e-12,
-                "row {i}: {}",
-                (hx - r[i]).norm()
-            );
-        }
-    }
-
-    #[test]
-    fn the_newton_step_of_a_free_path_is_the_straight_line() {
-        // No obstacle: E is quadratic, so one Newton step lands on its minimiser, equal
-        // pieces on the chord.
-        let w = vec![
-            Vector3::zeros(),
-            Vector3::new(0.2, 0.5, 0.0),
-            Vector3::new(0.9, -0.3, 0.1),
-            Vector3::new(1.5, 0.0, 0.0),
-        ];
-        let far = Clearance {
-            distance: f64::INFINITY,
-            direction: Vector3::zeros(),
-        };
-        let (step, slope) = newton_step(&w, &[far, far], &[0.0, 0.0], 1.0, &[None, None]).unwrap();
-        assert!((w[1] + step[0] - Vector3::new(0.5, 0.0, 0.0)).norm() < 1e-12);
-        assert!((w[2] + step[1] - Vector3::new(1.0, 0.0, 0.0)).norm() < 1e-12);
-        // The slope is ∇Eᵀ Δ = −ΔᵀHΔ = 2·(E(after) − E(before)) for a quadratic.
-        let after: Vec<_> = vec![w[0], w[1] + step[0], w[2] + step[1], w[3]];
-        assert!((slope - 2.0 * (energy(&after) - energy(&w))).abs() < 1e-12);
-    }
-
-    #[test]
-    fn the_barrier_pushes_away_and_forbids_the_bound() {
-        // A waypoint 0.1 above its bound, the obstacle below (gradient +z): the barrier's
-        // gradient −μ∇ρ/s pushes it up, so the step from the chord's midpoint rises.
-        let w = vec![
-            Vector3::zeros(),
-            Vector3::new(0.5, 0.0, 0.0),
-            Vector3::new(1.0, 0.0, 0.0),
-        ];
-        let k = Clearance {
-            distance: 0.2,
-            direction: Vector3::z(),
-        };
-        let (step, _) = newton_step(&w, &[k], &[0.1], 1e-3, &[None]).unwrap();
-        // H = 4 + μ/s², g = −μ/s along z: Δz = (μ/s)/(4 + μ/s²).
-        let (mu, s) = (1e-3, 0.1);
-        assert!((step[0].z - (mu / s) / (4.0 + mu / (s * s))).abs() < 1e-15);
-        assert!(step[0].x.abs() < 1e-15);
-        assert!(barrier_merit(&w, &[k], &[0.1], mu).is_finite());
-        assert_eq!(barrier_merit(&w, &[k], &[0.2], mu), f64::INFINITY);
-    }
-
-    #[test]
-    fn curvature_by_differences_is_the_spheres() {
-        // ρ(p) = ‖p‖ − r about a ball at the origin: ∇²ρ = (I − p̂p̂ᵀ)/‖p‖.
-        use crate::validity::SphereWorld;
-        use cdpr_model::Aabb;
-        let ws = Aabb::new(Vector3::repeat(-3.0), Vector3::repeat(3.0));
-        let world = SphereWorld::new(ws, vec![(Vector3::zeros(), 1.0)], 0.0, 0.0);
-        let p = Vector3::new(0.3, 1.0, -0.2);
-        let w = [Vector3::new(-2.0, 0.0, 0.0), p, Vector3::new(2.0, 0.0, 0.0)];
-        let k = clearances(&world, &w[1..2]);
-        let slack = k[0].distance;
-        // A small μ keeps the multiplier's bound (μ/s·‖∇²ρ‖ ≤ 2) from scaling it.
-        let curv = curvatures(&world, &w, &k, &[0.0], 1e-6, slack + 1.0);
-        let u = p.normalize();
-        let exact = (Matrix3::identity() - u * u.transpose()) / p.norm();
-        assert!(
-            (curv[0].unwrap() - exact).norm() < 1e-5,
-            "{}",
-            curv[0].unwrap() - exact
-        );
-        // Farther than `near` from its bound: not computed.
-        assert!(curvatures(&world, &w, &k, &[0.0], 1e-6, slack * 0.5)[0].is_none());
-    }
-}
+mod tests;
