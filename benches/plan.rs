@@ -2,11 +2,13 @@
 //! Targets (issue 5): first solution on S3 ≤ 5 ms median; length after shortcutting within
 //! 5 % of OMPL RRT*'s after 1 s (`benches/peers/ompl_plan.py`, run in the same session).
 //!
-//! Criterion times the run to the first solution, one new seed per iteration (so its
+//! Criterion times the planner's construction, the search to the first solution alone
+//! (`solve`, the planner built outside the timing), one new seed per iteration (so its
 //! median is a median over seeds), \[P1\]'s greedy shortcut of a raw path, and pulling it
 //! taut. Before that, a table over `SEEDS` seeds is printed and written to
 //! `target/bench/plan_lengths.json` (for `cargo xtask bench`): the median time to the first
-//! solution, the raw length, the length after the greedy shortcut and pulled taut (and the
+//! solution over the seeds that reached the goal (a timeout is a failure, in `solved`),
+//! the raw length, the length after the greedy shortcut and pulled taut (and the
 //! time that takes), and — for a 1 s anytime run of each planner — the length after the
 //! budget, raw, greedy and taut (`--no-table` skips it).
 
@@ -16,7 +18,7 @@ use cdpr_plan::{
     termination_for,
 };
 use cdpr_scene::SceneFile;
-use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use criterion::{BatchSize, BenchmarkId, Criterion, criterion_group, criterion_main};
 use serde_json::json;
 use std::cell::Cell;
 use std::hint::black_box;
@@ -149,17 +151,27 @@ fn plan(c: &mut Criterion) {
         let scene = fixture(file);
         let mut group = c.benchmark_group(format!("plan/{tag}"));
         group.sample_size(30);
+        // Construction (the checker, its BVH, the state space) is its own row; the
+        // search row times `solve` alone, the planner built outside the timing. A run
+        // that times out is timed here too: the table above counts it as a failure.
+        group.bench_function("construction", |b| {
+            let cfg = config(&scene, PlannerAlgorithm::RrtStar, 0);
+            b.iter(|| planner_for(black_box(&scene.scene), &cfg).expect("plannable"))
+        });
         for (name, algorithm) in PLANNERS {
             let seed = Cell::new(0u64);
             group.bench_function(BenchmarkId::new("first_solution", name), |b| {
-                b.iter(|| {
-                    let s = seed.get();
-                    seed.set(s + 1);
-                    let cfg = config(&scene, algorithm, s);
-                    let mut planner =
-                        planner_for(black_box(&scene.scene), &cfg).expect("plannable");
-                    planner.solve(&termination_for(&cfg))
-                })
+                b.iter_batched(
+                    || {
+                        let s = seed.get();
+                        seed.set(s + 1);
+                        let cfg = config(&scene, algorithm, s);
+                        let planner = planner_for(&scene.scene, &cfg).expect("plannable");
+                        (planner, termination_for(&cfg))
+                    },
+                    |(mut planner, termination)| planner.solve(&termination),
+                    BatchSize::SmallInput,
+                )
             });
         }
         let cfg = config(&scene, PlannerAlgorithm::RrtStarApf, 1);

@@ -1,6 +1,7 @@
 //! `cargo xtask bench [--quick]`: the criterion benchmarks and, where python3 is there, the
 //! peer tools on the same problems in the same run (a virtual environment under
-//! `target/peers/` with ompl, quadprog, coal and pyswarms from PyPI), then one table of
+//! `target/peers/` with ompl, quadprog, coal and pyswarms from PyPI; native OMPL + FCL
+//! for planning, [`crate::bench_native`]), then one table of
 //! task | cdpr median | peer median | ratio, and one of path lengths (cdpr's raw, greedy and
 //! taut paths beside OMPL RRT*'s), in `target/bench/report.md` and `.json`.
 
@@ -129,46 +130,6 @@ const ROWS: &[Row] = &[
         cdpr: "collide_set/nearest_box/1000",
         peer: Some(("collision.py", "coal", "/coal set~1nearest_box~11000")),
         peer_ns: 1e3,
-    },
-    Row {
-        task: "S1 first solution (cdpr RRT*-APF vs OMPL RRT*)",
-        cdpr: "plan_s1/first_solution/rrt_star_apf",
-        peer: Some((
-            "ompl_plan.py",
-            "OMPL RRT*",
-            "/s1_paper.json~1RRTstar/t_first_ms",
-        )),
-        peer_ns: 1e6,
-    },
-    Row {
-        task: "S3 first solution (cdpr RRT*-APF vs OMPL RRT*)",
-        cdpr: "plan_s3/first_solution/rrt_star_apf",
-        peer: Some((
-            "ompl_plan.py",
-            "OMPL RRT*",
-            "/s3_blocked.json~1RRTstar/t_first_ms",
-        )),
-        peer_ns: 1e6,
-    },
-    Row {
-        task: "S3 first solution (cdpr RRT* vs OMPL RRT*)",
-        cdpr: "plan_s3/first_solution/rrt_star",
-        peer: Some((
-            "ompl_plan.py",
-            "OMPL RRT*",
-            "/s3_blocked.json~1RRTstar/t_first_ms",
-        )),
-        peer_ns: 1e6,
-    },
-    Row {
-        task: "S4 first solution (cdpr RRT* vs OMPL RRT*)",
-        cdpr: "plan_s4/first_solution/rrt_star",
-        peer: Some((
-            "ompl_plan.py",
-            "OMPL RRT*",
-            "/s4_clutter.json~1RRTstar/t_first_ms",
-        )),
-        peer_ns: 1e6,
     },
     Row {
         task: "PSO 8-D sphere, 40 x 100 (same coefficients)",
@@ -454,6 +415,20 @@ pub fn run(root: &Path, args: &[String]) -> Result<()> {
         ));
         rows.push(serde_json::json!({ "task": r.task, "cdpr_id": r.cdpr, "cdpr_ns": ours, "peer": peer_name, "peer_ns": theirs }));
     }
+    // Planning against the native OMPL peer (the Python one as the labelled fallback).
+    let native = crate::bench_native::binary(root, &target_dir(root))
+        .map(|bin| crate::bench_native::run(root, &bin, if quick { 3 } else { 9 }))
+        .unwrap_or_default();
+    let ours = std::fs::read_to_string(target_dir(root).join("bench/plan_lengths.json"))
+        .ok()
+        .and_then(|t| serde_json::from_str::<Value>(&t).ok());
+    if let Some(ours) = &ours {
+        let python = peers
+            .iter()
+            .find(|(s, _)| *s == "ompl_plan.py")
+            .map(|(_, v)| v);
+        md.push_str(&crate::bench_native::planning_table(ours, &native, python));
+    }
     md.push_str(&lengths_table(root, &peers));
     let dir = target_dir(root).join("bench");
     std::fs::create_dir_all(&dir)?;
@@ -462,7 +437,9 @@ pub fn run(root: &Path, args: &[String]) -> Result<()> {
         peers.into_iter().map(|(s, v)| (s.to_string(), v)).collect();
     std::fs::write(
         dir.join("report.json"),
-        serde_json::to_string_pretty(&serde_json::json!({ "rows": rows, "peers": peers_json }))?,
+        serde_json::to_string_pretty(
+            &serde_json::json!({ "rows": rows, "peers": peers_json, "ompl_native": native }),
+        )?,
     )?;
     println!(
         "\n{md}\nbench: written to {}",

@@ -6,6 +6,7 @@
 //! - `bench [--quick]`: criterion benchmarks beside the peer tools ([`mod@bench`]).
 
 mod bench;
+mod bench_native;
 mod claims;
 mod figure;
 mod fuzz;
