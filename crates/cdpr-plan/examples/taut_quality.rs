@@ -27,6 +27,7 @@ fn main() {
         .map_or(21, |s| s.parse().expect("a number"));
     let mut fast = TautSettings::default();
     fast.curvature_reuse = env("TAUT_REUSE").unwrap_or(fast.curvature_reuse);
+    fast.far = env("TAUT_FAR").unwrap_or(fast.far);
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures");
     for file in ["s3_blocked.json", "s4_clutter.json"] {
         let text = read_file(&root.join(file)).expect("fixture readable");

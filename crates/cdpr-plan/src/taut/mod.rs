@@ -27,7 +27,10 @@
 //!    step starts where the first waypoint would meet its bound along the tangent of `ρ`
 //!    (the distance to a convex obstacle is convex, so it stays above its tangent) and
 //!    backtracks until `F_μ` falls (Armijo) with every waypoint above its bound and in the
-//!    workspace. A waypoint's `∇²ρ` is reused until it has moved `curvature_reuse`.
+//!    workspace. A waypoint's `∇²ρ` is reused until it has moved `curvature_reuse`; a
+//!    waypoint provably more than `far` above its bound (`ρ` is 1-Lipschitz, so
+//!    `ρ(p) ≥ ρ(a) − ‖p − a‖` from where it was last asked) carries no barrier term that
+//!    step and is not asked again until the bound no longer proves it.
 //! 3. **Checking**: every piece goes to the motion validator (the platform's swept body). A
 //!    chord cuts into the band by up to `h²/(8R)` where the band's edge bends with radius
 //!    `R`; a rejected piece gets waypoints pushed out from its midpoint, bisecting.
@@ -35,8 +38,8 @@
 //!    skip; it gallops (tries skips of 2, 4, 8, … waypoints, then bisects), so it checks
 //!    short pieces rather than every later waypoint from the far end.
 //!
-//! [`TautSettings::precise`] turns off the reuse and the gallop: the reference the
-//! default is tested against.
+//! [`TautSettings::precise`] turns off the reuse, the far waypoints and the gallop: the
+//! reference the default is tested against.
 //!
 //! String pulling of a taut path can still find a shorter homotopy class, so stages 1–4
 //! repeat while a round shortens the path by more than 10⁻⁴ of its length (three rounds at
@@ -46,16 +49,20 @@
 
 use crate::path::Path;
 use crate::validity::{Clearance, MotionValidator, StateValidityChecker};
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Vector3;
+use newton::{barrier_merit, clearances, curvatures, newton_step};
+
+mod newton;
 
 /// Settings of [`Path::pull_taut`]. Finer pieces follow a curved obstacle more closely
 /// (a chord of length `h` on a bend of radius `R` cuts `h²/(8R)` into the band, which the
 /// margin and the repair absorb) at the cost of more waypoints to move.
 ///
-/// The default reuses a waypoint's curvature until it has moved `curvature_reuse` and
-/// gallops in the final shortcut; [`TautSettings::precise`] computes fresh curvatures
-/// every Newton step and shortcuts from the far end, the reference the default is
-/// checked against.
+/// The default reuses a waypoint's curvature until it has moved `curvature_reuse`, asks
+/// no clearance of waypoints provably `far` from their bounds, and gallops in the final
+/// shortcut; [`TautSettings::precise`] computes fresh curvatures every Newton step, asks
+/// every waypoint's clearance every trial and shortcuts from the far end, the reference
+/// the default is checked against.
 ///
 /// # Example
 /// ```
@@ -82,6 +89,10 @@ pub struct TautSettings {
     /// A waypoint's `∇²ρ` (three clearance queries) is computed again once it has moved
     /// this far from where it was last computed, m; zero: every Newton step.
     pub curvature_reuse: f64,
+    /// A waypoint whose clearance is provably (ρ is 1-Lipschitz) more than this above
+    /// its bound carries no barrier term and is not asked for its clearance, m; zero:
+    /// every waypoint, every trial.
+    pub far: f64,
     /// Whether the final shortcut gallops forward (checks short pieces first) rather
     /// than trying every later waypoint from the far end ([`Path::shortcut`]).
     pub gallop: bool,
@@ -90,11 +101,13 @@ pub struct TautSettings {
 impl Default for TautSettings {
     /// Pieces of 0.02 m for both stages, at most 10 rounds of string pulling and 2000
     /// pieces, margin 2·10⁻⁴ m, at most 100 Newton steps per barrier weight, curvatures
-    /// reused within 1 mm, the final shortcut galloping.
+    /// reused within 1 mm, waypoints 0.1 m above their bounds left out, the final
+    /// shortcut galloping.
     fn default() -> Self {
         Self {
             curvature_reuse: 1e-3,
             gallop: true,
+            far: 0.1,
             ..Self::precise()
         }
     }
@@ -113,41 +126,9 @@ impl TautSettings {
             newton_steps: 100,
             curvature_reuse: 0.0,
             gallop: false,
+            far: 0.0,
         }
     }
-}
-
-/// The energy `E = Σ‖v_{i+1} − v_i‖²`, m².
-fn energy(w: &[Vector3<f64>]) -> f64 {
-    w.windows(2).map(|e| (e[1] - e[0]).norm_squared()).sum()
-}
-
-fn clearances<C: StateValidityChecker + ?Sized>(checker: &C, w: &[Vector3<f64>]) -> Vec<Clearance> {
-    w.iter().map(|p| checker.clearance(p)).collect()
-}
-
-/// Solves the block-tridiagonal system with diagonal blocks `d` and off-diagonal blocks
-/// `−2I` for right-hand side `r` (the block Thomas algorithm; the matrix is symmetric
-/// positive definite). `None` if a pivot block is singular.
-fn solve_tridiagonal(d: &[Matrix3<f64>], r: &[Vector3<f64>]) -> Option<Vec<Vector3<f64>>> {
-    const OFF: f64 = -2.0;
-    let n = d.len();
-    let mut c_prime: Vec<Matrix3<f64>> = Vec::with_capacity(n);
-    let mut r_prime: Vec<Vector3<f64>> = Vec::with_capacity(n);
-    for i in 0..n {
-        let (pivot, rhs) = match i {
-            0 => (d[0], r[0]),
-            _ => (d[i] - c_prime[i - 1] * OFF, r[i] - r_prime[i - 1] * OFF),
-        };
-        let inv = pivot.try_inverse()?;
-        c_prime.push(inv * OFF);
-        r_prime.push(inv * rhs);
-    }
-    let mut x = r_prime;
-    for i in (0..n.saturating_sub(1)).rev() {
-        x[i] = x[i] - c_prime[i] * x[i + 1];
-    }
-    Some(x)
 }
 
 /// The barrier weights `μ = τ·h²` of the continuation, largest first. A waypoint on a
@@ -157,122 +138,6 @@ const TAUS: [f64; 3] = [1e-2, 1e-3, 1e-4];
 
 /// Halvings of a Newton step before the barrier weight is given up on.
 const BACKTRACKS: usize = 12;
-
-/// `F_μ(V) = E(V) − μ Σ log(ρ_i − b_i)`; `+∞` if a waypoint is not above its bound.
-fn barrier_merit(w: &[Vector3<f64>], k: &[Clearance], b: &[f64], mu: f64) -> f64 {
-    let mut f = energy(w);
-    for (q, bi) in k.iter().zip(b) {
-        if q.distance.is_finite() {
-            let slack = q.distance - bi;
-            if slack.is_nan() || slack <= 0.0 {
-                return f64::INFINITY;
-            }
-            f -= mu * slack.ln();
-        }
-    }
-    f
-}
-
-/// The Newton step of `F_μ`: `H Δ = −∇F_μ` with `∇F_μ = ∇E − μ Σ ∇ρ_i/s_i`
-/// (`s_i = ρ_i − b_i`) and
-/// `H = 2·tridiag(−1, 2, −1) ⊗ I₃ + Σ (μ ∇ρ_i ∇ρ_iᵀ/s_i² − (μ/s_i) ∇²ρ_i)`, where `curv`
-/// holds the `∇²ρ_i` known (else zero: the Gauss–Newton Hessian, positive definite);
-/// with the slope `∇F_μᵀΔ`.
-fn newton_step(
-    w: &[Vector3<f64>],
-    k: &[Clearance],
-    b: &[f64],
-    mu: f64,
-    curv: &[Option<Matrix3<f64>>],
-) -> Option<(Vec<Vector3<f64>>, f64)> {
-    let n = w.len();
-    let mut d = Vec::with_capacity(n - 2);
-    let mut r = Vec::with_capacity(n - 2);
-    for (i, (q, bi)) in k.iter().zip(b).enumerate() {
-        let mut block = Matrix3::identity() * 4.0;
-        let mut grad = (w[i + 1] * 2.0 - w[i] - w[i + 2]) * 2.0;
-        if q.distance.is_finite() {
-            let slack = q.distance - bi;
-            grad -= q.direction * (mu / slack);
-            block += q.direction * q.direction.transpose() * (mu / (slack * slack));
-            if let Some(hessian) = curv[i] {
-                block -= hessian * (mu / slack);
-            }
-        }
-        d.push(block);
-        r.push(-grad);
-    }
-    let step = solve_tridiagonal(&d, &r)?;
-    let slope = -r.iter().zip(&step).map(|(g, s)| g.dot(s)).sum::<f64>();
-    Some((step, slope))
-}
-
-/// Where a waypoint's unscaled `∇²ρ` was computed, and what it was (`None`: no finite
-/// clearance at a moved point).
-type CachedCurvature = (Vector3<f64>, Option<Matrix3<f64>>);
-
-/// `∇²ρ` at the waypoints within `near` of their bounds, by forward differences of the
-/// checker's gradient (steps of 10⁻⁶ m, symmetrised), scaled down where the barrier's
-/// multiplier `μ/s` times it would exceed 2 (half the energy's diagonal): the rest of `H`
-/// then stays positive definite block by block. `cache[i]` holds where `w[i + 1]`'s
-/// unscaled `∇²ρ` was last computed and what it was; it is reused while the waypoint is
-/// within `reuse` of that point.
-#[allow(clippy::too_many_arguments)]
-fn curvatures<C: StateValidityChecker + ?Sized>(
-    checker: &C,
-    w: &[Vector3<f64>],
-    k: &[Clearance],
-    b: &[f64],
-    mu: f64,
-    near: f64,
-    reuse: f64,
-    cache: &mut [Option<CachedCurvature>],
-) -> Vec<Option<Matrix3<f64>>> {
-    const EPS: f64 = 1e-6;
-    k.iter()
-        .zip(b)
-        .zip(cache.iter_mut())
-        .enumerate()
-        .map(|(i, ((q, bi), cached))| {
-            let slack = q.distance - bi;
-            if !(q.distance.is_finite() && slack < near) {
-                return None;
-            }
-            let p = w[i + 1];
-            let h = match cached {
-                Some((at, h)) if reuse > 0.0 && (p - *at).norm() <= reuse => *h,
-                _ => {
-                    let h = difference_hessian(checker, &p, q, EPS);
-                    *cached = Some((p, h));
-                    h
-                }
-            }?;
-            let size = h.norm() * mu / slack;
-            Some(if size > 2.0 { h * (2.0 / size) } else { h })
-        })
-        .collect()
-}
-
-/// The symmetrised forward-difference `∇²ρ` at `p` (`q` its clearance) with step `eps`;
-/// `None` where a moved point has no finite clearance.
-fn difference_hessian<C: StateValidityChecker + ?Sized>(
-    checker: &C,
-    p: &Vector3<f64>,
-    q: &Clearance,
-    eps: f64,
-) -> Option<Matrix3<f64>> {
-    let mut m = Matrix3::zeros();
-    for axis in 0..3 {
-        let mut e = Vector3::zeros();
-        e[axis] = eps;
-        let moved = checker.clearance(&(p + e));
-        if !moved.distance.is_finite() {
-            return None;
-        }
-        m.set_column(axis, &((moved.direction - q.direction) / eps));
-    }
-    Some((m + m.transpose()) * 0.5)
-}
 
 /// Stage 2 in place: the interior waypoints of `w` minimise `E` above the bounds
 /// `b_i = min(c_i, ρ_i − 10⁻⁹)` (`c[i]` for `w[i + 1]`; a waypoint that starts nearer
@@ -298,16 +163,47 @@ fn minimise<C: StateValidityChecker + ?Sized>(
         .map(|(q, ci)| ci.min(q.distance - 1e-9))
         .collect();
     let mut cache = vec![None; k.len()];
+    // Where each `k[i]` was computed: the waypoint itself, except for waypoints far from
+    // their bounds, whose clearance is not asked again while ρ's 1-Lipschitz bound
+    // `ρ(p) ≥ ρ(a) − ‖p − a‖` keeps them more than `settings.far` above their bound.
+    let mut at: Vec<Vector3<f64>> = w[1..n - 1].to_vec();
+    let free = Clearance {
+        distance: f64::INFINITY,
+        direction: Vector3::zeros(),
+    };
+    let lower = |q: &Clearance, bi: f64, a: &Vector3<f64>, p: &Vector3<f64>| {
+        q.distance - bi - (p - a).norm()
+    };
     for &tau in taus {
         let mu = tau * h * h;
-        let mut f = barrier_merit(w, &k, &b, mu);
         for _ in 0..settings.newton_steps {
+            // The far waypoints carry no barrier term this step (the merit below is
+            // this step's, so the line search compares like with like); a waypoint no
+            // longer surely far gets its clearance again.
+            for i in 0..k.len() {
+                let p = w[i + 1];
+                if at[i] != p && lower(&k[i], b[i], &at[i], &p) <= settings.far {
+                    k[i] = checker.clearance(&p);
+                    at[i] = p;
+                }
+            }
+            let near: Vec<bool> = (0..k.len())
+                .map(|i| {
+                    settings.far <= 0.0 || lower(&k[i], b[i], &at[i], &w[i + 1]) <= settings.far
+                })
+                .collect();
+            let active: Vec<Clearance> = k
+                .iter()
+                .zip(&near)
+                .map(|(q, &near)| if near { *q } else { free })
+                .collect();
+            let f = barrier_merit(w, &active, &b, mu);
             // Newton with ρ's curvature where the waypoints touch their bounds; if that
             // is not a descent direction, Gauss–Newton.
             let curv = curvatures(
                 checker,
                 w,
-                &k,
+                &active,
                 &b,
                 mu,
                 h,
@@ -315,9 +211,9 @@ fn minimise<C: StateValidityChecker + ?Sized>(
                 &mut cache,
             );
             let none = vec![None; k.len()];
-            let Some((step, slope)) = newton_step(w, &k, &b, mu, &curv)
+            let Some((step, slope)) = newton_step(w, &active, &b, mu, &curv)
                 .filter(|(_, slope)| *slope < 0.0)
-                .or_else(|| newton_step(w, &k, &b, mu, &none))
+                .or_else(|| newton_step(w, &active, &b, mu, &none))
             else {
                 return;
             };
@@ -329,7 +225,7 @@ fn minimise<C: StateValidityChecker + ?Sized>(
             // waypoint crosses its bound before α = s_i / (−∇ρ_iᵀ Δ_i) (the nearest
             // obstacle; the line search checks the others).
             let mut alpha: f64 = 1.0;
-            for ((q, bi), s) in k.iter().zip(&b).zip(&step) {
+            for ((q, bi), s) in active.iter().zip(&b).zip(&step) {
                 let closing = -q.direction.dot(s);
                 if q.distance.is_finite() && closing > 0.0 {
                     alpha = alpha.min(0.99 * (q.distance - bi) / closing);
@@ -342,21 +238,43 @@ fn minimise<C: StateValidityChecker + ?Sized>(
                     trial[i + 1] += s * alpha;
                 }
                 if trial[1..n - 1].iter().all(|p| checker.in_workspace(p)) {
-                    let kt = clearances(checker, &trial[1..n - 1]);
-                    let ft = barrier_merit(&trial, &kt, &b, mu);
+                    // Near waypoints: their clearance at the trial point. Far ones: the
+                    // Lipschitz bound, or (when it no longer proves them above their
+                    // bound) their clearance, which must be above it.
+                    let mut kt = k.clone();
+                    let mut at_t = at.clone();
+                    let mut merit_k = active.clone();
+                    let mut feasible = true;
+                    for i in 0..k.len() {
+                        let p = trial[i + 1];
+                        if near[i] || lower(&k[i], b[i], &at[i], &p) <= 0.0 {
+                            kt[i] = checker.clearance(&p);
+                            at_t[i] = p;
+                            if near[i] {
+                                merit_k[i] = kt[i];
+                            } else if kt[i].distance.is_nan() || kt[i].distance <= b[i] {
+                                feasible = false;
+                            }
+                        }
+                    }
+                    let ft = if feasible {
+                        barrier_merit(&trial, &merit_k, &b, mu)
+                    } else {
+                        f64::INFINITY
+                    };
                     if ft <= f + 1e-4 * alpha * slope {
-                        accepted = Some((trial, kt, ft));
+                        accepted = Some((trial, kt, at_t));
                         break;
                     }
                 }
                 alpha *= 0.5;
             }
-            let Some((trial, kt, ft)) = accepted else {
+            let Some((trial, kt, at_t)) = accepted else {
                 break;
             };
             w.copy_from_slice(&trial);
             k = kt;
-            f = ft;
+            at = at_t;
         }
     }
 }

@@ -1,7 +1,9 @@
 //! Unit tests of the taut pass's pieces: the block-tridiagonal solve, the Newton step,
 //! the barrier and the curvature by differences.
 
+use super::newton::*;
 use super::*;
+use nalgebra::Matrix3;
 
 #[test]
 fn block_thomas_solves_a_random_tridiagonal_system() {

@@ -1,0 +1,160 @@
+//! The Newton step of the taut pass's barrier continuation: the energy, the barrier merit,
+//! the block-tridiagonal solve and the obstacle's curvature by differences.
+
+use crate::validity::{Clearance, StateValidityChecker};
+use nalgebra::{Matrix3, Vector3};
+
+/// The energy `E = Σ‖v_{i+1} − v_i‖²`, m².
+pub(super) fn energy(w: &[Vector3<f64>]) -> f64 {
+    w.windows(2).map(|e| (e[1] - e[0]).norm_squared()).sum()
+}
+
+pub(super) fn clearances<C: StateValidityChecker + ?Sized>(
+    checker: &C,
+    w: &[Vector3<f64>],
+) -> Vec<Clearance> {
+    w.iter().map(|p| checker.clearance(p)).collect()
+}
+
+/// Solves the block-tridiagonal system with diagonal blocks `d` and off-diagonal blocks
+/// `−2I` for right-hand side `r` (the block Thomas algorithm; the matrix is symmetric
+/// positive definite). `None` if a pivot block is singular.
+pub(super) fn solve_tridiagonal(
+    d: &[Matrix3<f64>],
+    r: &[Vector3<f64>],
+) -> Option<Vec<Vector3<f64>>> {
+    const OFF: f64 = -2.0;
+    let n = d.len();
+    let mut c_prime: Vec<Matrix3<f64>> = Vec::with_capacity(n);
+    let mut r_prime: Vec<Vector3<f64>> = Vec::with_capacity(n);
+    for i in 0..n {
+        let (pivot, rhs) = match i {
+            0 => (d[0], r[0]),
+            _ => (d[i] - c_prime[i - 1] * OFF, r[i] - r_prime[i - 1] * OFF),
+        };
+        let inv = pivot.try_inverse()?;
+        c_prime.push(inv * OFF);
+        r_prime.push(inv * rhs);
+    }
+    let mut x = r_prime;
+    for i in (0..n.saturating_sub(1)).rev() {
+        x[i] = x[i] - c_prime[i] * x[i + 1];
+    }
+    Some(x)
+}
+
+/// `F_μ(V) = E(V) − μ Σ log(ρ_i − b_i)`; `+∞` if a waypoint is not above its bound.
+pub(super) fn barrier_merit(w: &[Vector3<f64>], k: &[Clearance], b: &[f64], mu: f64) -> f64 {
+    let mut f = energy(w);
+    for (q, bi) in k.iter().zip(b) {
+        if q.distance.is_finite() {
+            let slack = q.distance - bi;
+            if slack.is_nan() || slack <= 0.0 {
+                return f64::INFINITY;
+            }
+            f -= mu * slack.ln();
+        }
+    }
+    f
+}
+
+/// The Newton step of `F_μ`: `H Δ = −∇F_μ` with `∇F_μ = ∇E − μ Σ ∇ρ_i/s_i`
+/// (`s_i = ρ_i − b_i`) and
+/// `H = 2·tridiag(−1, 2, −1) ⊗ I₃ + Σ (μ ∇ρ_i ∇ρ_iᵀ/s_i² − (μ/s_i) ∇²ρ_i)`, where `curv`
+/// holds the `∇²ρ_i` known (else zero: the Gauss–Newton Hessian, positive definite);
+/// with the slope `∇F_μᵀΔ`.
+pub(super) fn newton_step(
+    w: &[Vector3<f64>],
+    k: &[Clearance],
+    b: &[f64],
+    mu: f64,
+    curv: &[Option<Matrix3<f64>>],
+) -> Option<(Vec<Vector3<f64>>, f64)> {
+    let n = w.len();
+    let mut d = Vec::with_capacity(n - 2);
+    let mut r = Vec::with_capacity(n - 2);
+    for (i, (q, bi)) in k.iter().zip(b).enumerate() {
+        let mut block = Matrix3::identity() * 4.0;
+        let mut grad = (w[i + 1] * 2.0 - w[i] - w[i + 2]) * 2.0;
+        if q.distance.is_finite() {
+            let slack = q.distance - bi;
+            grad -= q.direction * (mu / slack);
+            block += q.direction * q.direction.transpose() * (mu / (slack * slack));
+            if let Some(hessian) = curv[i] {
+                block -= hessian * (mu / slack);
+            }
+        }
+        d.push(block);
+        r.push(-grad);
+    }
+    let step = solve_tridiagonal(&d, &r)?;
+    let slope = -r.iter().zip(&step).map(|(g, s)| g.dot(s)).sum::<f64>();
+    Some((step, slope))
+}
+
+/// Where a waypoint's unscaled `∇²ρ` was computed, and what it was (`None`: no finite
+/// clearance at a moved point).
+pub(super) type CachedCurvature = (Vector3<f64>, Option<Matrix3<f64>>);
+
+/// `∇²ρ` at the waypoints within `near` of their bounds, by forward differences of the
+/// checker's gradient (steps of 10⁻⁶ m, symmetrised), scaled down where the barrier's
+/// multiplier `μ/s` times it would exceed 2 (half the energy's diagonal): the rest of `H`
+/// then stays positive definite block by block. `cache[i]` holds where `w[i + 1]`'s
+/// unscaled `∇²ρ` was last computed and what it was; it is reused while the waypoint is
+/// within `reuse` of that point.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn curvatures<C: StateValidityChecker + ?Sized>(
+    checker: &C,
+    w: &[Vector3<f64>],
+    k: &[Clearance],
+    b: &[f64],
+    mu: f64,
+    near: f64,
+    reuse: f64,
+    cache: &mut [Option<CachedCurvature>],
+) -> Vec<Option<Matrix3<f64>>> {
+    const EPS: f64 = 1e-6;
+    k.iter()
+        .zip(b)
+        .zip(cache.iter_mut())
+        .enumerate()
+        .map(|(i, ((q, bi), cached))| {
+            let slack = q.distance - bi;
+            if !(q.distance.is_finite() && slack < near) {
+                return None;
+            }
+            let p = w[i + 1];
+            let h = match cached {
+                Some((at, h)) if reuse > 0.0 && (p - *at).norm() <= reuse => *h,
+                _ => {
+                    let h = difference_hessian(checker, &p, q, EPS);
+                    *cached = Some((p, h));
+                    h
+                }
+            }?;
+            let size = h.norm() * mu / slack;
+            Some(if size > 2.0 { h * (2.0 / size) } else { h })
+        })
+        .collect()
+}
+
+/// The symmetrised forward-difference `∇²ρ` at `p` (`q` its clearance) with step `eps`;
+/// `None` where a moved point has no finite clearance.
+pub(super) fn difference_hessian<C: StateValidityChecker + ?Sized>(
+    checker: &C,
+    p: &Vector3<f64>,
+    q: &Clearance,
+    eps: f64,
+) -> Option<Matrix3<f64>> {
+    let mut m = Matrix3::zeros();
+    for axis in 0..3 {
+        let mut e = Vector3::zeros();
+        e[axis] = eps;
+        let moved = checker.clearance(&(p + e));
+        if !moved.distance.is_finite() {
+            return None;
+        }
+        m.set_column(axis, &((moved.direction - q.direction) / eps));
+    }
+    Some((m + m.transpose()) * 0.5)
+}
