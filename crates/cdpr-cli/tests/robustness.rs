@@ -294,6 +294,7 @@ fn no_subcommand_prints_null_or_a_non_finite_number_on_any_fixture() {
         "s2_ipanema1.json",
         "s3_blocked.json",
         "s4_clutter.json",
+        "s5_rails.json",
     ];
     for f in fixtures {
         let path = fixture(f);

@@ -249,7 +249,7 @@ const storyPage = view(story, 's1_story_run', ['--run', join(out, 's1_story_run.
 }
 
 // --- Every fixture with the plan `cdpr view --plan` makes (or none without a task) ---
-for (const name of ['s1_paper', 's1_reconfigurable', 's1_story', 's2_ipanema1', 's3_blocked', 's4_clutter']) {
+for (const name of ['s1_paper', 's1_reconfigurable', 's1_story', 's2_ipanema1', 's3_blocked', 's4_clutter', 's5_rails']) {
   const file = fixture(name + '.json');
   const scene = readJson(file);
   const hasTask = Boolean(scene.task);

@@ -135,6 +135,9 @@ pub enum StopReason {
     /// The global best did not improve by more than the tolerance for `patience`
     /// iterations in a row.
     Stagnation,
+    /// The global best became feasible and [`ParticleSwarm::with_stop_when_feasible`] asked
+    /// to stop there.
+    Feasible,
 }
 
 /// What [`ParticleSwarm::minimize`] found.
@@ -219,6 +222,7 @@ pub struct ParticleSwarm {
     seed: u64,
     initial: Vec<Vec<f64>>,
     parallelism: Parallelism,
+    stop_when_feasible: bool,
 }
 
 struct Particle {
@@ -256,6 +260,7 @@ impl ParticleSwarm {
             seed: 0,
             initial: Vec::new(),
             parallelism: Parallelism::Auto,
+            stop_when_feasible: false,
         }
     }
 
@@ -313,6 +318,24 @@ impl ParticleSwarm {
     /// every mode.
     pub fn with_parallelism(mut self, parallelism: Parallelism) -> Self {
         self.parallelism = parallelism;
+        self
+    }
+
+    /// Stop as soon as the global best is feasible (after the initial evaluation or an
+    /// iteration), for a search that wants any feasible point rather than the best one
+    /// (default `false`). Deterministic as the rest: the check sees the same values on
+    /// any number of threads.
+    ///
+    /// ```
+    /// use cdpr_reconfig::{Evaluation, ParticleSwarm, StopReason};
+    /// // Feasible where x ≥ 4 in [0, 5]: found long before the 100 iterations.
+    /// let f = |x: &[f64]| Evaluation::new(0.0, (4.0 - x[0]).max(0.0));
+    /// let r = ParticleSwarm::new(vec![(0.0, 5.0)], 10).with_seed(3).with_stop_when_feasible(true).minimize(&f).unwrap();
+    /// assert!(r.best.is_feasible() && r.position[0] >= 4.0);
+    /// assert!(r.stop == StopReason::Feasible && r.iterations < 100);
+    /// ```
+    pub fn with_stop_when_feasible(mut self, stop: bool) -> Self {
+        self.stop_when_feasible = stop;
         self
     }
 
@@ -448,7 +471,10 @@ impl ParticleSwarm {
         let mut stale = 0usize;
         let mut stop = StopReason::MaxIterations;
         let mut iterations = 0;
-        while iterations < self.max_iterations {
+        if self.stop_when_feasible && g_best.is_feasible() {
+            stop = StopReason::Feasible;
+        }
+        while stop != StopReason::Feasible && iterations < self.max_iterations {
             iterations += 1;
             for p in &mut swarm {
                 for d in 0..dims {
@@ -479,6 +505,10 @@ impl ParticleSwarm {
                 }
             }
             history.push(g_best);
+            if self.stop_when_feasible && g_best.is_feasible() {
+                stop = StopReason::Feasible;
+                break;
+            }
             if let Some((patience, tolerance)) = self.stagnation {
                 if g_best.improves_on(&previous, tolerance) {
                     stale = 0;

@@ -43,4 +43,13 @@ pub enum WorkspaceError {
         /// The name given.
         name: String,
     },
+    /// The wall-time budget ran out before the map was done (no partial map is returned,
+    /// so a result never depends on the machine's speed).
+    #[error("{field}: the time budget of {limit_s} s ran out before the map was done")]
+    Budget {
+        /// The field that set the budget (e.g. `--time-limit`).
+        field: String,
+        /// The budget, s.
+        limit_s: f64,
+    },
 }

@@ -152,9 +152,42 @@ impl PositionGrid {
     /// assert!(map.volume_m3 >= 0.0 && map.volume_m3 <= box_volume + 1e-9);
     /// ```
     pub fn map(&self, condition: &dyn Condition, tolerance: f64) -> MapResult {
-        let n = self.len();
-        let poses: Vec<Pose> = (0..n).map(|i| self.pose(i)).collect();
+        let poses = self.poses();
         let verdicts: Vec<Verdict> = poses.par_iter().map(|p| condition.evaluate(p)).collect();
+        self.map_from_verdicts(verdicts, condition, tolerance)
+    }
+
+    /// The poses in grid order (index `i + n_x·(j + n_y·k)`).
+    pub fn poses(&self) -> Vec<Pose> {
+        (0..self.len()).map(|i| self.pose(i)).collect()
+    }
+
+    /// As [`PositionGrid::map`] with the verdicts at the cell centres already known (one
+    /// per pose of [`PositionGrid::poses`], e.g. computed with more than a verdict per
+    /// pose); `condition` is evaluated only to bisect the line boundaries.
+    ///
+    /// # Panics
+    /// When `verdicts` does not hold one verdict per pose (a caller's bug, not input).
+    ///
+    /// ```
+    /// use cdpr_model::Scene;
+    /// use cdpr_workspace::{Condition, PositionGrid, StaticFeasibility};
+    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_story.json")).unwrap();
+    /// let ws = scene.workspace.unwrap();
+    /// let grid = PositionGrid::new(ws.min, ws.max, [3, 3, 3], Default::default()).unwrap();
+    /// let c = StaticFeasibility::new(&scene.robot, &scene.load);
+    /// let verdicts = grid.poses().iter().map(|p| c.evaluate(p)).collect();
+    /// assert_eq!(grid.map_from_verdicts(verdicts, &c, 1e-6), grid.map(&c, 1e-6));
+    /// ```
+    pub fn map_from_verdicts(
+        &self,
+        verdicts: Vec<Verdict>,
+        condition: &dyn Condition,
+        tolerance: f64,
+    ) -> MapResult {
+        let n = self.len();
+        assert_eq!(verdicts.len(), n, "one verdict per grid pose");
+        let poses = self.poses();
         let [nx, ny, nz] = self.cells;
         let rows: Vec<(usize, usize)> =
             (0..nz).flat_map(|k| (0..ny).map(move |j| (j, k))).collect();

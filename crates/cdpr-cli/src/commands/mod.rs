@@ -15,6 +15,7 @@ pub mod tension;
 pub mod time_limit;
 pub mod view;
 pub mod workspace;
+pub mod workspace_reconfigurable;
 pub mod wrench;
 
 use anyhow::{anyhow, bail};

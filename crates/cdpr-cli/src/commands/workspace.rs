@@ -35,6 +35,9 @@ pub struct Args {
     /// Also write one CSV row per pose to this file.
     #[arg(long)]
     csv: Option<PathBuf>,
+    /// Also map the reconfigurable workspace (anchors anywhere in the reach boxes).
+    #[arg(long)]
+    reconfigurable: bool,
 }
 
 fn parse_grid(text: &str) -> anyhow::Result<[usize; 3]> {
@@ -156,7 +159,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         std::fs::write(path, text)
             .with_context(|| format!("--csv: cannot write {}", path.display()))?;
     }
-    let json = json!({
+    let mut json = json!({
         "status": "ok",
         "poses": poses,
         "conditions": conditions,
@@ -165,7 +168,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         "elapsed_ms": elapsed * 1e3,
         "poses_per_second": poses_per_second,
     });
-    let human = format!(
+    let mut human = format!(
         "workspace of {} ({}), {}×{}×{} grid: feasible fraction {:.4}, volume {:.6} m³ (ray-bisected), {:.0} poses/s\n",
         robot.name,
         args.condition,
@@ -176,5 +179,14 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         total.volume_m3,
         poses_per_second
     );
+    if args.reconfigurable {
+        super::workspace_reconfigurable::extend(
+            &file,
+            &grid,
+            &args.condition,
+            &mut json,
+            &mut human,
+        )?;
+    }
     Ok(Output { json, human })
 }
