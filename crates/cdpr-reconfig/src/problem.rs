@@ -307,15 +307,56 @@ pub fn least_bound_violation(ns: &TensionProblem) -> f64 {
 
 /// The tension margin at `pose`: 0 when feasible, else minus the least violation (N).
 /// A rank-deficient wrench matrix counts as infinitely infeasible.
+///
+/// For `r = 1` the least violation `v` is exact, so it decides most poses without
+/// [`TensionProblem::is_feasible`]'s projection: `v = 0` is feasible (a breakpoint meets
+/// every bound), and `v > 10⁻⁶·scale` is not (the projection accepts a row only within
+/// `10⁻¹²·scale` of its bounds, so its points violate by at most `m·10⁻¹²·scale` in
+/// total); in between, and for `r ≠ 1`, `is_feasible` decides as before. The answer is
+/// the same as [`tension_margin_by_projection`]'s, value for value (a test compares
+/// them).
 fn tension_margin(robot: &Robot, pose: &Pose, load: &Load) -> (f64, Option<TensionProblem>) {
     match TensionProblem::at_pose(robot, pose, load) {
-        Ok(ns) => {
-            if ns.is_feasible() {
+        Ok(ns) if ns.redundancy() == 1 => {
+            let v = least_bound_violation(&ns);
+            let feasible = if v == 0.0 {
+                true
+            } else if v > 1e-6 * ns.scale() {
+                false
+            } else {
+                ns.is_feasible()
+            };
+            if feasible {
                 (0.0, Some(ns))
             } else {
-                (-least_bound_violation(&ns).max(1e-12), None)
+                (-v.max(1e-12), None)
             }
         }
+        Ok(ns) => tension_margin_of(ns),
+        Err(_) => (f64::NEG_INFINITY, None),
+    }
+}
+
+/// The margin as [`TensionProblem::is_feasible`] decides it, the least violation only
+/// where infeasible.
+fn tension_margin_of(ns: TensionProblem) -> (f64, Option<TensionProblem>) {
+    if ns.is_feasible() {
+        (0.0, Some(ns))
+    } else {
+        (-least_bound_violation(&ns).max(1e-12), None)
+    }
+}
+
+/// [`tension_margin`] by the projection alone at every redundancy (the code path before
+/// the `r = 1` shortcut), for the test that pins the two to the same values.
+#[cfg(test)]
+fn tension_margin_by_projection(
+    robot: &Robot,
+    pose: &Pose,
+    load: &Load,
+) -> (f64, Option<TensionProblem>) {
+    match TensionProblem::at_pose(robot, pose, load) {
+        Ok(ns) => tension_margin_of(ns),
         Err(_) => (f64::NEG_INFINITY, None),
     }
 }
@@ -552,5 +593,53 @@ impl Objective for SegmentProblem<'_> {
             Ok(a) => Evaluation::new(a.objective.unwrap_or(f64::INFINITY), self.violation(&a)),
             Err(_) => Evaluation::new(f64::INFINITY, f64::INFINITY),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use cdpr_model::Scene;
+    use rand_chacha::ChaCha8Rng;
+    use rand_chacha::rand_core::{RngCore, SeedableRng};
+
+    fn uniform(rng: &mut ChaCha8Rng, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * ((rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
+    }
+
+    /// The `r = 1` shortcut gives the projection's margins bit for bit, over random anchors
+    /// in S1's reach boxes at poses round the bench's segment and across the frame (so
+    /// both feasible and infeasible, near and far from the boundary).
+    #[test]
+    fn the_shortcut_margin_equals_the_projection_margin() {
+        let scene = Scene::from_json_str(cdpr_model::examples::S1_PAPER).unwrap();
+        let reach = scene.robot.reach.clone().unwrap();
+        let mut rng = ChaCha8Rng::seed_from_u64(11);
+        let (mut feasible, mut infeasible) = (0, 0);
+        for _ in 0..3000 {
+            let anchors: Vec<Vector3<f64>> = reach
+                .iter()
+                .map(|b| Vector3::from_fn(|k, _| uniform(&mut rng, b.min[k], b.max[k])))
+                .collect();
+            let robot = scene.robot.with_anchors(&anchors).unwrap();
+            let pose = Pose::from_position(Vector3::new(
+                uniform(&mut rng, 0.1, 1.9),
+                uniform(&mut rng, 0.1, 1.4),
+                uniform(&mut rng, 0.2, 1.7),
+            ));
+            let a = tension_margin(&robot, &pose, &scene.load);
+            let b = tension_margin_by_projection(&robot, &pose, &scene.load);
+            assert_eq!(a.0.to_bits(), b.0.to_bits(), "{pose:?} {anchors:?}");
+            assert_eq!(a.1.is_some(), b.1.is_some());
+            if a.0 == 0.0 {
+                feasible += 1;
+            } else {
+                infeasible += 1;
+            }
+        }
+        assert!(
+            feasible > 100 && infeasible > 100,
+            "{feasible} / {infeasible}"
+        );
     }
 }

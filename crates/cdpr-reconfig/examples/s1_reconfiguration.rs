@@ -1,0 +1,54 @@
+//! One S1 reconfiguration, as `benches/reconfig.rs` times it (`reconfig/s1/
+//! one_reconfiguration_40x100`): the moved goal's last segment (z 0.35 → 0.40 m on the
+//! cylinder's +y side), 40 particles × 100 iterations. Prints the result so that two builds
+//! can be compared value for value, and runs it `N` times (first argument, default 1) for
+//! a profiler: `RAYON_NUM_THREADS=1 valgrind --tool=callgrind
+//! target/release/examples/s1_reconfiguration`.
+
+use cdpr_collide::Collider;
+use cdpr_model::scene::parse_section;
+use cdpr_model::{Pose, Scene};
+use cdpr_reconfig::{ParticleSwarm, ReconfigSettings, SegmentProblem};
+use nalgebra::Vector3;
+
+fn main() {
+    let text = include_str!("../../../fixtures/s1_reconfigurable.json");
+    let scene = Scene::from_json_str(text).expect("the fixture parses");
+    let config: ReconfigSettings = parse_section(text, "reconfig")
+        .expect("the reconfig section parses")
+        .unwrap_or_default();
+    let collider = Collider::from_scene(&scene).expect("the obstacles are valid");
+    let problem = SegmentProblem {
+        robot: &scene.robot,
+        collider: &collider,
+        load: &scene.load,
+        config: &config,
+        index: 0,
+        from: Pose::from_position(Vector3::new(1.4, 1.2, 0.35)),
+        to: Pose::from_position(Vector3::new(1.4, 1.2, 0.4)),
+    };
+    let swarm = ParticleSwarm::new(problem.bounds(), config.particles)
+        .with_max_iterations(config.iterations)
+        .with_seed(config.seed)
+        .with_initial_positions(vec![problem.current()]);
+    let runs: usize = std::env::args()
+        .nth(1)
+        .and_then(|a| a.parse().ok())
+        .unwrap_or(1);
+    let start = std::time::Instant::now();
+    let mut result = None;
+    for _ in 0..runs {
+        result = Some(
+            swarm
+                .minimize(&problem)
+                .expect("the swarm's settings are valid"),
+        );
+    }
+    let r = result.expect("at least one run");
+    let per_run = start.elapsed().as_secs_f64() * 1e3 / runs as f64;
+    println!(
+        "objective {:?} violation {:?} evaluations {} ({per_run:.3} ms per run)",
+        r.best.objective, r.best.violation, r.evaluations
+    );
+    println!("position {:?}", r.position);
+}
