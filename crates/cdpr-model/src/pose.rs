@@ -77,7 +77,21 @@ impl Pose {
     /// assert!((r[(1, 1)] - 0.3f64.cos()).abs() < 1e-15);
     /// assert!((r[(2, 1)] - 0.3f64.sin()).abs() < 1e-15);
     /// ```
+    ///
+    /// At `(+0, +0, +0)` (a translational robot's every pose) the formula's value is
+    /// returned without the three `sin_cos` calls, bit for bit (`−sβ` is `−0`):
+    /// ```
+    /// use cdpr_model::Pose;
+    /// let r = Pose::from_array([1.0, 2.0, 3.0, 0.0, 0.0, 0.0]).rotation();
+    /// let (s, c) = 0.0f64.sin_cos();
+    /// let formula = [c * c, c * s, -s, s * s * c - c * s, s * s * s + c * c, s * c,
+    ///                c * s * c + s * s, c * s * s - s * c, c * c];
+    /// assert!(r.iter().zip(formula).all(|(a, b)| a.to_bits() == b.to_bits()));
+    /// ```
     pub fn rotation(&self) -> Matrix3<f64> {
+        if self.euler.iter().all(|a| a.to_bits() == 0) {
+            return Matrix3::new(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, -0.0, 0.0, 1.0);
+        }
         let (sa, ca) = self.euler.x.sin_cos();
         let (sb, cb) = self.euler.y.sin_cos();
         let (sg, cg) = self.euler.z.sin_cos();
