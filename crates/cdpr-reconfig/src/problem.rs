@@ -281,24 +281,33 @@ pub fn least_bound_violation(ns: &TensionProblem) -> f64 {
     let m = ns.cable_count();
     let r = ns.redundancy();
     let (t_p, basis) = (ns.null_space().t_particular(), ns.null_space().basis());
-    let (t_min, t_max) = (ns.t_min(), ns.t_max());
-    let total = |lambda: f64| -> f64 {
-        (0..m)
+    let (t_min, t_max) = (ns.t_min().as_slice(), ns.t_max().as_slice());
+    let t_p = t_p.as_slice();
+    if r != 1 {
+        return (0..m)
             .map(|i| {
-                let t = t_p[i] + if r == 1 { basis[(i, 0)] * lambda } else { 0.0 };
+                let t = t_p[i] + 0.0;
                 (t_min[i] - t).max(0.0) + (t - t_max[i]).max(0.0)
+            })
+            .sum();
+    }
+    // The null space's one column, contiguous (column-major storage).
+    let n = &basis.as_slice()[..m];
+    let total = |lambda: f64| -> f64 {
+        t_p.iter()
+            .zip(n)
+            .zip(t_min.iter().zip(t_max))
+            .map(|((tp, ni), (lo, hi))| {
+                let t = tp + ni * lambda;
+                (lo - t).max(0.0) + (t - hi).max(0.0)
             })
             .sum()
     };
-    if r != 1 {
-        return total(0.0);
-    }
     let mut best = total(0.0);
     for i in 0..m {
-        let n = basis[(i, 0)];
-        if n.abs() > 1e-14 {
+        if n[i].abs() > 1e-14 {
             for bound in [t_min[i], t_max[i]] {
-                best = best.min(total((bound - t_p[i]) / n));
+                best = best.min(total((bound - t_p[i]) / n[i]));
             }
         }
     }
@@ -607,6 +616,32 @@ mod tests {
         lo + (hi - lo) * ((rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
     }
 
+    /// [`least_bound_violation`] as it was written before it read slices (indexing the
+    /// matrices), for the bit-for-bit comparison.
+    fn indexed_least_violation(ns: &TensionProblem) -> f64 {
+        let m = ns.cable_count();
+        let (t_p, basis) = (ns.null_space().t_particular(), ns.null_space().basis());
+        let (t_min, t_max) = (ns.t_min(), ns.t_max());
+        let total = |lambda: f64| -> f64 {
+            (0..m)
+                .map(|i| {
+                    let t = t_p[i] + basis[(i, 0)] * lambda;
+                    (t_min[i] - t).max(0.0) + (t - t_max[i]).max(0.0)
+                })
+                .sum()
+        };
+        let mut best = total(0.0);
+        for i in 0..m {
+            let n = basis[(i, 0)];
+            if n.abs() > 1e-14 {
+                for bound in [t_min[i], t_max[i]] {
+                    best = best.min(total((bound - t_p[i]) / n));
+                }
+            }
+        }
+        best
+    }
+
     /// The `r = 1` shortcut gives the projection's margins bit for bit, over random anchors
     /// in S1's reach boxes at poses round the bench's segment and across the frame (so
     /// both feasible and infeasible, near and far from the boundary).
@@ -627,6 +662,10 @@ mod tests {
                 uniform(&mut rng, 0.1, 1.4),
                 uniform(&mut rng, 0.2, 1.7),
             ));
+            if let Ok(ns) = TensionProblem::at_pose(&robot, &pose, &scene.load) {
+                let (a, b) = (least_bound_violation(&ns), indexed_least_violation(&ns));
+                assert_eq!(a.to_bits(), b.to_bits());
+            }
             let a = tension_margin(&robot, &pose, &scene.load);
             let b = tension_margin_by_projection(&robot, &pose, &scene.load);
             assert_eq!(a.0.to_bits(), b.0.to_bits(), "{pose:?} {anchors:?}");
