@@ -15,6 +15,7 @@ mod s1;
 mod s2;
 mod s3;
 mod tidy;
+mod workspace;
 
 use std::process::ExitCode;
 

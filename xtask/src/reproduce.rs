@@ -131,7 +131,7 @@ fn publish(staging: &Path, out: &Path) -> Result<()> {
 fn run_into(root: &Path, opts: &Options) -> Result<Vec<Claim>> {
     std::fs::create_dir_all(&opts.out).with_context(|| opts.out.display().to_string())?;
     let fixtures = root.join("fixtures");
-    let bar = progress(7);
+    let bar = progress(8);
     let tick = |msg: &str| {
         bar.set_message(msg.to_string());
         bar.inc(1);
@@ -168,12 +168,15 @@ fn run_into(root: &Path, opts: &Options) -> Result<Vec<Claim>> {
     let s2 = s2::run(&fixtures, &opts.out, opts.quick, &tick)?;
     tick("S3 pulled taut");
     let s3 = s3::run(&fixtures, &opts.out, opts.quick)?;
+    tick("workspace volumes");
+    let ws = crate::workspace::run(&fixtures, &opts.out, opts.quick)?;
     let tables = serde_json::json!({
         "s1_paper": paper.tables,
         "s1_moved": moved.tables,
         "s1_story": story.tables,
         "s2": s2.tables,
         "s3": s3.tables,
+        "workspace": ws.tables,
     });
     for part in [
         paper.claims,
@@ -181,6 +184,7 @@ fn run_into(root: &Path, opts: &Options) -> Result<Vec<Claim>> {
         story.claims,
         s2.claims,
         s3.claims,
+        ws.claims,
     ] {
         claims.extend(part);
     }
@@ -190,6 +194,7 @@ fn run_into(root: &Path, opts: &Options) -> Result<Vec<Claim>> {
         story.figures,
         s2.figures,
         s3.figures,
+        ws.figures,
     ] {
         figures.extend(part);
     }
