@@ -11,6 +11,7 @@
 //! - [`cable_aware`]: beyond \[P1\], a planner checker that keeps every cable reachable;
 //! - [`settings`]: the scene file's `reconfig` section, [`ReconfigSettings`].
 //! - [`margins`]: every constraint's margin on a served segment ([`margins::SegmentMargins`]).
+//! - [`tension_margin`]: the tension constraint's margin and least bound violation.
 //! - [`reach`]: the lattice of candidate anchors over a reach box.
 //! - [`certify`]: a proof that no anchor in a reach box keeps one cable `D_min` clear
 //!   ([`certify::certify_no_anchor`]), or an anchor that does.
@@ -25,6 +26,7 @@ pub mod problem;
 pub mod pso;
 pub mod reach;
 pub mod settings;
+pub mod tension_margin;
 pub mod walk;
 
 pub use error::{ReconfigError, Unsolvable};

@@ -29,6 +29,8 @@ use serde::Serialize;
 
 use crate::error::ReconfigError;
 use crate::pso::{Evaluation, Objective};
+pub use crate::tension_margin::least_bound_violation;
+use crate::tension_margin::tension_margin;
 
 /// What a constraint is about.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -253,120 +255,6 @@ pub fn tension_method(policy: Policy, r: usize) -> Method {
         Method::Clip
     } else {
         Method::Qp
-    }
-}
-
-/// The least total bound violation `min_λ Σ_i max(0, t_min,i − t_i, t_i − t_max,i)` (N)
-/// over `t = t_p + N·λ`, exact for `r ≤ 1` (a convex piecewise-linear function of one
-/// variable is least at a breakpoint), and its value at `t_p` for `r ≥ 2` (an upper bound).
-/// Zero when feasible.
-///
-/// # Example
-/// ```
-/// use cdpr_reconfig::problem::least_bound_violation;
-/// use cdpr_tension::TensionProblem;
-/// use cdpr_model::{Pose, WrenchMatrix};
-/// use nalgebra::{Matrix3xX, DVector};
-/// // Two opposed cables along x and two holding 9.81 N along y and z.
-/// let j = Matrix3xX::from_columns(&[
-///     nalgebra::Vector3::x(), -nalgebra::Vector3::x(),
-///     nalgebra::Vector3::y(), nalgebra::Vector3::z(),
-/// ]);
-/// let w = DVector::from_column_slice(&[0.0, -5.0, -9.81]);
-/// // t₃ must be 5 N and t₄ 9.81 N; with t_max = 4 N the least violation is 1 + 5.81 N.
-/// let ns = TensionProblem::new(&WrenchMatrix::Three(j), w.as_slice(), &[1.0; 4], &[4.0; 4], Pose::from_array([0.0; 6])).unwrap();
-/// assert!((least_bound_violation(&ns) - 6.81).abs() < 1e-9);
-/// ```
-pub fn least_bound_violation(ns: &TensionProblem) -> f64 {
-    let m = ns.cable_count();
-    let r = ns.redundancy();
-    let (t_p, basis) = (ns.null_space().t_particular(), ns.null_space().basis());
-    let (t_min, t_max) = (ns.t_min().as_slice(), ns.t_max().as_slice());
-    let t_p = t_p.as_slice();
-    if r != 1 {
-        return (0..m)
-            .map(|i| {
-                let t = t_p[i] + 0.0;
-                (t_min[i] - t).max(0.0) + (t - t_max[i]).max(0.0)
-            })
-            .sum();
-    }
-    // The null space's one column, contiguous (column-major storage).
-    let n = &basis.as_slice()[..m];
-    let total = |lambda: f64| -> f64 {
-        t_p.iter()
-            .zip(n)
-            .zip(t_min.iter().zip(t_max))
-            .map(|((tp, ni), (lo, hi))| {
-                let t = tp + ni * lambda;
-                (lo - t).max(0.0) + (t - hi).max(0.0)
-            })
-            .sum()
-    };
-    let mut best = total(0.0);
-    for i in 0..m {
-        if n[i].abs() > 1e-14 {
-            for bound in [t_min[i], t_max[i]] {
-                best = best.min(total((bound - t_p[i]) / n[i]));
-            }
-        }
-    }
-    best
-}
-
-/// The tension margin at `pose`: 0 when feasible, else minus the least violation (N).
-/// A rank-deficient wrench matrix counts as infinitely infeasible.
-///
-/// For `r = 1` the least violation `v` is exact, so it decides most poses without
-/// [`TensionProblem::is_feasible`]'s projection: `v = 0` is feasible (a breakpoint meets
-/// every bound), and `v > 10⁻⁶·scale` is not (the projection accepts a row only within
-/// `10⁻¹²·scale` of its bounds, so its points violate by at most `m·10⁻¹²·scale` in
-/// total); in between, and for `r ≠ 1`, `is_feasible` decides as before. The answer is
-/// the same as [`tension_margin_by_projection`]'s, value for value (a test compares
-/// them).
-fn tension_margin(robot: &Robot, pose: &Pose, load: &Load) -> (f64, Option<TensionProblem>) {
-    match TensionProblem::at_pose(robot, pose, load) {
-        Ok(ns) if ns.redundancy() == 1 => {
-            let v = least_bound_violation(&ns);
-            let feasible = if v == 0.0 {
-                true
-            } else if v > 1e-6 * ns.scale() {
-                false
-            } else {
-                ns.is_feasible()
-            };
-            if feasible {
-                (0.0, Some(ns))
-            } else {
-                (-v.max(1e-12), None)
-            }
-        }
-        Ok(ns) => tension_margin_of(ns),
-        Err(_) => (f64::NEG_INFINITY, None),
-    }
-}
-
-/// The margin as [`TensionProblem::is_feasible`] decides it, the least violation only
-/// where infeasible.
-fn tension_margin_of(ns: TensionProblem) -> (f64, Option<TensionProblem>) {
-    if ns.is_feasible() {
-        (0.0, Some(ns))
-    } else {
-        (-least_bound_violation(&ns).max(1e-12), None)
-    }
-}
-
-/// [`tension_margin`] by the projection alone at every redundancy (the code path before
-/// the `r = 1` shortcut), for the test that pins the two to the same values.
-#[cfg(test)]
-fn tension_margin_by_projection(
-    robot: &Robot,
-    pose: &Pose,
-    load: &Load,
-) -> (f64, Option<TensionProblem>) {
-    match TensionProblem::at_pose(robot, pose, load) {
-        Ok(ns) => tension_margin_of(ns),
-        Err(_) => (f64::NEG_INFINITY, None),
     }
 }
 
@@ -602,83 +490,5 @@ impl Objective for SegmentProblem<'_> {
             Ok(a) => Evaluation::new(a.objective.unwrap_or(f64::INFINITY), self.violation(&a)),
             Err(_) => Evaluation::new(f64::INFINITY, f64::INFINITY),
         }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use cdpr_model::Scene;
-    use rand_chacha::ChaCha8Rng;
-    use rand_chacha::rand_core::{RngCore, SeedableRng};
-
-    fn uniform(rng: &mut ChaCha8Rng, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * ((rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
-    }
-
-    /// [`least_bound_violation`] as it was written before it read slices (indexing the
-    /// matrices), for the bit-for-bit comparison.
-    fn indexed_least_violation(ns: &TensionProblem) -> f64 {
-        let m = ns.cable_count();
-        let (t_p, basis) = (ns.null_space().t_particular(), ns.null_space().basis());
-        let (t_min, t_max) = (ns.t_min(), ns.t_max());
-        let total = |lambda: f64| -> f64 {
-            (0..m)
-                .map(|i| {
-                    let t = t_p[i] + basis[(i, 0)] * lambda;
-                    (t_min[i] - t).max(0.0) + (t - t_max[i]).max(0.0)
-                })
-                .sum()
-        };
-        let mut best = total(0.0);
-        for i in 0..m {
-            let n = basis[(i, 0)];
-            if n.abs() > 1e-14 {
-                for bound in [t_min[i], t_max[i]] {
-                    best = best.min(total((bound - t_p[i]) / n));
-                }
-            }
-        }
-        best
-    }
-
-    /// The `r = 1` shortcut gives the projection's margins bit for bit, over random anchors
-    /// in S1's reach boxes at poses round the bench's segment and across the frame (so
-    /// both feasible and infeasible, near and far from the boundary).
-    #[test]
-    fn the_shortcut_margin_equals_the_projection_margin() {
-        let scene = Scene::from_json_str(cdpr_model::examples::S1_PAPER).unwrap();
-        let reach = scene.robot.reach.clone().unwrap();
-        let mut rng = ChaCha8Rng::seed_from_u64(11);
-        let (mut feasible, mut infeasible) = (0, 0);
-        for _ in 0..3000 {
-            let anchors: Vec<Vector3<f64>> = reach
-                .iter()
-                .map(|b| Vector3::from_fn(|k, _| uniform(&mut rng, b.min[k], b.max[k])))
-                .collect();
-            let robot = scene.robot.with_anchors(&anchors).unwrap();
-            let pose = Pose::from_position(Vector3::new(
-                uniform(&mut rng, 0.1, 1.9),
-                uniform(&mut rng, 0.1, 1.4),
-                uniform(&mut rng, 0.2, 1.7),
-            ));
-            if let Ok(ns) = TensionProblem::at_pose(&robot, &pose, &scene.load) {
-                let (a, b) = (least_bound_violation(&ns), indexed_least_violation(&ns));
-                assert_eq!(a.to_bits(), b.to_bits());
-            }
-            let a = tension_margin(&robot, &pose, &scene.load);
-            let b = tension_margin_by_projection(&robot, &pose, &scene.load);
-            assert_eq!(a.0.to_bits(), b.0.to_bits(), "{pose:?} {anchors:?}");
-            assert_eq!(a.1.is_some(), b.1.is_some());
-            if a.0 == 0.0 {
-                feasible += 1;
-            } else {
-                infeasible += 1;
-            }
-        }
-        assert!(
-            feasible > 100 && infeasible > 100,
-            "{feasible} / {infeasible}"
-        );
     }
 }
