@@ -317,6 +317,10 @@ impl<'a> ReconfigurableWorkspace<'a> {
         if platform < 0.0 {
             return none(Reconfigurability::ProvenNone, fixed);
         }
+        if self.robot.reach.is_none() {
+            // Fixed anchors: there is nothing to search.
+            return none(Reconfigurability::NoneFound, fixed);
+        }
         let (found, best) = self.search(pose, &initial);
         if let Some(anchors) = found {
             return PoseOutcome {
