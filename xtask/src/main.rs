@@ -18,6 +18,7 @@ mod s2;
 mod s3;
 mod tidy;
 mod walk_check;
+mod workspace;
 
 use std::process::ExitCode;
 

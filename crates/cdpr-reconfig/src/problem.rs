@@ -29,6 +29,8 @@ use serde::Serialize;
 
 use crate::error::ReconfigError;
 use crate::pso::{Evaluation, Objective};
+pub use crate::tension_margin::least_bound_violation;
+use crate::tension_margin::tension_margin;
 
 /// What a constraint is about.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -254,70 +256,6 @@ pub fn tension_method(policy: Policy, r: usize) -> Method {
         Method::Clip
     } else {
         Method::Qp
-    }
-}
-
-/// The least total bound violation `min_λ Σ_i max(0, t_min,i − t_i, t_i − t_max,i)` (N)
-/// over `t = t_p + N·λ`, exact for `r ≤ 1` (a convex piecewise-linear function of one
-/// variable is least at a breakpoint), and its value at `t_p` for `r ≥ 2` (an upper bound).
-/// Zero when feasible.
-///
-/// # Example
-/// ```
-/// use cdpr_reconfig::problem::least_bound_violation;
-/// use cdpr_tension::TensionProblem;
-/// use cdpr_model::{Pose, WrenchMatrix};
-/// use nalgebra::{Matrix3xX, DVector};
-/// // Two opposed cables along x and two holding 9.81 N along y and z.
-/// let j = Matrix3xX::from_columns(&[
-///     nalgebra::Vector3::x(), -nalgebra::Vector3::x(),
-///     nalgebra::Vector3::y(), nalgebra::Vector3::z(),
-/// ]);
-/// let w = DVector::from_column_slice(&[0.0, -5.0, -9.81]);
-/// // t₃ must be 5 N and t₄ 9.81 N; with t_max = 4 N the least violation is 1 + 5.81 N.
-/// let ns = TensionProblem::new(&WrenchMatrix::Three(j), w.as_slice(), &[1.0; 4], &[4.0; 4], Pose::from_array([0.0; 6])).unwrap();
-/// assert!((least_bound_violation(&ns) - 6.81).abs() < 1e-9);
-/// ```
-pub fn least_bound_violation(ns: &TensionProblem) -> f64 {
-    let m = ns.cable_count();
-    let r = ns.redundancy();
-    let (t_p, basis) = (ns.null_space().t_particular(), ns.null_space().basis());
-    let (t_min, t_max) = (ns.t_min(), ns.t_max());
-    let total = |lambda: f64| -> f64 {
-        (0..m)
-            .map(|i| {
-                let t = t_p[i] + if r == 1 { basis[(i, 0)] * lambda } else { 0.0 };
-                (t_min[i] - t).max(0.0) + (t - t_max[i]).max(0.0)
-            })
-            .sum()
-    };
-    if r != 1 {
-        return total(0.0);
-    }
-    let mut best = total(0.0);
-    for i in 0..m {
-        let n = basis[(i, 0)];
-        if n.abs() > 1e-14 {
-            for bound in [t_min[i], t_max[i]] {
-                best = best.min(total((bound - t_p[i]) / n));
-            }
-        }
-    }
-    best
-}
-
-/// The tension margin at `pose`: 0 when feasible, else minus the least violation (N).
-/// A rank-deficient wrench matrix counts as infinitely infeasible.
-fn tension_margin(robot: &Robot, pose: &Pose, load: &Load) -> (f64, Option<TensionProblem>) {
-    match TensionProblem::at_pose(robot, pose, load) {
-        Ok(ns) => {
-            if ns.is_feasible() {
-                (0.0, Some(ns))
-            } else {
-                (-least_bound_violation(&ns).max(1e-12), None)
-            }
-        }
-        Err(_) => (f64::NEG_INFINITY, None),
     }
 }
 

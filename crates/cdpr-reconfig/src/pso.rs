@@ -140,6 +140,9 @@ pub enum StopReason {
     /// best so far, and depends on the machine's speed — a caller reports it, it does not
     /// use it as an answer.
     TimeLimit,
+    /// The global best became feasible and [`ParticleSwarm::with_stop_when_feasible`] asked
+    /// to stop there.
+    Feasible,
 }
 
 /// What [`ParticleSwarm::minimize`] found.
@@ -225,6 +228,7 @@ pub struct ParticleSwarm {
     initial: Vec<Vec<f64>>,
     parallelism: Parallelism,
     budget: Option<Budget>,
+    stop_when_feasible: bool,
 }
 
 struct Particle {
@@ -263,6 +267,7 @@ impl ParticleSwarm {
             initial: Vec::new(),
             parallelism: Parallelism::Auto,
             budget: None,
+            stop_when_feasible: false,
         }
     }
 
@@ -340,6 +345,24 @@ impl ParticleSwarm {
     /// every mode.
     pub fn with_parallelism(mut self, parallelism: Parallelism) -> Self {
         self.parallelism = parallelism;
+        self
+    }
+
+    /// Stop as soon as the global best is feasible (after the initial evaluation or an
+    /// iteration), for a search that wants any feasible point rather than the best one
+    /// (default `false`). Deterministic as the rest: the check sees the same values on
+    /// any number of threads.
+    ///
+    /// ```
+    /// use cdpr_reconfig::{Evaluation, ParticleSwarm, StopReason};
+    /// // Feasible where x ≥ 4 in [0, 5]: found long before the 100 iterations.
+    /// let f = |x: &[f64]| Evaluation::new(0.0, (4.0 - x[0]).max(0.0));
+    /// let r = ParticleSwarm::new(vec![(0.0, 5.0)], 10).with_seed(3).with_stop_when_feasible(true).minimize(&f).unwrap();
+    /// assert!(r.best.is_feasible() && r.position[0] >= 4.0);
+    /// assert!(r.stop == StopReason::Feasible && r.iterations < 100);
+    /// ```
+    pub fn with_stop_when_feasible(mut self, stop: bool) -> Self {
+        self.stop_when_feasible = stop;
         self
     }
 
@@ -475,7 +498,10 @@ impl ParticleSwarm {
         let mut stale = 0usize;
         let mut stop = StopReason::MaxIterations;
         let mut iterations = 0;
-        while iterations < self.max_iterations {
+        if self.stop_when_feasible && g_best.is_feasible() {
+            stop = StopReason::Feasible;
+        }
+        while stop != StopReason::Feasible && iterations < self.max_iterations {
             if self.budget.is_some_and(|b| b.exceeded()) {
                 stop = StopReason::TimeLimit;
                 break;
@@ -510,6 +536,10 @@ impl ParticleSwarm {
                 }
             }
             history.push(g_best);
+            if self.stop_when_feasible && g_best.is_feasible() {
+                stop = StopReason::Feasible;
+                break;
+            }
             if let Some((patience, tolerance)) = self.stagnation {
                 if g_best.improves_on(&previous, tolerance) {
                     stale = 0;

@@ -11,6 +11,8 @@
 //! the ends of the feasible intervals along the x lines of the grid (ITP method); [`scan`] maps several conditions
 //! at once within a wall-time budget. [`WorkspaceSettings`] is the scene file's
 //! `workspace_analysis` section.
+//! [`ReconfigurableWorkspace`] maps the poses some anchors in the reach boxes make
+//! feasible (cdpr-reconfig's search; "proven none" only with a certificate).
 #![warn(missing_docs)]
 
 pub mod closure;
@@ -20,6 +22,7 @@ pub mod interference;
 pub mod lp;
 pub mod map;
 pub mod orientation;
+pub mod reconfigurable;
 pub mod scan;
 pub mod settings;
 mod simplex;
@@ -32,6 +35,9 @@ pub use error::WorkspaceError;
 pub use interference::Interference;
 pub use map::{LineInterval, MapResult, PositionGrid};
 pub use orientation::{OrientationSet, TotalOrientation};
+pub use reconfigurable::{
+    PoseOutcome, Reconfigurability, ReconfigurableMap, ReconfigurableWorkspace, SearchSettings,
+};
 pub use scan::{ConditionMap, Scan};
 pub use settings::{ConditionName, MapKind, WorkspaceSettings};
 pub use static_feasibility::{StaticFeasibility, WrenchFeasibility, WrenchSet};

@@ -18,6 +18,7 @@ pub mod unused;
 pub mod view;
 pub mod workspace;
 pub mod workspace_output;
+pub mod workspace_reconfigurable;
 pub mod workspace_svg;
 pub mod wrench;
 

@@ -80,6 +80,9 @@ pub struct Args {
     svg: Option<PathBuf>,
     #[command(flatten)]
     time_limit: TimeLimitArg,
+    /// Also map the reconfigurable workspace (anchors anywhere in the reach boxes).
+    #[arg(long)]
+    reconfigurable: bool,
 }
 
 fn parse_grid(text: &str) -> anyhow::Result<[usize; 3]> {
@@ -379,7 +382,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
     }
     o.insert("elapsed_ms".into(), json!(elapsed * 1e3));
     o.insert("poses_per_second".into(), json!(poses_per_second));
-    let json = serde_json::Value::Object(o);
+    let mut json = serde_json::Value::Object(o);
     let shape = match kind {
         MapKind::Orientation => format!(
             "{n} orientations at ({:.3}, {:.3}, {:.3})",
@@ -390,7 +393,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
     let volume = map.volume_m3.map_or(String::new(), |v| {
         format!(", volume {v:.6} m³ (ray-bisected)")
     });
-    let human = format!(
+    let mut human = format!(
         "workspace of {} ({}; {} map), {shape}: feasible fraction {:.4}{volume}, {:.0} poses/s\n",
         robot.name,
         names.iter().map(|c| c.name()).collect::<Vec<_>>().join(","),
@@ -398,5 +401,21 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         map.feasible_fraction,
         poses_per_second
     );
+    if args.reconfigurable {
+        if kind != MapKind::Position {
+            return Err(anyhow!(
+                "--reconfigurable: maps a position grid, not the {} map",
+                kind.name()
+            )
+            .into());
+        }
+        super::workspace_reconfigurable::extend(
+            &file,
+            &grid,
+            &names,
+            &Budget::from_secs(limit),
+            (&mut json, &mut human),
+        )?;
+    }
     Ok(Output { json, human })
 }
