@@ -178,11 +178,11 @@ fn a_spent_budget_gives_a_time_limit_error_not_a_partial_map() {
         .map(&grid(&s, [3, 3, 3]), 1e-3, &Budget::new(Duration::ZERO))
         .unwrap_err();
     assert!(matches!(e, WorkspaceError::TimeLimit { .. }));
-    assert!(e.to_string().starts_with("--time-limit"), "{e}");
+    assert!(e.to_string().starts_with("time limit of 0 s"), "{e}");
 }
 
 /// Cable `k`'s clearance to the obstacles by the collider's brute-force query.
-    assert!(e.to_string().starts_with("time limit of 0 s"), "{e}");
+fn cable_clearance(collider: &Collider, a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
     collider
         .obstacles
         .nearest_brute_force(&Body::segment(a, b).unwrap())
