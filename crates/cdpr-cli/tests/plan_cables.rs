@@ -220,3 +220,19 @@ fn unused_settings_are_warned_on_stderr_and_listed() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// `cdpr run` on the fixed-anchor robot plans without the cables (the fixture leaves
+/// `cable_aware_planning` off), so a cable meets the column; with no reach boxes there is
+/// nothing to search, and the message says the fixed anchors fail — not that a search
+/// inside reach boxes found nothing.
+#[test]
+fn run_on_fixed_anchors_blames_the_fixed_anchors_not_a_search() {
+    let out = cdpr(&["run", &fixture("s6_column.json"), "--time-limit", "600"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains("the robot's fixed anchors (it has no reach boxes) do not meet"),
+        "{stderr}"
+    );
+    assert!(!stderr.contains("inside the reach boxes"), "{stderr}");
+}

@@ -28,6 +28,9 @@ fn write_scratch(name: &str, bytes: &[u8]) -> PathBuf {
 }
 
 /// Runs `cdpr ARGS`, killing it after `limit` (a hang is a failure, not a stuck test).
+/// Both pipes are drained while it runs: a child whose output outgrows the pipe's buffer
+/// (`run --json` on s1_story prints about 180 kB) would otherwise block on its write and
+/// look like a hang.
 fn cdpr_within(args: &[&str], limit: Duration) -> std::process::Output {
     let mut child = Command::new(env!("CARGO_BIN_EXE_cdpr"))
         .args(args)
@@ -35,16 +38,30 @@ fn cdpr_within(args: &[&str], limit: Duration) -> std::process::Output {
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
+    let drain = |mut pipe: Box<dyn std::io::Read + Send>| {
+        std::thread::spawn(move || {
+            let mut bytes = Vec::new();
+            pipe.read_to_end(&mut bytes).unwrap();
+            bytes
+        })
+    };
+    let stdout = drain(Box::new(child.stdout.take().unwrap()));
+    let stderr = drain(Box::new(child.stderr.take().unwrap()));
     let start = Instant::now();
-    loop {
-        if child.try_wait().unwrap().is_some() {
-            return child.wait_with_output().unwrap();
+    let status = loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            break status;
         }
         if start.elapsed() > limit {
             child.kill().unwrap();
             panic!("cdpr {args:?} still running after {limit:?}");
         }
         std::thread::sleep(Duration::from_millis(20));
+    };
+    std::process::Output {
+        status,
+        stdout: stdout.join().unwrap(),
+        stderr: stderr.join().unwrap(),
     }
 }
 
@@ -576,10 +593,15 @@ fn messages_name_the_flag_the_offset_and_the_default_pose() {
 
 #[test]
 fn plan_and_run_stop_at_the_time_limit() {
-    // Anytime planning with a huge iteration budget runs until the limit.
-    let file = edited("s4_clutter.json", "anytime.json", |v| {
-        v["planner"]["anytime"] = json!(true);
+    // A wall across the whole workspace at x = 1 m, between start (x = 0.15) and goal
+    // (x = 1.85): no path exists, so with a huge iteration budget the search runs until
+    // the limit however fast the machine is (an anytime search with a path to improve
+    // would instead return its best path at the limit, exit 0).
+    let file = edited("s4_clutter.json", "walled.json", |v| {
         v["planner"]["max_iterations"] = json!(10_000_000);
+        v["obstacles"].as_array_mut().unwrap().push(json!({
+            "box": {"center": [1.0, 0.75, 0.9], "half_extents": [0.05, 1.0, 1.2]}
+        }));
     });
     for command in ["plan", "run"] {
         let start = Instant::now();

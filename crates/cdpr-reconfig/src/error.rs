@@ -70,6 +70,9 @@ pub struct Unsolvable {
     /// box was found to meet, the best clearance found and the certifier's verdict: proven
     /// impossible (with its bound), or only not found.
     pub reachable: Vec<Reachable>,
+    /// The robot has no reach boxes: its anchors are fixed, so nothing was searched and the
+    /// message says the fixed anchors fail rather than that a search found nothing.
+    pub fixed_anchors: bool,
 }
 
 impl std::fmt::Display for Unsolvable {
@@ -80,6 +83,7 @@ impl std::fmt::Display for Unsolvable {
             &self.to,
             &self.violated,
             &self.reachable,
+            self.fixed_anchors,
         ))
     }
 }
@@ -90,9 +94,15 @@ fn unsolvable_message(
     to: &Pose,
     violated: &[Margin],
     reachable: &[Reachable],
+    fixed_anchors: bool,
 ) -> String {
+    let what = if fixed_anchors {
+        "the robot's fixed anchors (it has no reach boxes) do not meet every constraint"
+    } else {
+        "the search found no anchor positions inside the reach boxes that meet every constraint"
+    };
     let mut s = format!(
-        "segment {segment} (point {segment} {from} → point {} {to}): the search found no anchor positions inside the reach boxes that meet every constraint",
+        "segment {segment} (point {segment} {from} → point {} {to}): {what}",
         segment + 1
     );
     for r in reachable {

@@ -20,10 +20,17 @@ pub enum RunError {
     #[error(transparent)]
     Plan(#[from] PlanError),
     /// The planner found no path to the goal.
-    #[error("no path: the planner stopped with status {}", status.name())]
+    #[error(
+        "no path: the planner stopped with status {}{}",
+        status.name(),
+        time_limit.map_or(String::new(), |s| format!(" at the time limit of {s} s (planner.time_limit, --time-limit)"))
+    )]
     NoPath {
         /// The planner's status.
         status: PlannerStatus,
+        /// The run's budget, s, when it was spent by the time the planner stopped (else
+        /// the planner ran out of iterations or found the task impossible).
+        time_limit: Option<f64>,
     },
     /// The task goes nowhere (`task.goal` = `task.start`): the path has no segment to walk.
     #[error("task.goal: the same point as task.start, so the path has no segment to walk")]
@@ -101,6 +108,7 @@ pub fn run_scene(
         _ => {
             return Err(RunError::NoPath {
                 status: plan.status,
+                time_limit: budget.exceeded().then_some(planner.time_limit),
             });
         }
     };

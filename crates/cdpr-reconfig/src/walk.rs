@@ -364,6 +364,7 @@ impl<'a> Context<'a> {
             to: *goal,
             violated,
             reachable,
+            fixed_anchors: self.robot.reach.is_none(),
         })))
     }
 
@@ -510,6 +511,7 @@ impl<'a> Context<'a> {
             to: problem.to,
             violated,
             reachable,
+            fixed_anchors: self.robot.reach.is_none(),
         }))
     }
 }
