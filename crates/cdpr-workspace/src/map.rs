@@ -167,7 +167,9 @@ impl PositionGrid {
             })
             .collect();
         let h = self.spacing();
-        let volume_m3 = intervals.iter().map(|iv| iv.end - iv.start).sum::<f64>() * h.y * h.z;
+        // A fold from +0: an empty `sum` of f64 is −0, which would print as `-0`.
+        let length = intervals.iter().fold(0.0, |a, iv| a + (iv.end - iv.start));
+        let volume_m3 = length * h.y * h.z;
         let feasible = verdicts.iter().filter(|v| v.feasible).count();
         MapResult {
             poses,
@@ -283,6 +285,35 @@ fn boundary(
 mod test {
     use super::*;
     use std::cell::Cell;
+
+    /// Nowhere feasible.
+    struct Never;
+
+    impl Condition for Never {
+        fn name(&self) -> &str {
+            "never"
+        }
+        fn evaluate(&self, _: &Pose) -> Verdict {
+            Verdict::from_margin(-1.0)
+        }
+    }
+
+    /// With nothing feasible the volume is +0, not the −0 of an empty f64 sum (which
+    /// JSON and `{}` print as `-0`).
+    #[test]
+    fn an_empty_map_has_volume_plus_zero() {
+        let grid = PositionGrid::new(
+            Vector3::zeros(),
+            Vector3::repeat(1.0),
+            [3, 2, 2],
+            Vector3::zeros(),
+        )
+        .unwrap();
+        let map = grid.map(&Never, 1e-6);
+        assert!(map.intervals.is_empty());
+        assert_eq!(map.volume_m3, 0.0);
+        assert!(map.volume_m3.is_sign_positive(), "{}", map.volume_m3);
+    }
 
     /// Against the true root of margins that are linear, curved, kinked and flat-topped
     /// (no sign change: bisection), from either side: within the tolerance, and never
