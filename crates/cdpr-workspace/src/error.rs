@@ -46,6 +46,16 @@ pub enum WorkspaceError {
         /// The name given.
         name: String,
     },
+    /// A condition asked for without what it is built from.
+    #[error("{field}: {condition} needs {what}")]
+    ConditionNeeds {
+        /// The field naming the condition (e.g. `conditions[1]`).
+        field: String,
+        /// The condition.
+        condition: crate::settings::ConditionName,
+        /// What it lacks (`a wrench set`).
+        what: &'static str,
+    },
     /// More poses or orientations than a map may hold.
     #[error("{field}: {count} entries, more than the {max} a map may hold")]
     TooMany {

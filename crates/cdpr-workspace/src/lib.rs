@@ -9,12 +9,13 @@
 //! [`PositionGrid`] maps a condition over a box of positions at a fixed orientation,
 //! rayon-parallel in a deterministic order, and measures the feasible volume by bracketing
 //! the ends of the feasible intervals along the x lines of the grid (ITP method); [`scan`] maps several conditions
-//! at once within a wall-time budget. [`WorkspaceSettings`] is the scene file's
+//! at once within a wall-time budget; [`ConditionSet`] builds the conditions from their names. [`WorkspaceSettings`] is the scene file's
 //! `workspace_analysis` section.
 #![warn(missing_docs)]
 
 pub mod closure;
 pub mod condition;
+pub mod condition_set;
 pub mod error;
 pub mod interference;
 pub mod lp;
@@ -28,6 +29,7 @@ pub mod stiffness;
 
 pub use closure::WrenchClosure;
 pub use condition::{All, Condition, Verdict};
+pub use condition_set::{ConditionInputs, ConditionSet};
 pub use error::WorkspaceError;
 pub use interference::Interference;
 pub use map::{LineInterval, MapResult, PositionGrid};

@@ -155,6 +155,32 @@ pub enum WrenchSet {
 }
 
 impl WrenchSet {
+    /// The box from `2n` numbers: the `n` lower, then the `n` upper bounds (N, N·m).
+    ///
+    /// # Errors
+    /// [`WorkspaceError::Length`] naming `field` when there are not `2n` numbers.
+    ///
+    /// ```
+    /// use cdpr_workspace::WrenchSet;
+    /// let s = WrenchSet::from_bounds(&[-1.0, -2.0, 1.0, 2.0], 2, "wrench_box").unwrap();
+    /// assert_eq!(s, WrenchSet::Box { min: vec![-1.0, -2.0], max: vec![1.0, 2.0] });
+    /// let e = WrenchSet::from_bounds(&[0.0; 3], 2, "wrench_box").unwrap_err();
+    /// assert_eq!(e.to_string(), "wrench_box: expected 4 entries, got 3");
+    /// ```
+    pub fn from_bounds(bounds: &[f64], n: usize, field: &str) -> Result<Self, WorkspaceError> {
+        if bounds.len() != 2 * n {
+            return Err(WorkspaceError::Length {
+                field: field.into(),
+                expected: 2 * n,
+                got: bounds.len(),
+            });
+        }
+        Ok(WrenchSet::Box {
+            min: bounds[..n].to_vec(),
+            max: bounds[n..].to_vec(),
+        })
+    }
+
     /// The set's vertices, checked for length `n` and finiteness.
     ///
     /// # Errors

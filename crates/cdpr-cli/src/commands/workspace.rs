@@ -14,13 +14,11 @@ use super::progress::Progress;
 use super::time_limit::TimeLimitArg;
 use super::{Failure, Output, SceneArg, load_scene, parse_numbers};
 use anyhow::{Context, anyhow, bail};
-use cdpr_collide::Collider;
 use cdpr_model::budget::Budget;
 use cdpr_workspace::orientation::orientation_poses;
 use cdpr_workspace::{
-    Condition, ConditionMap, ConditionName, Interference, MapKind, OrientationSet, PositionGrid,
-    Scan, StaticFeasibility, StiffnessCondition, TotalOrientation, WorkspaceError, WrenchClosure,
-    WrenchFeasibility, WrenchSet,
+    Condition, ConditionInputs, ConditionMap, ConditionName, ConditionSet, MapKind, OrientationSet,
+    PositionGrid, Scan, TotalOrientation, WorkspaceError, WrenchSet,
 };
 use nalgebra::Vector3;
 use serde_json::json;
@@ -154,17 +152,7 @@ fn parse_orientations(text: &str) -> anyhow::Result<OrientationSet> {
 fn wrench_set(args: &Args, dof: usize, scene: Option<&WrenchSet>) -> anyhow::Result<WrenchSet> {
     if let Some(text) = &args.wrench_box {
         let v = parse_numbers(text, "wrench-box")?;
-        if v.len() != 2 * dof {
-            bail!(
-                "--wrench-box: expected {} numbers (the {dof} lower, then the {dof} upper bounds), got {}",
-                2 * dof,
-                v.len()
-            );
-        }
-        return Ok(WrenchSet::Box {
-            min: v[..dof].to_vec(),
-            max: v[dof..].to_vec(),
-        });
+        return WrenchSet::from_bounds(&v, dof, "--wrench-box").map_err(|e| anyhow!("{e}"));
     }
     if let Some(text) = &args.wrench_vertices {
         let vertices = text
@@ -255,43 +243,24 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         .into());
     }
 
-    // The conditions, each built once; the chosen ones in the order named.
-    let static_c = StaticFeasibility::new(robot, &scene.load);
-    let closure_c = WrenchClosure::new(robot);
-    let stiffness_c = StiffnessCondition::new(
+    // The conditions, each built once (by the workspace layer), in the order named.
+    let wrench = if names.contains(&ConditionName::WrenchFeasible) {
+        Some(wrench_set(args, robot.dof(), settings.wrench_set.as_ref())?)
+    } else {
+        None
+    };
+    let collider = ConditionSet::collider(&names, scene).context("obstacles")?;
+    let inputs = ConditionInputs {
         robot,
-        &scene.load,
-        file.reconfig_settings().tension_policy,
-        threshold,
-    );
-    let wrench_c = if names.contains(&ConditionName::WrenchFeasible) {
-        let set = wrench_set(args, robot.dof(), settings.wrench_set.as_ref())?;
-        Some(WrenchFeasibility::new(robot, &scene.load, &set).map_err(bad)?)
-    } else {
-        None
+        load: &scene.load,
+        tension_policy: file.reconfig_settings().tension_policy,
+        stiffness_threshold: threshold,
+        wrench_set: wrench.as_ref(),
+        collider: collider.as_ref(),
+        clearances: file.clearances(),
     };
-    let collider = if names.contains(&ConditionName::Interference) {
-        Some(Collider::from_scene(scene).context("obstacles")?)
-    } else {
-        None
-    };
-    let interference_c = collider
-        .as_ref()
-        .map(|c| Interference::new(robot, c, file.clearances()));
-    let mut chosen: Vec<&dyn Condition> = Vec::new();
-    for name in &names {
-        chosen.push(match name {
-            ConditionName::Static => &static_c,
-            ConditionName::WrenchClosure => &closure_c,
-            ConditionName::Stiffness => &stiffness_c,
-            ConditionName::WrenchFeasible => {
-                wrench_c.as_ref().ok_or_else(|| anyhow!("wrench set"))?
-            }
-            ConditionName::Interference => interference_c
-                .as_ref()
-                .ok_or_else(|| anyhow!("obstacles"))?,
-        });
-    }
+    let set = ConditionSet::new(&names, "--condition", &inputs).map_err(bad)?;
+    let mut chosen = set.conditions();
     let totals: Vec<TotalOrientation> = match (&orientations, kind) {
         (Some(set), MapKind::TotalOrientation) => chosen
             .iter()
