@@ -169,36 +169,77 @@ fn cable_clearances<'py>(
     Ok(rows_out(py, clearance_rows(py, scene, poses, true)?, m))
 }
 
-/// The workspace map of `conditions` (a list of names, all of which must hold: `static`,
-/// `wrench-closure`; default `["static"]`) over a `grid` `(nx, ny, nz)` of cells spanning
-/// `box` (`(xmin, ymin, zmin, xmax, ymax, zmax)`, m; default the scene's `workspace`), at
-/// `orientation` (roll, pitch, yaw, rad; default zero): the dict of `cdpr workspace
-/// --json` — `poses` (N, 6) in m and rad, `conditions` {name: {`feasible`: bool (N,),
-/// `margin`: float (N,)}} (margins in N for `static`), `feasible_fraction`, `volume_m3`
-/// (ray-bisected, m³), `elapsed_ms`, `poses_per_second`. The GIL is released; rayon maps
-/// the grid.
+/// The workspace map of `conditions` (names, all of which must hold: `static`,
+/// `wrench-feasible`, `wrench-closure`, `interference`, `stiffness`; default the scene's
+/// `workspace_analysis.conditions`, else `["static"]`) over a `grid` `(nx, ny, nz)` of
+/// cells (default `workspace_analysis.grid`, else 10, 10, 10) spanning `box` (`(xmin,
+/// ymin, zmin, xmax, ymax, zmax)`, m; default the scene's `workspace`), at `orientation`
+/// (roll, pitch, yaw, rad; default `workspace_analysis.orientation`, else zero).
+/// `wrench-feasible` takes `wrench_box` (the n lower, then the n upper bounds, N and
+/// N·m) or `wrench_vertices` ((k, n), N and N·m), else `workspace_analysis.wrench_set`;
+/// `stiffness` asks for a least eigenvalue of K of `stiffness_threshold` (N/m; default
+/// `workspace_analysis.stiffness_threshold`, else 0). The dict of `cdpr workspace --json`
+/// — `poses` (N, 6) in m and rad, `conditions` {name: {`feasible`: bool (N,), `margin`:
+/// float (N,)}} (margins in N for `static`, `wrench-feasible`, `wrench-closure`; m for
+/// `interference`; N/m for `stiffness`), `feasible` bool (N,) (every condition holds),
+/// `feasible_fraction`, `volume_m3` (ray-bisected, m³), `elapsed_ms`, `poses_per_second`.
+/// The GIL is released; rayon maps the grid. Raises NoSolution when
+/// `workspace_analysis.time_limit` runs out.
 #[pyfunction]
-#[pyo3(signature = (scene, grid=(10, 10, 10), conditions=None, r#box=None, orientation=None))]
+#[pyo3(signature = (scene, grid=None, conditions=None, r#box=None, orientation=None,
+                    wrench_box=None, wrench_vertices=None, stiffness_threshold=None))]
+#[allow(clippy::too_many_arguments)] // one per `cdpr workspace` flag
 fn workspace<'py>(
     py: Python<'py>,
     scene: &Bound<'py, Scene>,
-    grid: (usize, usize, usize),
+    grid: Option<(usize, usize, usize)>,
     conditions: Option<Vec<String>>,
     r#box: Option<&Bound<'py, PyAny>>,
     orientation: Option<&Bound<'py, PyAny>>,
+    wrench_box: Option<&Bound<'py, PyAny>>,
+    wrench_vertices: Option<&Bound<'py, PyAny>>,
+    stiffness_threshold: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let s = scene.get();
-    let fixed = |v: Option<&Bound<'py, PyAny>>, what: &str, len: usize| {
-        v.map(|v| convert::vector(v, what, Some(len))).transpose()
+    let fixed = |v: Option<&Bound<'py, PyAny>>, what: &str, len: Option<usize>| {
+        v.map(|v| convert::vector(v, what, len)).transpose()
     };
-    let bbox = fixed(r#box, "box", 6)?.map(|v| std::array::from_fn(|i| v[i]));
-    let euler = fixed(orientation, "orientation", 3)?.map(|v| std::array::from_fn(|i| v[i]));
-    let conditions = conditions.unwrap_or_default();
+    let vertices = match wrench_vertices {
+        Some(v) => {
+            let (shape, data) = convert::array(v, "wrench_vertices")?;
+            let width = match shape[..] {
+                [_, n] => n,
+                _ => {
+                    let e = core::BadInput {
+                        message: format!(
+                            "wrench_vertices: expected a (k, n) array, got {} dimensions",
+                            shape.len()
+                        ),
+                        path: Some("wrench_vertices".into()),
+                    };
+                    return Err(crate::errors::bad_input(py, e));
+                }
+            };
+            Some(data.chunks(width.max(1)).map(<[f64]>::to_vec).collect())
+        }
+        None => None,
+    };
+    let query = core::WorkspaceQuery {
+        grid: grid.map(|g| [g.0, g.1, g.2]),
+        conditions,
+        bbox: fixed(r#box, "box", Some(6))?.map(|v| std::array::from_fn(|i| v[i])),
+        orientation: fixed(orientation, "orientation", Some(3))?
+            .map(|v| std::array::from_fn(|i| v[i])),
+        wrench_box: fixed(wrench_box, "wrench_box", None)?,
+        wrench_vertices: vertices,
+        stiffness_threshold,
+    };
     let map = py
-        .detach(|| core::workspace(&s.scene, [grid.0, grid.1, grid.2], &conditions, bbox, euler))
+        .detach(|| core::workspace(&s.scene, &query))
         .or_raise(py)?;
     let dict = PyDict::new(py);
     dict.set_item("status", "ok")?;
+    dict.set_item("map", "position")?;
     let flat: Vec<f64> = map.poses.iter().flatten().copied().collect();
     dict.set_item("poses", rows_out(py, flat, 6))?;
     let per = PyDict::new(py);
@@ -209,6 +250,7 @@ fn workspace<'py>(
         per.set_item(c.name, entry)?;
     }
     dict.set_item("conditions", per)?;
+    dict.set_item("feasible", map.feasible.into_pyarray(py))?;
     dict.set_item("feasible_fraction", map.feasible_fraction)?;
     dict.set_item("volume_m3", map.volume_m3)?;
     dict.set_item("elapsed_ms", map.elapsed_ms)?;

@@ -1,12 +1,12 @@
 //! [`SceneFile`]: the whole scene document, read in one pass with JSON paths.
 
-use cdpr_collide::{Clearances, ObstacleSet};
+use cdpr_collide::{Clearances, Collider, ObstacleSet};
 use cdpr_model::obstacle::Obstacle;
 use cdpr_model::scene::{parse_json, read_file};
 use cdpr_model::{Aabb, Load, ModelError, NamedPose, Robot, Scene, SceneError, Task};
 use cdpr_plan::PlannerSettings;
 use cdpr_reconfig::ReconfigSettings;
-use cdpr_workspace::WorkspaceSettings;
+use cdpr_workspace::{ConditionInputs, ConditionName, MapKind, WorkspaceSettings, WrenchSet};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -296,6 +296,34 @@ impl SceneFile {
             platform: self.planner_settings().x_lower(),
             cable: reconfig.d_min,
             cable_pair: reconfig.cable_pair_clearance(),
+        }
+    }
+
+    /// What the workspace conditions are built from: this file's robot, load, tension
+    /// policy and clearances, with the caller's threshold (N/m), wrench set and collider
+    /// (what `cdpr workspace` and the Python binding resolve from their own arguments).
+    ///
+    /// ```
+    /// use cdpr_scene::SceneFile;
+    /// let file = SceneFile::from_json_str(include_str!("../../../fixtures/s1_story.json")).unwrap();
+    /// let inputs = file.condition_inputs(5.0, None, None);
+    /// assert_eq!(inputs.clearances, file.clearances());
+    /// assert_eq!((inputs.stiffness_threshold, inputs.robot), (5.0, &file.scene.robot));
+    /// ```
+    pub fn condition_inputs<'a>(
+        &'a self,
+        stiffness_threshold: f64,
+        wrench_set: Option<&'a WrenchSet>,
+        collider: Option<&'a Collider>,
+    ) -> ConditionInputs<'a> {
+        ConditionInputs {
+            robot: &self.scene.robot,
+            load: &self.scene.load,
+            tension_policy: self.reconfig_settings().tension_policy,
+            stiffness_threshold,
+            wrench_set,
+            collider,
+            clearances: self.clearances(),
         }
     }
 

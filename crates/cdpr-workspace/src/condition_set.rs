@@ -67,8 +67,8 @@ impl<'a> ConditionSet<'a> {
     /// (`field[k]`).
     ///
     /// # Errors
-    /// [`WorkspaceError::ConditionNeeds`] when `wrench-feasible` has no wrench set or
-    /// `interference` no collider; the wrench set's own errors
+    /// [`WorkspaceError::ConditionNeeds`] when `wrench-feasible` has no wrench set,
+    /// `interference` no collider or `stiffness` a cable without `ea`; the wrench set's own errors
     /// ([`WrenchSet::vertices`]).
     ///
     /// ```
@@ -97,32 +97,41 @@ impl<'a> ConditionSet<'a> {
         inputs: &ConditionInputs<'a>,
     ) -> Result<Self, WorkspaceError> {
         let i = *inputs;
-        let needs = |k: usize, condition: ConditionName, what: &'static str| {
-            WorkspaceError::ConditionNeeds {
+        let needs =
+            |k: usize, condition: ConditionName, what: String| WorkspaceError::ConditionNeeds {
                 field: format!("{field}[{k}]"),
                 condition,
                 what,
-            }
-        };
+            };
         let mut built: Vec<Box<dyn Condition + 'a>> = Vec::with_capacity(names.len());
         for (k, &name) in names.iter().enumerate() {
             built.push(match name {
                 ConditionName::Static => Box::new(StaticFeasibility::new(i.robot, i.load)),
                 ConditionName::WrenchClosure => Box::new(WrenchClosure::new(i.robot)),
-                ConditionName::Stiffness => Box::new(StiffnessCondition::new(
-                    i.robot,
-                    i.load,
-                    i.tension_policy,
-                    i.stiffness_threshold,
-                )),
+                ConditionName::Stiffness => {
+                    // Without every EA there is no K: a map of stand-in margins would
+                    // say nothing, so refuse (as `cdpr stiffness` does).
+                    if let Some(c) = i.robot.cables.iter().position(|c| c.ea.is_none()) {
+                        let what = format!("`robot.cables[{c}].ea` (K needs every cable's EA)");
+                        return Err(needs(k, name, what));
+                    }
+                    Box::new(StiffnessCondition::new(
+                        i.robot,
+                        i.load,
+                        i.tension_policy,
+                        i.stiffness_threshold,
+                    ))
+                }
                 ConditionName::WrenchFeasible => {
-                    let set = i.wrench_set.ok_or_else(|| needs(k, name, "a wrench set"))?;
+                    let set = i
+                        .wrench_set
+                        .ok_or_else(|| needs(k, name, "a wrench set".into()))?;
                     Box::new(WrenchFeasibility::new(i.robot, i.load, set)?)
                 }
                 ConditionName::Interference => {
                     let c = i
                         .collider
-                        .ok_or_else(|| needs(k, name, "the scene's collider"))?;
+                        .ok_or_else(|| needs(k, name, "the scene's collider".into()))?;
                     Box::new(Interference::new(i.robot, c, i.clearances))
                 }
             });

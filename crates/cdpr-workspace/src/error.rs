@@ -53,8 +53,8 @@ pub enum WorkspaceError {
         field: String,
         /// The condition.
         condition: crate::settings::ConditionName,
-        /// What it lacks (`a wrench set`).
-        what: &'static str,
+        /// What it lacks (`a wrench set`, `` `robot.cables[1].ea` ``).
+        what: String,
     },
     /// More poses or orientations than a map may hold.
     #[error("{field}: {count} entries, more than the {max} a map may hold")]

@@ -17,8 +17,8 @@ use anyhow::{Context, anyhow, bail};
 use cdpr_model::budget::Budget;
 use cdpr_workspace::orientation::orientation_poses;
 use cdpr_workspace::{
-    Condition, ConditionInputs, ConditionMap, ConditionName, ConditionSet, MapKind, OrientationSet,
-    PositionGrid, Scan, TotalOrientation, WorkspaceError, WrenchSet,
+    Condition, ConditionMap, ConditionName, ConditionSet, MapKind, OrientationSet, PositionGrid,
+    Scan, TotalOrientation, WorkspaceError, WrenchSet,
 };
 use nalgebra::Vector3;
 use serde_json::json;
@@ -250,15 +250,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         None
     };
     let collider = ConditionSet::collider(&names, scene).context("obstacles")?;
-    let inputs = ConditionInputs {
-        robot,
-        load: &scene.load,
-        tension_policy: file.reconfig_settings().tension_policy,
-        stiffness_threshold: threshold,
-        wrench_set: wrench.as_ref(),
-        collider: collider.as_ref(),
-        clearances: file.clearances(),
-    };
+    let inputs = file.condition_inputs(threshold, wrench.as_ref(), collider.as_ref());
     let set = ConditionSet::new(&names, "--condition", &inputs).map_err(bad)?;
     let mut chosen = set.conditions();
     let totals: Vec<TotalOrientation> = match (&orientations, kind) {

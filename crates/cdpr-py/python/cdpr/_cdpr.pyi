@@ -261,28 +261,43 @@ def cable_clearances(scene: Scene, poses: ArrayLike) -> _FloatArray:
 
 def workspace(
     scene: Scene,
-    grid: Tuple[int, int, int] = ...,
+    grid: Optional[Tuple[int, int, int]] = None,
     conditions: Optional[Sequence[str]] = None,
     box: Optional[ArrayLike] = None,
     orientation: Optional[ArrayLike] = None,
+    wrench_box: Optional[ArrayLike] = None,
+    wrench_vertices: Optional[ArrayLike] = None,
+    stiffness_threshold: Optional[float] = None,
 ) -> dict[str, Any]:
     """The workspace map of ``conditions`` over a grid, as ``cdpr workspace --json``.
 
     ``conditions``: names that must all hold — ``"static"`` (tensions within the bounds
-    balance gravity and the load) and ``"wrench-closure"``; default ``["static"]``.
-    ``grid``: cells ``(nx, ny, nz)`` (default ``(10, 10, 10)``), one pose at each cell centre, index
-    ``i + nx·(j + ny·k)``. ``box``: ``(xmin, ymin, zmin, xmax, ymax, zmax)`` in m, default
-    the scene's ``workspace``. ``orientation``: roll, pitch, yaw of every pose in rad,
-    default zero.
+    balance gravity and the load), ``"wrench-feasible"`` (they balance every wrench of a
+    set), ``"wrench-closure"``, ``"interference"`` (no cable or platform collision) and
+    ``"stiffness"``; default the scene's ``workspace_analysis.conditions``, else
+    ``["static"]``. ``grid``: cells ``(nx, ny, nz)`` (default ``workspace_analysis.grid``,
+    else ``(10, 10, 10)``), one pose at each cell centre, index ``i + nx·(j + ny·k)``.
+    ``box``: ``(xmin, ymin, zmin, xmax, ymax, zmax)`` in m, default the scene's
+    ``workspace``. ``orientation``: roll, pitch, yaw of every pose in rad (default
+    ``workspace_analysis.orientation``, else zero). ``wrench_box``: the n lower, then the
+    n upper bounds of the wrench set of ``wrench-feasible`` (N, N·m); ``wrench_vertices``:
+    its vertices, (k, n) (N, N·m); default ``workspace_analysis.wrench_set``.
+    ``stiffness_threshold``: the least eigenvalue of K that ``stiffness`` asks for, N/m
+    (default ``workspace_analysis.stiffness_threshold``, else 0).
 
     The dict: ``poses`` ((N, 6), m and rad), ``conditions`` ({name: {``"feasible"``: bool
-    (N,), ``"margin"``: float (N,)}}; the static margin in N — the largest least slack of
-    the balancing tensions to their bounds, >= 0 exactly where feasible; the closure
-    margin per unit null vector), ``feasible_fraction`` (cells where all hold),
-    ``volume_m3`` (m³, the feasible length of every x line, its ends bracketed to 1e-6 m,
-    times the cell's y–z area), ``elapsed_ms``, ``poses_per_second``, ``status``.
+    (N,), ``"margin"``: float (N,)}}; margins in N for ``static`` — the largest least slack
+    of the balancing tensions to their bounds, >= 0 exactly where feasible — and
+    ``wrench-feasible`` (the least over the set's vertices), N per unit null vector for
+    ``wrench-closure``, m for ``interference`` (the least clearance beyond the scene's),
+    N/m for ``stiffness`` (λ_min(K) − threshold)), ``feasible`` (bool (N,), all hold),
+    ``feasible_fraction`` (cells where all hold), ``volume_m3`` (m³, the feasible length
+    of every x line, its ends bracketed to ``workspace_analysis.tolerance``, default 1e-6
+    m, times the cell's y–z area), ``elapsed_ms``, ``poses_per_second``, ``status``, ``map`` (``"position"``).
     Raises BadInput for a zero cell count (``grid[i]``), an empty or non-finite box, an
-    unknown condition (``conditions[i]``). The GIL is released; rayon maps the grid.
+    unknown condition (``conditions[i]``), ``wrench-feasible`` without a wrench set or
+    with wrenches of the wrong length, a threshold out of range; NoSolution when
+    ``workspace_analysis.time_limit`` runs out. The GIL is released; rayon maps the grid.
     """
 
 def plan(

@@ -22,7 +22,7 @@ pub use cdpr_model::{Load, Pose, Robot};
 pub use cdpr_scene::SceneFile;
 pub use statics::{static_feasibility, tension, tensions};
 pub use tasks::{clearances, plan, run};
-pub use workspace::{ConditionMap, WorkspaceMap, workspace};
+pub use workspace::{ConditionMap, WorkspaceMap, WorkspaceQuery, workspace};
 
 /// Input the library rejects (the CLI's exit status 2).
 #[derive(Debug, Clone, PartialEq)]
