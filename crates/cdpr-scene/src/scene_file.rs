@@ -341,6 +341,7 @@ impl SceneFile {
     /// assert_eq!(lacks[0], ("wrench", None));
     /// assert_eq!(lacks[4].0, "plan");
     /// assert!(lacks[4].1.as_deref().unwrap().contains("task"));
+    /// assert_eq!(lacks[6], ("workspace", None));
     /// ```
     pub fn lacks(&self) -> Vec<(&'static str, Option<String>)> {
         let scene = &self.scene;
@@ -375,6 +376,27 @@ impl SceneFile {
             running.push(ea);
         }
         let joined = |v: Vec<&str>| (!v.is_empty()).then(|| v.join("; "));
+        // `cdpr workspace` with its default flags: the `workspace_analysis` settings.
+        let settings = self.workspace_settings();
+        let asks = |c| settings.conditions.contains(&c);
+        let mut mapping: Vec<String> = Vec::new();
+        if scene.workspace.is_none() {
+            mapping.push("needs --box (the scene has no `workspace` box)".into());
+        }
+        if asks(ConditionName::WrenchFeasible) && settings.wrench_set.is_none() {
+            mapping.push("needs --wrench-box or --wrench-vertices (workspace_analysis.conditions has wrench-feasible, and there is no workspace_analysis.wrench_set)".into());
+        }
+        if asks(ConditionName::Stiffness)
+            && let Some(ea) = &missing_ea
+        {
+            mapping.push(ea.clone());
+        }
+        if settings.map != MapKind::Position && settings.orientations.is_none() {
+            mapping.push(format!(
+                "needs --orientations (workspace_analysis.map is {}, and there is no workspace_analysis.orientations)",
+                settings.map.name()
+            ));
+        }
         let stiffness = match (&pose, &missing_ea) {
             (Some(p), Some(ea)) => Some(format!("{p}; {ea}")),
             (p, ea) => p.clone().or(ea.clone()),
@@ -386,6 +408,10 @@ impl SceneFile {
             ("clearance", pose),
             ("plan", joined(planning)),
             ("run", joined(running)),
+            (
+                "workspace",
+                (!mapping.is_empty()).then(|| mapping.join("; ")),
+            ),
         ]
     }
 }

@@ -1,7 +1,8 @@
 //! `cdpr check SCENE`: validate a scene file and summarise it. The validation is the one
 //! every subcommand runs when it loads the scene, so a scene `check` accepts is one every
-//! subcommand can read; what a subcommand needs beyond that (a task, a workspace, a
-//! pose) is listed per subcommand under `subcommands`.
+//! subcommand can read; what a subcommand needs beyond that (a task, a workspace box, a
+//! pose, every cable's `ea`, the wrench set or orientations `workspace_analysis` asks
+//! `cdpr workspace` for) is listed per subcommand under `subcommands`.
 
 use super::{Failure, Output, SceneArg, load_scene};
 use serde_json::json;
