@@ -71,8 +71,13 @@ fn static_feasibility(c: &mut Criterion) {
     for (name, scene) in [("s2", &s2), ("s1", &s1)] {
         let n = 20;
         group.throughput(Throughput::Elements((n * n * n) as u64));
+        let query = core::WorkspaceQuery {
+            grid: Some([n; 3]),
+            conditions: Some(vec!["static".into()]),
+            ..Default::default()
+        };
         group.bench_function(format!("{name}_static_map_{}_poses", n * n * n), |b| {
-            b.iter(|| core::workspace(scene, [n; 3], &[], None, None).unwrap())
+            b.iter(|| core::workspace(scene, &query).unwrap())
         });
     }
     group.finish();
