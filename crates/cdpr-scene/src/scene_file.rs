@@ -1,12 +1,12 @@
 //! [`SceneFile`]: the whole scene document, read in one pass with JSON paths.
 
-use cdpr_collide::{Clearances, ObstacleSet};
+use cdpr_collide::{Clearances, Collider, ObstacleSet};
 use cdpr_model::obstacle::Obstacle;
 use cdpr_model::scene::{parse_json, read_file};
 use cdpr_model::{Aabb, Load, ModelError, NamedPose, Robot, Scene, SceneError, Task};
 use cdpr_plan::PlannerSettings;
 use cdpr_reconfig::ReconfigSettings;
-use cdpr_workspace::WorkspaceSettings;
+use cdpr_workspace::{ConditionInputs, ConditionName, MapKind, WorkspaceSettings, WrenchSet};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -299,6 +299,34 @@ impl SceneFile {
         }
     }
 
+    /// What the workspace conditions are built from: this file's robot, load, tension
+    /// policy and clearances, with the caller's threshold (N/m), wrench set and collider
+    /// (what `cdpr workspace` and the Python binding resolve from their own arguments).
+    ///
+    /// ```
+    /// use cdpr_scene::SceneFile;
+    /// let file = SceneFile::from_json_str(include_str!("../../../fixtures/s1_story.json")).unwrap();
+    /// let inputs = file.condition_inputs(5.0, None, None);
+    /// assert_eq!(inputs.clearances, file.clearances());
+    /// assert_eq!((inputs.stiffness_threshold, inputs.robot), (5.0, &file.scene.robot));
+    /// ```
+    pub fn condition_inputs<'a>(
+        &'a self,
+        stiffness_threshold: f64,
+        wrench_set: Option<&'a WrenchSet>,
+        collider: Option<&'a Collider>,
+    ) -> ConditionInputs<'a> {
+        ConditionInputs {
+            robot: &self.scene.robot,
+            load: &self.scene.load,
+            tension_policy: self.reconfig_settings().tension_policy,
+            stiffness_threshold,
+            wrench_set,
+            collider,
+            clearances: self.clearances(),
+        }
+    }
+
     /// Per analysis (the `cdpr` subcommand of the same name), what this scene lacks for
     /// it: `None` when it can run on the scene as it is with its default arguments
     /// (`stiffness` always needs tensions). `cdpr check` lists it; a scene that loads is
@@ -313,6 +341,7 @@ impl SceneFile {
     /// assert_eq!(lacks[0], ("wrench", None));
     /// assert_eq!(lacks[4].0, "plan");
     /// assert!(lacks[4].1.as_deref().unwrap().contains("task"));
+    /// assert_eq!(lacks[6], ("workspace", None));
     /// ```
     pub fn lacks(&self) -> Vec<(&'static str, Option<String>)> {
         let scene = &self.scene;
@@ -347,6 +376,27 @@ impl SceneFile {
             running.push(ea);
         }
         let joined = |v: Vec<&str>| (!v.is_empty()).then(|| v.join("; "));
+        // `cdpr workspace` with its default flags: the `workspace_analysis` settings.
+        let settings = self.workspace_settings();
+        let asks = |c| settings.conditions.contains(&c);
+        let mut mapping: Vec<String> = Vec::new();
+        if scene.workspace.is_none() {
+            mapping.push("needs --box (the scene has no `workspace` box)".into());
+        }
+        if asks(ConditionName::WrenchFeasible) && settings.wrench_set.is_none() {
+            mapping.push("needs --wrench-box or --wrench-vertices (workspace_analysis.conditions has wrench-feasible, and there is no workspace_analysis.wrench_set)".into());
+        }
+        if asks(ConditionName::Stiffness)
+            && let Some(ea) = &missing_ea
+        {
+            mapping.push(ea.clone());
+        }
+        if settings.map != MapKind::Position && settings.orientations.is_none() {
+            mapping.push(format!(
+                "needs --orientations (workspace_analysis.map is {}, and there is no workspace_analysis.orientations)",
+                settings.map.name()
+            ));
+        }
         let stiffness = match (&pose, &missing_ea) {
             (Some(p), Some(ea)) => Some(format!("{p}; {ea}")),
             (p, ea) => p.clone().or(ea.clone()),
@@ -358,6 +408,10 @@ impl SceneFile {
             ("clearance", pose),
             ("plan", joined(planning)),
             ("run", joined(running)),
+            (
+                "workspace",
+                (!mapping.is_empty()).then(|| mapping.join("; ")),
+            ),
         ]
     }
 }
