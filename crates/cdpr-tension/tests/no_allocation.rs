@@ -42,15 +42,26 @@ fn feasibility_and_the_wrench_columns_allocate_nothing() {
     let mut sum = 0.0;
     let mut answers = [false; 20];
 
-    let region = Region::new(GLOBAL);
-    for (a, p) in answers.iter_mut().zip(&poses) {
-        *a = is_feasible_at_pose(robot, p, load).unwrap();
-        robot
-            .for_each_wrench_column(p, |_, col| sum += col[0])
-            .unwrap();
-        robot.fill_wrench_matrix(p, &mut j).unwrap();
+    // The counter is global: the test harness's own thread may allocate while the loop
+    // runs (it did once, under load). The hot path's allocations would repeat in every
+    // round, so the least count over a few rounds is the hot path's.
+    let mut change = None;
+    for _ in 0..5 {
+        let region = Region::new(GLOBAL);
+        for (a, p) in answers.iter_mut().zip(&poses) {
+            *a = is_feasible_at_pose(robot, p, load).unwrap();
+            robot
+                .for_each_wrench_column(p, |_, col| sum += col[0])
+                .unwrap();
+            robot.fill_wrench_matrix(p, &mut j).unwrap();
+        }
+        let c = region.change();
+        let least = change.get_or_insert(c);
+        if c.allocations + c.reallocations < least.allocations + least.reallocations {
+            *least = c;
+        }
     }
-    let change = region.change();
+    let change = change.unwrap();
 
     assert_eq!(answers.as_slice(), expected.as_slice());
     assert_eq!(j, robot.wrench_matrix(poses.last().unwrap()).unwrap());

@@ -34,11 +34,18 @@ fn static_margins_allocate_nothing() {
             scene.robot.name
         );
         let mut got = [0.0; 40];
-        let region = Region::new(GLOBAL);
-        for (g, p) in got.iter_mut().zip(&poses) {
-            *g = c.evaluate(p).margin;
-        }
-        let change = region.change();
+        // The counter is global and the harness's own thread may allocate meanwhile; the
+        // margin's allocations would repeat in every round, so the least round is its.
+        let change = (0..5)
+            .map(|_| {
+                let region = Region::new(GLOBAL);
+                for (g, p) in got.iter_mut().zip(&poses) {
+                    *g = c.evaluate(p).margin;
+                }
+                region.change()
+            })
+            .min_by_key(|c| c.allocations + c.reallocations)
+            .unwrap();
         assert_eq!(got.as_slice(), expected.as_slice());
         assert_eq!(
             (change.allocations, change.reallocations),
