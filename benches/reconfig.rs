@@ -38,7 +38,7 @@ fn pso(c: &mut Criterion) {
 
 /// One S1 reconfiguration: the moved goal's last segment (z 0.35 → 0.40 m on the
 /// cylinder's +y side), where cable 1 touches the cylinder with the initial anchors;
-/// 40 particles × 100 iterations, as the fixture says. Target ≤ 20 ms on 2 cores.
+/// 40 particles × 100 iterations, as the fixture says. Target ≤ 10 ms on 2 cores (issue 18).
 fn s1_reconfiguration(c: &mut Criterion) {
     let file = fixture("s1_reconfigurable.json");
     let scene = &file.scene;
