@@ -304,8 +304,8 @@ impl SegmentProblem<'_> {
         let moved = self.robot.with_anchors(anchors)?;
         let (k, k1) = (self.index, self.index + 1);
         let mut margins = Vec::with_capacity(4 * moved.cables.len() + 8);
-        let (m_from, _) = tension_margin(&moved, &self.from, self.load);
-        let (m_to, ns_to) = tension_margin(&moved, &self.to, self.load);
+        let m_from = tension_margin(&moved, &self.from, self.load);
+        let m_to = tension_margin(&moved, &self.to, self.load);
         margins.push(Margin {
             constraint: Constraint::Tension { point: k },
             margin: m_from,
@@ -326,7 +326,7 @@ impl SegmentProblem<'_> {
             );
             margins.push(Margin {
                 constraint: Constraint::TensionAlong { segment: k, sample },
-                margin: tension_margin(&moved, &pose, self.load).0,
+                margin: tension_margin(&moved, &pose, self.load),
                 obstacle: None,
             });
         }
@@ -398,7 +398,12 @@ impl SegmentProblem<'_> {
                 obstacle: near.map(|n| n.obstacle),
             });
         }
+        // Every margin holds, so tensions exist at k+1 (m_to = 0): the problem there is
+        // built again, with its heap matrices, only for the candidates that get this far.
         let feasible_so_far = margins.iter().all(|m| m.margin >= 0.0);
+        let ns_to = feasible_so_far
+            .then(|| TensionProblem::at_pose(&moved, &self.to, self.load).ok())
+            .flatten();
         let (objective, tensions) = match (ns_to, feasible_so_far) {
             (Some(ns), true) => match objective(
                 &moved,
@@ -472,7 +477,7 @@ impl SegmentProblem<'_> {
     /// # Errors
     /// As [`SegmentProblem::assess`].
     pub fn triggers(&self) -> Result<bool, ReconfigError> {
-        let (m_to, _) = tension_margin(self.robot, &self.to, self.load);
+        let m_to = tension_margin(self.robot, &self.to, self.load);
         if m_to < 0.0 {
             return Ok(true);
         }

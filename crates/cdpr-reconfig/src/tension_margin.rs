@@ -3,6 +3,7 @@
 
 use cdpr_model::{Load, Pose, Robot};
 use cdpr_tension::TensionProblem;
+use cdpr_tension::nullspace::factor_into;
 
 /// The least total bound violation `min_λ Σ_i max(0, t_min,i − t_i, t_i − t_max,i)` (N)
 /// over `t = t_p + N·λ`, exact for `r ≤ 1` (a convex piecewise-linear function of one
@@ -40,7 +41,13 @@ pub fn least_bound_violation(ns: &TensionProblem) -> f64 {
             .sum();
     }
     // The null space's one column, contiguous (column-major storage).
-    let n = &basis.as_slice()[..m];
+    least_violation_along(t_p, &basis.as_slice()[..m], t_min, t_max)
+}
+
+/// [`least_bound_violation`] for `r = 1` on slices: `t = t_p + n·λ`, the least over
+/// `λ = 0` and the breakpoints `λ = (bound − t_p,i)/n_i` in a fixed order. The sum has no
+/// negative terms, so the first zero is the least: the scan stops there.
+fn least_violation_along(t_p: &[f64], n: &[f64], t_min: &[f64], t_max: &[f64]) -> f64 {
     let total = |lambda: f64| -> f64 {
         t_p.iter()
             .zip(n)
@@ -52,7 +59,10 @@ pub fn least_bound_violation(ns: &TensionProblem) -> f64 {
             .sum()
     };
     let mut best = total(0.0);
-    for i in 0..m {
+    for i in 0..t_p.len() {
+        if best == 0.0 {
+            return 0.0;
+        }
         if n[i].abs() > 1e-14 {
             for bound in [t_min[i], t_max[i]] {
                 best = best.min(total((bound - t_p[i]) / n[i]));
@@ -69,56 +79,99 @@ pub fn least_bound_violation(ns: &TensionProblem) -> f64 {
 /// [`TensionProblem::is_feasible`]'s projection: `v = 0` is feasible (a breakpoint meets
 /// every bound), and `v > 10⁻⁶·scale` is not (the projection accepts a row only within
 /// `10⁻¹²·scale` of its bounds, so its points violate by at most `m·10⁻¹²·scale` in
-/// total); in between, and for `r ≠ 1`, `is_feasible` decides as before. The answer is
-/// the same as [`tension_margin_by_projection`]'s, value for value (a test compares
-/// them).
-pub(crate) fn tension_margin(
+/// total); in between, and for `r ≠ 1`, `is_feasible` decides as before. For `r = 1`
+/// the null space is factorised on the stack ([`factor_into`], the QR of
+/// [`TensionProblem::at_pose`]), so a decided pose allocates nothing. The answer is the
+/// same as [`tension_margin_by_projection`]'s, value for value (a test compares them).
+pub(crate) fn tension_margin(robot: &Robot, pose: &Pose, load: &Load) -> f64 {
+    let decided = match (robot.motion.dof(), robot.cables.len()) {
+        (3, 4) => margin_on_stack::<3, 4>(robot, pose, load),
+        _ => None,
+    };
+    match decided {
+        Some(margin) => margin,
+        None => match TensionProblem::at_pose(robot, pose, load) {
+            Ok(ns) if ns.redundancy() == 1 => {
+                let v = least_bound_violation(&ns);
+                let feasible = if v == 0.0 {
+                    true
+                } else if v > 1e-6 * ns.scale() {
+                    false
+                } else {
+                    ns.is_feasible()
+                };
+                if feasible { 0.0 } else { -v.max(1e-12) }
+            }
+            Ok(ns) => tension_margin_of(&ns),
+            Err(_) => f64::NEG_INFINITY,
+        },
+    }
+}
+
+/// [`tension_margin`] for `N` wrench rows and `M = N + 1` cables, from `t_p` and `N`
+/// factorised on the stack; `None` when the projection must decide (`v` within
+/// `10⁻⁶·scale` of zero, but not zero).
+fn margin_on_stack<const N: usize, const M: usize>(
     robot: &Robot,
     pose: &Pose,
     load: &Load,
-) -> (f64, Option<TensionProblem>) {
-    match TensionProblem::at_pose(robot, pose, load) {
-        Ok(ns) if ns.redundancy() == 1 => {
-            let v = least_bound_violation(&ns);
-            let feasible = if v == 0.0 {
-                true
-            } else if v > 1e-6 * ns.scale() {
-                false
-            } else {
-                ns.is_feasible()
-            };
-            if feasible {
-                (0.0, Some(ns))
-            } else {
-                (-v.max(1e-12), None)
-            }
+) -> Option<f64> {
+    // Jᵀ column-major (M × N): column k of Jᵀ is row k of J.
+    let mut jt = [[0.0; M]; N];
+    let filled = robot.for_each_wrench_column(pose, |i, col| {
+        for (row, &v) in jt.iter_mut().zip(col) {
+            row[i] = v;
         }
-        Ok(ns) => tension_margin_of(ns),
-        Err(_) => (f64::NEG_INFINITY, None),
+    });
+    let full = robot.spatial_external_wrench(pose, load);
+    let mut w = [0.0; N];
+    for (wk, &k) in w.iter_mut().zip(robot.motion.spatial_components()) {
+        *wk = full[k];
     }
+    let mut t_min = [0.0; M];
+    let mut t_max = [0.0; M];
+    for (i, c) in robot.cables.iter().enumerate() {
+        if c.t_min > c.t_max {
+            return Some(f64::NEG_INFINITY); // TensionError::Bounds, as at_pose
+        }
+        (t_min[i], t_max[i]) = (c.t_min, c.t_max);
+    }
+    let (mut t_p, mut n) = ([0.0; M], [0.0; M]);
+    if filled.is_err()
+        || factor_into::<N>(jt.as_flattened_mut(), &w, pose, &mut t_p, &mut n).is_err()
+    {
+        return Some(f64::NEG_INFINITY);
+    }
+    let v = least_violation_along(&t_p, &n, &t_min, &t_max);
+    if v == 0.0 {
+        return Some(0.0);
+    }
+    // TensionProblem::scale: max(1, max_i |t_min,i − t_p,i|, |t_max,i − t_p,i|).
+    let scale = (0..M).fold(1.0f64, |s, i| {
+        let (lo, hi) = (t_min[i] - t_p[i], t_max[i] - t_p[i]);
+        let s = if lo.abs() > s { lo.abs() } else { s };
+        if hi.abs() > s { hi.abs() } else { s }
+    });
+    (v > 1e-6 * scale).then(|| -v.max(1e-12))
 }
 
 /// The margin as [`TensionProblem::is_feasible`] decides it, the least violation only
 /// where infeasible.
-fn tension_margin_of(ns: TensionProblem) -> (f64, Option<TensionProblem>) {
+fn tension_margin_of(ns: &TensionProblem) -> f64 {
     if ns.is_feasible() {
-        (0.0, Some(ns))
+        0.0
     } else {
-        (-least_bound_violation(&ns).max(1e-12), None)
+        -least_bound_violation(ns).max(1e-12)
     }
 }
 
 /// [`tension_margin`] by the projection alone at every redundancy (the code path before
 /// the `r = 1` shortcut), for the test that pins the two to the same values.
 #[cfg(test)]
-fn tension_margin_by_projection(
-    robot: &Robot,
-    pose: &Pose,
-    load: &Load,
-) -> (f64, Option<TensionProblem>) {
+fn tension_margin_by_projection(robot: &Robot, pose: &Pose, load: &Load) -> f64 {
     match TensionProblem::at_pose(robot, pose, load) {
-        Ok(ns) => tension_margin_of(ns),
-        Err(_) => (f64::NEG_INFINITY, None),
+        Ok(ns) => tension_margin_of(&ns),
+        Err(_) => f64::NEG_INFINITY,
     }
 }
 
@@ -186,9 +239,8 @@ mod tests {
             }
             let a = tension_margin(&robot, &pose, &scene.load);
             let b = tension_margin_by_projection(&robot, &pose, &scene.load);
-            assert_eq!(a.0.to_bits(), b.0.to_bits(), "{pose:?} {anchors:?}");
-            assert_eq!(a.1.is_some(), b.1.is_some());
-            if a.0 == 0.0 {
+            assert_eq!(a.to_bits(), b.to_bits(), "{pose:?} {anchors:?}");
+            if a == 0.0 {
                 feasible += 1;
             } else {
                 infeasible += 1;

@@ -240,6 +240,65 @@ fn factor_matrix<const N: usize>(
     Ok((t_p, basis))
 }
 
+/// [`NullSpace::new`] into the caller's buffers, for hot loops that must not allocate:
+/// from `Jᵀ` in `jt` (`m × N` column-major, so column `k` is row `k` of `J`; overwritten)
+/// and the wrench `w` (N, N·m), writes `t_p = J⁺·(−w)` into `t_p` (`m` entries, N) and
+/// `N` into `basis` (`m × (m − N)` column-major). The same QR routine as
+/// [`NullSpace::new`]'s, so the same values bit for bit.
+///
+/// # Errors
+/// [`TensionError::Dimension`] when `jt` or `basis` does not fit `m = t_p.len()`;
+/// otherwise as [`NullSpace::new`].
+///
+/// # Example
+/// ```
+/// use cdpr_model::{Pose, WrenchMatrix};
+/// use cdpr_tension::{NullSpace, nullspace::factor_into};
+/// use nalgebra::Matrix3xX;
+/// // Cables along +x, −x, +y, +z holding w = (0, −5, −9.81) N.
+/// let j = Matrix3xX::from_column_slice(&[
+///     1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0,
+/// ]);
+/// let (w, pose) = ([0.0, -5.0, -9.81], Pose::from_array([0.0; 6]));
+/// let mut jt = j.transpose();
+/// let (mut t_p, mut n) = ([0.0; 4], [0.0; 4]);
+/// factor_into::<3>(jt.as_mut_slice(), &w, &pose, &mut t_p, &mut n).unwrap();
+/// let ns = NullSpace::new(&WrenchMatrix::Three(j), &w, &pose).unwrap();
+/// assert_eq!((&t_p[..], &n[..]), (ns.t_particular().as_slice(), ns.basis().as_slice()));
+/// ```
+pub fn factor_into<const N: usize>(
+    jt: &mut [f64],
+    w: &[f64; N],
+    pose: &Pose,
+    t_p: &mut [f64],
+    basis: &mut [f64],
+) -> Result<(), TensionError> {
+    let m = t_p.len();
+    check_len("w", w, N)?;
+    if m < N {
+        return Err(TensionError::TooFewCables { cables: m, dof: N });
+    }
+    for (what, found, expected) in [("jt", jt.len(), m * N), ("basis", basis.len(), m * (m - N))] {
+        if found != expected {
+            return Err(TensionError::Dimension {
+                what,
+                expected,
+                found,
+            });
+        }
+    }
+    if let Some((i, &value)) = jt.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+        // The index into `J` (column-major `N × m`), as `NullSpace::new` names it.
+        let index = (i % m) * N + i / m;
+        return Err(TensionError::NonFinite {
+            what: "J",
+            index,
+            value,
+        });
+    }
+    factor::<N>(jt, m, w, pose, t_p, basis)
+}
+
 /// Householder QR with column pivoting of `a` (`Jᵀ`, `m × N` column-major, overwritten),
 /// then `t_p` and `N` (column-major `m × (m − N)`) written to the output slices.
 pub(crate) fn factor<const N: usize>(
