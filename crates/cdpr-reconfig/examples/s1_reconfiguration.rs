@@ -6,7 +6,9 @@
 //! target/release/examples/s1_reconfiguration`. The second argument, `auto` (default),
 //! `always` or `never`, sets where the evaluations run ([`Parallelism`]), to compare the
 //! sequential sweep with rayon's (`RAYON_NUM_THREADS` sets the pool's size); the best run's
-//! time is printed besides the mean, as the least disturbed by other load.
+//! time is printed besides the mean, as the least disturbed by other load. A third argument
+//! replaces the fixture's 100 iterations (0: the initial sweep alone, whose time decides
+//! [`Parallelism::Auto`]).
 
 use cdpr_collide::Collider;
 use cdpr_model::scene::parse_section;
@@ -39,7 +41,9 @@ fn main() {
         Some(other) => panic!("mode {other}: want auto, always or never"),
     };
     let swarm = ParticleSwarm::new(problem.bounds(), config.particles)
-        .with_max_iterations(config.iterations)
+        .with_max_iterations(args.get(3).map_or(config.iterations, |a| {
+            a.parse().expect("the third argument is an iteration count")
+        }))
         .with_seed(config.seed)
         .with_initial_positions(vec![problem.current()])
         .with_parallelism(parallelism);

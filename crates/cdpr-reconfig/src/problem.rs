@@ -287,35 +287,41 @@ impl SegmentProblem<'_> {
     /// # Errors
     /// [`ReconfigError`] when the anchors are not one per cable or a pose is not finite.
     pub fn assess(&self, anchors: &[Vector3<f64>]) -> Result<Assessment, ReconfigError> {
-        self.assess_staged(anchors, false)
+        self.assess_staged(anchors, false, &mut |_| false)
     }
 
     /// As [`SegmentProblem::assess`]; with `staged`, stops after the constraints at the
     /// two path points and the cable sweeps when one of them is violated, leaving out the
     /// anchors' moves and the objective. The optimiser uses this: an infeasible candidate
     /// is then ranked by the violations found first, and half the distance queries are
-    /// saved on most candidates.
+    /// saved on most candidates. `stop` sees the margins after each tension margin and
+    /// after the sweeps, and ends the assessment there when it says so (the optimiser's
+    /// candidate that cannot beat its particle's best; no stop for `|_| false`).
     fn assess_staged(
         &self,
         anchors: &[Vector3<f64>],
         staged: bool,
+        stop: &mut dyn FnMut(&[Margin]) -> bool,
     ) -> Result<Assessment, ReconfigError> {
         let d_min = self.config.d_min;
         let moved = self.robot.with_anchors(anchors)?;
         let (k, k1) = (self.index, self.index + 1);
         let mut margins = Vec::with_capacity(4 * moved.cables.len() + 8);
-        let m_from = tension_margin(&moved, &self.from, self.load);
-        let m_to = tension_margin(&moved, &self.to, self.load);
-        margins.push(Margin {
-            constraint: Constraint::Tension { point: k },
-            margin: m_from,
-            obstacle: None,
-        });
-        margins.push(Margin {
-            constraint: Constraint::Tension { point: k1 },
-            margin: m_to,
-            obstacle: None,
-        });
+        let stopped = |margins: Vec<Margin>| Assessment {
+            margins,
+            objective: None,
+            tensions: None,
+        };
+        for (point, pose) in [(k, &self.from), (k1, &self.to)] {
+            margins.push(Margin {
+                constraint: Constraint::Tension { point },
+                margin: tension_margin(&moved, pose, self.load),
+                obstacle: None,
+            });
+            if stop(&margins) {
+                return Ok(stopped(margins));
+            }
+        }
         // Between the ends too: the wrench-feasible set need not be convex along a line.
         let samples = crate::walk::TENSION_SAMPLES;
         for sample in 1..samples - 1 {
@@ -329,6 +335,9 @@ impl SegmentProblem<'_> {
                 margin: tension_margin(&moved, &pose, self.load),
                 obstacle: None,
             });
+            if stop(&margins) {
+                return Ok(stopped(margins));
+            }
         }
         // Staged (the optimiser), only a violated sweep's distance matters: the others are
         // decided without computing theirs.
@@ -344,6 +353,9 @@ impl SegmentProblem<'_> {
                 margin: near.map_or(f64::INFINITY, |n| n.distance() - d_min),
                 obstacle: near.map(|n| n.obstacle),
             });
+        }
+        if stop(&margins) {
+            return Ok(stopped(margins));
         }
         for (point, pose) in [(k, &self.from), (k1, &self.to)] {
             for pair in cable::cable_pairs(&moved, pose)? {
@@ -378,11 +390,7 @@ impl SegmentProblem<'_> {
             }
         }
         if staged && margins.iter().any(|m| m.margin < 0.0) {
-            return Ok(Assessment {
-                margins,
-                objective: None,
-                tensions: None,
-            });
+            return Ok(stopped(margins));
         }
         let moves = if staged {
             self.collider
@@ -426,24 +434,45 @@ impl SegmentProblem<'_> {
     /// The total violation of an assessment (dimensionless-ish: metres plus tension
     /// violations over the cables' ranges).
     pub fn violation(&self, a: &Assessment) -> f64 {
+        let mut v = self.violation_sum(&a.margins);
+        if v == 0.0 && a.objective.is_none() {
+            // Constraints hold but no tension distribution could be chosen.
+            v = 1e-9;
+        }
+        v
+    }
+
+    /// The sum over the violated `margins`, in their order, of [`SegmentProblem::violation`]'s
+    /// terms.
+    fn violation_sum(&self, margins: &[Margin]) -> f64 {
         let range = self
             .robot
             .cables
             .iter()
             .map(|c| c.t_max - c.t_min)
             .fold(f64::INFINITY, f64::min);
-        let mut v: f64 = a
-            .violated()
+        margins
+            .iter()
+            .filter(|m| m.margin < 0.0)
             .map(|m| match m.constraint {
                 Constraint::Tension { .. } => -m.margin / range,
                 _ => -m.margin,
             })
-            .sum();
-        if v == 0.0 && a.objective.is_none() {
-            // Constraints hold but no tension distribution could be chosen.
-            v = 1e-9;
+            .sum()
+    }
+
+    /// Whether a candidate with `margins` so far cannot beat `bound` by Deb's rules,
+    /// whatever the margins still to come: its violation only grows with them (a sum of
+    /// positive terms in a fixed order, then at least 10⁻⁹ without an objective), and it
+    /// would need a violation of 0 against a feasible bound, or one below an infeasible
+    /// bound's.
+    fn cannot_beat(&self, margins: &[Margin], bound: &Evaluation) -> bool {
+        let v = self.violation_sum(margins);
+        if bound.is_feasible() {
+            v > 0.0
+        } else {
+            v >= bound.violation
         }
-        v
     }
 
     /// The PSO's search box: each anchor's reach box, or its current position when the
@@ -490,11 +519,29 @@ impl SegmentProblem<'_> {
     }
 }
 
-impl Objective for SegmentProblem<'_> {
-    fn evaluate(&self, x: &[f64]) -> Evaluation {
-        match self.assess_staged(&Self::anchors(x), true) {
+impl SegmentProblem<'_> {
+    /// The staged assessment's value, stopped where `stop` says.
+    fn value(&self, x: &[f64], stop: &mut dyn FnMut(&[Margin]) -> bool) -> Evaluation {
+        match self.assess_staged(&Self::anchors(x), true, stop) {
             Ok(a) => Evaluation::new(a.objective.unwrap_or(f64::INFINITY), self.violation(&a)),
             Err(_) => Evaluation::new(f64::INFINITY, f64::INFINITY),
         }
+    }
+}
+
+impl Objective for SegmentProblem<'_> {
+    fn evaluate(&self, x: &[f64]) -> Evaluation {
+        self.value(x, &mut |_| false)
+    }
+
+    /// Stops after the first tension margin, or the sweeps, from which on the candidate
+    /// cannot beat `bound` (see `SegmentProblem::cannot_beat`).
+    fn evaluate_unless_worse(&self, x: &[f64], bound: &Evaluation) -> Option<Evaluation> {
+        let mut hopeless = false;
+        let value = self.value(x, &mut |margins| {
+            hopeless = self.cannot_beat(margins, bound);
+            hopeless
+        });
+        (!hopeless).then_some(value)
     }
 }

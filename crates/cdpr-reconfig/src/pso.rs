@@ -15,10 +15,10 @@
 //! feasible point (violation 0) beats an infeasible one, two feasible points compare by
 //! objective, two infeasible ones by total violation.
 //!
-//! **Determinism**: every random number is drawn on the calling thread in a fixed order
-//! from a ChaCha8 stream seeded by [`ParticleSwarm::with_seed`]; only the objective
-//! evaluations run in parallel (rayon), and they are pure. So the result is the same,
-//! bit for bit, on any number of threads and in any [`Parallelism`] mode.
+//! **Determinism**: every random number is drawn on one thread in a fixed order from a
+//! ChaCha8 stream seeded by [`ParticleSwarm::with_seed`]; only the objective evaluations
+//! run in parallel (rayon), and they are pure. So the result is the same, bit for bit, on
+//! any number of threads and in any [`Parallelism`] mode.
 
 use cdpr_model::budget::Budget;
 use rand_chacha::ChaCha8Rng;
@@ -104,6 +104,16 @@ impl Evaluation {
 pub trait Objective: Sync {
     /// The value at `x` (one entry per dimension of the box).
     fn evaluate(&self, x: &[f64]) -> Evaluation;
+
+    /// [`Objective::evaluate`]'s value at `x` where it could beat `bound` by Deb's rules
+    /// ([`Evaluation::better_than`]), or `None` where it provably cannot, so that an
+    /// objective may stop part-way. The swarm asks with each particle's best and keeps
+    /// only values that beat it, so stopping early never changes its result. The default
+    /// evaluates in full.
+    fn evaluate_unless_worse(&self, x: &[f64], bound: &Evaluation) -> Option<Evaluation> {
+        let _ = bound;
+        Some(self.evaluate(x))
+    }
 }
 
 impl<F> Objective for F
@@ -238,10 +248,11 @@ struct Particle {
     best: Evaluation,
 }
 
-/// One evaluation, normalised by [`Evaluation::new`].
-fn evaluate<O: Objective + ?Sized>(objective: &O, x: &[f64]) -> Evaluation {
-    let e = objective.evaluate(x);
-    Evaluation::new(e.objective, e.violation)
+/// One evaluation against the particle's best, normalised by [`Evaluation::new`]; `None`
+/// when the objective found it cannot beat that best.
+fn evaluate<O: Objective + ?Sized>(objective: &O, p: &Particle) -> Option<Evaluation> {
+    let e = objective.evaluate_unless_worse(&p.x, &p.best)?;
+    Some(Evaluation::new(e.objective, e.violation))
 }
 
 /// A uniform number in `[0, 1)` with 53 random bits.
@@ -459,106 +470,116 @@ impl ParticleSwarm {
         // saves, and the later sweeps stay sequential too. Either way each evaluation is
         // the same pure call, so the choice changes the speed, never the result.
         let start = std::time::Instant::now();
-        let first: Vec<Evaluation> = swarm.iter().map(|p| evaluate(objective, &p.x)).collect();
+        let first: Vec<_> = swarm.iter().map(|p| evaluate(objective, p)).collect();
         let per_evaluation = start.elapsed().as_secs_f64() / self.particles as f64;
         let parallel = match self.parallelism {
             Parallelism::Auto => per_evaluation > 5e-6 && rayon::current_num_threads() > 1,
             Parallelism::Always => true,
             Parallelism::Never => false,
         };
-        let evaluate_all = |swarm: &mut Vec<Particle>, values: Option<Vec<Evaluation>>| {
-            let values: Vec<Evaluation> = values.unwrap_or_else(|| {
-                if parallel {
-                    swarm
-                        .par_iter()
-                        .map(|p| evaluate(objective, &p.x))
-                        .collect()
-                } else {
-                    swarm.iter().map(|p| evaluate(objective, &p.x)).collect()
-                }
-            });
-            for (p, e) in swarm.iter_mut().zip(values) {
-                if e.better_than(&p.best) {
-                    p.best = e;
-                    p.best_x.clone_from(&p.x);
-                }
-            }
-        };
-
-        evaluate_all(&mut swarm, Some(first));
-        let mut evaluations = self.particles;
-        let (mut g_x, mut g_best) = (swarm[0].best_x.clone(), swarm[0].best);
-        for p in &swarm[1..] {
-            if p.best.better_than(&g_best) {
-                g_best = p.best;
-                g_x.clone_from(&p.best_x);
-            }
-        }
-        let mut history = vec![g_best];
-        let mut stale = 0usize;
-        let mut stop = StopReason::MaxIterations;
-        let mut iterations = 0;
-        if self.stop_when_feasible && g_best.is_feasible() {
-            stop = StopReason::Feasible;
-        }
-        while stop != StopReason::Feasible && iterations < self.max_iterations {
-            if self.budget.is_some_and(|b| b.exceeded()) {
-                stop = StopReason::TimeLimit;
-                break;
-            }
-            iterations += 1;
-            for p in &mut swarm {
-                for d in 0..dims {
-                    let (lo, hi) = self.bounds[d];
-                    let r1 = unit(&mut rng);
-                    let r2 = unit(&mut rng);
-                    let v = self.inertia * p.v[d]
-                        + self.cognitive * r1 * (p.best_x[d] - p.x[d])
-                        + self.social * r2 * (g_x[d] - p.x[d]);
-                    let v = v.clamp(-vmax[d], vmax[d]);
-                    let x = p.x[d] + v;
-                    if x < lo || x > hi {
-                        p.x[d] = x.clamp(lo, hi);
-                        p.v[d] = 0.0;
+        // A parallel swarm runs its iterations on a worker of rayon's pool: each sweep's
+        // split is then a push onto that worker's own queue (an idle worker steals half,
+        // else this one does it all), where from outside the pool every sweep would wake a
+        // worker and then sleep until woken itself, two thread wake-ups per iteration.
+        let run = move || {
+            let evaluate_all = |swarm: &mut Vec<Particle>, values: Option<Vec<_>>| {
+                let values: Vec<Option<Evaluation>> = values.unwrap_or_else(|| {
+                    if parallel {
+                        swarm.par_iter().map(|p| evaluate(objective, p)).collect()
                     } else {
-                        p.x[d] = x;
-                        p.v[d] = v;
+                        swarm.iter().map(|p| evaluate(objective, p)).collect()
+                    }
+                });
+                for (p, e) in swarm.iter_mut().zip(values) {
+                    if let Some(e) = e
+                        && e.better_than(&p.best)
+                    {
+                        p.best = e;
+                        p.best_x.clone_from(&p.x);
                     }
                 }
-            }
-            evaluate_all(&mut swarm, None);
-            evaluations += self.particles;
-            let previous = g_best;
-            for p in &swarm {
+            };
+
+            evaluate_all(&mut swarm, Some(first));
+            let mut evaluations = self.particles;
+            let (mut g_x, mut g_best) = (swarm[0].best_x.clone(), swarm[0].best);
+            for p in &swarm[1..] {
                 if p.best.better_than(&g_best) {
                     g_best = p.best;
                     g_x.clone_from(&p.best_x);
                 }
             }
-            history.push(g_best);
+            let mut history = vec![g_best];
+            let mut stale = 0usize;
+            let mut stop = StopReason::MaxIterations;
+            let mut iterations = 0;
             if self.stop_when_feasible && g_best.is_feasible() {
                 stop = StopReason::Feasible;
-                break;
             }
-            if let Some((patience, tolerance)) = self.stagnation {
-                if g_best.improves_on(&previous, tolerance) {
-                    stale = 0;
-                } else {
-                    stale += 1;
-                    if stale >= patience {
-                        stop = StopReason::Stagnation;
-                        break;
+            while stop != StopReason::Feasible && iterations < self.max_iterations {
+                if self.budget.is_some_and(|b| b.exceeded()) {
+                    stop = StopReason::TimeLimit;
+                    break;
+                }
+                iterations += 1;
+                for p in &mut swarm {
+                    for d in 0..dims {
+                        let (lo, hi) = self.bounds[d];
+                        let r1 = unit(&mut rng);
+                        let r2 = unit(&mut rng);
+                        let v = self.inertia * p.v[d]
+                            + self.cognitive * r1 * (p.best_x[d] - p.x[d])
+                            + self.social * r2 * (g_x[d] - p.x[d]);
+                        let v = v.clamp(-vmax[d], vmax[d]);
+                        let x = p.x[d] + v;
+                        if x < lo || x > hi {
+                            p.x[d] = x.clamp(lo, hi);
+                            p.v[d] = 0.0;
+                        } else {
+                            p.x[d] = x;
+                            p.v[d] = v;
+                        }
+                    }
+                }
+                evaluate_all(&mut swarm, None);
+                evaluations += self.particles;
+                let previous = g_best;
+                for p in &swarm {
+                    if p.best.better_than(&g_best) {
+                        g_best = p.best;
+                        g_x.clone_from(&p.best_x);
+                    }
+                }
+                history.push(g_best);
+                if self.stop_when_feasible && g_best.is_feasible() {
+                    stop = StopReason::Feasible;
+                    break;
+                }
+                if let Some((patience, tolerance)) = self.stagnation {
+                    if g_best.improves_on(&previous, tolerance) {
+                        stale = 0;
+                    } else {
+                        stale += 1;
+                        if stale >= patience {
+                            stop = StopReason::Stagnation;
+                            break;
+                        }
                     }
                 }
             }
-        }
-        Ok(PsoResult {
-            position: g_x,
-            best: g_best,
-            iterations,
-            evaluations,
-            history,
-            stop,
+            PsoResult {
+                position: g_x,
+                best: g_best,
+                iterations,
+                evaluations,
+                history,
+                stop,
+            }
+        };
+        Ok(if parallel && rayon::current_thread_index().is_none() {
+            rayon::scope(|_| run())
+        } else {
+            run()
         })
     }
 }
