@@ -287,7 +287,7 @@ impl SegmentProblem<'_> {
     /// # Errors
     /// [`ReconfigError`] when the anchors are not one per cable or a pose is not finite.
     pub fn assess(&self, anchors: &[Vector3<f64>]) -> Result<Assessment, ReconfigError> {
-        self.assess_staged(anchors, false, &mut |_| false)
+        self.assess_staged(anchors, false, &mut |_, _| false)
     }
 
     /// As [`SegmentProblem::assess`]; with `staged`, stops after the constraints at the
@@ -295,13 +295,14 @@ impl SegmentProblem<'_> {
     /// anchors' moves and the objective. The optimiser uses this: an infeasible candidate
     /// is then ranked by the violations found first, and half the distance queries are
     /// saved on most candidates. `stop` sees the margins after each tension margin and
-    /// after the sweeps, and ends the assessment there when it says so (the optimiser's
-    /// candidate that cannot beat its particle's best; no stop for `|_| false`).
+    /// after the sweeps, and (staged) the objective before the anchors' moves, and ends
+    /// the assessment there when it says so (the optimiser's candidate that cannot beat
+    /// its particle's best; no stop for `|_, _| false`).
     fn assess_staged(
         &self,
         anchors: &[Vector3<f64>],
         staged: bool,
-        stop: &mut dyn FnMut(&[Margin]) -> bool,
+        stop: &mut dyn FnMut(&[Margin], Option<f64>) -> bool,
     ) -> Result<Assessment, ReconfigError> {
         let d_min = self.config.d_min;
         let moved = self.robot.with_anchors(anchors)?;
@@ -318,7 +319,7 @@ impl SegmentProblem<'_> {
                 margin: tension_margin(&moved, pose, self.load),
                 obstacle: None,
             });
-            if stop(&margins) {
+            if stop(&margins, None) {
                 return Ok(stopped(margins));
             }
         }
@@ -335,7 +336,7 @@ impl SegmentProblem<'_> {
                 margin: tension_margin(&moved, &pose, self.load),
                 obstacle: None,
             });
-            if stop(&margins) {
+            if stop(&margins, None) {
                 return Ok(stopped(margins));
             }
         }
@@ -354,7 +355,7 @@ impl SegmentProblem<'_> {
                 obstacle: near.map(|n| n.obstacle),
             });
         }
-        if stop(&margins) {
+        if stop(&margins, None) {
             return Ok(stopped(margins));
         }
         for (point, pose) in [(k, &self.from), (k1, &self.to)] {
@@ -392,6 +393,22 @@ impl SegmentProblem<'_> {
         if staged && margins.iter().any(|m| m.margin < 0.0) {
             return Ok(stopped(margins));
         }
+        // The objective at k+1, where every margin so far holds (then tensions exist
+        // there, m_to = 0). Staged, it is computed before the anchors' moves, so that a
+        // candidate whose objective cannot beat the bound skips their distance queries.
+        let value = |margins: &[Margin]| {
+            margins.iter().all(|m| m.margin >= 0.0).then(|| {
+                let ns = TensionProblem::at_pose(&moved, &self.to, self.load).ok()?;
+                let (policy, measure) = (self.config.tension_policy, self.config.stiffness_measure);
+                objective(&moved, ns, policy, measure)
+            })?
+        };
+        let early = staged.then(|| value(&margins));
+        if let Some(v) = &early
+            && stop(&margins, Some(v.as_ref().map_or(f64::INFINITY, |v| v.0)))
+        {
+            return Ok(stopped(margins));
+        }
         let moves = if staged {
             self.collider
                 .anchors_motion_below(self.robot, &self.from, anchors, d_min)?
@@ -406,22 +423,9 @@ impl SegmentProblem<'_> {
                 obstacle: near.map(|n| n.obstacle),
             });
         }
-        // Every margin holds, so tensions exist at k+1 (m_to = 0): the problem there is
-        // built again, with its heap matrices, only for the candidates that get this far.
-        let feasible_so_far = margins.iter().all(|m| m.margin >= 0.0);
-        let ns_to = feasible_so_far
-            .then(|| TensionProblem::at_pose(&moved, &self.to, self.load).ok())
-            .flatten();
-        let (objective, tensions) = match (ns_to, feasible_so_far) {
-            (Some(ns), true) => match objective(
-                &moved,
-                ns,
-                self.config.tension_policy,
-                self.config.stiffness_measure,
-            ) {
-                Some((f, t)) => (Some(f), Some(t)),
-                None => (None, None),
-            },
+        let feasible = margins.iter().all(|m| m.margin >= 0.0);
+        let (objective, tensions) = match early.unwrap_or_else(|| value(&margins)) {
+            Some((f, t)) if feasible => (Some(f), Some(t)),
             _ => (None, None),
         };
         Ok(Assessment {
@@ -461,15 +465,15 @@ impl SegmentProblem<'_> {
             .sum()
     }
 
-    /// Whether a candidate with `margins` so far cannot beat `bound` by Deb's rules,
-    /// whatever the margins still to come: its violation only grows with them (a sum of
-    /// positive terms in a fixed order, then at least 10⁻⁹ without an objective), and it
-    /// would need a violation of 0 against a feasible bound, or one below an infeasible
-    /// bound's.
-    fn cannot_beat(&self, margins: &[Margin], bound: &Evaluation) -> bool {
+    /// Whether a candidate with `margins` so far, and its `objective` once known (∞ for
+    /// none), cannot beat `bound` by Deb's rules, whatever the margins still to come: its
+    /// violation only grows with them (a sum of positive terms in a fixed order, then at
+    /// least 10⁻⁹ without an objective), and it would need a violation of 0 and an
+    /// objective below a feasible bound's, or a violation below an infeasible bound's.
+    fn cannot_beat(&self, margins: &[Margin], objective: Option<f64>, bound: &Evaluation) -> bool {
         let v = self.violation_sum(margins);
         if bound.is_feasible() {
-            v > 0.0
+            v > 0.0 || objective.is_some_and(|f| !(f < bound.objective))
         } else {
             v >= bound.violation
         }
@@ -521,7 +525,7 @@ impl SegmentProblem<'_> {
 
 impl SegmentProblem<'_> {
     /// The staged assessment's value, stopped where `stop` says.
-    fn value(&self, x: &[f64], stop: &mut dyn FnMut(&[Margin]) -> bool) -> Evaluation {
+    fn value(&self, x: &[f64], stop: &mut dyn FnMut(&[Margin], Option<f64>) -> bool) -> Evaluation {
         match self.assess_staged(&Self::anchors(x), true, stop) {
             Ok(a) => Evaluation::new(a.objective.unwrap_or(f64::INFINITY), self.violation(&a)),
             Err(_) => Evaluation::new(f64::INFINITY, f64::INFINITY),
@@ -531,15 +535,15 @@ impl SegmentProblem<'_> {
 
 impl Objective for SegmentProblem<'_> {
     fn evaluate(&self, x: &[f64]) -> Evaluation {
-        self.value(x, &mut |_| false)
+        self.value(x, &mut |_, _| false)
     }
 
-    /// Stops after the first tension margin, or the sweeps, from which on the candidate
-    /// cannot beat `bound` (see `SegmentProblem::cannot_beat`).
+    /// Stops after the first tension margin, the sweeps or the objective from which on
+    /// the candidate cannot beat `bound` (see `SegmentProblem::cannot_beat`).
     fn evaluate_unless_worse(&self, x: &[f64], bound: &Evaluation) -> Option<Evaluation> {
         let mut hopeless = false;
-        let value = self.value(x, &mut |margins| {
-            hopeless = self.cannot_beat(margins, bound);
+        let value = self.value(x, &mut |margins, objective| {
+            hopeless = self.cannot_beat(margins, objective, bound);
             hopeless
         });
         (!hopeless).then_some(value)

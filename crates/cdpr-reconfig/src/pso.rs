@@ -128,8 +128,8 @@ where
 /// Whether the swarm's objective evaluations run on rayon's thread pool.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Parallelism {
-    /// Time the first sweep (run on the calling thread); go parallel only when one
-    /// evaluation costs more than 5 µs, below which splitting costs more than it saves.
+    /// Time the first sweep (run on the calling thread); go parallel only when it took
+    /// more than 50 µs, below which splitting costs more than it saves.
     #[default]
     Auto,
     /// Always evaluate in parallel.
@@ -465,15 +465,16 @@ impl ParticleSwarm {
             })
             .collect();
 
-        // The first sweep runs on this thread and is timed: when one evaluation costs less
-        // than a few microseconds, splitting the swarm across threads costs more than it
-        // saves, and the later sweeps stay sequential too. Either way each evaluation is
-        // the same pure call, so the choice changes the speed, never the result.
+        // The first sweep runs on this thread and is timed: when a whole sweep takes less
+        // than some tens of microseconds, splitting it across threads (a few microseconds
+        // per sweep on a worker, see below) costs more than it saves, and the later sweeps
+        // stay sequential too. Either way each evaluation is the same pure call, so the
+        // choice changes the speed, never the result.
         let start = std::time::Instant::now();
         let first: Vec<_> = swarm.iter().map(|p| evaluate(objective, p)).collect();
-        let per_evaluation = start.elapsed().as_secs_f64() / self.particles as f64;
+        let sweep = start.elapsed().as_secs_f64();
         let parallel = match self.parallelism {
-            Parallelism::Auto => per_evaluation > 5e-6 && rayon::current_num_threads() > 1,
+            Parallelism::Auto => sweep > 50e-6 && rayon::current_num_threads() > 1,
             Parallelism::Always => true,
             Parallelism::Never => false,
         };
