@@ -5,7 +5,7 @@
 use cdpr_benches::fixture;
 use cdpr_collide::Collider;
 use cdpr_model::Pose;
-use cdpr_reconfig::{Evaluation, ParticleSwarm, SegmentProblem};
+use cdpr_reconfig::{Evaluation, Parallelism, ParticleSwarm, SegmentProblem};
 use criterion::{Criterion, criterion_group, criterion_main};
 use nalgebra::Vector3;
 use std::hint::black_box;
@@ -39,6 +39,9 @@ fn pso(c: &mut Criterion) {
 /// One S1 reconfiguration: the moved goal's last segment (z 0.35 → 0.40 m on the
 /// cylinder's +y side), where cable 1 touches the cylinder with the initial anchors;
 /// 40 particles × 100 iterations, as the fixture says. Target ≤ 10 ms on 2 cores (issue 18).
+/// Two rows: the default ([`Parallelism::Auto`], which splits S1's sweeps across rayon's
+/// pool; `RAYON_NUM_THREADS` sets its size) and the same swarm on one thread
+/// ([`Parallelism::Never`]), so that what the split gains or costs shows.
 fn s1_reconfiguration(c: &mut Criterion) {
     let file = fixture("s1_reconfigurable.json");
     let scene = &file.scene;
@@ -62,10 +65,16 @@ fn s1_reconfiguration(c: &mut Criterion) {
     group.bench_function("one_reconfiguration_40x100", |b| {
         b.iter(|| swarm.minimize(&problem).unwrap())
     });
+    let sequential = swarm.clone().with_parallelism(Parallelism::Never);
+    group.bench_function("one_reconfiguration_40x100_sequential", |b| {
+        b.iter(|| sequential.minimize(&problem).unwrap())
+    });
     // Two evaluation rows, each checked to be what it names: a typical evaluation (the
     // reconfiguration's feasible optimum, which runs every check) and the early exit
-    // (the initial anchors, infeasible on this segment, which stop at the first failing
-    // check).
+    // (the initial anchors, infeasible on this segment, which stop after the checks at
+    // the path points and the sweeps). Both are full evaluations (`evaluate`): inside the
+    // swarm most candidates stop sooner, against their particle's best
+    // (`evaluate_unless_worse`).
     let typical = swarm.minimize(&problem).unwrap();
     assert_eq!(
         typical.best.violation, 0.0,
