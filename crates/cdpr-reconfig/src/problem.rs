@@ -307,7 +307,10 @@ impl SegmentProblem<'_> {
         let d_min = self.config.d_min;
         let moved = self.robot.with_anchors(anchors)?;
         let (k, k1) = (self.index, self.index + 1);
-        let mut margins = Vec::with_capacity(4 * moved.cables.len() + 8);
+        // Tensions at the points and samples; per cable a sweep, a platform crossing at
+        // each point and an anchor move; per pair of cables a distance at each point.
+        let m = moved.cables.len();
+        let mut margins = Vec::with_capacity(crate::walk::TENSION_SAMPLES + 4 * m + m * m);
         let stopped = |margins: Vec<Margin>| Assessment {
             margins,
             objective: None,
