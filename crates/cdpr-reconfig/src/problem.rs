@@ -476,7 +476,8 @@ impl SegmentProblem<'_> {
     fn cannot_beat(&self, margins: &[Margin], objective: Option<f64>, bound: &Evaluation) -> bool {
         let v = self.violation_sum(margins);
         if bound.is_feasible() {
-            v > 0.0 || objective.is_some_and(|f| !(f < bound.objective))
+            let below = |f: f64| f.partial_cmp(&bound.objective) == Some(std::cmp::Ordering::Less);
+            v > 0.0 || objective.is_some_and(|f| !below(f))
         } else {
             v >= bound.violation
         }
