@@ -1,14 +1,20 @@
 //! cdpr-tension on the S2 robot (8 cables, 6-DOF, r = 2) at [P2]'s pose and load.
-//! Targets (issue 3): full distribution (J, factorisation, polygon, centroid) ≤ 1.5 µs,
-//! feasibility only ≤ 0.7 µs (J, w and the query `is_wrench_feasible`); [P2]'s method
-//! measured too. The QP row solves the same
-//! problem that `benches/peers/qp_tension.py` gives quadprog (dumped by
-//! `cargo run -p cdpr-tension --example s2_qp_problem`).
+//! Targets (issue 18): full distribution from the pose (J, factorisation, polygon,
+//! centroid: `centroid_tensions_at_pose`, on the stack) ≤ 0.8 µs, feasibility from the
+//! pose (J, w and the query: `is_feasible_at_pose`) ≤ 0.3 µs; both allocate nothing
+//! (`crates/cdpr-tension/tests/no_allocation.rs` counts the same calls). The owning path
+//! (`TensionProblem::at_pose(…).distribute(…)`, which returns the problem and the polygon)
+//! and the query from a given `w` are timed beside them; [P2]'s method measured too. The
+//! QP row solves the same problem that `benches/peers/qp_tension.py` gives quadprog
+//! (dumped by `cargo run -p cdpr-tension --example s2_qp_problem`).
 
 use cdpr_benches::{fixture, s2};
 use cdpr_model::{Cable, Pose, Scene, WrenchMatrix};
 use cdpr_tension::polygon::{clip, pairwise_hull};
-use cdpr_tension::{LpSolver, Method, NullSpace, Policy, TensionProblem, is_wrench_feasible};
+use cdpr_tension::{
+    LpSolver, Method, NullSpace, Policy, TensionProblem, centroid_tensions_at_pose,
+    is_feasible_at_pose, is_wrench_feasible,
+};
 use criterion::{Criterion, criterion_group, criterion_main};
 use nalgebra::{DMatrix, DVector, SMatrix, SVector, Vector3};
 use std::hint::black_box;
@@ -22,7 +28,13 @@ fn tension(c: &mut Criterion) {
     let (t_min, t_max) = (ns.t_min().clone(), ns.t_max().clone());
     let zeros = vec![0.0; ns.cable_count()];
     let mut group = c.benchmark_group("tension/s2");
+    let mut t = [0.0; 8];
     group.bench_function("full_distribution_clip_centroid", |b| {
+        b.iter(|| {
+            centroid_tensions_at_pose(robot, black_box(&pose), load, black_box(&mut t)).unwrap()
+        })
+    });
+    group.bench_function("owning_distribution_clip_centroid", |b| {
         b.iter(|| {
             TensionProblem::at_pose(robot, black_box(&pose), load)
                 .unwrap()
@@ -39,6 +51,9 @@ fn tension(c: &mut Criterion) {
         })
     });
     group.bench_function("feasibility", |b| {
+        b.iter(|| is_feasible_at_pose(robot, black_box(&pose), load).unwrap())
+    });
+    group.bench_function("feasibility_from_wrench", |b| {
         b.iter(|| {
             let w = robot.external_wrench(black_box(&pose), load);
             is_wrench_feasible(robot, black_box(&pose), w.as_slice()).unwrap()

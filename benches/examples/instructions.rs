@@ -3,10 +3,13 @@
 //! and divide the total by `ITER` (subtract a run with `ITER = 0` for the set-up).
 //! `WORK`: `margin_s1`, `margin_s2` (static feasibility with margin at the default pose),
 //! `map_s1`, `map_s2` (the benchmark grids, single-threaded), `distribution_s2` (J, QR,
-//! polygon, centroid), `feasibility_s2` (the yes/no query from the pose).
+//! polygon, centroid through the owning `TensionProblem`), `centroid_s2` (the same on the
+//! stack, `centroid_tensions_at_pose`), `feasibility_s2` (the yes/no query from the pose).
 
 use cdpr_benches::{fixture, s2};
-use cdpr_tension::{Method, Policy, TensionProblem, is_feasible_at_pose};
+use cdpr_tension::{
+    Method, Policy, TensionProblem, centroid_tensions_at_pose, is_feasible_at_pose,
+};
 use cdpr_workspace::{Condition, PositionGrid, StaticFeasibility};
 use nalgebra::Vector3;
 use std::hint::black_box;
@@ -63,6 +66,16 @@ fn main() {
                         .distribute(Method::Clip, Some(Policy::Centroid))
                         .expect("feasible");
                 sink += d.tensions.map_or(0.0, |t| t[0]);
+            }
+        }
+        "centroid_s2" => {
+            let mut t = [0.0; 8];
+            for _ in 0..iter {
+                let (robot, load) = (&s2_scene.robot, &s2_scene.load);
+                centroid_tensions_at_pose(robot, black_box(&s2_pose), load, &mut t)
+                    .expect("S2's pose")
+                    .expect("feasible");
+                sink += t[0];
             }
         }
         "feasibility_s2" => {

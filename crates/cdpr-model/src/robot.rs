@@ -402,6 +402,36 @@ impl Robot {
         wrench::for_each_wrench_column(self, pose, f)
     }
 
+    /// [`Robot::for_each_wrench_column`] and [`Robot::spatial_external_wrench`] in one
+    /// call that evaluates the orientation `R(pose)` once: calls `f(i, J_i)` for each
+    /// cable and returns the spatial `w = (m·g + f, (R·c) × m·g + μ)` (N, N·m), the same
+    /// values as the two calls.
+    ///
+    /// # Errors
+    /// As [`Robot::kinematics`].
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_model::Scene;
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S2_IPANEMA1).unwrap();
+    /// let (robot, pose) = (&scene.robot, scene.default_pose().unwrap());
+    /// let j = robot.wrench_matrix(&pose).unwrap().to_dmatrix();
+    /// let w = robot
+    ///     .for_each_wrench_column_with_external_wrench(&pose, &scene.load, |i, col| {
+    ///         assert_eq!(col, j.column(i).as_slice());
+    ///     })
+    ///     .unwrap();
+    /// assert_eq!(w, robot.spatial_external_wrench(&pose, &scene.load));
+    /// ```
+    pub fn for_each_wrench_column_with_external_wrench(
+        &self,
+        pose: &Pose,
+        load: &Load,
+        f: impl FnMut(usize, &[f64]),
+    ) -> Result<[f64; 6], ModelError> {
+        wrench::for_each_wrench_column_with_external_wrench(self, pose, load, f)
+    }
+
     /// The spatial external wrench `w = (m·g + f, (R·c) × m·g + μ)` (6 entries, N and N·m)
     /// acting on the platform at `pose`: gravity at the centre of mass `c` plus `load`.
     pub fn spatial_external_wrench(&self, pose: &Pose, load: &Load) -> [f64; 6] {

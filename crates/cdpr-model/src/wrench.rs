@@ -10,7 +10,7 @@ use crate::kinematics::Kinematics;
 use crate::motion::MotionPattern;
 use crate::pose::Pose;
 use crate::robot::Robot;
-use nalgebra::{DMatrix, DVector, Matrix3xX, Matrix6xX, Vector3};
+use nalgebra::{DMatrix, DVector, Matrix3, Matrix3xX, Matrix6xX, Vector3};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -214,13 +214,41 @@ pub(crate) fn fill_wrench_matrix(
 pub(crate) fn for_each_wrench_column(
     robot: &Robot,
     pose: &Pose,
-    mut f: impl FnMut(usize, &[f64]),
+    f: impl FnMut(usize, &[f64]),
 ) -> Result<(), ModelError> {
     if !pose.is_finite() {
         return Err(ModelError::NonFinitePose { pose: *pose });
     }
+    columns_with_rotation(robot, &pose.position, &pose.rotation(), f)
+}
+
+/// [`for_each_wrench_column`] and [`spatial_external_wrench`] from one evaluation of
+/// `R(pose)` (its three `sin_cos` are the dearest part of either)
+/// ([`Robot::for_each_wrench_column_with_external_wrench`]); the same values as the two
+/// calls.
+pub(crate) fn for_each_wrench_column_with_external_wrench(
+    robot: &Robot,
+    pose: &Pose,
+    load: &Load,
+    f: impl FnMut(usize, &[f64]),
+) -> Result<[f64; 6], ModelError> {
+    if !pose.is_finite() {
+        return Err(ModelError::NonFinitePose { pose: *pose });
+    }
     let rotation = pose.rotation();
-    let position = pose.position;
+    columns_with_rotation(robot, &pose.position, &rotation, f)?;
+    Ok(spatial_wrench_with_rotation(robot, &rotation, load))
+}
+
+/// The loop of [`for_each_wrench_column`] for a finite pose given as `p` and `R`.
+#[inline(always)]
+fn columns_with_rotation(
+    robot: &Robot,
+    position: &Vector3<f64>,
+    rotation: &Matrix3<f64>,
+    mut f: impl FnMut(usize, &[f64]),
+) -> Result<(), ModelError> {
+    let (position, rotation) = (*position, *rotation);
     for (i, cable) in robot.cables.iter().enumerate() {
         let r = rotation * cable.attachment;
         let l_vec = cable.anchor - (position + r);
@@ -247,8 +275,14 @@ pub(crate) fn for_each_wrench_column(
 /// The spatial external wrench `w = (m·g + f, (R·c) × m·g + μ)` on `robot`'s platform at
 /// `pose` ([`Robot::spatial_external_wrench`]).
 pub(crate) fn spatial_external_wrench(robot: &Robot, pose: &Pose, load: &Load) -> [f64; 6] {
+    spatial_wrench_with_rotation(robot, &pose.rotation(), load)
+}
+
+/// [`spatial_external_wrench`] with the platform's orientation given as `R`.
+#[inline(always)]
+fn spatial_wrench_with_rotation(robot: &Robot, rotation: &Matrix3<f64>, load: &Load) -> [f64; 6] {
     let weight = robot.gravity * robot.platform.mass;
-    let lever = pose.rotation() * robot.platform.com;
+    let lever = rotation * robot.platform.com;
     let f = weight + load.force;
     let mu = lever.cross(&weight) + load.moment;
     [f.x, f.y, f.z, mu.x, mu.y, mu.z]

@@ -139,40 +139,45 @@ pub fn is_wrench_feasible(robot: &Robot, pose: &Pose, w: &[f64]) -> Result<bool,
 ///            is_wrench_feasible(robot, &pose, w.as_slice()).unwrap());
 /// ```
 pub fn is_feasible_at_pose(robot: &Robot, pose: &Pose, load: &Load) -> Result<bool, TensionError> {
-    let full = robot.spatial_external_wrench(pose, load);
     let rows = robot.motion.spatial_components();
-    let mut w = [0.0; 6];
-    for (wk, &k) in w.iter_mut().zip(rows) {
-        *wk = full[k];
-    }
-    let w = &w[..rows.len()];
-    let m = robot.cables.len();
     let bounds = |i: usize| (robot.cables[i].t_min, robot.cables[i].t_max);
-    let fast = if m < rows.len() || w.iter().any(|x| !x.is_finite()) {
-        None
-    } else if rows.len() == 6 {
-        by_columns::<6>(robot, pose, w, bounds)?
+    let (fast, w) = if rows.len() == 6 {
+        by_columns::<6>(robot, pose, load, bounds)?
     } else {
-        by_columns::<3>(robot, pose, w, bounds)?
+        by_columns::<3>(robot, pose, load, bounds)?
     };
+    let w = &w[..rows.len()];
     match fast {
         Some(answer) => Ok(answer),
         None => is_wrench_feasible(robot, pose, w),
     }
 }
 
-/// [`eliminate`] on `[J | −w]` written column by column from `robot` at `pose`.
+/// [`eliminate`] on `[J | −w]` written column by column from `robot` at `pose` (`R(pose)`
+/// evaluated once for `J` and `w`); also returns `w` in the pattern's rows (the first
+/// `N` entries), for the slower paths when the elimination cannot decide.
 fn by_columns<const N: usize>(
     robot: &Robot,
     pose: &Pose,
-    w: &[f64],
+    load: &Load,
     bounds: impl Fn(usize) -> (f64, f64),
-) -> Result<Option<bool>, TensionError> {
+) -> Result<(Option<bool>, [f64; 6]), TensionError> {
     let m = robot.cables.len();
     let mut cols_scratch = Scratch::<[f64; N], 17>::new([0.0; N]);
     let cols = cols_scratch.slice(m + 1);
-    robot.for_each_wrench_column(pose, |i, col| cols[i].copy_from_slice(col))?;
-    Ok(eliminate::<N>(cols, w, bounds))
+    let full = robot.for_each_wrench_column_with_external_wrench(pose, load, |i, col| {
+        cols[i].copy_from_slice(col)
+    })?;
+    let mut w = [0.0; 6];
+    for (wk, &k) in w.iter_mut().zip(robot.motion.spatial_components()) {
+        *wk = full[k];
+    }
+    let fast = if m < N || w[..N].iter().any(|x| !x.is_finite()) {
+        None
+    } else {
+        eliminate::<N>(cols, &w[..N], bounds)
+    };
+    Ok((fast, w))
 }
 
 /// See [`is_wrench_feasible`]; `None` when no well-conditioned basis exists.

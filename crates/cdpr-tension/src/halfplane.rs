@@ -125,43 +125,65 @@ impl TensionProblem {
         let m = self.cable_count();
         let scale = self.scale();
         let mut planes = Vec::with_capacity(2 * m);
-        let mut radius2 = 0.0;
-        let mut violated_constant = None;
-        for i in 0..m {
-            let (lo, hi) = self.row_bounds(i);
-            let big = fmax(lo.abs(), hi.abs());
-            radius2 += big * big;
-            let (nx, ny) = (self.basis()[(i, 0)], self.basis()[(i, 1)]);
-            let norm = (nx * nx + ny * ny).sqrt();
-            if norm <= 1e-12 {
-                // t_i = t_p,i whatever λ.
-                let tol = INSIDE_TOLERANCE * scale;
-                if lo > tol {
-                    violated_constant.get_or_insert((i, Bound::Min));
-                } else if hi < -tol {
-                    violated_constant.get_or_insert((i, Bound::Max));
-                }
-                continue;
-            }
-            let (ux, uy) = (nx / norm, ny / norm);
-            planes.push(HalfPlane {
-                normal: [-ux, -uy],
-                offset: -lo / norm,
-                cable: i,
-                bound: Bound::Min,
-            });
-            planes.push(HalfPlane {
-                normal: [ux, uy],
-                offset: hi / norm,
-                cable: i,
-                bound: Bound::Max,
-            });
-        }
+        let basis = self.basis().as_slice();
+        let (radius, violated_constant) = cable_half_planes(
+            &basis[..m],
+            &basis[m..2 * m],
+            |i| self.row_bounds(i),
+            scale,
+            |h| planes.push(h),
+        );
         Ok(HalfPlanes {
             planes,
-            radius: radius2.sqrt(),
+            radius,
             scale,
             violated_constant,
         })
     }
+}
+
+/// The kernel of [`TensionProblem::half_planes`]: for each cable `i` with null-space row
+/// `(n0[i], n1[i])` and bounds `row(i) = (lo_i, hi_i)` of `N_i·λ`, pushes its two
+/// half-planes (none when the row is zero); returns the radius
+/// `sqrt(Σ_i max(lo_i², hi_i²))` and the first violated constant bound.
+#[inline(always)]
+pub(crate) fn cable_half_planes(
+    n0: &[f64],
+    n1: &[f64],
+    row: impl Fn(usize) -> (f64, f64),
+    scale: f64,
+    mut push: impl FnMut(HalfPlane),
+) -> (f64, Option<(usize, Bound)>) {
+    let mut radius2 = 0.0;
+    let mut violated_constant = None;
+    for (i, (&nx, &ny)) in n0.iter().zip(n1).enumerate() {
+        let (lo, hi) = row(i);
+        let big = fmax(lo.abs(), hi.abs());
+        radius2 += big * big;
+        let norm = (nx * nx + ny * ny).sqrt();
+        if norm <= 1e-12 {
+            // t_i = t_p,i whatever λ.
+            let tol = INSIDE_TOLERANCE * scale;
+            if lo > tol {
+                violated_constant.get_or_insert((i, Bound::Min));
+            } else if hi < -tol {
+                violated_constant.get_or_insert((i, Bound::Max));
+            }
+            continue;
+        }
+        let (ux, uy) = (nx / norm, ny / norm);
+        push(HalfPlane {
+            normal: [-ux, -uy],
+            offset: -lo / norm,
+            cable: i,
+            bound: Bound::Min,
+        });
+        push(HalfPlane {
+            normal: [ux, uy],
+            offset: hi / norm,
+            cable: i,
+            bound: Bound::Max,
+        });
+    }
+    (radius2.sqrt(), violated_constant)
 }

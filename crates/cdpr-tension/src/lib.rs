@@ -16,7 +16,9 @@
 //!   [`is_wrench_feasible`]; [`free_tensions`]: the balancing tensions as an affine
 //!   function of `r` free ones, on the stack ([`FreeTensions`], for margin LPs);
 //! - [`policy`]: the [`Method`]s and [`Policy`]s; [`distribution`]:
-//!   [`TensionProblem::distribute`], returning a [`Distribution`].
+//!   [`TensionProblem::distribute`], returning a [`Distribution`]; [`pose_centroid`]:
+//!   the centroid distribution straight from a pose, on the stack
+//!   ([`centroid_tensions_at_pose`], the same numbers without building the problem).
 //!
 //! Forces in newtons, moments in newton-metres; λ has the unit of tension (N) because
 //! `N` is orthonormal.
@@ -76,6 +78,7 @@ pub mod nullspace;
 mod num;
 pub mod policy;
 pub mod polygon;
+pub mod pose_centroid;
 pub mod problem;
 pub mod qp;
 mod scratch;
@@ -90,5 +93,6 @@ pub use lp::{LpSolution, LpSolver};
 pub use nullspace::NullSpace;
 pub use policy::{Method, Policy};
 pub use polygon::{Chord, Polygon};
+pub use pose_centroid::centroid_tensions_at_pose;
 pub use problem::{Bound, INSIDE_TOLERANCE, TensionProblem};
 pub use qp::QpSolution;

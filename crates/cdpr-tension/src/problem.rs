@@ -18,7 +18,7 @@ use crate::error::TensionError;
 use crate::nullspace::NullSpace;
 use crate::num::fmax;
 use cdpr_model::{Load, Pose, Robot, WrenchMatrix};
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{DMatrix, DVector, Matrix3xX, Matrix6xX};
 use serde::Serialize;
 
 /// Relative tolerance (times [`TensionProblem::scale`]) within which a tension counts as
@@ -194,8 +194,23 @@ impl TensionProblem {
     /// assert!(t_p.iter().all(|t| (t - 9.81 * 3f64.sqrt() / 4.0).abs() < 1e-12));
     /// ```
     pub fn at_pose(robot: &Robot, pose: &Pose, load: &Load) -> Result<Self, TensionError> {
-        let j = robot.wrench_matrix(pose)?;
-        let w = robot.external_wrench(pose, load);
+        // J and w from one evaluation of R(pose): the values of `robot.wrench_matrix` and
+        // `robot.external_wrench`.
+        let m = robot.cables.len();
+        let mut j = match robot.motion.dof() {
+            6 => WrenchMatrix::Six(Matrix6xX::zeros(m)),
+            _ => WrenchMatrix::Three(Matrix3xX::zeros(m)),
+        };
+        let n = j.dof();
+        let data = match &mut j {
+            WrenchMatrix::Three(j) => j.as_mut_slice(),
+            WrenchMatrix::Six(j) => j.as_mut_slice(),
+        };
+        let full = robot.for_each_wrench_column_with_external_wrench(pose, load, |i, col| {
+            data[i * n..(i + 1) * n].copy_from_slice(col)
+        })?;
+        let rows = robot.motion.spatial_components();
+        let w = DVector::from_iterator(rows.len(), rows.iter().map(|&k| full[k]));
         Self::from_parts(j, w, robot.t_min(), robot.t_max(), *pose)
     }
 
@@ -398,10 +413,7 @@ impl TensionProblem {
     /// assert!((p.scale() - 100.0).abs() < 1e-12);
     /// ```
     pub fn scale(&self) -> f64 {
-        (0..self.cable_count()).fold(1.0f64, |s, i| {
-            let (lo, hi) = self.row_bounds(i);
-            fmax(fmax(s, lo.abs()), hi.abs())
-        })
+        scale_of(self.cable_count(), |i| self.row_bounds(i))
     }
 
     /// The same problem with each column of `N` negated where its entries sum below
@@ -425,6 +437,16 @@ impl TensionProblem {
         self.null_space.orient_rising();
         self
     }
+}
+
+/// `max(1, max_i |lo_i|, |hi_i|)` over the `m` rows `row(i) = (lo_i, hi_i)`
+/// ([`TensionProblem::scale`]).
+#[inline(always)]
+pub(crate) fn scale_of(m: usize, row: impl Fn(usize) -> (f64, f64)) -> f64 {
+    (0..m).fold(1.0f64, |s, i| {
+        let (lo, hi) = row(i);
+        fmax(fmax(s, lo.abs()), hi.abs())
+    })
 }
 
 /// `v` has `expected` entries, all finite; else the error names `what`.

@@ -1,9 +1,15 @@
 //! The fixed-size hot paths allocate nothing: a counting global allocator
 //! (`stats_alloc`) watches the S2 robot (8 cables, 6-DOF) at its analysis pose and at a
-//! batch of nearby poses. One test function, so no other test's allocations are counted.
+//! batch of nearby poses. The calls counted are the ones the criterion rows
+//! `tension/s2/full_distribution_clip_centroid` ([`centroid_tensions_at_pose`]) and
+//! `tension/s2/feasibility` ([`is_feasible_at_pose`]) time, plus the wrench columns.
+//! One test function, so no other test's allocations are counted.
 
 use cdpr_model::{Pose, Scene};
-use cdpr_tension::{is_feasible_at_pose, is_wrench_feasible};
+use cdpr_tension::{
+    Method, Policy, TensionProblem, centroid_tensions_at_pose, is_feasible_at_pose,
+    is_wrench_feasible,
+};
 use stats_alloc::{INSTRUMENTED_SYSTEM, Region, StatsAlloc};
 use std::alloc::System;
 
@@ -11,7 +17,7 @@ use std::alloc::System;
 static GLOBAL: &StatsAlloc<System> = &INSTRUMENTED_SYSTEM;
 
 #[test]
-fn feasibility_and_the_wrench_columns_allocate_nothing() {
+fn the_centroid_distribution_feasibility_and_the_wrench_columns_allocate_nothing() {
     let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
     let (robot, load) = (&scene.robot, &scene.load);
     let pose = scene.default_pose().unwrap();
@@ -38,9 +44,20 @@ fn feasibility_and_the_wrench_columns_allocate_nothing() {
         expected.iter().all(|&f| f),
         "the test wants poses on the closed-form path"
     );
+    let expected_tensions: Vec<Vec<f64>> = poses
+        .iter()
+        .map(|p| {
+            let d = TensionProblem::at_pose(robot, p, load)
+                .unwrap()
+                .distribute(Method::Clip, Some(Policy::Centroid))
+                .unwrap();
+            d.tensions.expect("feasible").as_slice().to_vec()
+        })
+        .collect();
     let mut j = robot.wrench_matrix(&pose).unwrap();
     let mut sum = 0.0;
     let mut answers = [false; 20];
+    let mut tensions = [[0.0; 8]; 20];
 
     // The counter is global: the test harness's own thread may allocate while the loop
     // runs (it did once, under load). The hot path's allocations would repeat in every
@@ -48,8 +65,11 @@ fn feasibility_and_the_wrench_columns_allocate_nothing() {
     let mut change = None;
     for _ in 0..5 {
         let region = Region::new(GLOBAL);
-        for (a, p) in answers.iter_mut().zip(&poses) {
+        for ((a, t), p) in answers.iter_mut().zip(&mut tensions).zip(&poses) {
             *a = is_feasible_at_pose(robot, p, load).unwrap();
+            centroid_tensions_at_pose(robot, p, load, t)
+                .unwrap()
+                .expect("feasible");
             robot
                 .for_each_wrench_column(p, |_, col| sum += col[0])
                 .unwrap();
@@ -64,6 +84,9 @@ fn feasibility_and_the_wrench_columns_allocate_nothing() {
     let change = change.unwrap();
 
     assert_eq!(answers.as_slice(), expected.as_slice());
+    for (t, e) in tensions.iter().zip(&expected_tensions) {
+        assert_eq!(t.as_slice(), e.as_slice());
+    }
     assert_eq!(j, robot.wrench_matrix(poses.last().unwrap()).unwrap());
     assert!(sum.is_finite());
     // The counter does count: building J as a matrix allocates.

@@ -3,10 +3,10 @@
 
 mod common;
 
-use cdpr_model::MotionPattern;
-use cdpr_tension::HalfPlanes;
+use cdpr_model::{Load, MotionPattern};
 use cdpr_tension::polygon::{clip, pairwise_hull};
 use cdpr_tension::{Bound, LpSolver, Method, Policy, Polygon};
+use cdpr_tension::{HalfPlanes, TensionProblem, centroid_tensions_at_pose};
 use common::{Case, case};
 use nalgebra::DVector;
 use proptest::prelude::*;
@@ -46,6 +46,25 @@ fn polygons(c: &Case) -> (Polygon, Polygon, HalfPlanes) {
 
 fn tensions(c: &Case, l: &[f64]) -> DVector<f64> {
     c.problem.tensions(l).unwrap()
+}
+
+/// The load under which the case's robot feels (about) the case's wrench `w`: force
+/// `w_f − m·g` and moment `w_μ` (the centre of mass is the reference point) in the rows
+/// the motion pattern keeps.
+fn load_for(c: &Case) -> Load {
+    let mut full = [0.0; 6];
+    for (&k, &v) in c.robot.motion.spatial_components().iter().zip(c.w.iter()) {
+        full[k] = v;
+    }
+    let weight = c.robot.gravity * c.robot.platform.mass;
+    Load {
+        force: nalgebra::Vector3::new(full[0], full[1], full[2]) - weight,
+        moment: nalgebra::Vector3::new(full[3], full[4], full[5]),
+    }
+}
+
+fn bits(v: &[f64]) -> Vec<u64> {
+    v.iter().map(|x| x.to_bits()).collect()
 }
 
 /// Area-weighted centroid of the triangle fan from vertex 0.
@@ -116,6 +135,33 @@ proptest! {
         let Some(c) = case(seed, motion, m) else { return Ok(()) };
         let fast = cdpr_tension::is_wrench_feasible(&c.robot, &c.pose, c.w.as_slice()).unwrap();
         prop_assert_eq!(fast, c.problem.is_feasible());
+    }
+
+    #[test]
+    fn centroid_from_the_pose_on_the_stack_equals_the_owning_distribution_to_the_bit(seed in any::<u64>(), s in 0usize..3) {
+        let (motion, m) = shapes(2)[s];
+        let Some(c) = case(seed, motion, m) else { return Ok(()) };
+        let load = load_for(&c);
+        let mut t = vec![f64::NAN; m];
+        let fast = centroid_tensions_at_pose(&c.robot, &c.pose, &load, &mut t);
+        let problem = TensionProblem::at_pose(&c.robot, &c.pose, &load);
+        if let Ok(p) = &problem {
+            // The problem's J and w (from one evaluation of R) are the robot's.
+            prop_assert_eq!(p.wrench_matrix(), &c.robot.wrench_matrix(&c.pose).unwrap());
+            prop_assert_eq!(bits(p.wrench().as_slice()), bits(c.robot.external_wrench(&c.pose, &load).as_slice()));
+        }
+        let slow = problem.and_then(|p| p.distribute(Method::Clip, Some(Policy::Centroid)));
+        match (fast, slow) {
+            (Ok(lambda), Ok(d)) => {
+                prop_assert_eq!(lambda.map(|l| bits(&l)), d.centroid.map(|l| bits(&l)));
+                match d.tensions {
+                    Some(td) => prop_assert_eq!(bits(&t), bits(td.as_slice())),
+                    None => prop_assert!(t.iter().all(|x| x.is_nan()), "tensions left untouched"),
+                }
+            }
+            (Err(a), Err(b)) => prop_assert_eq!(a, b),
+            (a, b) => prop_assert!(false, "stack {:?}, owning {:?}", a, b),
+        }
     }
 
     #[test]

@@ -1,7 +1,8 @@
 //! The fast exact polygon method: Sutherland–Hodgman clipping of a polygon that holds the
 //! feasible set by each half-plane in turn.
 
-use super::{MERGE_TOLERANCE, Polygon, canonical, cross};
+use super::vertices::{STACK_VERTICES, Vertices};
+use super::{MERGE_TOLERANCE, Polygon, canonical_in_place, cross};
 use crate::halfplane::{HalfPlane, HalfPlanes};
 
 /// The fast exact method: clips a polygon that holds the feasible set by every half-plane
@@ -24,13 +25,36 @@ use crate::halfplane::{HalfPlane, HalfPlanes};
 /// assert!((p.vertices[1][0] - 1.0).abs() < 1e-15 && (p.vertices[2][1] - 1.0).abs() < 1e-15);
 /// ```
 pub fn clip(planes: &HalfPlanes) -> Polygon {
-    if planes.violated_constant.is_some() || planes.planes.is_empty() {
-        return Polygon::default();
+    let mut bufs = [Vertices::new(), Vertices::new()];
+    let vertices = clip_into(
+        &planes.planes,
+        planes.radius,
+        planes.scale,
+        planes.violated_constant.is_some(),
+        &mut bufs,
+    );
+    Polygon {
+        vertices: vertices.to_vec(),
     }
-    let tol = planes.tolerance();
-    let cap = planes.planes.len() + 4;
-    let mut poly: Vec<[f64; 2]> = Vec::with_capacity(cap);
-    let hs = &planes.planes;
+}
+
+/// [`clip`] on the half-planes `hs` (radius, scale and "a constant bound is violated" as
+/// in [`HalfPlanes`]) in the two vertex buffers `bufs`: the canonical vertices, empty for
+/// an empty set.
+pub(crate) fn clip_into<'a>(
+    hs: &[HalfPlane],
+    radius: f64,
+    scale: f64,
+    violated_constant: bool,
+    bufs: &'a mut [Vertices<STACK_VERTICES>; 2],
+) -> &'a [[f64; 2]] {
+    let [poly, next] = bufs;
+    let (mut poly, mut next) = (poly, next);
+    poly.clear();
+    if violated_constant || hs.is_empty() {
+        return &[];
+    }
+    let tol = crate::problem::INSIDE_TOLERANCE * scale;
     // Start from the parallelogram of two cables' strips (a cable's Min and Max planes are
     // parallel and adjacent in the list) when two are far from parallel; else from the
     // square [−R, R]², R = 1.5·radius + 1, which holds the feasible set.
@@ -67,42 +91,49 @@ pub fn clip(planes: &HalfPlanes) -> Polygon {
                     (p.normal[0] * q.offset - p.offset * q.normal[0]) / det,
                 ]
             };
-            poly.extend([
+            for p in [
                 meet(a_lo, b_lo),
                 meet(b_lo, a_hi),
                 meet(a_hi, b_hi),
                 meet(b_hi, a_lo),
-            ]);
+            ] {
+                poly.push(p);
+            }
             // Counter-clockwise order.
-            if cross(poly[0], poly[1], poly[2]) + cross(poly[0], poly[2], poly[3]) < 0.0 {
-                poly.reverse();
+            let v = poly.as_mut_slice();
+            if cross(v[0], v[1], v[2]) + cross(v[0], v[2], v[3]) < 0.0 {
+                v.reverse();
             }
             // A strip whose planes cross (lo > hi) leaves nothing.
             if a_lo.offset + a_hi.offset < -tol || b_lo.offset + b_hi.offset < -tol {
-                return Polygon::default();
+                return &[];
             }
             [0, 1, 2 * k, 2 * k + 1]
         }
         None => {
-            let r = 1.5 * planes.radius + 1.0;
-            poly.extend([[-r, -r], [r, -r], [r, r], [-r, r]]);
+            let r = 1.5 * radius + 1.0;
+            for p in [[-r, -r], [r, -r], [r, r], [-r, r]] {
+                poly.push(p);
+            }
             [usize::MAX; 4]
         }
     };
-    let mut next: Vec<[f64; 2]> = Vec::with_capacity(cap);
     for (idx, h) in hs.iter().enumerate() {
         if skip.contains(&idx) {
             continue;
         }
+        // Most planes do not cut: one pass over the distances settles them.
+        if poly.as_slice().iter().all(|&p| h.distance(p) <= tol) {
+            continue;
+        }
         // Walk the edges (prev → cur) once, carrying the previous vertex's distance.
-        let mut prev = poly[poly.len() - 1];
+        let v = poly.as_slice();
+        let mut prev = v[v.len() - 1];
         let mut d_prev = h.distance(prev);
-        let mut all_in = true;
         next.clear();
-        for &cur in &poly {
+        for &cur in v {
             let d_cur = h.distance(cur);
             let (p_in, q_in) = (d_prev <= tol, d_cur <= tol);
-            all_in &= q_in;
             if p_in != q_in {
                 let s = (d_prev / (d_prev - d_cur)).clamp(0.0, 1.0);
                 next.push([
@@ -116,15 +147,11 @@ pub fn clip(planes: &HalfPlanes) -> Polygon {
             prev = cur;
             d_prev = d_cur;
         }
-        if all_in {
-            continue;
-        }
         std::mem::swap(&mut poly, &mut next);
-        if poly.is_empty() {
-            return Polygon::default();
+        if poly.as_slice().is_empty() {
+            return &[];
         }
     }
-    Polygon {
-        vertices: canonical(poly, MERGE_TOLERANCE * planes.scale),
-    }
+    let n = canonical_in_place(poly.as_mut_slice(), MERGE_TOLERANCE * scale);
+    &poly.as_slice()[..n]
 }

@@ -23,10 +23,13 @@ mod chord;
 mod clip;
 mod pairwise;
 mod shoelace;
+pub(crate) mod vertices;
 
 pub use chord::{Chord, paper_angles};
 pub use clip::clip;
+pub(crate) use clip::clip_into;
 pub use pairwise::{graham_scan, pairwise_hull};
+pub(crate) use shoelace::centroid_of;
 
 use crate::error::TensionError;
 use crate::problem::TensionProblem;
@@ -167,23 +170,31 @@ fn nearest_on_segment(a: [f64; 2], b: [f64; 2], p: [f64; 2]) -> [f64; 2] {
 /// vertices within `merge` of the line through their neighbours, and start at the lowest
 /// vertex. Input must be a convex polygon's vertices in counter-clockwise order.
 pub(crate) fn canonical(mut v: Vec<[f64; 2]>, merge: f64) -> Vec<[f64; 2]> {
-    // Merge near-duplicates (cyclically).
-    let mut out: Vec<[f64; 2]> = Vec::with_capacity(v.len());
-    for p in v.drain(..) {
-        if out.last().is_none_or(|q| dist(p, *q) > merge) {
-            out.push(p);
+    let n = canonical_in_place(&mut v, merge);
+    v.truncate(n);
+    v
+}
+
+/// [`canonical`] in place: the clean polygon is `v[..n]` for the `n` returned.
+pub(crate) fn canonical_in_place(v: &mut [[f64; 2]], merge: f64) -> usize {
+    // Merge near-duplicates (cyclically); `v[..n]` holds the vertices kept so far.
+    let mut n = 0;
+    for k in 0..v.len() {
+        let p = v[k];
+        if n == 0 || dist(p, v[n - 1]) > merge {
+            v[n] = p;
+            n += 1;
         }
     }
-    while out.len() > 1 && dist(out[0], out[out.len() - 1]) <= merge {
-        out.pop();
+    while n > 1 && dist(v[0], v[n - 1]) <= merge {
+        n -= 1;
     }
     // Drop (near-)collinear vertices.
     let mut changed = true;
-    while changed && out.len() > 2 {
+    while changed && n > 2 {
         changed = false;
-        let k = out.len();
-        for i in 0..k {
-            let (a, b, c) = (out[(i + k - 1) % k], out[i], out[(i + 1) % k]);
+        for i in 0..n {
+            let (a, b, c) = (v[(i + n - 1) % n], v[i], v[(i + 1) % n]);
             let base = dist(a, c);
             let off_line = if base > 0.0 {
                 cross(a, c, b).abs() / base
@@ -194,24 +205,26 @@ pub(crate) fn canonical(mut v: Vec<[f64; 2]>, merge: f64) -> Vec<[f64; 2]> {
             let between = (b[0] - a[0]) * (c[0] - a[0]) + (b[1] - a[1]) * (c[1] - a[1]) >= 0.0
                 && (b[0] - c[0]) * (a[0] - c[0]) + (b[1] - c[1]) * (a[1] - c[1]) >= 0.0;
             if off_line <= merge && (between || base <= merge) {
-                out.remove(i);
+                v.copy_within(i + 1..n, i);
+                n -= 1;
                 changed = true;
                 break;
             }
         }
     }
-    if out.len() == 2 && dist(out[0], out[1]) <= merge {
-        out.pop();
+    if n == 2 && dist(v[0], v[1]) <= merge {
+        n = 1;
     }
     // Start at the lowest vertex; y within `merge` counts as a tie, broken by x.
+    let out = &mut v[..n];
     let y_min = out.iter().fold(f64::INFINITY, |m, p| m.min(p[1]));
-    if let Some(start) = (0..out.len())
+    if let Some(start) = (0..n)
         .filter(|&i| out[i][1] <= y_min + merge)
         .min_by(|&i, &j| out[i][0].total_cmp(&out[j][0]))
     {
         out.rotate_left(start);
     }
-    out
+    n
 }
 
 #[cfg(test)]

@@ -52,42 +52,46 @@ impl Polygon {
     /// assert_eq!(triangle.centroid(), Some([1.0, 1.0]));
     /// ```
     pub fn centroid(&self) -> Option<[f64; 2]> {
-        let v = &self.vertices;
-        match v.len() {
-            0 => return None,
-            1 => return Some(v[0]),
-            _ => {}
-        }
-        let o = v[0];
-        let (mut twice, mut cx, mut cy) = (0.0, 0.0, 0.0);
-        let mut extent = 0.0f64;
-        let mut a = v[v.len() - 1];
-        for &b in v {
-            let (ax, ay, bx, by) = (a[0] - o[0], a[1] - o[1], b[0] - o[0], b[1] - o[1]);
-            let c = ax * by - bx * ay;
-            twice += c;
-            cx += (ax + bx) * c;
-            cy += (ay + by) * c;
-            extent = fmax(fmax(extent, ax.abs()), ay.abs());
-            a = b;
-        }
-        if twice.abs() > 1e-14 * extent * extent {
-            let a6 = 3.0 * twice;
-            return Some([o[0] + cx / a6, o[1] + cy / a6]);
-        }
-        // Zero area: midpoint of the farthest pair.
-        let mut best = (0, 0, -1.0);
-        for i in 0..v.len() {
-            for j in i + 1..v.len() {
-                let d = (v[i][0] - v[j][0]).hypot(v[i][1] - v[j][1]);
-                if d > best.2 {
-                    best = (i, j, d);
-                }
+        centroid_of(&self.vertices)
+    }
+}
+
+/// [`Polygon::centroid`] of the vertices `v`.
+pub(crate) fn centroid_of(v: &[[f64; 2]]) -> Option<[f64; 2]> {
+    match v.len() {
+        0 => return None,
+        1 => return Some(v[0]),
+        _ => {}
+    }
+    let o = v[0];
+    let (mut twice, mut cx, mut cy) = (0.0, 0.0, 0.0);
+    let mut extent = 0.0f64;
+    let mut a = v[v.len() - 1];
+    for &b in v {
+        let (ax, ay, bx, by) = (a[0] - o[0], a[1] - o[1], b[0] - o[0], b[1] - o[1]);
+        let c = ax * by - bx * ay;
+        twice += c;
+        cx += (ax + bx) * c;
+        cy += (ay + by) * c;
+        extent = fmax(fmax(extent, ax.abs()), ay.abs());
+        a = b;
+    }
+    if twice.abs() > 1e-14 * extent * extent {
+        let a6 = 3.0 * twice;
+        return Some([o[0] + cx / a6, o[1] + cy / a6]);
+    }
+    // Zero area: midpoint of the farthest pair.
+    let mut best = (0, 0, -1.0);
+    for i in 0..v.len() {
+        for j in i + 1..v.len() {
+            let d = (v[i][0] - v[j][0]).hypot(v[i][1] - v[j][1]);
+            if d > best.2 {
+                best = (i, j, d);
             }
         }
-        let (a, b) = (v[best.0], v[best.1]);
-        Some([0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])])
     }
+    let (a, b) = (v[best.0], v[best.1]);
+    Some([0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])])
 }
 
 #[cfg(test)]
