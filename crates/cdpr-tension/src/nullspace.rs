@@ -313,70 +313,33 @@ fn factor_m<const N: usize, const M: usize>(
     let mut orig_scratch = Scratch::<f64, 96>::new(0.0);
     let orig = orig_scratch.slice(m * N);
     orig.copy_from_slice(a);
-    let mut perm = [0usize; N];
-    for (k, p) in perm.iter_mut().enumerate() {
+    let mut st = QrState::<N> {
+        perm: [0; N],
+        diag: [0.0; N],
+        beta: [0.0; N],
+        norms: [0.0; N],
+        first: [0.0; N],
+        r00: 0.0,
+    };
+    for (k, p) in st.perm.iter_mut().enumerate() {
         *p = k;
     }
-    let mut diag = [0.0f64; N];
-    let mut beta = [0.0f64; N];
-    // Squared norms of the remaining parts of the columns, downdated after each step
-    // (recomputed when cancellation has eaten most of a value, as LAPACK does).
-    let mut norms = [0.0f64; N];
-    let mut first = [0.0f64; N];
     for c in 0..N {
         let col = &a[c * m..(c + 1) * m];
-        norms[c] = dot(col, col);
-        first[c] = norms[c];
+        st.norms[c] = dot(col, col);
+        st.first[c] = st.norms[c];
     }
-    let mut r00 = 0.0f64;
-    for k in 0..N {
-        let mut best = k;
-        for c in k + 1..N {
-            if norms[c] > norms[best] {
-                best = c;
-            }
-        }
-        if best != k {
-            for i in 0..m {
-                a.swap(k * m + i, best * m + i);
-            }
-            perm.swap(k, best);
-            norms.swap(k, best);
-            first.swap(k, best);
-        }
-        let col = &a[k * m + k..(k + 1) * m];
-        let norm = dot(col, col).sqrt();
-        if k == 0 {
-            r00 = norm;
-        }
-        if norm.is_nan() || norm <= RANK_TOLERANCE * r00 || r00 == 0.0 {
-            return Err(TensionError::RankDeficient {
-                rank: k,
-                dof: N,
-                pose: *pose,
-                pivot: if r00 > 0.0 { norm / r00 } else { 0.0 },
-            });
-        }
-        let (head, tail) = a.split_at_mut((k + 1) * m);
-        let v = &mut head[k * m + k..];
-        let alpha = if v[0] > 0.0 { -norm } else { norm };
-        v[0] -= alpha;
-        let b = 2.0 / dot(v, v);
-        beta[k] = b;
-        diag[k] = alpha;
-        for c in 0..N - k - 1 {
-            let col = &mut tail[c * m + k..(c + 1) * m];
-            let d = dot(v, col) * b;
-            axpy(col, d, v);
-            let cc = k + 1 + c;
-            norms[cc] -= col[0] * col[0];
-            if norms[cc] <= 1e-6 * first[cc] {
-                let rest = &col[1..];
-                norms[cc] = dot(rest, rest);
-                first[cc] = norms[cc];
-            }
-        }
+    // The steps k = 0 … N − 1 written out with `k` a literal rather than a loop: inlined,
+    // every slice length `m − k` is then a constant (for `M > 0`) and the inner loops
+    // unroll; the arithmetic, and so every bit of the result, is that of the loop.
+    const { assert!(N <= 6) };
+    macro_rules! each_k {
+        ($f:expr; $($k:literal)*) => { $( if $k < N { $f($k)?; } )* };
     }
+    each_k!(|k| reflect::<N>(k, a, m, &mut st, pose); 0 1 2 3 4 5);
+    let QrState {
+        perm, diag, beta, ..
+    } = st;
     // Rᵀ·y = −Pᵀ·w (forward substitution); R_kc (k < c) is a[c*m + k].
     let mut y = [0.0f64; N];
     for c in 0..N {
@@ -404,12 +367,98 @@ fn factor_m<const N: usize, const M: usize>(
         col.fill(0.0);
         col[N + c] = 1.0;
     }
-    for k in (0..N).rev() {
-        let v = &a[k * m + k..(k + 1) * m];
-        for col in basis.chunks_exact_mut(m) {
-            let xs = &mut col[k..];
-            let d = dot(v, xs) * beta[k];
-            axpy(xs, d, v);
+    each_k!(|k| reflect_basis(k, a, m, beta[k], basis); 5 4 3 2 1 0);
+    Ok(())
+}
+
+/// `H_k = I − β·v·vᵀ` (`v` below the diagonal of column `k` of `a`) applied to each
+/// column of `basis` (`m` rows), in [`factor_m`].
+#[inline(always)]
+fn reflect_basis(
+    k: usize,
+    a: &[f64],
+    m: usize,
+    beta: f64,
+    basis: &mut [f64],
+) -> Result<(), TensionError> {
+    let v = &a[k * m + k..(k + 1) * m];
+    for col in basis.chunks_exact_mut(m) {
+        let xs = &mut col[k..];
+        let d = dot(v, xs) * beta;
+        axpy(xs, d, v);
+    }
+    Ok(())
+}
+
+/// The pivoting state of the QR in [`factor_m`]: the permutation, `R`'s diagonal, the
+/// reflections' `β = 2/‖v‖²`, the remaining columns' squared norms (and their values
+/// when last computed in full), `|R_00|`.
+struct QrState<const N: usize> {
+    perm: [usize; N],
+    diag: [f64; N],
+    beta: [f64; N],
+    norms: [f64; N],
+    first: [f64; N],
+    r00: f64,
+}
+
+/// Step `k` of the pivoted Householder QR of `a` (`m × N`, column-major) in
+/// [`factor_m`]: the column of largest remaining norm is swapped in, the rank is tested
+/// on its norm, and its reflection `H_k = I − β·v·vᵀ` is applied to the columns right of
+/// it (their norms downdated).
+#[inline(always)]
+fn reflect<const N: usize>(
+    k: usize,
+    a: &mut [f64],
+    m: usize,
+    st: &mut QrState<N>,
+    pose: &Pose,
+) -> Result<(), TensionError> {
+    let mut best = k;
+    for c in k + 1..N {
+        if st.norms[c] > st.norms[best] {
+            best = c;
+        }
+    }
+    if best != k {
+        for i in 0..m {
+            a.swap(k * m + i, best * m + i);
+        }
+        st.perm.swap(k, best);
+        st.norms.swap(k, best);
+        st.first.swap(k, best);
+    }
+    let col = &a[k * m + k..(k + 1) * m];
+    let norm = dot(col, col).sqrt();
+    if k == 0 {
+        st.r00 = norm;
+    }
+    let r00 = st.r00;
+    if norm.is_nan() || norm <= RANK_TOLERANCE * r00 || r00 == 0.0 {
+        return Err(TensionError::RankDeficient {
+            rank: k,
+            dof: N,
+            pose: *pose,
+            pivot: if r00 > 0.0 { norm / r00 } else { 0.0 },
+        });
+    }
+    let (head, tail) = a.split_at_mut((k + 1) * m);
+    let v = &mut head[k * m + k..];
+    let alpha = if v[0] > 0.0 { -norm } else { norm };
+    v[0] -= alpha;
+    let b = 2.0 / dot(v, v);
+    st.beta[k] = b;
+    st.diag[k] = alpha;
+    for c in 0..N - k - 1 {
+        let col = &mut tail[c * m + k..(c + 1) * m];
+        let d = dot(v, col) * b;
+        axpy(col, d, v);
+        let cc = k + 1 + c;
+        st.norms[cc] -= col[0] * col[0];
+        if st.norms[cc] <= 1e-6 * st.first[cc] {
+            let rest = &col[1..];
+            st.norms[cc] = dot(rest, rest);
+            st.first[cc] = st.norms[cc];
         }
     }
     Ok(())
