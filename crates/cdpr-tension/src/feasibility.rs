@@ -201,23 +201,65 @@ fn by_elimination<const N: usize>(
 /// then row `k ← row k / pivot` and every other row `← row − f·row k`, so that column `c`
 /// becomes the unit vector `e_k`.
 #[inline(always)]
-#[allow(clippy::needless_range_loop)] // fixed-length row loops the compiler unrolls
 pub(crate) fn pivot<const N: usize>(cols: &mut [[f64; N]], k: usize, pr: usize, c: usize) {
     if pr != k {
         for col in cols.iter_mut() {
             col.swap(k, pr);
         }
     }
-    let inv = 1.0 / cols[c][k];
-    let mut f = cols[c];
-    f[k] = 0.0;
+    let (inv, f) = pivot_row(&cols[c], k);
     for col in cols.iter_mut() {
-        let x = col[k] * inv;
-        for rr in 0..N {
-            col[rr] -= f[rr] * x;
-        }
-        col[k] = x;
+        reduce_column(col, k, inv, &f);
     }
+}
+
+/// [`pivot`] on the columns that are read again after it: `c` onwards (the later
+/// columns and `−w`) and the earlier ones in `earlier_free` (passed over for want of a
+/// pivot); the earlier basic columns, which no one reads again, are left as they are.
+/// Each column it touches gets the same values as from [`pivot`].
+#[inline(always)]
+fn pivot_from<const N: usize>(
+    cols: &mut [[f64; N]],
+    k: usize,
+    pr: usize,
+    c: usize,
+    earlier_free: &[usize],
+) {
+    if pr != k {
+        for col in cols[c..].iter_mut() {
+            col.swap(k, pr);
+        }
+        for &j in earlier_free {
+            cols[j].swap(k, pr);
+        }
+    }
+    let (inv, f) = pivot_row(&cols[c], k);
+    for col in cols[c..].iter_mut() {
+        reduce_column(col, k, inv, &f);
+    }
+    for &j in earlier_free {
+        reduce_column(&mut cols[j], k, inv, &f);
+    }
+}
+
+/// `1/pivot` and the pivot column with its row `k` zeroed, for [`reduce_column`].
+#[inline(always)]
+fn pivot_row<const N: usize>(col: &[f64; N], k: usize) -> (f64, [f64; N]) {
+    let mut f = *col;
+    f[k] = 0.0;
+    (1.0 / col[k], f)
+}
+
+/// One column of a Gauss–Jordan step: `x = col_k/pivot`, `col_r ← col_r − f_r·x` for
+/// `r ≠ k`, `col_k ← x`.
+#[inline(always)]
+#[allow(clippy::needless_range_loop)] // fixed-length row loops the compiler unrolls
+fn reduce_column<const N: usize>(col: &mut [f64; N], k: usize, inv: f64, f: &[f64; N]) {
+    let x = col[k] * inv;
+    for rr in 0..N {
+        col[rr] -= f[rr] * x;
+    }
+    col[k] = x;
 }
 
 /// The Gauss–Jordan reduction and the closed-form / dual active-set decision of
@@ -249,6 +291,10 @@ fn eliminate<const N: usize>(
     let mut basic = [usize::MAX; N];
     let mut is_basic_scratch = Scratch::<bool, 32>::new(false);
     let is_basic = is_basic_scratch.slice(m);
+    let r = m - N;
+    let mut free_scratch = Scratch::<usize, 32>::new(0);
+    let free = free_scratch.slice(r);
+    let mut passed_over = 0;
     let mut k = 0;
     for c in 0..m {
         if k == N {
@@ -263,9 +309,15 @@ fn eliminate<const N: usize>(
             }
         }
         if best <= threshold {
+            if passed_over == r {
+                // More than r columns without a pivot: fewer than N remain for the basis.
+                return None;
+            }
+            free[passed_over] = c;
+            passed_over += 1;
             continue;
         }
-        pivot(cols, k, pr, c);
+        pivot_from(cols, k, pr, c, &free[..passed_over]);
         basic[k] = c;
         is_basic[c] = true;
         k += 1;
@@ -274,9 +326,6 @@ fn eliminate<const N: usize>(
         return None;
     }
     // Row k now reads t_{basic[k]} + Σ_f cols[f][k]·t_f = cols[m][k] over the free cables f.
-    let r = m - N;
-    let mut free_scratch = Scratch::<usize, 32>::new(0);
-    let free = free_scratch.slice(r);
     let mut q = 0;
     for (c, &b) in is_basic.iter().enumerate() {
         if !b {

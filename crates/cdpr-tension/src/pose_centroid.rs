@@ -94,9 +94,15 @@ fn centroid_n<const N: usize>(
     // Jᵀ column-major (m × N): entry (i, k) is J_ki; then w in the pattern's rows.
     let mut a_scratch = Scratch::<f64, 96>::new(0.0);
     let a = a_scratch.slice(m * N);
+    // The first non-finite entry of J in its own (column-major) order, as the null space
+    // checks them.
+    let mut non_finite = None;
     let full = robot.for_each_wrench_column_with_external_wrench(pose, load, |i, col| {
         for (k, &v) in col.iter().enumerate() {
             a[k * m + i] = v;
+            if !v.is_finite() && non_finite.is_none() {
+                non_finite = Some((i * N + k, v));
+            }
         }
     })?;
     let mut w = [0.0; N];
@@ -125,18 +131,12 @@ fn centroid_n<const N: usize>(
     if m < N {
         return Err(TensionError::TooFewCables { cables: m, dof: N });
     }
-    // J's entries in its own (column-major) order, as the null space checks them.
-    for i in 0..m {
-        for k in 0..N {
-            let value = a[k * m + i];
-            if !value.is_finite() {
-                return Err(TensionError::NonFinite {
-                    what: "J",
-                    index: i * N + k,
-                    value,
-                });
-            }
-        }
+    if let Some((index, value)) = non_finite {
+        return Err(TensionError::NonFinite {
+            what: "J",
+            index,
+            value,
+        });
     }
     let r = m - N;
     if r != 2 {
@@ -151,7 +151,12 @@ fn centroid_n<const N: usize>(
     let (t_p, basis) = out.split_at_mut(m);
     factor::<N>(a, m, &w, pose, t_p, basis)?;
     let (n0, n1) = basis.split_at(m);
-    let row = |i: usize| (t_min[i] - t_p[i], t_max[i] - t_p[i]);
+    // The rows' bounds lo_i = t_min,i − t_p,i and hi_i = t_max,i − t_p,i, in place.
+    for ((lo, hi), &tp) in t_min.iter_mut().zip(t_max.iter_mut()).zip(t_p.iter()) {
+        (*lo, *hi) = (*lo - tp, *hi - tp);
+    }
+    let (lo, hi) = (&*t_min, &*t_max);
+    let row = |i: usize| (lo[i], hi[i]);
     let scale = scale_of(m, row);
     let mut planes_scratch = Scratch::<HalfPlane, 32>::new(HalfPlane {
         normal: [0.0; 2],
