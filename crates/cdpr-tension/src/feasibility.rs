@@ -345,6 +345,62 @@ fn eliminate<const N: usize>(
         scale = fmax(scale, c.abs());
     }
     let tol = INSIDE_TOLERANCE * scale;
+    let need = r * r + 3 * r;
+    let mut scratch = Scratch::<f64, 96>::new(0.0);
+    let buf = scratch.slice(need);
+    let (g, rest) = buf.split_at_mut(r * r);
+    let (rhs, rest) = rest.split_at_mut(r);
+    let (lambda, row_buf) = rest.split_at_mut(r);
+    // r known at compile time for the common redundancies (the loops unroll; the same
+    // arithmetic either way).
+    let inside = match r {
+        1 => closed_form_point::<N, 1>(cols, free, &basic, &bounds, tol, g, rhs, lambda),
+        2 => closed_form_point::<N, 2>(cols, free, &basic, &bounds, tol, g, rhs, lambda),
+        _ => closed_form_point::<N, 0>(cols, free, &basic, &bounds, tol, g, rhs, lambda),
+    };
+    if inside {
+        return Some(true);
+    }
+    let mut ineq = Inequalities::new(r, m, tol);
+    for (q, &f) in free.iter().enumerate() {
+        row_buf.fill(0.0);
+        row_buf[q] = 1.0;
+        let (lo, hi) = bounds(f);
+        ineq.push_cable(f, row_buf, lo, hi);
+    }
+    for row in 0..N {
+        for (q, &f) in free.iter().enumerate() {
+            row_buf[q] = -cols[f][row];
+        }
+        let c = cols[m][row];
+        let (lo, hi) = bounds(basic[row]);
+        ineq.push_cable(basic[row], row_buf, lo - c, hi - c);
+    }
+    match project(&ineq, lambda) {
+        _ if ineq.violated_constant => Some(false),
+        Ok(found) => Some(found.is_some()),
+        Err(_) => None, // let the null-space path decide
+    }
+}
+
+/// The closed-form point of [`eliminate`] (written to `lambda`) and whether it meets
+/// every bound within `tol`: the `λ` nearest to `t_m = (t_min + t_max)/2` in the tension
+/// norm. `R` is the redundancy `r = free.len()` when known at compile time, else 0.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn closed_form_point<const N: usize, const R: usize>(
+    cols: &[[f64; N]],
+    free: &[usize],
+    basic: &[usize; N],
+    bounds: &impl Fn(usize) -> (f64, f64),
+    tol: f64,
+    g: &mut [f64],
+    rhs: &mut [f64],
+    lambda: &mut [f64],
+) -> bool {
+    let r = if R == 0 { free.len() } else { R };
+    let m = cols.len() - 1;
+    let (free, g, rhs, lambda) = (&free[..r], &mut g[..r * r], &mut rhs[..r], &mut lambda[..r]);
     // The closed-form point: the λ nearest to t_m = (t_min + t_max)/2 in the tension
     // norm, λ = (I + FᵀF)⁻¹·(t_m,F + Fᵀ·(c − t_m,B)) — the same point the null-space
     // query tries first.
@@ -352,12 +408,6 @@ fn eliminate<const N: usize>(
         let (lo, hi) = bounds(i);
         0.5 * (lo + hi)
     };
-    let need = r * r + 3 * r;
-    let mut scratch = Scratch::<f64, 96>::new(0.0);
-    let buf = scratch.slice(need);
-    let (g, rest) = buf.split_at_mut(r * r);
-    let (rhs, rest) = rest.split_at_mut(r);
-    let (lambda, row_buf) = rest.split_at_mut(r);
     for (q, &f) in free.iter().enumerate() {
         g[q * r + q] = 1.0;
         rhs[q] = mid(f);
@@ -392,7 +442,7 @@ fn eliminate<const N: usize>(
         let (lo, hi) = bounds(f);
         l >= lo - tol && l <= hi + tol
     });
-    let inside = in_box
+    in_box
         && (0..N).all(|row| {
             let mut t = cols[m][row];
             for (q, &f) in free.iter().enumerate() {
@@ -400,28 +450,5 @@ fn eliminate<const N: usize>(
             }
             let (lo, hi) = bounds(basic[row]);
             t >= lo - tol && t <= hi + tol
-        });
-    if inside {
-        return Some(true);
-    }
-    let mut ineq = Inequalities::new(r, m, tol);
-    for (q, &f) in free.iter().enumerate() {
-        row_buf.fill(0.0);
-        row_buf[q] = 1.0;
-        let (lo, hi) = bounds(f);
-        ineq.push_cable(f, row_buf, lo, hi);
-    }
-    for row in 0..N {
-        for (q, &f) in free.iter().enumerate() {
-            row_buf[q] = -cols[f][row];
-        }
-        let c = cols[m][row];
-        let (lo, hi) = bounds(basic[row]);
-        ineq.push_cable(basic[row], row_buf, lo - c, hi - c);
-    }
-    match project(&ineq, lambda) {
-        _ if ineq.violated_constant => Some(false),
-        Ok(found) => Some(found.is_some()),
-        Err(_) => None, // let the null-space path decide
-    }
+        })
 }
