@@ -118,10 +118,11 @@ pub fn is_wrench_feasible(robot: &Robot, pose: &Pose, w: &[f64]) -> Result<bool,
 
 /// [`is_wrench_feasible`] for `robot`'s own wrench `w` at `pose` (gravity and `load`,
 /// [`Robot::external_wrench`]), without building `J` or `w` on the heap: the columns are
-/// written straight into the elimination's stack buffer
-/// ([`Robot::for_each_wrench_column`]). Up to 16 cables and a pose where the closed-form
-/// point is inside, it allocates nothing; otherwise the same answer as
-/// [`is_wrench_feasible`] through its slower paths.
+/// written straight into the elimination's stack buffer and `R(pose)` is evaluated once
+/// for both ([`Robot::for_each_wrench_column_with_external_wrench`]). Up to redundancy 8
+/// (14 cables at 6-DOF, 11 at 3-DOF) and at a pose where the closed-form point is inside,
+/// it allocates nothing; otherwise the same answer as [`is_wrench_feasible`] through its
+/// slower paths.
 ///
 /// # Errors
 /// As [`is_wrench_feasible`].

@@ -25,6 +25,9 @@
 //! | S2, 8 cables × 6-DOF | 0.76 µs | 1.34 µs | 1.00 µs |
 //! | S1, 4 cables × 3-DOF | 0.20–0.42 µs | 0.58 µs | 0.27–0.54 µs |
 //!
+//! (Measured before the steps were written out with a literal `k`, which took ours from
+//! 4.6k to 2.7k instructions per S2 factorisation under callgrind, the same bits.)
+//!
 //! Ours is faster on the 8 × 6 of S2 (the hot path of the polygon and the
 //! reconfiguration) and level with the stack version at 4 × 3 (within the noise, either
 //! wins a run); the stack version needs a copy of the code per size (its dimension bounds
