@@ -184,7 +184,7 @@ fn centroid_n<const N: usize>(
     // t = t_p + λ₁·N₁ + λ₂·N₂ in the order of `NullSpace::tensions`.
     for (i, t) in tensions.iter_mut().enumerate() {
         *t = c[0] * n0[i] + t_p[i];
-        *t = c[1] * n1[i] + *t;
+        *t += c[1] * n1[i];
     }
     Ok(Some(c))
 }

@@ -190,10 +190,8 @@ pub(crate) fn canonical_in_place(v: &mut [[f64; 2]], merge: f64) -> usize {
         n -= 1;
     }
     // Drop (near-)collinear vertices.
-    let mut changed = true;
-    while changed && n > 2 {
-        changed = false;
-        for i in 0..n {
+    while n > 2 {
+        let on_a_neighbours_line = |i: usize| {
             let (a, b, c) = (v[(i + n - 1) % n], v[i], v[(i + 1) % n]);
             let base = dist(a, c);
             let off_line = if base > 0.0 {
@@ -204,13 +202,13 @@ pub(crate) fn canonical_in_place(v: &mut [[f64; 2]], merge: f64) -> usize {
             // b lies on segment ac (or a and c coincide): it is not a vertex.
             let between = (b[0] - a[0]) * (c[0] - a[0]) + (b[1] - a[1]) * (c[1] - a[1]) >= 0.0
                 && (b[0] - c[0]) * (a[0] - c[0]) + (b[1] - c[1]) * (a[1] - c[1]) >= 0.0;
-            if off_line <= merge && (between || base <= merge) {
-                v.copy_within(i + 1..n, i);
-                n -= 1;
-                changed = true;
-                break;
-            }
-        }
+            off_line <= merge && (between || base <= merge)
+        };
+        let Some(i) = (0..n).find(|&i| on_a_neighbours_line(i)) else {
+            break;
+        };
+        v.copy_within(i + 1..n, i);
+        n -= 1;
     }
     if n == 2 && dist(v[0], v[1]) <= merge {
         n = 1;
