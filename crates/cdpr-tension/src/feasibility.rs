@@ -118,10 +118,11 @@ pub fn is_wrench_feasible(robot: &Robot, pose: &Pose, w: &[f64]) -> Result<bool,
 
 /// [`is_wrench_feasible`] for `robot`'s own wrench `w` at `pose` (gravity and `load`,
 /// [`Robot::external_wrench`]), without building `J` or `w` on the heap: the columns are
-/// written straight into the elimination's stack buffer
-/// ([`Robot::for_each_wrench_column`]). Up to 16 cables and a pose where the closed-form
-/// point is inside, it allocates nothing; otherwise the same answer as
-/// [`is_wrench_feasible`] through its slower paths.
+/// written straight into the elimination's stack buffer and `R(pose)` is evaluated once
+/// for both ([`Robot::for_each_wrench_column_with_external_wrench`]). Up to redundancy 8
+/// (14 cables at 6-DOF, 11 at 3-DOF) and at a pose where the closed-form point is inside,
+/// it allocates nothing; otherwise the same answer as [`is_wrench_feasible`] through its
+/// slower paths.
 ///
 /// # Errors
 /// As [`is_wrench_feasible`].
@@ -139,40 +140,45 @@ pub fn is_wrench_feasible(robot: &Robot, pose: &Pose, w: &[f64]) -> Result<bool,
 ///            is_wrench_feasible(robot, &pose, w.as_slice()).unwrap());
 /// ```
 pub fn is_feasible_at_pose(robot: &Robot, pose: &Pose, load: &Load) -> Result<bool, TensionError> {
-    let full = robot.spatial_external_wrench(pose, load);
     let rows = robot.motion.spatial_components();
-    let mut w = [0.0; 6];
-    for (wk, &k) in w.iter_mut().zip(rows) {
-        *wk = full[k];
-    }
-    let w = &w[..rows.len()];
-    let m = robot.cables.len();
     let bounds = |i: usize| (robot.cables[i].t_min, robot.cables[i].t_max);
-    let fast = if m < rows.len() || w.iter().any(|x| !x.is_finite()) {
-        None
-    } else if rows.len() == 6 {
-        by_columns::<6>(robot, pose, w, bounds)?
+    let (fast, w) = if rows.len() == 6 {
+        by_columns::<6>(robot, pose, load, bounds)?
     } else {
-        by_columns::<3>(robot, pose, w, bounds)?
+        by_columns::<3>(robot, pose, load, bounds)?
     };
+    let w = &w[..rows.len()];
     match fast {
         Some(answer) => Ok(answer),
         None => is_wrench_feasible(robot, pose, w),
     }
 }
 
-/// [`eliminate`] on `[J | −w]` written column by column from `robot` at `pose`.
+/// [`eliminate`] on `[J | −w]` written column by column from `robot` at `pose` (`R(pose)`
+/// evaluated once for `J` and `w`); also returns `w` in the pattern's rows (the first
+/// `N` entries), for the slower paths when the elimination cannot decide.
 fn by_columns<const N: usize>(
     robot: &Robot,
     pose: &Pose,
-    w: &[f64],
+    load: &Load,
     bounds: impl Fn(usize) -> (f64, f64),
-) -> Result<Option<bool>, TensionError> {
+) -> Result<(Option<bool>, [f64; 6]), TensionError> {
     let m = robot.cables.len();
     let mut cols_scratch = Scratch::<[f64; N], 17>::new([0.0; N]);
     let cols = cols_scratch.slice(m + 1);
-    robot.for_each_wrench_column(pose, |i, col| cols[i].copy_from_slice(col))?;
-    Ok(eliminate::<N>(cols, w, bounds))
+    let full = robot.for_each_wrench_column_with_external_wrench(pose, load, |i, col| {
+        cols[i].copy_from_slice(col)
+    })?;
+    let mut w = [0.0; 6];
+    for (wk, &k) in w.iter_mut().zip(robot.motion.spatial_components()) {
+        *wk = full[k];
+    }
+    let fast = if m < N || w[..N].iter().any(|x| !x.is_finite()) {
+        None
+    } else {
+        eliminate::<N>(cols, &w[..N], bounds)
+    };
+    Ok((fast, w))
 }
 
 /// See [`is_wrench_feasible`]; `None` when no well-conditioned basis exists.
@@ -196,23 +202,65 @@ fn by_elimination<const N: usize>(
 /// then row `k ← row k / pivot` and every other row `← row − f·row k`, so that column `c`
 /// becomes the unit vector `e_k`.
 #[inline(always)]
-#[allow(clippy::needless_range_loop)] // fixed-length row loops the compiler unrolls
 pub(crate) fn pivot<const N: usize>(cols: &mut [[f64; N]], k: usize, pr: usize, c: usize) {
     if pr != k {
         for col in cols.iter_mut() {
             col.swap(k, pr);
         }
     }
-    let inv = 1.0 / cols[c][k];
-    let mut f = cols[c];
-    f[k] = 0.0;
+    let (inv, f) = pivot_row(&cols[c], k);
     for col in cols.iter_mut() {
-        let x = col[k] * inv;
-        for rr in 0..N {
-            col[rr] -= f[rr] * x;
-        }
-        col[k] = x;
+        reduce_column(col, k, inv, &f);
     }
+}
+
+/// [`pivot`] on the columns that are read again after it: `c` onwards (the later
+/// columns and `−w`) and the earlier ones in `earlier_free` (passed over for want of a
+/// pivot); the earlier basic columns, which no one reads again, are left as they are.
+/// Each column it touches gets the same values as from [`pivot`].
+#[inline(always)]
+fn pivot_from<const N: usize>(
+    cols: &mut [[f64; N]],
+    k: usize,
+    pr: usize,
+    c: usize,
+    earlier_free: &[usize],
+) {
+    if pr != k {
+        for col in cols[c..].iter_mut() {
+            col.swap(k, pr);
+        }
+        for &j in earlier_free {
+            cols[j].swap(k, pr);
+        }
+    }
+    let (inv, f) = pivot_row(&cols[c], k);
+    for col in cols[c..].iter_mut() {
+        reduce_column(col, k, inv, &f);
+    }
+    for &j in earlier_free {
+        reduce_column(&mut cols[j], k, inv, &f);
+    }
+}
+
+/// `1/pivot` and the pivot column with its row `k` zeroed, for [`reduce_column`].
+#[inline(always)]
+fn pivot_row<const N: usize>(col: &[f64; N], k: usize) -> (f64, [f64; N]) {
+    let mut f = *col;
+    f[k] = 0.0;
+    (1.0 / col[k], f)
+}
+
+/// One column of a Gauss–Jordan step: `x = col_k/pivot`, `col_r ← col_r − f_r·x` for
+/// `r ≠ k`, `col_k ← x`.
+#[inline(always)]
+#[allow(clippy::needless_range_loop)] // fixed-length row loops the compiler unrolls
+fn reduce_column<const N: usize>(col: &mut [f64; N], k: usize, inv: f64, f: &[f64; N]) {
+    let x = col[k] * inv;
+    for rr in 0..N {
+        col[rr] -= f[rr] * x;
+    }
+    col[k] = x;
 }
 
 /// The Gauss–Jordan reduction and the closed-form / dual active-set decision of
@@ -244,6 +292,10 @@ fn eliminate<const N: usize>(
     let mut basic = [usize::MAX; N];
     let mut is_basic_scratch = Scratch::<bool, 32>::new(false);
     let is_basic = is_basic_scratch.slice(m);
+    let r = m - N;
+    let mut free_scratch = Scratch::<usize, 32>::new(0);
+    let free = free_scratch.slice(r);
+    let mut passed_over = 0;
     let mut k = 0;
     for c in 0..m {
         if k == N {
@@ -258,9 +310,15 @@ fn eliminate<const N: usize>(
             }
         }
         if best <= threshold {
+            if passed_over == r {
+                // More than r columns without a pivot: fewer than N remain for the basis.
+                return None;
+            }
+            free[passed_over] = c;
+            passed_over += 1;
             continue;
         }
-        pivot(cols, k, pr, c);
+        pivot_from(cols, k, pr, c, &free[..passed_over]);
         basic[k] = c;
         is_basic[c] = true;
         k += 1;
@@ -269,9 +327,6 @@ fn eliminate<const N: usize>(
         return None;
     }
     // Row k now reads t_{basic[k]} + Σ_f cols[f][k]·t_f = cols[m][k] over the free cables f.
-    let r = m - N;
-    let mut free_scratch = Scratch::<usize, 32>::new(0);
-    let free = free_scratch.slice(r);
     let mut q = 0;
     for (c, &b) in is_basic.iter().enumerate() {
         if !b {
@@ -291,6 +346,62 @@ fn eliminate<const N: usize>(
         scale = fmax(scale, c.abs());
     }
     let tol = INSIDE_TOLERANCE * scale;
+    let need = r * r + 3 * r;
+    let mut scratch = Scratch::<f64, 96>::new(0.0);
+    let buf = scratch.slice(need);
+    let (g, rest) = buf.split_at_mut(r * r);
+    let (rhs, rest) = rest.split_at_mut(r);
+    let (lambda, row_buf) = rest.split_at_mut(r);
+    // r known at compile time for the common redundancies (the loops unroll; the same
+    // arithmetic either way).
+    let inside = match r {
+        1 => closed_form_point::<N, 1>(cols, free, &basic, &bounds, tol, g, rhs, lambda),
+        2 => closed_form_point::<N, 2>(cols, free, &basic, &bounds, tol, g, rhs, lambda),
+        _ => closed_form_point::<N, 0>(cols, free, &basic, &bounds, tol, g, rhs, lambda),
+    };
+    if inside {
+        return Some(true);
+    }
+    let mut ineq = Inequalities::new(r, m, tol);
+    for (q, &f) in free.iter().enumerate() {
+        row_buf.fill(0.0);
+        row_buf[q] = 1.0;
+        let (lo, hi) = bounds(f);
+        ineq.push_cable(f, row_buf, lo, hi);
+    }
+    for row in 0..N {
+        for (q, &f) in free.iter().enumerate() {
+            row_buf[q] = -cols[f][row];
+        }
+        let c = cols[m][row];
+        let (lo, hi) = bounds(basic[row]);
+        ineq.push_cable(basic[row], row_buf, lo - c, hi - c);
+    }
+    match project(&ineq, lambda) {
+        _ if ineq.violated_constant => Some(false),
+        Ok(found) => Some(found.is_some()),
+        Err(_) => None, // let the null-space path decide
+    }
+}
+
+/// The closed-form point of [`eliminate`] (written to `lambda`) and whether it meets
+/// every bound within `tol`: the `λ` nearest to `t_m = (t_min + t_max)/2` in the tension
+/// norm. `R` is the redundancy `r = free.len()` when known at compile time, else 0.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn closed_form_point<const N: usize, const R: usize>(
+    cols: &[[f64; N]],
+    free: &[usize],
+    basic: &[usize; N],
+    bounds: &impl Fn(usize) -> (f64, f64),
+    tol: f64,
+    g: &mut [f64],
+    rhs: &mut [f64],
+    lambda: &mut [f64],
+) -> bool {
+    let r = if R == 0 { free.len() } else { R };
+    let m = cols.len() - 1;
+    let (free, g, rhs, lambda) = (&free[..r], &mut g[..r * r], &mut rhs[..r], &mut lambda[..r]);
     // The closed-form point: the λ nearest to t_m = (t_min + t_max)/2 in the tension
     // norm, λ = (I + FᵀF)⁻¹·(t_m,F + Fᵀ·(c − t_m,B)) — the same point the null-space
     // query tries first.
@@ -298,12 +409,6 @@ fn eliminate<const N: usize>(
         let (lo, hi) = bounds(i);
         0.5 * (lo + hi)
     };
-    let need = r * r + 3 * r;
-    let mut scratch = Scratch::<f64, 96>::new(0.0);
-    let buf = scratch.slice(need);
-    let (g, rest) = buf.split_at_mut(r * r);
-    let (rhs, rest) = rest.split_at_mut(r);
-    let (lambda, row_buf) = rest.split_at_mut(r);
     for (q, &f) in free.iter().enumerate() {
         g[q * r + q] = 1.0;
         rhs[q] = mid(f);
@@ -338,7 +443,7 @@ fn eliminate<const N: usize>(
         let (lo, hi) = bounds(f);
         l >= lo - tol && l <= hi + tol
     });
-    let inside = in_box
+    in_box
         && (0..N).all(|row| {
             let mut t = cols[m][row];
             for (q, &f) in free.iter().enumerate() {
@@ -346,28 +451,5 @@ fn eliminate<const N: usize>(
             }
             let (lo, hi) = bounds(basic[row]);
             t >= lo - tol && t <= hi + tol
-        });
-    if inside {
-        return Some(true);
-    }
-    let mut ineq = Inequalities::new(r, m, tol);
-    for (q, &f) in free.iter().enumerate() {
-        row_buf.fill(0.0);
-        row_buf[q] = 1.0;
-        let (lo, hi) = bounds(f);
-        ineq.push_cable(f, row_buf, lo, hi);
-    }
-    for row in 0..N {
-        for (q, &f) in free.iter().enumerate() {
-            row_buf[q] = -cols[f][row];
-        }
-        let c = cols[m][row];
-        let (lo, hi) = bounds(basic[row]);
-        ineq.push_cable(basic[row], row_buf, lo - c, hi - c);
-    }
-    match project(&ineq, lambda) {
-        _ if ineq.violated_constant => Some(false),
-        Ok(found) => Some(found.is_some()),
-        Err(_) => None, // let the null-space path decide
-    }
+        })
 }
