@@ -177,9 +177,30 @@ pub fn check_range(path: &str, value: f64, limit: Limit) -> Result<(), ModelErro
 /// ```
 pub fn check_range_vec(path: &str, v: &Vector3<f64>, limit: Limit) -> Result<(), ModelError> {
     for k in 0..3 {
-        check_range(&format!("{path}[{k}]"), v[k], limit)?;
+        check_indexed(path, k, v[k], limit)?;
     }
     Ok(())
+}
+
+/// [`check_range`] for `path[index]`, the path formatted only when the value fails (hot
+/// loops check every coordinate or tension and must not allocate when all pass).
+///
+/// # Errors
+/// As [`check_range`], naming `path[index]`.
+///
+/// # Example
+/// ```
+/// use cdpr_model::limits::{TENSION, check_indexed};
+/// assert!(check_indexed("tensions", 2, 10.0, TENSION).is_ok());
+/// let e = check_indexed("tensions", 2, f64::NAN, TENSION).unwrap_err();
+/// assert!(e.to_string().starts_with("tensions[2]"));
+/// ```
+pub fn check_indexed(path: &str, index: usize, value: f64, limit: Limit) -> Result<(), ModelError> {
+    if value.is_finite() && (limit.min..=limit.max).contains(&value) {
+        Ok(())
+    } else {
+        check_range(&format!("{path}[{index}]"), value, limit)
+    }
 }
 
 /// A count (particles, iterations) is in `[min, max]`.

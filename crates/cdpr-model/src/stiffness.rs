@@ -183,7 +183,7 @@ impl Stiffness {
             });
         }
         for (i, v) in t.iter().enumerate() {
-            crate::limits::check_range(&format!("tensions[{i}]"), *v, crate::limits::TENSION)?;
+            crate::limits::check_indexed("tensions", i, *v, crate::limits::TENSION)?;
         }
         let kin = robot.kinematics(pose)?;
         let k = spring_constants(robot, &kin, t.as_slice(), length)?;
