@@ -149,6 +149,40 @@ impl ObstacleSet {
         })
     }
 
+    /// Every obstacle nearer than `bound` (m) to `body`, with its separation, in index
+    /// order: the obstacles whose bounding boxes come within `bound` of the body's, those
+    /// whose signed distance is below it kept. What a caller that moves the body a little
+    /// needs to bound the rest: each obstacle left out is at least `bound` away.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_collide::{Body, ObstacleSet, ObstacleShape};
+    /// use nalgebra::Vector3;
+    /// let set = ObstacleSet::new((0..5).map(|i| ObstacleShape::sphere(Vector3::x() * f64::from(i), 0.1).unwrap()).collect());
+    /// let q = Body::point(&Vector3::new(2.2, 0.0, 0.0)).unwrap();
+    /// // 0.1 m from sphere 2, 0.7 m from sphere 3, the others farther.
+    /// let near: Vec<usize> = set.within(&q, 0.75).iter().map(|n| n.obstacle).collect();
+    /// assert_eq!(near, vec![2, 3]);
+    /// assert!((set.within(&q, 0.75)[0].distance() - 0.1).abs() < 1e-12);
+    /// ```
+    pub fn within(&self, body: &Body, bound: f64) -> Vec<Nearest> {
+        let query = body.parry_aabb().loosened(bound.max(0.0));
+        let mut near: Vec<Nearest> = self
+            .bvh
+            .intersect_aabb(&query)
+            .filter_map(|leaf| {
+                let i = leaf as usize;
+                let separation = self.obstacles.get(i)?.signed_distance(body);
+                (separation.distance < bound).then_some(Nearest {
+                    obstacle: i,
+                    separation,
+                })
+            })
+            .collect();
+        near.sort_by_key(|n| n.obstacle);
+        near
+    }
+
     /// The nearest obstacle by checking every one (the reference for the BVH search).
     ///
     /// # Example

@@ -5,8 +5,8 @@
 
 use crate::error::PlanError;
 use crate::space::StateSpace;
-use crate::validity::{CheckCounts, Clearance, MotionValidator, StateValidityChecker};
-use cdpr_collide::Collider;
+use crate::validity::{CheckCounts, Clearance, MotionValidator, NearMemo, StateValidityChecker};
+use cdpr_collide::{CollideError, Collider, Nearest};
 use cdpr_model::{Aabb, Scene};
 use nalgebra::Vector3;
 use std::cell::Cell;
@@ -85,6 +85,37 @@ impl CdprChecker {
     }
 }
 
+/// How far above the nearest obstacle [`CdprChecker::clearance_near`] lists the
+/// obstacles around a point, m; the list serves while the point stays within half this.
+pub const MEMO_REACH: f64 = 0.05;
+
+impl CdprChecker {
+    fn count_clearance(&self) {
+        let mut n = self.counts.get();
+        n.clearance += 1;
+        self.counts.set(n);
+    }
+}
+
+/// The clearance of a nearest-obstacle answer: `+∞` without obstacles, `−∞` for a
+/// position that cannot be placed (as far from valid as can be).
+fn clearance_of(near: Result<Option<Nearest>, CollideError>) -> Clearance {
+    match near {
+        Ok(Some(near)) => Clearance {
+            distance: near.distance(),
+            direction: near.separation.normal,
+        },
+        Ok(None) => Clearance {
+            distance: f64::INFINITY,
+            direction: Vector3::zeros(),
+        },
+        Err(_) => Clearance {
+            distance: f64::NEG_INFINITY,
+            direction: Vector3::zeros(),
+        },
+    }
+}
+
 /// The scene's state space: its workspace and its task's orientation (rad).
 ///
 /// # Errors
@@ -114,25 +145,64 @@ impl StateValidityChecker for CdprChecker {
     }
 
     fn clearance(&self, p: &Vector3<f64>) -> Clearance {
-        let mut n = self.counts.get();
-        n.clearance += 1;
-        self.counts.set(n);
-        let near = self.collider.platform(&self.space.pose(p));
-        match near {
-            Ok(Some(near)) => Clearance {
-                distance: near.distance(),
-                direction: near.separation.normal,
-            },
-            Ok(None) => Clearance {
-                distance: f64::INFINITY,
-                direction: Vector3::zeros(),
-            },
-            // A non-finite position: as far from valid as can be.
-            Err(_) => Clearance {
-                distance: f64::NEG_INFINITY,
-                direction: Vector3::zeros(),
-            },
+        self.count_clearance();
+        clearance_of(self.collider.platform(&self.space.pose(p)))
+    }
+
+    /// The same value as [`clearance`](Self::clearance): the least signed distance over
+    /// the obstacles, of which only those whose Lipschitz bound from `memo` could be the
+    /// least are asked ([`NearMemo`]); the memo is listed anew (every obstacle within
+    /// [`MEMO_REACH`] above the nearest) when it is empty, `p` is more than half that from
+    /// where it was listed, or the bound of the unlisted obstacles no longer proves them
+    /// farther.
+    fn clearance_near(&self, p: &Vector3<f64>, memo: &mut NearMemo) -> Clearance {
+        // The distances are computed to ~10⁻¹² m; a bound this far below the best still
+        // asks the obstacle, so an error in them cannot hide the nearest.
+        const SLACK: f64 = 1e-9;
+        self.count_clearance();
+        let body = match self.collider.platform.at(&self.space.pose(p)) {
+            Ok(body) => body,
+            Err(e) => return clearance_of(Err(e)),
+        };
+        let obstacles = self.collider.obstacles.obstacles();
+        if let Some(at) = memo.at {
+            let moved = (p - at).norm();
+            if moved <= 0.5 * MEMO_REACH {
+                let mut best: Option<Nearest> = None;
+                for &(j, d) in &memo.near {
+                    if best.is_some_and(|b| d - moved - SLACK >= b.distance()) {
+                        break;
+                    }
+                    let separation = obstacles[j].signed_distance(&body);
+                    if best.is_none_or(|b| separation.distance < b.distance()) {
+                        best = Some(Nearest {
+                            obstacle: j,
+                            separation,
+                        });
+                    }
+                }
+                if let Some(b) = best
+                    && b.distance() < memo.reach - moved - SLACK
+                {
+                    return clearance_of(Ok(Some(b)));
+                }
+            }
         }
+        let nearest = self.collider.obstacles.nearest(&body);
+        memo.at = Some(*p);
+        memo.near.clear();
+        memo.reach = f64::INFINITY;
+        if let Some(n) = nearest {
+            let reach = n.distance() + MEMO_REACH;
+            let within = self.collider.obstacles.within(&body, reach);
+            if within.len() < obstacles.len() {
+                memo.reach = reach;
+            }
+            memo.near
+                .extend(within.iter().map(|w| (w.obstacle, w.distance())));
+            memo.near.sort_by(|a, b| a.1.total_cmp(&b.1));
+        }
+        clearance_of(Ok(nearest))
     }
 }
 

@@ -86,4 +86,6 @@ pub use settings::{PlannerAlgorithm, PlannerSettings, ShortcutMethod};
 pub use space::StateSpace;
 pub use taut::TautSettings;
 pub use termination::{Progress, Termination};
-pub use validity::{CheckCounts, Clearance, MotionValidator, SphereWorld, StateValidityChecker};
+pub use validity::{
+    CheckCounts, Clearance, MotionValidator, NearMemo, SphereWorld, StateValidityChecker,
+};

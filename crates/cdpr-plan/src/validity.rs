@@ -29,6 +29,14 @@ pub trait StateValidityChecker {
     fn in_workspace(&self, p: &Vector3<f64>) -> bool;
     /// The platform's clearance at `p` (whether `p` is in the workspace or not).
     fn clearance(&self, p: &Vector3<f64>) -> Clearance;
+    /// [`clearance`](Self::clearance) at `p`, the same value, helped by what `memo`
+    /// remembers of earlier queries near `p` (one memo per point that moves a little,
+    /// as a waypoint of the taut pass does). The default ignores the memo; a checker
+    /// among many obstacles asks only those that may be the nearest ([`NearMemo`]).
+    fn clearance_near(&self, p: &Vector3<f64>, memo: &mut NearMemo) -> Clearance {
+        let _ = memo;
+        self.clearance(p)
+    }
     /// `in_workspace(p) && clearance(p).distance ≥ min_clearance()`.
     fn is_valid(&self, p: &Vector3<f64>) -> bool {
         self.in_workspace(p) && self.clearance(p).distance >= self.min_clearance()
@@ -37,6 +45,39 @@ pub trait StateValidityChecker {
     /// not count them).
     fn counts(&self) -> CheckCounts {
         CheckCounts::default()
+    }
+}
+
+/// What [`StateValidityChecker::clearance_near`] remembers about the obstacles around
+/// one point `a`: the obstacles `j` nearer than `reach` there, with their signed
+/// distances `ρ_j(a)`, nearest first; every other obstacle was at least `reach` away. A
+/// translation changes each `ρ_j` by at most the distance moved (it is 1-Lipschitz), so
+/// at `p` with `δ = ‖p − a‖` an obstacle need not be asked when `ρ_j(a) − δ` is not
+/// below the least distance found, and the others need not be when `reach − δ` is not.
+/// Empty (the default): nothing remembered.
+///
+/// # Example
+/// ```
+/// use cdpr_plan::NearMemo;
+/// let memo = NearMemo::default();
+/// assert!(memo.is_empty() && memo.len() == 0);
+/// ```
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct NearMemo {
+    pub(crate) at: Option<Vector3<f64>>,
+    pub(crate) near: Vec<(usize, f64)>,
+    pub(crate) reach: f64,
+}
+
+impl NearMemo {
+    /// Whether it remembers nothing yet.
+    pub fn is_empty(&self) -> bool {
+        self.at.is_none()
+    }
+
+    /// How many obstacles it lists (those a query near its point may ask).
+    pub fn len(&self) -> usize {
+        self.near.len()
     }
 }
 

@@ -30,7 +30,11 @@
 //!    workspace. A waypoint's `∇²ρ` is reused until it has moved `curvature_reuse`; a
 //!    waypoint provably more than `far` above its bound (`ρ` is 1-Lipschitz, so
 //!    `ρ(p) ≥ ρ(a) − ‖p − a‖` from where it was last asked) carries no barrier term that
-//!    step and is not asked again until the bound no longer proves it.
+//!    step and is not asked again until the bound no longer proves it. Every query goes
+//!    through the waypoint's own [`NearMemo`]
+//!    ([`StateValidityChecker::clearance_near`]): the same value, but among many
+//!    obstacles only those whose Lipschitz bound `ρ_j(a) − ‖p − a‖` could be the least
+//!    are asked.
 //! 3. **Checking**: every piece goes to the motion validator (the platform's swept body). A
 //!    chord cuts into the band by up to `h²/(8R)` where the band's edge bends with radius
 //!    `R`; a rejected piece gets waypoints pushed out from its midpoint, bisecting.
@@ -48,7 +52,7 @@
 //! no randomness, the same input gives the same path bit for bit.
 
 use crate::path::Path;
-use crate::validity::{Clearance, MotionValidator, StateValidityChecker};
+use crate::validity::{Clearance, MotionValidator, NearMemo, StateValidityChecker};
 use nalgebra::Vector3;
 use newton::{barrier_merit, clearances, curvatures, newton_step};
 
@@ -156,7 +160,10 @@ fn minimise<C: StateValidityChecker + ?Sized>(
     if n < 3 {
         return;
     }
-    let mut k = clearances(checker, &w[1..n - 1]);
+    // One memo of the obstacles around each interior waypoint: its queries (trial
+    // points, curvature differences) stay near it.
+    let mut memo = vec![NearMemo::default(); n - 2];
+    let mut k = clearances(checker, &w[1..n - 1], &mut memo);
     let b: Vec<f64> = k
         .iter()
         .zip(c)
@@ -183,7 +190,7 @@ fn minimise<C: StateValidityChecker + ?Sized>(
             for i in 0..k.len() {
                 let p = w[i + 1];
                 if at[i] != p && lower(&k[i], b[i], &at[i], &p) <= settings.far {
-                    k[i] = checker.clearance(&p);
+                    k[i] = checker.clearance_near(&p, &mut memo[i]);
                     at[i] = p;
                 }
             }
@@ -209,6 +216,7 @@ fn minimise<C: StateValidityChecker + ?Sized>(
                 h,
                 settings.curvature_reuse,
                 &mut cache,
+                &mut memo,
             );
             let none = vec![None; k.len()];
             let Some((step, slope)) = newton_step(w, &active, &b, mu, &curv)
@@ -248,7 +256,7 @@ fn minimise<C: StateValidityChecker + ?Sized>(
                     for i in 0..k.len() {
                         let p = trial[i + 1];
                         if near[i] || lower(&k[i], b[i], &at[i], &p) <= 0.0 {
-                            kt[i] = checker.clearance(&p);
+                            kt[i] = checker.clearance_near(&p, &mut memo[i]);
                             at_t[i] = p;
                             if near[i] {
                                 merit_k[i] = kt[i];

@@ -1,7 +1,7 @@
 //! The Newton step of the taut pass's barrier continuation: the energy, the barrier merit,
 //! the block-tridiagonal solve and the obstacle's curvature by differences.
 
-use crate::validity::{Clearance, StateValidityChecker};
+use crate::validity::{Clearance, NearMemo, StateValidityChecker};
 use nalgebra::{Matrix3, Vector3};
 
 /// The energy `E = Σ‖v_{i+1} − v_i‖²`, m².
@@ -9,11 +9,16 @@ pub(super) fn energy(w: &[Vector3<f64>]) -> f64 {
     w.windows(2).map(|e| (e[1] - e[0]).norm_squared()).sum()
 }
 
+/// The clearance of each of `w`, `memo[i]` remembering the obstacles around `w[i]`.
 pub(super) fn clearances<C: StateValidityChecker + ?Sized>(
     checker: &C,
     w: &[Vector3<f64>],
+    memo: &mut [NearMemo],
 ) -> Vec<Clearance> {
-    w.iter().map(|p| checker.clearance(p)).collect()
+    w.iter()
+        .zip(memo)
+        .map(|(p, m)| checker.clearance_near(p, m))
+        .collect()
 }
 
 /// Solves the block-tridiagonal system with diagonal blocks `d` and off-diagonal blocks
@@ -101,7 +106,7 @@ pub(super) type CachedCurvature = (Vector3<f64>, Option<Matrix3<f64>>);
 /// multiplier `μ/s` times it would exceed 2 (half the energy's diagonal): the rest of `H`
 /// then stays positive definite block by block. `cache[i]` holds where `w[i + 1]`'s
 /// unscaled `∇²ρ` was last computed and what it was; it is reused while the waypoint is
-/// within `reuse` of that point.
+/// within `reuse` of that point. `memo[i]` serves `w[i + 1]`'s clearance queries.
 #[allow(clippy::too_many_arguments)]
 pub(super) fn curvatures<C: StateValidityChecker + ?Sized>(
     checker: &C,
@@ -112,13 +117,14 @@ pub(super) fn curvatures<C: StateValidityChecker + ?Sized>(
     near: f64,
     reuse: f64,
     cache: &mut [Option<CachedCurvature>],
+    memo: &mut [NearMemo],
 ) -> Vec<Option<Matrix3<f64>>> {
     const EPS: f64 = 1e-6;
     k.iter()
         .zip(b)
-        .zip(cache.iter_mut())
+        .zip(cache.iter_mut().zip(memo))
         .enumerate()
-        .map(|(i, ((q, bi), cached))| {
+        .map(|(i, ((q, bi), (cached, memo)))| {
             let slack = q.distance - bi;
             if !(q.distance.is_finite() && slack < near) {
                 return None;
@@ -127,7 +133,7 @@ pub(super) fn curvatures<C: StateValidityChecker + ?Sized>(
             let h = match cached {
                 Some((at, h)) if reuse > 0.0 && (p - *at).norm() <= reuse => *h,
                 _ => {
-                    let h = difference_hessian(checker, &p, q, EPS);
+                    let h = difference_hessian(checker, &p, q, EPS, memo);
                     *cached = Some((p, h));
                     h
                 }
@@ -139,18 +145,19 @@ pub(super) fn curvatures<C: StateValidityChecker + ?Sized>(
 }
 
 /// The symmetrised forward-difference `∇²ρ` at `p` (`q` its clearance) with step `eps`;
-/// `None` where a moved point has no finite clearance.
+/// `None` where a moved point has no finite clearance. `memo` serves the queries.
 pub(super) fn difference_hessian<C: StateValidityChecker + ?Sized>(
     checker: &C,
     p: &Vector3<f64>,
     q: &Clearance,
     eps: f64,
+    memo: &mut NearMemo,
 ) -> Option<Matrix3<f64>> {
     let mut m = Matrix3::zeros();
     for axis in 0..3 {
         let mut e = Vector3::zeros();
         e[axis] = eps;
-        let moved = checker.clearance(&(p + e));
+        let moved = checker.clearance_near(&(p + e), memo);
         if !moved.distance.is_finite() {
             return None;
         }

@@ -89,23 +89,38 @@ fn curvature_by_differences_is_the_spheres() {
     let world = SphereWorld::new(ws, vec![(Vector3::zeros(), 1.0)], 0.0, 0.0);
     let p = Vector3::new(0.3, 1.0, -0.2);
     let w = [Vector3::new(-2.0, 0.0, 0.0), p, Vector3::new(2.0, 0.0, 0.0)];
-    let k = clearances(&world, &w[1..2]);
+    let mut memo = [NearMemo::default()];
+    let k = clearances(&world, &w[1..2], &mut memo);
     let slack = k[0].distance;
     // A small μ keeps the multiplier's bound (μ/s·‖∇²ρ‖ ≤ 2) from scaling it.
     let mut cache = [None];
-    let curv = curvatures(&world, &w, &k, &[0.0], 1e-6, slack + 1.0, 0.0, &mut cache);
+    // The curvature with `near` (the slack below which it is computed) and `reuse`.
+    let mut curvature = |near: f64, reuse: f64| {
+        curvatures(
+            &world,
+            &w,
+            &k,
+            &[0.0],
+            1e-6,
+            near,
+            reuse,
+            &mut cache,
+            &mut memo,
+        )[0]
+    };
+    let curv = curvature(slack + 1.0, 0.0);
     let u = p.normalize();
     let exact = (Matrix3::identity() - u * u.transpose()) / p.norm();
     assert!(
-        (curv[0].unwrap() - exact).norm() < 1e-5,
+        (curv.unwrap() - exact).norm() < 1e-5,
         "{}",
-        curv[0].unwrap() - exact
+        curv.unwrap() - exact
     );
     // Farther than `near` from its bound: not computed.
-    assert!(curvatures(&world, &w, &k, &[0.0], 1e-6, slack * 0.5, 0.0, &mut cache)[0].is_none());
+    assert!(curvature(slack * 0.5, 0.0).is_none());
     // Reused within `reuse` of where it was computed: no further query.
     let before = world.counts().clearance;
-    let again = curvatures(&world, &w, &k, &[0.0], 1e-6, slack + 1.0, 1e-3, &mut cache);
+    let again = curvature(slack + 1.0, 1e-3);
     assert_eq!(world.counts().clearance, before);
-    assert_eq!(again[0], curv[0]);
+    assert_eq!(again, curv);
 }
