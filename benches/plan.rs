@@ -14,11 +14,19 @@
 //! RRT\*-APF over [`SUCCESS_SEEDS`] seeds in both force modes (`paper` as printed,
 //! `dimensionless` the default, each with its default `uniform_share`) on S3, S4 and the
 //! two seeded clutter scenes, written to `target/bench/plan_success.json`.
+//!
+//! Issue 18's whole run: `plan/s3/whole_run_taut` and `plan/s4/whole_run_taut` time
+//! [`plan_scene`] with the fixture's settings and the taut shortcut — what
+//! `cdpr plan FIXTURE --shortcut taut` reports as `elapsed_ms` (checker construction,
+//! search, taut pass, re-check) — one seed of 1..=21 after another; the table writes the
+//! medians over those seeds of the whole run and of the taut pass alone, with each seed's
+//! taut length, as `{tag}/whole_run_taut` (targets, beside native OMPL RRTConnect, in
+//! `cargo xtask bench`).
 
 use cdpr_benches::{fixture, target_dir};
 use cdpr_plan::{
-    Planner, PlannerAlgorithm, PlannerSettings, TautSettings, Termination, planner_for,
-    termination_for,
+    CdprChecker, Planner, PlannerAlgorithm, PlannerSettings, ShortcutMethod, TautSettings,
+    Termination, plan_scene, planner_for, termination_for,
 };
 use cdpr_scene::SceneFile;
 use criterion::{BatchSize, BenchmarkId, Criterion, criterion_group, criterion_main};
@@ -89,6 +97,54 @@ fn medians(runs: &[Lengths]) -> [f64; 4] {
     ]
 }
 
+/// The scenes of issue 18's whole-run target, with the targets: the whole
+/// `cdpr plan --shortcut taut` run's median (ms) and its ratio to native OMPL
+/// RRTConnect's first solution.
+const WHOLE_RUN: [(&str, &str); 2] = [("s3", "s3_blocked.json"), ("s4", "s4_clutter.json")];
+/// Seeds of the whole-run table: 1..=21, as `cdpr plan --seed` takes them.
+const WHOLE_RUN_SEEDS: std::ops::RangeInclusive<u64> = 1..=21;
+
+/// The fixture's planner settings with `seed`, shortened taut: what
+/// `cdpr plan FIXTURE --shortcut taut --seed SEED` plans with.
+fn whole_run_config(file: &SceneFile, seed: u64) -> PlannerSettings {
+    PlannerSettings {
+        shortcut: ShortcutMethod::Taut,
+        ..file.planner_settings().with_seed(seed)
+    }
+}
+
+/// Per scene of [`WHOLE_RUN`], over [`WHOLE_RUN_SEEDS`]: the median of the whole run's
+/// time ([`plan_scene`]: checker construction, search, taut pass, re-check), of the taut
+/// pass alone on the same raw path, and each seed's taut length; into
+/// `plan_lengths.json` as `{tag}/whole_run_taut`.
+fn whole_run_table(out: &mut serde_json::Map<String, serde_json::Value>) {
+    for (tag, file) in WHOLE_RUN {
+        let scene = fixture(file);
+        let (mut whole, mut pass, mut lengths) = (Vec::new(), Vec::new(), Vec::new());
+        for seed in WHOLE_RUN_SEEDS {
+            let cfg = whole_run_config(&scene, seed);
+            let report = plan_scene(&scene.scene, &cfg).expect("plannable");
+            whole.push(report.elapsed.as_secs_f64() * 1e3);
+            lengths.push(report.path.as_ref().map_or(f64::NAN, |p| p.length()));
+            if let Some(raw) = &report.raw_path {
+                let checker =
+                    CdprChecker::from_scene(&scene.scene, cfg.x_lower()).expect("checker");
+                let t0 = Instant::now();
+                black_box(raw.pull_taut(&checker, &TautSettings::default()));
+                pass.push(t0.elapsed().as_secs_f64() * 1e3);
+            }
+        }
+        let (whole, pass) = (median(whole), median(pass));
+        println!(
+            "  {tag}/whole_run_taut over seeds {WHOLE_RUN_SEEDS:?}: whole run {whole:.2} ms, taut pass {pass:.2} ms (medians)"
+        );
+        out.insert(
+            format!("{tag}/whole_run_taut"),
+            json!({ "seeds": WHOLE_RUN_SEEDS.count(), "whole_ms": whole, "taut_ms": pass, "lengths": lengths }),
+        );
+    }
+}
+
 fn table() {
     println!(
         "plan: medians over {SEEDS} seeds (first solution) and {BUDGET_SEEDS} seeds ({} s anytime runs)",
@@ -136,6 +192,7 @@ fn table() {
             );
         }
     }
+    whole_run_table(&mut out);
     let dir = target_dir().join("bench");
     let written = std::fs::create_dir_all(&dir).and_then(|()| {
         std::fs::write(
@@ -238,6 +295,19 @@ fn plan(c: &mut Criterion) {
             });
             group.bench_function("pull_taut", |b| {
                 b.iter(|| black_box(&raw).pull_taut(planner.checker(), &TautSettings::default()))
+            });
+        }
+        // The whole `cdpr plan --shortcut taut` run (issue 18), one seed of 1..=21 after
+        // another, so the median is over seeds.
+        if WHOLE_RUN.iter().any(|(t, _)| *t == tag) {
+            let seed = Cell::new(0u64);
+            group.bench_function("whole_run_taut", |b| {
+                b.iter(|| {
+                    let s = 1 + seed.get() % 21;
+                    seed.set(seed.get() + 1);
+                    plan_scene(black_box(&scene.scene), &whole_run_config(&scene, s))
+                        .expect("plannable")
+                })
             });
         }
         group.finish();

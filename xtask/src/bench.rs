@@ -411,6 +411,59 @@ fn lengths_table(root: &Path, peers: &[(&'static str, Value)]) -> String {
     md
 }
 
+/// Issue 18's targets for the whole `cdpr plan --shortcut taut` run: per scene (tag and
+/// fixture), the most milliseconds (median over seeds 1..=21) and the most times native
+/// OMPL RRTConnect's first solution in the same run.
+const WHOLE_RUN_TARGETS: [(&str, &str, f64, f64); 2] = [
+    ("s3", "s3_blocked.json", 5.0, 2.0),
+    ("s4", "s4_clutter.json", 15.0, 0.5),
+];
+
+/// The whole-run table: the plan benchmark's `{tag}/whole_run_taut` medians (the whole
+/// `cdpr plan --shortcut taut` run and the taut pass alone, seeds 1..=21) beside native
+/// OMPL's RRTConnect and RRT* first solutions from this run, with issue 18's targets and
+/// whether they are met (`—` where a figure is missing).
+fn whole_run_table(ours: &Value, native: &serde_json::Map<String, Value>) -> String {
+    let mut md = String::from(
+        "\n## Whole `cdpr plan --shortcut taut` run (issue 18)\n\ncdpr: medians over seeds 1..=21 of the run's `elapsed_ms` (checker construction, search, taut pass, re-check) and of the taut pass alone; native OMPL: first solution (median). Targets: whole run ≤ the stated ms and ≤ the stated multiple of RRTConnect.\n\n| scene | cdpr whole run | cdpr taut pass | OMPL RRTConnect | OMPL RRT* first | target | met |\n|---|---|---|---|---|---|---|\n",
+    );
+    let f = |v: Option<&Value>| v.and_then(Value::as_f64).filter(|x| x.is_finite());
+    let ms = |x: Option<f64>| x.map_or("—".into(), |x| format!("{x:.2} ms"));
+    for (tag, file, most_ms, most_ratio) in WHOLE_RUN_TARGETS {
+        let row = ours.get(format!("{tag}/whole_run_taut"));
+        let whole = f(row.and_then(|r| r.get("whole_ms")));
+        let connect = f(native
+            .get(file)
+            .and_then(|p| p.pointer("/RRTConnect/t_median_ms")));
+        let star = f(native
+            .get(file)
+            .and_then(|p| p.pointer("/RRTstar-first/t_median_ms")));
+        let met = match (whole, connect) {
+            (Some(w), Some(c)) => {
+                let yes = w <= most_ms && w <= most_ratio * c;
+                format!(
+                    "{} ({:.2}× RRTConnect)",
+                    if yes { "yes" } else { "no" },
+                    w / c
+                )
+            }
+            (Some(w), None) => format!(
+                "{} (ms only; no RRTConnect)",
+                if w <= most_ms { "yes" } else { "no" }
+            ),
+            _ => "—".into(),
+        };
+        md.push_str(&format!(
+            "| {tag} | {} | {} | {} | {} | ≤ {most_ms} ms and ≤ {most_ratio}× RRTConnect | {met} |\n",
+            ms(whole),
+            ms(f(row.and_then(|r| r.get("taut_ms")))),
+            ms(connect),
+            ms(star),
+        ));
+    }
+    md
+}
+
 /// The success-rate table from `target/bench/plan_success.json` (written by the plan
 /// benchmark in this run): RRT\*-APF's solved seeds per scene in both force modes.
 fn success_table(root: &Path) -> String {
@@ -444,8 +497,15 @@ fn success_table(root: &Path) -> String {
     md
 }
 
+/// What `cargo xtask bench --help` prints.
+const USAGE: &str = "cargo xtask bench [--quick]: the criterion benchmarks (cdpr-benches), the peers on the same problems (Python tools under target/peers/, native OMPL + FCL built when its libraries are there), then target/bench/report.md and .json: cdpr beside the peers, planning against native OMPL, the whole `cdpr plan --shortcut taut` run against issue 18's targets, path lengths and RRT*-APF's success rate.\n  --quick  shorter criterion runs (0.5 s warm-up, 1 s measurement) and 3 peer runs instead of 9";
+
 /// Runs `cargo xtask bench`.
 pub fn run(root: &Path, args: &[String]) -> Result<()> {
+    if args.iter().any(|a| a == "--help" || a == "-h") {
+        println!("{USAGE}");
+        return Ok(());
+    }
     let quick = args.iter().any(|a| a == "--quick");
     if let Some(other) = args.iter().find(|a| *a != "--quick") {
         bail!("bench: unknown argument `{other}` (expected --quick)");
@@ -510,6 +570,7 @@ pub fn run(root: &Path, args: &[String]) -> Result<()> {
             .find(|(s, _)| *s == "ompl_plan.py")
             .map(|(_, v)| v);
         md.push_str(&crate::bench_native::planning_table(ours, &native, python));
+        md.push_str(&whole_run_table(ours, &native));
     }
     md.push_str(&lengths_table(root, &peers));
     md.push_str(&success_table(root));
@@ -529,4 +590,45 @@ pub fn run(root: &Path, args: &[String]) -> Result<()> {
         dir.join("report.md").display()
     );
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+
+    #[test]
+    fn the_whole_run_table_computes_the_verdict_from_both_targets() {
+        // S3: 4 ms ≤ 5 ms and ≤ 2 × 3 ms; S4: 12 ms ≤ 15 ms but above 0.5 × 20 ms.
+        let ours = json!({
+            "s3/whole_run_taut": { "whole_ms": 4.0, "taut_ms": 2.5 },
+            "s4/whole_run_taut": { "whole_ms": 12.0, "taut_ms": 7.0 },
+        });
+        let native: serde_json::Map<String, Value> = serde_json::from_value(json!({
+            "s3_blocked.json": { "RRTConnect": { "t_median_ms": 3.0 }, "RRTstar-first": { "t_median_ms": 4.2 } },
+            "s4_clutter.json": { "RRTConnect": { "t_median_ms": 20.0 }, "RRTstar-first": { "t_median_ms": 85.6 } },
+        }))
+        .unwrap();
+        let md = whole_run_table(&ours, &native);
+        let row = |tag: &str| {
+            md.lines()
+                .find(|l| l.starts_with(&format!("| {tag} ")))
+                .unwrap()
+                .to_owned()
+        };
+        assert!(
+            row("s3").contains("| yes (1.33× RRTConnect) |"),
+            "{}",
+            row("s3")
+        );
+        assert!(
+            row("s4").contains("| no (0.60× RRTConnect) |"),
+            "{}",
+            row("s4")
+        );
+        assert!(row("s4").contains("| 7.00 ms |") && row("s4").contains("| 85.60 ms |"));
+        // Without the peer: the milliseconds alone, said so.
+        let md = whole_run_table(&ours, &serde_json::Map::new());
+        assert!(md.contains("yes (ms only; no RRTConnect)"), "{md}");
+    }
 }
