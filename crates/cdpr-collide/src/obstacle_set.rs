@@ -3,11 +3,13 @@
 //! query visits few obstacles and its cost grows sub-linearly with their number.
 
 use crate::body::Body;
+use crate::convert::vec;
 use crate::distance::Separation;
 use crate::error::CollideError;
 use crate::obstacle::ObstacleShape;
 use crate::swept::SweptBody;
 use cdpr_model::Obstacle;
+use nalgebra::{Matrix3, Vector3};
 use parry3d_f64::bounding_volume::{Aabb, BoundingVolume};
 use parry3d_f64::partitioning::{Bvh, BvhBuildStrategy, BvhLeafCost};
 
@@ -51,6 +53,8 @@ impl BvhLeafCost for Nearest {
 pub struct ObstacleSet {
     obstacles: Vec<ObstacleShape>,
     bvh: Bvh,
+    /// Per obstacle, balls `(centre, radius)` inside it ([`inner_balls`]).
+    cores: Vec<Vec<(Vector3<f64>, f64)>>,
 }
 
 impl ObstacleSet {
@@ -58,7 +62,66 @@ impl ObstacleSet {
     pub fn new(obstacles: Vec<ObstacleShape>) -> Self {
         let aabbs: Vec<Aabb> = obstacles.iter().map(|o| *o.parry_aabb()).collect();
         let bvh = Bvh::from_leaves(BvhBuildStrategy::Binned, &aabbs);
-        Self { obstacles, bvh }
+        let cores = obstacles.iter().map(inner_balls).collect();
+        Self {
+            obstacles,
+            bvh,
+            cores,
+        }
+    }
+
+    /// Whether a box — centre `a` moving straight to `b`, orientation `rotation`, half
+    /// extents `half` (m, zero for a point) — surely comes closer than `limit` (m) to some
+    /// obstacle: at some instant, the centre `c` of a ball of radius `R` inside an
+    /// obstacle (boxes and cylinders hold such balls) lies within `R + limit − 10⁻⁶` of
+    /// the box along one of the box's axes (in the box grown by that much along that
+    /// axis alone, a slab test on the segment `c` traces in the box's frame). Then the
+    /// ball is nearer the box than `limit`, and signed distance only falls when the shapes
+    /// grow: the obstacle is nearer than `limit` to the box's swept hull. `false` says
+    /// nothing. Cheap: a few slab tests for the obstacles whose bounding boxes come near.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_collide::{ObstacleSet, ObstacleShape};
+    /// use nalgebra::{Matrix3, Vector3};
+    /// // A cylinder of radius 0.5 along z; a 0.2 m cube passing its axis 0.65 m off.
+    /// let cyl = ObstacleShape::cylinder(Vector3::new(0.0, 0.0, -1.0), Vector3::new(0.0, 0.0, 1.0), 0.5).unwrap();
+    /// let set = ObstacleSet::new(vec![cyl]);
+    /// let (a, b) = (Vector3::new(-1.0, 0.65, 0.0), Vector3::new(1.0, 0.65, 0.0));
+    /// let (r, h) = (Matrix3::identity(), Vector3::repeat(0.1));
+    /// // Its near face passes 0.05 m from the cylinder: surely nearer than 0.06 m …
+    /// assert!(set.surely_closer_along(&a, &b, &r, &h, 0.06));
+    /// // … but nothing is sure for 0.04 m.
+    /// assert!(!set.surely_closer_along(&a, &b, &r, &h, 0.04));
+    /// ```
+    pub fn surely_closer_along(
+        &self,
+        a: &Vector3<f64>,
+        b: &Vector3<f64>,
+        rotation: &Matrix3<f64>,
+        half: &Vector3<f64>,
+        limit: f64,
+    ) -> bool {
+        const SPARE: f64 = 1e-6;
+        let reach = limit - SPARE;
+        let extent = rotation.abs() * half;
+        let (lo, hi) = (a.inf(b) - extent, a.sup(b) + extent);
+        let query = Aabb::new(vec(&lo), vec(&hi)).loosened(reach.max(0.0));
+        let to_box = rotation.transpose();
+        self.bvh.intersect_aabb(&query).any(|leaf| {
+            self.cores.get(leaf as usize).is_some_and(|balls| {
+                balls.iter().any(|(c, radius)| {
+                    let grow = radius + reach;
+                    let (p0, p1) = (to_box * (c - a), to_box * (c - b));
+                    grow > 0.0
+                        && (0..3).any(|k| {
+                            let mut e = *half;
+                            e[k] += grow;
+                            segment_meets_box(&p0, &p1, &e)
+                        })
+                })
+            })
+        })
     }
 
     /// The scene file's obstacles, errors naming `obstacles[i]`.
@@ -233,6 +296,64 @@ impl ObstacleSet {
             n
         })
     }
+}
+
+/// Balls `(centre, radius)` inside a box or a cylinder (none for other shapes, whose
+/// point depth is not exact), each as deep as its centre is inside (parry's exact
+/// projection of a point; for a convex shape the ball of that radius about the point
+/// lies inside it): on a cylinder, centres along its bounding box's longest axis a
+/// quarter of the radius apart (their union is the cylinder but for a waist of 0.8 % of
+/// its radius and the ends); in a box, the ball about its centre alone (more balls
+/// cover a box's faces poorly and cost more slab tests than they spare).
+fn inner_balls(o: &ObstacleShape) -> Vec<(Vector3<f64>, f64)> {
+    if !matches!(o.kind(), "box" | "cylinder") {
+        return Vec::new();
+    }
+    let aabb = o.aabb();
+    let (centre, half) = ((aabb.min + aabb.max) * 0.5, (aabb.max - aabb.min) * 0.5);
+    let depth = |p: &Vector3<f64>| Body::point(p).map_or(0.0, |b| -o.signed_distance(&b).distance);
+    let central = depth(&centre);
+    if !(central > 0.0) {
+        return Vec::new();
+    }
+    let axis = half.imax();
+    let span = (half[axis] - central).max(0.0);
+    let n = if o.kind() == "cylinder" {
+        ((2.0 * span / (central / 4.0)).ceil() as usize).min(32)
+    } else {
+        0
+    };
+    (0..=n)
+        .filter_map(|i| {
+            let mut p = centre;
+            if n > 0 {
+                p[axis] += -span + 2.0 * span * i as f64 / n as f64;
+            }
+            let r = depth(&p);
+            (r > 0.0 && r.is_finite()).then_some((p, r))
+        })
+        .collect()
+}
+
+/// Whether the segment `p0 → p1` meets the box `[−e, e]` (slab test).
+fn segment_meets_box(p0: &Vector3<f64>, p1: &Vector3<f64>, e: &Vector3<f64>) -> bool {
+    let (mut enter, mut leave) = (0.0_f64, 1.0_f64);
+    for k in 0..3 {
+        let d = p1[k] - p0[k];
+        if d == 0.0 {
+            if p0[k].abs() > e[k] {
+                return false;
+            }
+            continue;
+        }
+        let (t0, t1) = ((-e[k] - p0[k]) / d, (e[k] - p0[k]) / d);
+        enter = enter.max(t0.min(t1));
+        leave = leave.min(t0.max(t1));
+        if !(enter <= leave) {
+            return false;
+        }
+    }
+    true
 }
 
 /// A lower bound on the signed distance of anything in `a` to anything in `b`: the

@@ -6,8 +6,9 @@
 //! `whole_run_before.txt` (the lengths when the work on issue 18 began; `--before FILE`
 //! for another): the run fails if an S4 path is longer than it was (by over 10⁻⁹ m) or
 //! an S3 path by over 0.1 %.
-//! `cargo run --release -p cdpr-plan --example whole_run [--before FILE] [--repeat N] [--quiet]`;
-//! `--repeat` runs it all N times (for a profiler), `--quiet` prints the medians only.
+//! `cargo run --release -p cdpr-plan --example whole_run [--before FILE] [--repeat N] [--quiet] [--only SCENE]`;
+//! `--repeat` runs it all N times (for a profiler), `--quiet` prints the medians only,
+//! `--only s3_blocked` (or `s4_clutter`) runs one scene.
 
 use cdpr_model::Scene;
 use cdpr_model::scene::{parse_section, read_file};
@@ -56,6 +57,9 @@ fn main() {
         // S4: no longer than before; S3: within 0.1 % (of the closed form, which the
         // lengths before were within 0.04 % of).
         for (name, tolerance) in [("s3_blocked", 1e-3), ("s4_clutter", 0.0)] {
+            if flag("--only").is_some_and(|only| only != name) {
+                continue;
+            }
             let text = read_file(&here.join(format!("../../fixtures/{name}.json")))
                 .expect("fixture readable");
             let scene = Scene::from_json_str(&text).expect("fixture parses");

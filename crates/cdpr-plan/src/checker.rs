@@ -85,6 +85,12 @@ impl CdprChecker {
     }
 }
 
+/// From this length on (m) a motion is first tried against
+/// [`ObstacleSet::surely_closer_along`](cdpr_collide::ObstacleSet::surely_closer_along):
+/// the long chords of the shortcuts, which mostly cut through an obstacle; the search's
+/// steps are shorter, where the certificate would rarely spare the full check.
+pub const CERTIFY_FROM: f64 = 0.05;
+
 /// How far above the nearest obstacle [`CdprChecker::clearance_near`] lists the
 /// obstacles around a point, m; the list serves while the point stays within half this.
 pub const MEMO_REACH: f64 = 0.05;
@@ -215,6 +221,23 @@ impl MotionValidator for CdprChecker {
             return false;
         }
         let (pa, pb) = (self.space.pose(a), self.space.pose(b));
+        // A long translation first meets the certificate: the platform box surely comes
+        // too close to a ball inside an obstacle (a chord through it).
+        if (b - a).norm() >= CERTIFY_FROM && pa.euler == pb.euler {
+            let platform = &self.collider.platform;
+            let rotation = pa.rotation();
+            let centre = rotation * platform.center();
+            let half = platform.half_extents().unwrap_or_else(Vector3::zeros);
+            if self.collider.obstacles.surely_closer_along(
+                &(a + centre),
+                &(b + centre),
+                &rotation,
+                &half,
+                self.min_clearance,
+            ) {
+                return false;
+            }
+        }
         let Ok(swept) = self
             .collider
             .platform
