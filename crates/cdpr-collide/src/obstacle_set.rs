@@ -313,7 +313,7 @@ fn inner_balls(o: &ObstacleShape) -> Vec<(Vector3<f64>, f64)> {
     let (centre, half) = ((aabb.min + aabb.max) * 0.5, (aabb.max - aabb.min) * 0.5);
     let depth = |p: &Vector3<f64>| Body::point(p).map_or(0.0, |b| -o.signed_distance(&b).distance);
     let central = depth(&centre);
-    if !(central > 0.0) {
+    if central.is_nan() || central <= 0.0 {
         return Vec::new();
     }
     let axis = half.imax();
@@ -349,7 +349,7 @@ fn segment_meets_box(p0: &Vector3<f64>, p1: &Vector3<f64>, e: &Vector3<f64>) -> 
         let (t0, t1) = ((-e[k] - p0[k]) / d, (e[k] - p0[k]) / d);
         enter = enter.max(t0.min(t1));
         leave = leave.min(t0.max(t1));
-        if !(enter <= leave) {
+        if enter.is_nan() || leave.is_nan() || enter > leave {
             return false;
         }
     }
