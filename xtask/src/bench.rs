@@ -423,9 +423,17 @@ const WHOLE_RUN_TARGETS: [(&str, &str, f64, f64); 2] = [
 /// `cdpr plan --shortcut taut` run and the taut pass alone, seeds 1..=21) beside native
 /// OMPL's RRTConnect and RRT* first solutions from this run, with issue 18's targets and
 /// whether they are met (`—` where a figure is missing).
-fn whole_run_table(ours: &Value, native: &serde_json::Map<String, Value>) -> String {
+///
+/// `before` holds the taut lengths when the work on issue 18 began
+/// (`crates/cdpr-plan/examples/whole_run_before.txt`, `(scene, seed) → m`): the last
+/// column compares each seed's length with it (S4 may not be longer, S3 by 0.1 % at most).
+fn whole_run_table(
+    ours: &Value,
+    native: &serde_json::Map<String, Value>,
+    before: &std::collections::HashMap<(String, u64), f64>,
+) -> String {
     let mut md = String::from(
-        "\n## Whole `cdpr plan --shortcut taut` run (issue 18)\n\ncdpr: medians over seeds 1..=21 of the run's `elapsed_ms` (checker construction, search, taut pass, re-check) and of the taut pass alone; native OMPL: first solution (median). Targets: whole run ≤ the stated ms and ≤ the stated multiple of RRTConnect.\n\n| scene | cdpr whole run | cdpr taut pass | OMPL RRTConnect | OMPL RRT* first | target | met |\n|---|---|---|---|---|---|---|\n",
+        "\n## Whole `cdpr plan --shortcut taut` run (issue 18)\n\ncdpr: medians over seeds 1..=21 of the run's `elapsed_ms` (checker construction, search, taut pass, re-check) and of the taut pass alone; native OMPL: first solution (median). Targets: whole run ≤ the stated ms and ≤ the stated multiple of RRTConnect.\n\n| scene | cdpr whole run | cdpr taut pass | OMPL RRTConnect | OMPL RRT* first | target | met | taut lengths vs before |\n|---|---|---|---|---|---|---|---|\n",
     );
     let f = |v: Option<&Value>| v.and_then(Value::as_f64).filter(|x| x.is_finite());
     let ms = |x: Option<f64>| x.map_or("—".into(), |x| format!("{x:.2} ms"));
@@ -453,8 +461,27 @@ fn whole_run_table(ours: &Value, native: &serde_json::Map<String, Value>) -> Str
             ),
             _ => "—".into(),
         };
+        let stem = file.trim_end_matches(".json");
+        let tolerance = if tag == "s4" { 0.0 } else { 1e-3 };
+        let lengths: Vec<f64> = row
+            .and_then(|r| r.get("lengths"))
+            .and_then(Value::as_array)
+            .map(|a| a.iter().filter_map(Value::as_f64).collect())
+            .unwrap_or_default();
+        let compared: Vec<f64> = lengths
+            .iter()
+            .zip(1u64..)
+            .filter_map(|(l, seed)| before.get(&(stem.to_string(), seed)).map(|b| l / b - 1.0))
+            .collect();
+        let versus = if compared.is_empty() {
+            "—".to_string()
+        } else {
+            let longer = compared.iter().filter(|c| **c > tolerance + 1e-12).count();
+            let worst = compared.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            format!("{longer} of {} longer; worst {worst:+.1e}", compared.len())
+        };
         md.push_str(&format!(
-            "| {tag} | {} | {} | {} | {} | ≤ {most_ms} ms and ≤ {most_ratio}× RRTConnect | {met} |\n",
+            "| {tag} | {} | {} | {} | {} | ≤ {most_ms} ms and ≤ {most_ratio}× RRTConnect | {met} | {versus} |\n",
             ms(whole),
             ms(f(row.and_then(|r| r.get("taut_ms")))),
             ms(connect),
@@ -462,6 +489,23 @@ fn whole_run_table(ours: &Value, native: &serde_json::Map<String, Value>) -> Str
         ));
     }
     md
+}
+
+/// The taut lengths when the work on issue 18 began, `(scene, seed) → m`, from
+/// `crates/cdpr-plan/examples/whole_run_before.txt` (`scene seed length` rows, `#`
+/// comments); empty when it cannot be read.
+fn lengths_before(root: &Path) -> std::collections::HashMap<(String, u64), f64> {
+    let file = root.join("crates/cdpr-plan/examples/whole_run_before.txt");
+    std::fs::read_to_string(file)
+        .unwrap_or_default()
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .filter_map(|l| {
+            let v: Vec<&str> = l.split_whitespace().collect();
+            let key = (v.first()?.to_string(), v.get(1)?.parse().ok()?);
+            Some((key, v.get(2)?.parse().ok()?))
+        })
+        .collect()
 }
 
 /// The success-rate table from `target/bench/plan_success.json` (written by the plan
@@ -570,7 +614,7 @@ pub fn run(root: &Path, args: &[String]) -> Result<()> {
             .find(|(s, _)| *s == "ompl_plan.py")
             .map(|(_, v)| v);
         md.push_str(&crate::bench_native::planning_table(ours, &native, python));
-        md.push_str(&whole_run_table(ours, &native));
+        md.push_str(&whole_run_table(ours, &native, &lengths_before(root)));
     }
     md.push_str(&lengths_table(root, &peers));
     md.push_str(&success_table(root));
@@ -601,15 +645,23 @@ mod tests {
     fn the_whole_run_table_computes_the_verdict_from_both_targets() {
         // S3: 4 ms ≤ 5 ms and ≤ 2 × 3 ms; S4: 12 ms ≤ 15 ms but above 0.5 × 20 ms.
         let ours = json!({
-            "s3/whole_run_taut": { "whole_ms": 4.0, "taut_ms": 2.5 },
-            "s4/whole_run_taut": { "whole_ms": 12.0, "taut_ms": 7.0 },
+            "s3/whole_run_taut": { "whole_ms": 4.0, "taut_ms": 2.5, "lengths": [1.2083, 1.2085] },
+            "s4/whole_run_taut": { "whole_ms": 12.0, "taut_ms": 7.0, "lengths": [2.5, 2.9] },
         });
+        // Seed 2 of S4 longer than before (2.9 > 2.8); S3's within 0.1 %.
+        let before: std::collections::HashMap<(String, u64), f64> = [
+            (("s3_blocked".to_string(), 1), 1.2083),
+            (("s3_blocked".to_string(), 2), 1.2084),
+            (("s4_clutter".to_string(), 1), 2.6),
+            (("s4_clutter".to_string(), 2), 2.8),
+        ]
+        .into();
         let native: serde_json::Map<String, Value> = serde_json::from_value(json!({
             "s3_blocked.json": { "RRTConnect": { "t_median_ms": 3.0 }, "RRTstar-first": { "t_median_ms": 4.2 } },
             "s4_clutter.json": { "RRTConnect": { "t_median_ms": 20.0 }, "RRTstar-first": { "t_median_ms": 85.6 } },
         }))
         .unwrap();
-        let md = whole_run_table(&ours, &native);
+        let md = whole_run_table(&ours, &native, &before);
         let row = |tag: &str| {
             md.lines()
                 .find(|l| l.starts_with(&format!("| {tag} ")))
@@ -627,8 +679,21 @@ mod tests {
             row("s4")
         );
         assert!(row("s4").contains("| 7.00 ms |") && row("s4").contains("| 85.60 ms |"));
+        assert!(
+            row("s3").ends_with("| 0 of 2 longer; worst +8.3e-5 |"),
+            "{}",
+            row("s3")
+        );
+        assert!(
+            row("s4").ends_with("| 1 of 2 longer; worst +3.6e-2 |"),
+            "{}",
+            row("s4")
+        );
+        // The file the bench reads parses to the 42 lengths recorded.
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+        assert_eq!(lengths_before(&root).len(), 42);
         // Without the peer: the milliseconds alone, said so.
-        let md = whole_run_table(&ours, &serde_json::Map::new());
+        let md = whole_run_table(&ours, &serde_json::Map::new(), &before);
         assert!(md.contains("yes (ms only; no RRTConnect)"), "{md}");
     }
 }
