@@ -24,7 +24,8 @@
 //!
 //! The planners' settings are the scene file's `planner` section as it is:
 //! [`PlannerSettings`] (with [`PlannerAlgorithm`], [`ApfMode`] and [`ShortcutMethod`]).
-//! [`success`] measures a planner's success rate over seeds on a scene and draws seeded
+//! [`class_choice`] chooses the homotopy class the taut path takes among extra seeded
+//! first solutions. [`success`] measures a planner's success rate over seeds on a scene and draws seeded
 //! clutter scenes to measure it on.
 //!
 //! # Example
@@ -56,6 +57,7 @@
 
 pub mod apf;
 pub mod checker;
+pub mod class_choice;
 pub mod error;
 pub mod nearest;
 pub mod path;

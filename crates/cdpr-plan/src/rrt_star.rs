@@ -141,6 +141,11 @@ impl<C: StateValidityChecker + MotionValidator> RrtStar<C> {
         &self.checker
     }
 
+    /// The state space it samples.
+    pub fn space(&self) -> &StateSpace {
+        &self.space
+    }
+
     /// The problem.
     pub fn problem(&self) -> &ProblemDefinition {
         &self.problem

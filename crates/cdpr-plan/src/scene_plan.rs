@@ -3,6 +3,7 @@
 //! (\[P1\]'s greedy shortcut, or pulled taut), and measure it.
 
 use crate::checker::{CdprChecker, space_of};
+use crate::class_choice::{ClassChoice, choose_class, pieces_valid};
 use crate::error::PlanError;
 use crate::path::Path;
 use crate::planner::{Planner, PlannerStats, PlannerStatus};
@@ -37,8 +38,12 @@ pub struct PlanReport {
     pub min_clearance: Option<f64>,
     /// The planner's counters.
     pub stats: PlannerStats,
-    /// Validity and motion queries, planner and shortcutting together.
+    /// Validity and motion queries, planner and shortcutting (and the class choice's
+    /// candidates) together.
     pub checks: CheckCounts,
+    /// With a taut path that passed the motion check and `taut_candidates > 0`: how its
+    /// homotopy class was chosen ([`choose_class`]); `path` is the chosen one.
+    pub class_choice: Option<ClassChoice>,
     /// Wall time of planning and shortcutting.
     pub elapsed: Duration,
 }
@@ -180,7 +185,8 @@ pub fn plan_scene_with<C: StateValidityChecker + MotionValidator>(
 }
 
 /// Runs `planner` to the termination its settings ask for ([`termination_for`]), shortens
-/// its path with the planner's own checker ([`shorten`]) and measures it; `started` is
+/// its path with the planner's own checker ([`shorten`]; pulled taut, its class chosen
+/// among `taut_candidates` more by [`choose_class`]) and measures it; `started` is
 /// when the caller began (for [`PlanReport::elapsed`]). This is [`plan_scene`] for any
 /// planner.
 pub fn run_planner<C: StateValidityChecker + MotionValidator>(
@@ -197,17 +203,23 @@ pub fn run_planner<C: StateValidityChecker + MotionValidator>(
     let mut path = raw_path
         .as_ref()
         .map(|p| shorten(p, planner.checker(), settings.shortcut));
+    let mut class_choice = None;
     // Every piece re-checked with the planner's checker; a taut path that fails is
-    // replaced by the greedy one, whose pieces that check accepted.
-    if let (Some(raw), Some(p)) = (&raw_path, &path)
-        && shortcut == ShortcutMethod::Taut
-        && !p
-            .waypoints
-            .windows(2)
-            .all(|w| planner.checker().check_motion(&w[0], &w[1]))
+    // replaced by the greedy one, whose pieces that check accepted. A taut path that
+    // passes competes with the candidates' classes (`taut_candidates`).
+    if shortcut == ShortcutMethod::Taut
+        && let (Some(raw), Some(p)) = (&raw_path, path.take())
     {
-        shortcut = ShortcutMethod::Greedy;
-        path = Some(raw.shortcut(planner.checker()));
+        if !pieces_valid(&p, planner.checker()) {
+            shortcut = ShortcutMethod::Greedy;
+            path = Some(raw.shortcut(planner.checker()));
+        } else if settings.taut_candidates > 0 {
+            let (chosen, choice) = choose_class(planner, p, started);
+            path = Some(chosen);
+            class_choice = Some(choice);
+        } else {
+            path = Some(p);
+        }
     }
     let elapsed = started.elapsed();
     let cost = raw_path.as_ref().map(Path::length);
@@ -222,6 +234,7 @@ pub fn run_planner<C: StateValidityChecker + MotionValidator>(
         min_clearance,
         stats: planner.stats().clone(),
         checks: planner.checker().counts(),
+        class_choice,
         elapsed,
     }
 }

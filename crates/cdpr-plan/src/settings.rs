@@ -157,6 +157,15 @@ pub struct PlannerSettings {
     /// `[0.001, 86400]`; planning stops there with no path. Default 10.
     #[schemars(transform = cdpr_model::budget::TIME_LIMIT.schema_range())]
     pub time_limit: f64,
+    /// With `shortcut = "taut"`: how many extra plain-RRT\* first solutions, seeded from
+    /// `seed` ([`crate::class_choice::candidate_seed`]), compete with the planner's own
+    /// path for the homotopy class the taut path takes ([`crate::class_choice`]); 0: the
+    /// planner's path alone. Default [`DEFAULT_TAUT_CANDIDATES`].
+    /// (Left out of the serialised settings at its default, so the scene fingerprints of
+    /// files written before the setting existed stay as they were.)
+    #[schemars(range(min = 0, max = MAX_TAUT_CANDIDATES))]
+    #[serde(skip_serializing_if = "is_default_candidates")]
+    pub taut_candidates: u64,
 }
 
 impl Default for PlannerSettings {
@@ -180,8 +189,13 @@ impl Default for PlannerSettings {
             rewire_factor: 1.1,
             time_limit: cdpr_model::budget::DEFAULT_TIME_LIMIT,
             apf_mode: ApfMode::Dimensionless,
+            taut_candidates: DEFAULT_TAUT_CANDIDATES,
         }
     }
+}
+
+fn is_default_candidates(k: &u64) -> bool {
+    *k == DEFAULT_TAUT_CANDIDATES
 }
 
 /// The band `[x_lower, x_upper]`, with a message in the user's terms for a wrong count.
@@ -306,7 +320,8 @@ impl PlannerSettings {
 
     /// Checks that lengths and gains are positive, the band is `0 ≤ x_lower < x_upper`,
     /// the shares `uniform_share`, `goal_bias` lie in `[0, 1]`, the budget is at least
-    /// one iteration and the rewiring factor is positive.
+    /// one iteration, the rewiring factor is positive and `taut_candidates` is at most
+    /// [`MAX_TAUT_CANDIDATES`].
     ///
     /// # Errors
     /// The first field at fault, by its JSON path (`planner.step`).
@@ -354,6 +369,12 @@ impl PlannerSettings {
             MAX_ITERATIONS,
         )?;
         check_range("planner.rewire_factor", self.rewire_factor, REWIRE_FACTOR)?;
+        check_count_range(
+            "planner.taut_candidates",
+            self.taut_candidates,
+            0,
+            MAX_TAUT_CANDIDATES,
+        )?;
         check_range(
             "planner.time_limit",
             self.time_limit,
@@ -386,5 +407,10 @@ pub const REWIRE_FACTOR: Limit = Limit {
     max: 1e3,
     unit: "",
 };
+/// `taut_candidates`' default: 6 extra first solutions, about 0.5 ms each on S4 (a plain
+/// RRT\* search and its string pulling; `cargo xtask bench`'s class table).
+pub const DEFAULT_TAUT_CANDIDATES: u64 = 6;
+/// The most candidates `taut_candidates` may ask for.
+pub const MAX_TAUT_CANDIDATES: u64 = 1000;
 /// The most iterations `max_iterations` may ask for.
 pub const MAX_ITERATIONS: u64 = 10_000_000;

@@ -52,6 +52,35 @@ pub trait MotionValidator {
     fn motion_clearance(&self, a: &Vector3<f64>, b: &Vector3<f64>) -> f64;
 }
 
+/// A borrowed checker checks as the checker does (and shares its counters): a second
+/// planner can search with the first one's checker ([`crate::class_choice`]).
+impl<T: StateValidityChecker + ?Sized> StateValidityChecker for &T {
+    fn min_clearance(&self) -> f64 {
+        (**self).min_clearance()
+    }
+    fn in_workspace(&self, p: &Vector3<f64>) -> bool {
+        (**self).in_workspace(p)
+    }
+    fn clearance(&self, p: &Vector3<f64>) -> Clearance {
+        (**self).clearance(p)
+    }
+    fn is_valid(&self, p: &Vector3<f64>) -> bool {
+        (**self).is_valid(p)
+    }
+    fn counts(&self) -> CheckCounts {
+        (**self).counts()
+    }
+}
+
+impl<T: MotionValidator + ?Sized> MotionValidator for &T {
+    fn check_motion(&self, a: &Vector3<f64>, b: &Vector3<f64>) -> bool {
+        (**self).check_motion(a, b)
+    }
+    fn motion_clearance(&self, a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
+        (**self).motion_clearance(a, b)
+    }
+}
+
 /// How many queries a checker has answered.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct CheckCounts {

@@ -382,7 +382,8 @@ fn gallop_shortcut<M: MotionValidator + ?Sized>(p: &Path, validator: &M) -> Path
 }
 
 /// Stage 1: string pulling over pieces of at most `piece`, while it gains over 1e-9 m.
-fn string_pull<M: MotionValidator + ?Sized>(
+/// Also the class estimate of [`crate::class_choice`].
+pub(crate) fn string_pull<M: MotionValidator + ?Sized>(
     p: &Path,
     validator: &M,
     piece: f64,
