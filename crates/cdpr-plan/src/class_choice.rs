@@ -65,8 +65,9 @@ pub fn candidate_seed(seed: u64, k: u64) -> u64 {
     z ^ (z >> 31)
 }
 
-/// What [`choose_class`] did.
-#[derive(Debug, Clone, PartialEq)]
+/// What [`choose_class`] did; serialised (as `cdpr plan --json`'s `taut_choice`) with
+/// the fields that are none left out.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct ClassChoice {
     /// Candidates searched (at most `taut_candidates`; fewer when one found no path).
     pub searched: u64,
@@ -75,13 +76,19 @@ pub struct ClassChoice {
     /// The path returned: 0 the planner's own taut path, `k ≥ 1` the `k`-th candidate's.
     pub chosen: u64,
     /// The chosen candidate's seed ([`candidate_seed`]); none for the planner's own.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub chosen_seed: Option<u64>,
-    /// The taut length of the planner's own path, m.
-    pub own_length: f64,
-    /// The best candidate's index and string-pulled length `e_k`, m; none without one.
-    pub best_estimate: Option<(u64, f64)>,
-    /// The best candidate's taut length, m, when it was pulled (`e_k ≤ PULL_RATIO·ℓ₀`).
-    pub candidate_length: Option<f64>,
+    /// The taut length `ℓ₀` of the planner's own path, m.
+    pub own_taut_length: f64,
+    /// The best candidate `k` (least string-pulled length); none without one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub best_candidate: Option<u64>,
+    /// Its string-pulled length `e_k`, m.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub best_candidate_estimate: Option<f64>,
+    /// Its taut length, m, when it was pulled (`e_k ≤ PULL_RATIO·ℓ₀`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub best_candidate_taut_length: Option<f64>,
 }
 
 /// Whether every piece of `path` passes `checker`'s motion check.
@@ -113,7 +120,7 @@ pub fn pieces_valid<M: MotionValidator + ?Sized>(path: &Path, checker: &M) -> bo
 /// let own = planner.solution().unwrap().pull_taut(planner.checker(), &TautSettings::default());
 /// let (path, choice) = choose_class(&planner, own.clone(), std::time::Instant::now());
 /// assert!(path.length() <= own.length());
-/// assert_eq!(choice.own_length, own.length());
+/// assert_eq!(choice.own_taut_length, own.length());
 /// assert!(pieces_valid(&path, planner.checker()));
 /// assert_eq!(choice.searched, 4);
 /// ```
@@ -129,9 +136,10 @@ pub fn choose_class<C: StateValidityChecker + MotionValidator>(
         solved: 0,
         chosen: 0,
         chosen_seed: None,
-        own_length: own.length(),
-        best_estimate: None,
-        candidate_length: None,
+        own_taut_length: own.length(),
+        best_candidate: None,
+        best_candidate_estimate: None,
+        best_candidate_taut_length: None,
     };
     if own.len() <= 2 {
         return (own, choice);
@@ -170,13 +178,14 @@ pub fn choose_class<C: StateValidityChecker + MotionValidator>(
     let Some((e, k, pulled)) = best else {
         return (own, choice);
     };
-    choice.best_estimate = Some((k, e));
-    if e > PULL_RATIO * choice.own_length {
+    choice.best_candidate = Some(k);
+    choice.best_candidate_estimate = Some(e);
+    if e > PULL_RATIO * choice.own_taut_length {
         return (own, choice);
     }
     let taut = pulled.pull_taut(checker, &TautSettings::default());
-    choice.candidate_length = Some(taut.length());
-    if taut.length() < choice.own_length && pieces_valid(&taut, checker) {
+    choice.best_candidate_taut_length = Some(taut.length());
+    if taut.length() < choice.own_taut_length && pieces_valid(&taut, checker) {
         choice.chosen = k;
         choice.chosen_seed = Some(candidate_seed(settings.seed, k));
         return (taut, choice);

@@ -164,6 +164,8 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         "apf_mode": report.settings.apf_mode.name(),
         "uniform_share": report.settings.effective_uniform_share(),
         "unused_settings": unused.json(),
+        "taut_candidates": report.settings.taut_candidates,
+        "taut_choice": report.class_choice,
         "step": report.settings.step,
         "neighbour_radius": report.settings.neighbour_radius,
         "elapsed_ms": report.elapsed.as_secs_f64() * 1e3,
@@ -184,6 +186,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
             "cable_clearance",
             "cable_clearance_required",
             "first_solution_iteration",
+            "taut_choice",
         ],
     );
     let reason = match report.status {
@@ -239,6 +242,9 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         report.settings.neighbour_radius.unwrap_or_default(),
         scaled_note(&file),
     );
+    if let Some(c) = &report.class_choice {
+        human.push_str(&class_choice_line(c));
+    }
     if let Some(d) = cable_clearance {
         human.push_str(&format!(
             "least cable clearance along the path (the scene's anchors): {d:.4} m{}\n",
@@ -247,6 +253,22 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
     }
     human.push_str(&waypoint_lines(&waypoints));
     Ok(Output { json, human })
+}
+
+/// The class choice for the human output, one line.
+fn class_choice_line(c: &cdpr_plan::class_choice::ClassChoice) -> String {
+    let chosen = match c.chosen_seed {
+        Some(seed) => format!("candidate {} (seed {seed})", c.chosen),
+        None => "the planner's own path".into(),
+    };
+    format!(
+        "homotopy class: {chosen} of {} candidates searched ({} solved); own taut length {:.4} m{}\n",
+        c.searched,
+        c.solved,
+        c.own_taut_length,
+        c.best_candidate_taut_length
+            .map_or(String::new(), |l| format!(", best candidate's {l:.4} m")),
+    )
 }
 
 /// Which of `step` and `neighbour_radius` came from the workspace's size rather than the

@@ -2,7 +2,7 @@
 //! the JSON as `unused_settings` (`[{"setting": JSON path, "reason": …}]`, empty when all
 //! are used) and as a `warning:` line on stderr — instead of being silently ignored.
 
-use cdpr_plan::{PlannerAlgorithm, PlannerSettings};
+use cdpr_plan::{PlannerAlgorithm, PlannerSettings, ShortcutMethod};
 use serde_json::{Value, json};
 use std::path::Path;
 
@@ -42,6 +42,18 @@ fn given(file: &Path, section: &str) -> anyhow::Result<Vec<String>> {
 
 /// The `planner` keys the configured planner does not read, each with why.
 fn planner_unused(settings: &PlannerSettings) -> Vec<(&'static str, String)> {
+    let mut unused = algorithm_unused(settings);
+    if settings.shortcut != ShortcutMethod::Taut {
+        unused.push((
+            "taut_candidates",
+            "read only with shortcut taut (the class of the taut path)".to_owned(),
+        ));
+    }
+    unused
+}
+
+/// The `planner` keys the configured algorithm does not read, each with why.
+fn algorithm_unused(settings: &PlannerSettings) -> Vec<(&'static str, String)> {
     match settings.algorithm {
         PlannerAlgorithm::RrtStar => [
             "step",

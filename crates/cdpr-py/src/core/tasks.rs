@@ -129,6 +129,7 @@ pub fn plan(
         "apf_mode": c.apf_mode.name(), "uniform_share": c.effective_uniform_share(),
         "first_solution_iteration": s.first_solution_iteration, "cost_history": s.cost_history,
         "validity_checks": report.checks.clearance, "motion_checks": report.checks.motion,
+        "taut_candidates": c.taut_candidates, "taut_choice": report.class_choice,
     });
     let invalid = |what| {
         format!(
