@@ -13,7 +13,13 @@
 //! budget, raw, greedy and taut (`--no-table` skips it). Then the success rate of
 //! RRT\*-APF over [`SUCCESS_SEEDS`] seeds in both force modes (`paper` as printed,
 //! `dimensionless` the default, each with its default `uniform_share`) on S3, S4 and the
-//! two seeded clutter scenes, written to `target/bench/plan_success.json`.
+//! two seeded clutter scenes, written to `target/bench/plan_success.json`. Then the class
+//! table ([`class_table`]): the whole `plan_scene` with the taut pass on S4 and
+//! [`CLASS_SCENES`] seeded 30-box clutter scenes over [`CLASS_SEEDS`] seeds, the taut
+//! length with the homotopy-class choice (`planner.taut_candidates`, default) and
+//! without it (0), median and worst seed, and the whole run's median time, written to
+//! `target/bench/plan_classes.json` with the clutter scenes as scene files beside it
+//! (`target/bench/clutter/`) for the native OMPL peer to plan on.
 
 use cdpr_benches::{fixture, target_dir};
 use cdpr_plan::{
@@ -197,10 +203,77 @@ fn success_table() {
     }
 }
 
+/// Seeds of the clutter scenes of the class table (`success::cluttered`, 30 boxes).
+const CLASS_SCENES: [u64; 5] = [1, 2, 3, 4, 5];
+/// Planner seeds per scene of the class table.
+const CLASS_SEEDS: u64 = 9;
+
+/// The class table (module docs).
+fn class_table() {
+    use cdpr_plan::success::{Clutter, cluttered};
+    use cdpr_plan::{PlannerSettings, plan_scene};
+    let s4 = fixture("s4_clutter.json");
+    let dir = target_dir().join("bench/clutter");
+    let mut scenes = vec![("s4_clutter".to_owned(), s4.clone(), None)];
+    for seed in CLASS_SCENES {
+        let mut file = s4.clone();
+        file.scene = cluttered(&s4.scene, Clutter::Boxes, 30, seed).expect("clutter scene");
+        file.scene.notes = vec![format!(
+            "S4's robot, workspace, task and planner with 30 random boxes: cdpr_plan::success::cluttered(s4, Boxes, 30, {seed}), written by benches/plan.rs for the native OMPL peer."
+        )];
+        let path = dir.join(format!("boxes_{seed}.json"));
+        let written = std::fs::create_dir_all(&dir)
+            .and_then(|()| std::fs::write(&path, file.to_json_string() + "\n"));
+        if let Err(e) = written {
+            println!("plan: could not write {}: {e}", path.display());
+        }
+        scenes.push((format!("boxes_{seed}"), file, Some(path)));
+    }
+    println!("plan: taut length with and without the class choice, {CLASS_SEEDS} seeds");
+    let mut out = serde_json::Map::new();
+    for (name, file, path) in scenes {
+        let settings = file.planner_settings();
+        let (mut chosen, mut own, mut t_chosen, mut t_own) = (vec![], vec![], vec![], vec![]);
+        for seed in 0..CLASS_SEEDS {
+            let with = settings.clone().with_seed(seed);
+            let without = PlannerSettings {
+                taut_candidates: 0,
+                ..with.clone()
+            };
+            let a = plan_scene(&file.scene, &with).expect("plannable");
+            let b = plan_scene(&file.scene, &without).expect("plannable");
+            if let (Some(pa), Some(pb)) = (&a.path, &b.path) {
+                chosen.push(pa.length());
+                own.push(pb.length());
+                t_chosen.push(a.elapsed.as_secs_f64() * 1e3);
+                t_own.push(b.elapsed.as_secs_f64() * 1e3);
+            }
+        }
+        let worst = |v: &[f64]| v.iter().copied().fold(f64::NAN, f64::max);
+        let row = json!({
+            "file": path.map_or_else(|| "fixtures/s4_clutter.json".into(), |p| p.display().to_string()),
+            "taut_candidates": settings.taut_candidates, "seeds": CLASS_SEEDS, "solved": chosen.len(),
+            "chosen_median": median(chosen.clone()), "chosen_worst": worst(&chosen),
+            "own_median": median(own.clone()), "own_worst": worst(&own),
+            "run_ms_median": median(t_chosen), "run_ms_median_own": median(t_own),
+        });
+        println!("  {name:12} {row}");
+        out.insert(name, row);
+    }
+    let written = std::fs::write(
+        target_dir().join("bench/plan_classes.json"),
+        serde_json::to_string_pretty(&out).unwrap_or_default(),
+    );
+    if let Err(e) = written {
+        println!("plan: could not write plan_classes.json: {e}");
+    }
+}
+
 fn plan(c: &mut Criterion) {
     if std::env::args().all(|a| a != "--no-table") {
         table();
         success_table();
+        class_table();
     }
     for (tag, file) in SCENES {
         let scene = fixture(file);

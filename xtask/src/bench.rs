@@ -4,7 +4,9 @@
 //! linprog is the workspace margin's peer, labelled as a per-pose loop; native OMPL + FCL
 //! for planning, [`crate::bench_native`]), then one table of
 //! task | cdpr median | peer median | ratio, and one of path lengths (cdpr's raw, greedy and
-//! taut paths beside OMPL RRT*'s), and RRT*-APF's success rate over 50 seeds in both force
+//! taut paths beside OMPL RRT*'s), one of the taut length across homotopy classes on S4
+//! and seeded clutter scenes beside native OMPL RRT*'s 1 s simplified length, and
+//! RRT*-APF's success rate over 50 seeds in both force
 //! modes, in `target/bench/report.md` and `.json`.
 
 use anyhow::{Context, Result, bail};
@@ -356,10 +358,18 @@ fn fmt_ns(ns: f64) -> String {
 }
 
 /// The path-length table: cdpr's medians from `target/bench/plan_lengths.json` (written by
-/// the plan benchmark in this run) beside OMPL RRT*'s from `ompl_plan.py`, and the ratio
-/// the issue's target is about: cdpr's first solution pulled taut over OMPL RRT*'s path
-/// after its 1 s budget (≤ 1.05 is the target).
-fn lengths_table(root: &Path, peers: &[(&'static str, Value)]) -> String {
+/// the plan benchmark in this run) beside OMPL RRT*'s: the Python peer's (`ompl_plan.py`:
+/// first solution, that first solution after `simplifySolution`, and the raw path after
+/// its 1 s budget — not simplified, and with Python callbacks far fewer iterations than
+/// the native peer's) and the native peer's 1 s length after `simplifyMax`, the figure
+/// issue 18 compares with. Ratio: cdpr's first solution pulled taut over the native 1 s
+/// simplified length (the Python 1 s raw one, labelled, where the native peer did not
+/// run).
+fn lengths_table(
+    root: &Path,
+    peers: &[(&'static str, Value)],
+    native: &serde_json::Map<String, Value>,
+) -> String {
     let file = target_dir(root).join("bench/plan_lengths.json");
     let Some(ours) = std::fs::read_to_string(&file)
         .ok()
@@ -372,7 +382,7 @@ fn lengths_table(root: &Path, peers: &[(&'static str, Value)]) -> String {
         .find(|(s, _)| *s == "ompl_plan.py")
         .map(|(_, v)| v);
     let mut md = String::from(
-        "\n## Path lengths, m (medians)\n\ncdpr: first solution over 21 seeds, raw / greedy shortcut ([P1]) / pulled taut, and after a 1 s anytime run pulled taut; OMPL RRT*: first solution / after simplifySolution / after its 1 s budget. Ratio: cdpr taut at first solution over OMPL after 1 s (target ≤ 1.05).\n\n| scene, planner | cdpr raw | greedy | taut | taut pass | cdpr 1 s, taut | OMPL first | OMPL simplified | OMPL 1 s | ratio |\n|---|---|---|---|---|---|---|---|---|---|\n",
+        "\n## Path lengths, m (medians)\n\ncdpr: first solution over 21 seeds, raw / greedy shortcut ([P1]) / pulled taut (the planner's own path: no class choice), and after a 1 s anytime run pulled taut. Python OMPL RRT* (`ompl_plan.py`): first solution / that first solution after `simplifySolution` / the raw path after its 1 s budget (not simplified; Python callbacks). Native OMPL RRT* (C++): after its 1 s budget and `simplifyMax`. Ratio: cdpr taut at first solution over native OMPL 1 s simplified (target ≤ 1; `py` marks the Python 1 s raw length where the native peer did not run).\n\n| scene, planner | cdpr raw | greedy | taut | taut pass | cdpr 1 s, taut | Python OMPL first | Python first, simplified | Python 1 s, raw | native OMPL 1 s, simplified | ratio |\n|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     let f = |v: Option<&Value>| v.and_then(Value::as_f64);
     let show = |x: Option<f64>| {
@@ -385,18 +395,22 @@ fn lengths_table(root: &Path, peers: &[(&'static str, Value)]) -> String {
         ("s4", "s4_clutter.json"),
     ] {
         let peer = ompl.and_then(|v| v.get(format!("{file}/RRTstar")));
+        let native_1s = f(native
+            .get(file)
+            .and_then(|p| p.pointer("/RRTstar-budget/simplified")));
         for planner in ["rrt_star_apf", "rrt_star"] {
             let Some(row) = ours.get(format!("{tag}/{planner}")) else {
                 continue;
             };
             let taut = f(row.get("taut"));
-            let budget = f(peer.and_then(|p| p.get("budget_length")));
-            let ratio = match (taut, budget) {
-                (Some(a), Some(b)) if b > 0.0 => format!("{:.2}", a / b),
+            let python_1s = f(peer.and_then(|p| p.get("budget_length")));
+            let ratio = match (taut, native_1s, python_1s) {
+                (Some(a), Some(b), _) if b > 0.0 => format!("{:.2}", a / b),
+                (Some(a), None, Some(b)) if b > 0.0 => format!("{:.2} (py)", a / b),
                 _ => "—".into(),
             };
             md.push_str(&format!(
-                "| {tag} {planner} | {} | {} | {} | {} ms | {} | {} | {} | {} | {ratio} |\n",
+                "| {tag} {planner} | {} | {} | {} | {} ms | {} | {} | {} | {} | {} | {ratio} |\n",
                 show(f(row.get("length"))),
                 show(f(row.get("greedy"))),
                 show(taut),
@@ -404,11 +418,29 @@ fn lengths_table(root: &Path, peers: &[(&'static str, Value)]) -> String {
                 show(f(row.get("budget_taut"))),
                 show(f(peer.and_then(|p| p.get("length")))),
                 show(f(peer.and_then(|p| p.get("simplified")))),
-                show(budget),
+                show(python_1s),
+                show(native_1s),
             ));
         }
     }
     md
+}
+
+/// The class table ([`crate::bench_native::classes_table`]): `plan_classes.json` from the
+/// plan benchmark of this run, the native peer run on its scene files.
+fn classes_section(root: &Path, quick: bool) -> String {
+    let file = target_dir(root).join("bench/plan_classes.json");
+    let Some(ours) = std::fs::read_to_string(&file)
+        .ok()
+        .and_then(|t| serde_json::from_str::<Value>(&t).ok())
+    else {
+        return format!("\nNo class table: {} is missing.\n", file.display());
+    };
+    let files = crate::bench_native::class_files(root, &ours);
+    let classes = crate::bench_native::binary(root, &target_dir(root))
+        .map(|bin| crate::bench_native::run_files(&bin, &files, if quick { 3 } else { 9 }))
+        .unwrap_or_default();
+    crate::bench_native::classes_table(&ours, &classes)
 }
 
 /// The success-rate table from `target/bench/plan_success.json` (written by the plan
@@ -511,7 +543,8 @@ pub fn run(root: &Path, args: &[String]) -> Result<()> {
             .map(|(_, v)| v);
         md.push_str(&crate::bench_native::planning_table(ours, &native, python));
     }
-    md.push_str(&lengths_table(root, &peers));
+    md.push_str(&lengths_table(root, &peers, &native));
+    md.push_str(&classes_section(root, quick));
     md.push_str(&success_table(root));
     let dir = target_dir(root).join("bench");
     std::fs::create_dir_all(&dir)?;

@@ -97,11 +97,26 @@ pub fn binary(root: &Path, target: &Path) -> Option<PathBuf> {
 /// Runs the peer on every scene of [`SCENES`] (`runs` runs each, RRT* budget 1 s): its
 /// JSON by scene file name.
 pub fn run(root: &Path, bin: &Path, runs: u32) -> serde_json::Map<String, Value> {
+    let files: Vec<(String, PathBuf)> = SCENES
+        .iter()
+        .map(|s| (s.to_string(), root.join("fixtures").join(s)))
+        .collect();
+    run_files(bin, &files, runs)
+}
+
+/// Runs the peer on each `(name, scene file)` (`runs` runs each, RRT* budget 1 s): its
+/// JSON by name. The clutter scenes of the class table are files the plan benchmark
+/// wrote (`target/bench/clutter/`).
+pub fn run_files(
+    bin: &Path,
+    files: &[(String, PathBuf)],
+    runs: u32,
+) -> serde_json::Map<String, Value> {
     let mut out = serde_json::Map::new();
-    for scene in SCENES {
-        print!("bench: native OMPL on {scene} … ");
+    for (name, file) in files {
+        print!("bench: native OMPL on {name} … ");
         let result = Command::new(bin)
-            .arg(root.join("fixtures").join(scene))
+            .arg(file)
             .arg(runs.to_string())
             .arg("1.0")
             .output();
@@ -115,12 +130,76 @@ pub fn run(root: &Path, bin: &Path, runs: u32) -> serde_json::Map<String, Value>
         match parsed {
             Some(v) => {
                 println!("ok");
-                out.insert(scene.to_string(), v);
+                out.insert(name.clone(), v);
             }
             None => println!("failed"),
         }
     }
     out
+}
+
+/// The class table: cdpr's whole `plan` with the taut pass, the homotopy class chosen
+/// among `taut_candidates` (and without: the planner's own class), median and worst
+/// over the seeds, from `plan_classes.json`, beside native OMPL RRT\*'s 1 s length after
+/// `simplifyMax` (median of its runs) on the same scene files (`classes`), and the
+/// target: cdpr's chosen taut length ≤ OMPL's, in the median and for the worst seed.
+pub fn classes_table(ours: &Value, classes: &serde_json::Map<String, Value>) -> String {
+    let mut md = String::from(
+        "\n## Taut length across homotopy classes: S4 and seeded 30-box clutter scenes\n\ncdpr: the whole `plan_scene` with `shortcut = taut`, over the seeds, with the class chosen among `taut_candidates` extra plain-RRT* first solutions and without (0: the planner's own class); the run's median time with the choice (without it in brackets). Peer: native OMPL RRT* after its 1 s budget, after `simplifyMax`, median of its runs, on the same scene file. Target: cdpr's chosen taut length ≤ the peer's, in the median and for the worst seed.\n\n| scene | candidates | cdpr own class, median / worst | cdpr chosen, median / worst | native OMPL RRT* 1 s, simplified | median ≤ | worst ≤ | cdpr whole run |\n|---|---|---|---|---|---|---|---|\n",
+    );
+    let Some(rows) = ours.as_object() else {
+        return md;
+    };
+    let f = |v: Option<&Value>| v.and_then(Value::as_f64).filter(|x| x.is_finite());
+    let show = |x: Option<f64>| x.map_or("—".into(), |x| format!("{x:.4}"));
+    let yes = |a: Option<f64>, b: Option<f64>| match (a, b) {
+        (Some(a), Some(b)) if a <= b => "yes".to_owned(),
+        (Some(_), Some(_)) => "**no**".to_owned(),
+        _ => "—".to_owned(),
+    };
+    for (name, row) in rows {
+        let peer = f(classes
+            .get(name)
+            .and_then(|p| p.pointer("/RRTstar-budget/simplified")));
+        let (median, worst) = (f(row.get("chosen_median")), f(row.get("chosen_worst")));
+        md.push_str(&format!(
+            "| {name} | {} | {} / {} | {} / {} | {} | {} | {} | {} ms ({} ms) |\n",
+            row.get("taut_candidates")
+                .and_then(Value::as_u64)
+                .unwrap_or(0),
+            show(f(row.get("own_median"))),
+            show(f(row.get("own_worst"))),
+            show(median),
+            show(worst),
+            show(peer),
+            yes(median, peer),
+            yes(worst, peer),
+            f(row.get("run_ms_median")).map_or("—".into(), |x| format!("{x:.1}")),
+            f(row.get("run_ms_median_own")).map_or("—".into(), |x| format!("{x:.1}")),
+        ));
+    }
+    md
+}
+
+/// The `(name, scene file)` pairs of the class table in `plan_classes.json`.
+pub fn class_files(root: &Path, ours: &Value) -> Vec<(String, PathBuf)> {
+    ours.as_object()
+        .map(|rows| {
+            rows.iter()
+                .filter_map(|(name, row)| {
+                    let file = PathBuf::from(row.get("file")?.as_str()?);
+                    Some((
+                        name.clone(),
+                        if file.is_absolute() {
+                            file
+                        } else {
+                            root.join(file)
+                        },
+                    ))
+                })
+                .collect()
+        })
+        .unwrap_or_default()
 }
 
 /// The planning table: cdpr's search alone (medians over the seeds that reached the

@@ -310,7 +310,8 @@ def plan(
 
     The dict of ``cdpr plan --json``: ``status``, ``raw_path`` and ``path`` ((k, 3), m),
     ``path_length`` (m), ``min_clearance`` (m), ``cost_history`` ((j, 2): iteration,
-    m), ``iterations``, ``tree_size``, ``elapsed_ms``, … Raises NoSolution (with this
+    m), ``iterations``, ``tree_size``, ``elapsed_ms``, ``taut_candidates`` and, for a
+    taut path, ``taut_choice`` (the homotopy class chosen), … Raises NoSolution (with this
     dict in ``result``) when no path reaches the goal. Same seed, same path.
     """
 
