@@ -160,7 +160,7 @@ pub struct PlannerSettings {
     /// With `shortcut = "taut"`: how many extra plain-RRT\* first solutions, seeded from
     /// `seed` ([`crate::class_choice::candidate_seed`]), compete with the planner's own
     /// path for the homotopy class the taut path takes ([`crate::class_choice`]); 0: the
-    /// planner's path alone. Default [`DEFAULT_TAUT_CANDIDATES`].
+    /// planner's path alone. Default 6 ([`DEFAULT_TAUT_CANDIDATES`]).
     /// (Left out of the serialised settings at its default, so the scene fingerprints of
     /// files written before the setting existed stay as they were.)
     #[schemars(range(min = 0, max = MAX_TAUT_CANDIDATES))]

@@ -442,8 +442,11 @@ fn s3_pulled_taut_is_the_shortest_path_to_a_thousandth() {
                 taut.length()
             );
         }
-        // Deterministic: the same input, the same path bit for bit.
-        assert_eq!(raw.pull_taut(&checker, &TautSettings::default()), taut);
+        // Never longer than the raw path's own taut pull (the class choice keeps it
+        // among its candidates); deterministic: the same input, the same path bit for bit.
+        let own = raw.pull_taut(&checker, &TautSettings::default());
+        assert!(taut.length() <= own.length(), "seed {seed}");
+        assert_eq!(plan(&scene, &cfg, None, Some(seed)).path.unwrap(), taut);
     }
     assert!(side >= 4, "{side} of 6 seeds pass the side");
 }

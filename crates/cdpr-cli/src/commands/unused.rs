@@ -153,3 +153,24 @@ fn planner_keys(file: &Path, settings: &PlannerSettings) -> anyhow::Result<Unuse
             .collect(),
     ))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn taut_candidates_is_read_with_the_taut_shortcut_only() {
+        let names = |s: &PlannerSettings| -> Vec<&str> {
+            planner_unused(s).into_iter().map(|(k, _)| k).collect()
+        };
+        let greedy = PlannerSettings::default();
+        assert!(names(&greedy).contains(&"taut_candidates"));
+        let taut = PlannerSettings {
+            shortcut: ShortcutMethod::Taut,
+            ..greedy
+        };
+        assert!(!names(&taut).contains(&"taut_candidates"));
+        let rrt = taut.with_algorithm(PlannerAlgorithm::RrtStar);
+        assert!(names(&rrt).contains(&"eta") && !names(&rrt).contains(&"taut_candidates"));
+    }
+}
