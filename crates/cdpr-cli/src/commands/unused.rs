@@ -2,7 +2,7 @@
 //! the JSON as `unused_settings` (`[{"setting": JSON path, "reason": …}]`, empty when all
 //! are used) and as a `warning:` line on stderr — instead of being silently ignored.
 
-use cdpr_plan::{PlannerAlgorithm, PlannerSettings};
+use cdpr_plan::{PlannerAlgorithm, PlannerSettings, ShortcutMethod};
 use serde_json::{Value, json};
 use std::path::Path;
 
@@ -42,6 +42,18 @@ fn given(file: &Path, section: &str) -> anyhow::Result<Vec<String>> {
 
 /// The `planner` keys the configured planner does not read, each with why.
 fn planner_unused(settings: &PlannerSettings) -> Vec<(&'static str, String)> {
+    let mut unused = algorithm_unused(settings);
+    if settings.shortcut != ShortcutMethod::Taut {
+        unused.push((
+            "taut_candidates",
+            "read only with shortcut taut (the class of the taut path)".to_owned(),
+        ));
+    }
+    unused
+}
+
+/// The `planner` keys the configured algorithm does not read, each with why.
+fn algorithm_unused(settings: &PlannerSettings) -> Vec<(&'static str, String)> {
     match settings.algorithm {
         PlannerAlgorithm::RrtStar => [
             "step",
@@ -140,4 +152,25 @@ fn planner_keys(file: &Path, settings: &PlannerSettings) -> anyhow::Result<Unuse
             .map(|(k, why)| (format!("planner.{k}"), why))
             .collect(),
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn taut_candidates_is_read_with_the_taut_shortcut_only() {
+        let names = |s: &PlannerSettings| -> Vec<&str> {
+            planner_unused(s).into_iter().map(|(k, _)| k).collect()
+        };
+        let greedy = PlannerSettings::default();
+        assert!(names(&greedy).contains(&"taut_candidates"));
+        let taut = PlannerSettings {
+            shortcut: ShortcutMethod::Taut,
+            ..greedy
+        };
+        assert!(!names(&taut).contains(&"taut_candidates"));
+        let rrt = taut.with_algorithm(PlannerAlgorithm::RrtStar);
+        assert!(names(&rrt).contains(&"eta") && !names(&rrt).contains(&"taut_candidates"));
+    }
 }
