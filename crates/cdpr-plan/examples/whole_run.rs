@@ -90,7 +90,14 @@ fn main() {
                 ));
                 whole.push(report.elapsed.as_secs_f64() * 1e3);
                 let length = report.path.as_ref().map_or(f64::NAN, |p| p.length());
-                assert_eq!(taut.length(), length, "the same pass");
+                // The pass alone pulls the raw path's own class; the run may have chosen
+                // a shorter class (`planner.taut_candidates`), never a longer one.
+                let own = report
+                    .class_choice
+                    .as_ref()
+                    .map_or(length, |c| c.own_taut_length);
+                assert_eq!(taut.length(), own, "the same pass");
+                assert!(length <= own, "the class choice never lengthens");
                 let verdict = match before.get(&(name.to_string(), seed)) {
                     Some(&was) => {
                         worst = worst.max(length / was - 1.0);
