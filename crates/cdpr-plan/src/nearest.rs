@@ -19,6 +19,8 @@ use nalgebra::Vector3;
 struct Tree {
     order: Vec<u32>,
     axis: Vec<u8>,
+    /// The bounding box of the tree's points, `[lo, hi]`.
+    bounds: [[f64; 3]; 2],
 }
 
 /// Points in R³ indexed for nearest and radius queries; the index of a point is its
@@ -35,10 +37,61 @@ struct Tree {
 /// assert_eq!(index.nearest(&Vector3::new(0.504, 1.0, 0.0)), Some(50));
 /// assert_eq!(index.within(&Vector3::new(0.5, 0.0, 0.0), 0.015), vec![49, 50, 51]);
 /// ```
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 pub struct NearestIndex {
     points: Vec<[f64; 3]>,
     trees: Vec<Tree>,
+    /// The bounding box of all points, `[lo, hi]`.
+    bounds: [[f64; 3]; 2],
+}
+
+impl Default for NearestIndex {
+    fn default() -> Self {
+        Self {
+            points: Vec::new(),
+            trees: Vec::new(),
+            bounds: EMPTY_BOUNDS,
+        }
+    }
+}
+
+const EMPTY_BOUNDS: [[f64; 3]; 2] = [[f64::INFINITY; 3], [f64::NEG_INFINITY; 3]];
+
+fn grow(bounds: &mut [[f64; 3]; 2], p: &[f64; 3]) {
+    for k in 0..3 {
+        bounds[0][k] = bounds[0][k].min(p[k]);
+        bounds[1][k] = bounds[1][k].max(p[k]);
+    }
+}
+
+/// The squared offsets of `q` from the box `bounds` along each axis (0 where `q` is within
+/// the box's range): each is at most the squared coordinate difference of any point in
+/// the box (rounding is monotone), so their sum in `x, y, z` order — the order
+/// [`NearestIndex::dist2`] sums in — is no more than any of their computed distances.
+fn box_offsets(bounds: &[[f64; 3]; 2], q: &[f64; 3]) -> [f64; 3] {
+    let mut off = [0.0; 3];
+    for k in 0..3 {
+        let e = (bounds[0][k] - q[k]).max(q[k] - bounds[1][k]).max(0.0);
+        off[k] = e * e;
+    }
+    off
+}
+
+/// The squared distance from `q` to the box `bounds`: no point in it is nearer.
+fn box_dist2(bounds: &[[f64; 3]; 2], q: &[f64; 3]) -> f64 {
+    let off = box_offsets(bounds, q);
+    off[0] + off[1] + off[2]
+}
+
+/// The squared distance from `q` to the farthest corner of `bounds`: no point in the box
+/// is farther (each coordinate's offset is at most the corner's, and rounding is monotone).
+fn box_far2(bounds: &[[f64; 3]; 2], q: &[f64; 3]) -> f64 {
+    let mut d = 0.0;
+    for k in 0..3 {
+        let e = (bounds[0][k] - q[k]).abs().max((q[k] - bounds[1][k]).abs());
+        d += e * e;
+    }
+    d
 }
 
 impl NearestIndex {
@@ -60,7 +113,9 @@ impl NearestIndex {
     /// Adds `p` with index `self.len()`.
     pub fn insert(&mut self, p: Vector3<f64>) {
         let id = self.points.len() as u32;
-        self.points.push([p.x, p.y, p.z]);
+        let q = [p.x, p.y, p.z];
+        grow(&mut self.bounds, &q);
+        self.points.push(q);
         let mut ids = vec![id];
         while self
             .trees
@@ -77,8 +132,16 @@ impl NearestIndex {
 
     fn build(&self, mut order: Vec<u32>) -> Tree {
         let mut axis = vec![0u8; order.len()];
+        let mut bounds = EMPTY_BOUNDS;
+        for &i in &order {
+            grow(&mut bounds, &self.points[i as usize]);
+        }
         self.build_range(&mut order, &mut axis, 0);
-        Tree { order, axis }
+        Tree {
+            order,
+            axis,
+            bounds,
+        }
     }
 
     fn build_range(&self, order: &mut [u32], axis: &mut [u8], _depth: usize) {
@@ -127,12 +190,29 @@ impl NearestIndex {
         let q = [q.x, q.y, q.z];
         let mut best = (f64::INFINITY, u32::MAX);
         for t in &self.trees {
-            self.nearest_in(t, 0, t.order.len(), &q, &mut best);
+            // A tree whose box is farther than the best cannot hold a nearer point, nor
+            // one as near (its box distance would equal the best's, which is not skipped).
+            let off = box_offsets(&t.bounds, &q);
+            if off[0] + off[1] + off[2] <= best.0 {
+                self.nearest_in(t, 0, t.order.len(), &q, off, &mut best);
+            }
         }
         (best.1 != u32::MAX).then_some(best.1 as usize)
     }
 
-    fn nearest_in(&self, t: &Tree, lo: usize, hi: usize, q: &[f64; 3], best: &mut (f64, u32)) {
+    /// The search of `order[lo..hi]` given `off`, lower bounds on the squared offsets of
+    /// `q` from the subtree's cell along each axis (zero where unknown), whose sum bounds
+    /// the squared distance to any of its points (Arya and Mount's incremental
+    /// distance): a far child is searched only when its bound is within the best.
+    fn nearest_in(
+        &self,
+        t: &Tree,
+        lo: usize,
+        hi: usize,
+        q: &[f64; 3],
+        mut off: [f64; 3],
+        best: &mut (f64, u32),
+    ) {
         if lo >= hi {
             return;
         }
@@ -152,9 +232,16 @@ impl NearestIndex {
         } else {
             ((mid + 1, hi), (lo, mid))
         };
-        self.nearest_in(t, first.0, first.1, q, best);
-        if diff * diff <= best.0 {
-            self.nearest_in(t, second.0, second.1, q, best);
+        self.nearest_in(t, first.0, first.1, q, off, best);
+        // The far cell lies beyond the split plane: along `a`, q is at least |diff| from
+        // it; the other axes' offsets are the parent's. Summed afresh in the order
+        // `dist2` sums (x, y, z): each term is at most a far point's (rounding is
+        // monotone), so `far` never exceeds a far point's computed distance and the
+        // pruning loses no point, not even a tie.
+        off[a] = diff * diff;
+        let far = off[0] + off[1] + off[2];
+        if far <= best.0 {
+            self.nearest_in(t, second.0, second.1, q, off, best);
         }
     }
 
@@ -163,9 +250,15 @@ impl NearestIndex {
     pub fn within(&self, q: &Vector3<f64>, radius: f64) -> Vec<usize> {
         let q = [q.x, q.y, q.z];
         let r2 = radius * radius;
+        // The ball holds every point (a young tree under RRT*'s radius): all, in order.
+        if box_far2(&self.bounds, &q) <= r2 {
+            return (0..self.points.len()).collect();
+        }
         let mut out = Vec::new();
         for t in &self.trees {
-            self.within_in(t, 0, t.order.len(), &q, r2, &mut out);
+            if box_dist2(&t.bounds, &q) <= r2 {
+                self.within_in(t, 0, t.order.len(), &q, r2, &mut out);
+            }
         }
         out.sort_unstable();
         out
@@ -242,8 +335,33 @@ mod test {
             for p in &pts {
                 index.insert(*p);
             }
-            let n = index.nearest(&q).unwrap();
-            prop_assert_eq!((pts[n] - q).norm_squared(), (pts[brute_nearest(&pts, &q)] - q).norm_squared());
+            // The very node, ties to the smaller index (the pruning loses no tie).
+            prop_assert_eq!(index.nearest(&q), Some(brute_nearest(&pts, &q)));
+            let expect: Vec<usize> = (0..pts.len()).filter(|&i| (pts[i] - q).norm_squared() <= r * r).collect();
+            prop_assert_eq!(index.within(&q, r), expect);
+            // A radius about the whole cloud: every point, in order.
+            prop_assert_eq!(index.within(&q, 2.0), (0..pts.len()).collect::<Vec<_>>());
+        }
+
+        #[test]
+        fn lattice_ties_go_to_the_smaller_index(
+            cells in prop::collection::vec((0..5u8, 0..5u8, 0..5u8), 1..150),
+            q in (0..9u8, 0..9u8, 0..9u8),
+            r in 0..6u8,
+        ) {
+            // Points on a 0.25 m lattice, repeated and in any order; queries on the
+            // half-lattice: many exact ties in distance, on the split planes too.
+            let pts: Vec<_> = cells
+                .into_iter()
+                .map(|(x, y, z)| Vector3::new(f64::from(x), f64::from(y), f64::from(z)) * 0.25)
+                .collect();
+            let q = Vector3::new(f64::from(q.0), f64::from(q.1), f64::from(q.2)) * 0.125;
+            let r = f64::from(r) * 0.125;
+            let mut index = NearestIndex::new();
+            for p in &pts {
+                index.insert(*p);
+            }
+            prop_assert_eq!(index.nearest(&q), Some(brute_nearest(&pts, &q)));
             let expect: Vec<usize> = (0..pts.len()).filter(|&i| (pts[i] - q).norm_squared() <= r * r).collect();
             prop_assert_eq!(index.within(&q, r), expect);
         }

@@ -43,10 +43,37 @@ use crate::validity::{Clearance, MotionValidator, StateValidityChecker};
 use nalgebra::Vector3;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use std::cmp::{Ordering, Reverse};
+use std::collections::BinaryHeap;
 use std::time::{Duration, Instant};
 
 /// New nodes closer than this to an existing node are dropped as duplicates, m.
 pub const DUPLICATE_DISTANCE: f64 = 1e-9;
+
+/// A parent candidate `(cost through it, node index)`, ordered by cost (`total_cmp`), then
+/// index: a total order in which no two candidates tie.
+#[derive(Debug, Clone, Copy)]
+struct ParentKey(f64, usize);
+
+impl Ord for ParentKey {
+    fn cmp(&self, other: &Self) -> Ordering {
+        self.0.total_cmp(&other.0).then(self.1.cmp(&other.1))
+    }
+}
+
+impl PartialOrd for ParentKey {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl PartialEq for ParentKey {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other) == Ordering::Equal
+    }
+}
+
+impl Eq for ParentKey {}
 
 #[derive(Debug, Clone)]
 struct Node {
@@ -219,14 +246,24 @@ impl<C: StateValidityChecker + MotionValidator> RrtStar<C> {
                 near.push(c);
             }
         }
-        let mut candidates: Vec<(f64, usize)> = near
+        // The cheapest valid parent: candidates in increasing (cost, index) order, the
+        // same order a full sort gives (the keys are distinct), but popped from a heap as
+        // needed — usually the first is valid, and a sort of the whole neighbourhood (the
+        // RRT* radius spans the young tree) cost more than the motion checks.
+        let mut candidates: BinaryHeap<Reverse<ParentKey>> = near
             .iter()
-            .map(|&i| (self.nodes[i].cost + (self.nodes[i].p - x).norm(), i))
+            .map(|&i| {
+                Reverse(ParentKey(
+                    self.nodes[i].cost + (self.nodes[i].p - x).norm(),
+                    i,
+                ))
+            })
             .collect();
-        candidates.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-        let (cost, parent) = candidates.iter().copied().find(|&(_, i)| {
-            Some(i) == checked || self.checker.check_motion(&self.nodes[i].p, &x)
-        })?;
+        let (cost, parent) = std::iter::from_fn(|| candidates.pop())
+            .map(|Reverse(ParentKey(c, i))| (c, i))
+            .find(|&(_, i)| {
+                Some(i) == checked || self.checker.check_motion(&self.nodes[i].p, &x)
+            })?;
         let new = self.push_node(x, Some(parent), cost);
         for &j in &near {
             if j == parent {
