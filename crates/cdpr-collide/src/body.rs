@@ -202,6 +202,18 @@ impl Body {
         })
     }
 
+    /// The box of half extents `half_extents` placed by `pose`, both already checked (the
+    /// placement of [`crate::OrientedPlatform`], which converts its rotation once).
+    pub(crate) fn cuboid_placed(half_extents: Vector, pose: Iso) -> Self {
+        Self {
+            kind: Kind::Cuboid {
+                shape: Cuboid::new(half_extents),
+                pose,
+            },
+            radius: 0.0,
+        }
+    }
+
     pub(crate) fn from_glam_points(points: &[Vector]) -> Self {
         Self {
             kind: Kind::Hull(PointHull::new(points)),

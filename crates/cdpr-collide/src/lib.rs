@@ -59,6 +59,7 @@ pub mod distance;
 pub mod error;
 pub mod obstacle;
 pub mod obstacle_set;
+pub mod oriented;
 pub mod platform;
 pub mod swept;
 
@@ -69,6 +70,7 @@ pub use distance::{SegmentDistance, Separation, segment_distance};
 pub use error::{CollideError, MAX_COORDINATE};
 pub use obstacle::ObstacleShape;
 pub use obstacle_set::{Nearest, ObstacleSet};
+pub use oriented::OrientedPlatform;
 pub use platform::PlatformShape;
 pub use swept::{
     Subdivision, SweepOptions, SweptBody, interpolate, interpolate_rotation, rotation_angle,

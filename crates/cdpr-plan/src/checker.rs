@@ -6,7 +6,7 @@
 use crate::error::PlanError;
 use crate::space::StateSpace;
 use crate::validity::{CheckCounts, Clearance, MotionValidator, NearMemo, StateValidityChecker};
-use cdpr_collide::{CollideError, Collider, Nearest};
+use cdpr_collide::{CollideError, Collider, Nearest, OrientedPlatform};
 use cdpr_model::{Aabb, Scene};
 use nalgebra::Vector3;
 use std::cell::Cell;
@@ -46,6 +46,8 @@ use std::cell::Cell;
 pub struct CdprChecker {
     collider: Collider,
     space: StateSpace,
+    /// The platform at the space's orientation: its rotation converted once.
+    platform: OrientedPlatform,
     min_clearance: f64,
     counts: Cell<CheckCounts>,
 }
@@ -53,9 +55,11 @@ pub struct CdprChecker {
 impl CdprChecker {
     /// From a collider, the space (workspace and orientation) and `x_lower`, m.
     pub fn new(collider: Collider, space: StateSpace, min_clearance: f64) -> Self {
+        let platform = OrientedPlatform::new(collider.platform, space.orientation);
         Self {
             collider,
             space,
+            platform,
             min_clearance,
             counts: Cell::default(),
         }
@@ -152,7 +156,9 @@ impl StateValidityChecker for CdprChecker {
 
     fn clearance(&self, p: &Vector3<f64>) -> Clearance {
         self.count_clearance();
-        clearance_of(self.collider.platform(&self.space.pose(p)))
+        // `Collider::platform` at the space's pose, the body placed without converting
+        // the rotation again (the same body to the bit).
+        clearance_of(self.platform.at(p).map(|body| self.collider.obstacles.nearest(&body)))
     }
 
     /// The same value as [`clearance`](Self::clearance): the least signed distance over
@@ -166,7 +172,7 @@ impl StateValidityChecker for CdprChecker {
         // asks the obstacle, so an error in them cannot hide the nearest.
         const SLACK: f64 = 1e-9;
         self.count_clearance();
-        let body = match self.collider.platform.at(&self.space.pose(p)) {
+        let body = match self.platform.at(p) {
             Ok(body) => body,
             Err(e) => return clearance_of(Err(e)),
         };
@@ -220,12 +226,11 @@ impl MotionValidator for CdprChecker {
         if !(self.space.contains(a) && self.space.contains(b)) {
             return false;
         }
-        let (pa, pb) = (self.space.pose(a), self.space.pose(b));
         // A long translation first meets the certificate: the platform box surely comes
         // too close to a ball inside an obstacle (a chord through it).
-        if (b - a).norm() >= CERTIFY_FROM && pa.euler == pb.euler {
+        if (b - a).norm() >= CERTIFY_FROM {
             let platform = &self.collider.platform;
-            let rotation = pa.rotation();
+            let rotation = *self.platform.rotation();
             let centre = rotation * platform.center();
             let half = platform.half_extents().unwrap_or_else(Vector3::zeros);
             if self.collider.obstacles.surely_closer_along(
@@ -238,11 +243,7 @@ impl MotionValidator for CdprChecker {
                 return false;
             }
         }
-        let Ok(swept) = self
-            .collider
-            .platform
-            .swept(&pa, &pb, &self.collider.options)
-        else {
+        let Ok(swept) = self.platform.swept(a, b, &self.collider.options) else {
             return false;
         };
         // Valid when no piece of the sweep comes closer than the threshold (plus the
