@@ -158,7 +158,11 @@ impl StateValidityChecker for CdprChecker {
         self.count_clearance();
         // `Collider::platform` at the space's pose, the body placed without converting
         // the rotation again (the same body to the bit).
-        clearance_of(self.platform.at(p).map(|body| self.collider.obstacles.nearest(&body)))
+        clearance_of(
+            self.platform
+                .at(p)
+                .map(|body| self.collider.obstacles.nearest(&body)),
+        )
     }
 
     /// The same value as [`clearance`](Self::clearance): the least signed distance over

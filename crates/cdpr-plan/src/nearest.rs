@@ -14,13 +14,13 @@
 use nalgebra::Vector3;
 
 /// One balanced tree: `order[lo..hi]` is a subtree whose root is `order[(lo + hi) / 2]`,
-/// split along `axis[(lo + hi) / 2]`.
+/// split along `axis[(lo + hi) / 2]`, its points inside `bounds[(lo + hi) / 2]`.
 #[derive(Debug, Clone)]
 struct Tree {
     order: Vec<u32>,
     axis: Vec<u8>,
-    /// The bounding box of the tree's points, `[lo, hi]`.
-    bounds: [[f64; 3]; 2],
+    /// The bounding box `[lo, hi]` of each subtree's points, at its root's place.
+    bounds: Vec<[[f64; 3]; 2]>,
 }
 
 /// Points in R³ indexed for nearest and radius queries; the index of a point is its
@@ -64,23 +64,17 @@ fn grow(bounds: &mut [[f64; 3]; 2], p: &[f64; 3]) {
     }
 }
 
-/// The squared offsets of `q` from the box `bounds` along each axis (0 where `q` is within
-/// the box's range): each is at most the squared coordinate difference of any point in
-/// the box (rounding is monotone), so their sum in `x, y, z` order — the order
-/// [`NearestIndex::dist2`] sums in — is no more than any of their computed distances.
-fn box_offsets(bounds: &[[f64; 3]; 2], q: &[f64; 3]) -> [f64; 3] {
-    let mut off = [0.0; 3];
+/// The squared distance from `q` to the box `bounds` (0 inside), summed in `x, y, z`
+/// order as [`NearestIndex::dist2`] sums: each axis's term is at most the squared
+/// coordinate difference of any point in the box (rounding is monotone), so no point in
+/// it has a smaller computed distance.
+fn box_dist2(bounds: &[[f64; 3]; 2], q: &[f64; 3]) -> f64 {
+    let mut d = 0.0;
     for k in 0..3 {
         let e = (bounds[0][k] - q[k]).max(q[k] - bounds[1][k]).max(0.0);
-        off[k] = e * e;
+        d += e * e;
     }
-    off
-}
-
-/// The squared distance from `q` to the box `bounds`: no point in it is nearer.
-fn box_dist2(bounds: &[[f64; 3]; 2], q: &[f64; 3]) -> f64 {
-    let off = box_offsets(bounds, q);
-    off[0] + off[1] + off[2]
+    d
 }
 
 /// The squared distance from `q` to the farthest corner of `bounds`: no point in the box
@@ -132,11 +126,8 @@ impl NearestIndex {
 
     fn build(&self, mut order: Vec<u32>) -> Tree {
         let mut axis = vec![0u8; order.len()];
-        let mut bounds = EMPTY_BOUNDS;
-        for &i in &order {
-            grow(&mut bounds, &self.points[i as usize]);
-        }
-        self.build_range(&mut order, &mut axis, 0);
+        let mut bounds = vec![EMPTY_BOUNDS; order.len()];
+        self.build_range(&mut order, &mut axis, &mut bounds);
         Tree {
             order,
             axis,
@@ -144,20 +135,20 @@ impl NearestIndex {
         }
     }
 
-    fn build_range(&self, order: &mut [u32], axis: &mut [u8], _depth: usize) {
+    fn build_range(&self, order: &mut [u32], axis: &mut [u8], bounds: &mut [[[f64; 3]; 2]]) {
         let n = order.len();
-        if n <= 1 {
+        if n == 0 {
             return;
         }
-        let mut lo = [f64::INFINITY; 3];
-        let mut hi = [f64::NEG_INFINITY; 3];
+        let mut b = EMPTY_BOUNDS;
         for &i in order.iter() {
-            let p = &self.points[i as usize];
-            for k in 0..3 {
-                lo[k] = lo[k].min(p[k]);
-                hi[k] = hi[k].max(p[k]);
-            }
+            grow(&mut b, &self.points[i as usize]);
         }
+        if n == 1 {
+            bounds[0] = b;
+            return;
+        }
+        let [lo, hi] = b;
         let mut a = 0;
         for k in 1..3 {
             if hi[k] - lo[k] > hi[a] - lo[a] {
@@ -172,10 +163,12 @@ impl NearestIndex {
                 .then(x.cmp(&y))
         });
         axis[mid] = a as u8;
+        bounds[mid] = b;
         let (left, right) = order.split_at_mut(mid);
         let (al, ar) = axis.split_at_mut(mid);
-        self.build_range(left, al, _depth + 1);
-        self.build_range(&mut right[1..], &mut ar[1..], _depth + 1);
+        let (bl, br) = bounds.split_at_mut(mid);
+        self.build_range(left, al, bl);
+        self.build_range(&mut right[1..], &mut ar[1..], &mut br[1..]);
     }
 
     fn dist2(&self, i: u32, q: &[f64; 3]) -> f64 {
@@ -190,33 +183,22 @@ impl NearestIndex {
         let q = [q.x, q.y, q.z];
         let mut best = (f64::INFINITY, u32::MAX);
         for t in &self.trees {
-            // A tree whose box is farther than the best cannot hold a nearer point, nor
-            // one as near (its box distance would equal the best's, which is not skipped).
-            let off = box_offsets(&t.bounds, &q);
-            if off[0] + off[1] + off[2] <= best.0 {
-                self.nearest_in(t, 0, t.order.len(), &q, off, &mut best);
-            }
+            self.nearest_in(t, 0, t.order.len(), &q, &mut best);
         }
         (best.1 != u32::MAX).then_some(best.1 as usize)
     }
 
-    /// The search of `order[lo..hi]` given `off`, lower bounds on the squared offsets of
-    /// `q` from the subtree's cell along each axis (zero where unknown), whose sum bounds
-    /// the squared distance to any of its points (Arya and Mount's incremental
-    /// distance): a far child is searched only when its bound is within the best.
-    fn nearest_in(
-        &self,
-        t: &Tree,
-        lo: usize,
-        hi: usize,
-        q: &[f64; 3],
-        mut off: [f64; 3],
-        best: &mut (f64, u32),
-    ) {
+    /// The search of the subtree `order[lo..hi]`: skipped when its bounding box is
+    /// farther than the best (then every point in it is: not even a tie is lost), else
+    /// its root, then the child on `q`'s side of the split first.
+    fn nearest_in(&self, t: &Tree, lo: usize, hi: usize, q: &[f64; 3], best: &mut (f64, u32)) {
         if lo >= hi {
             return;
         }
         let mid = lo + (hi - lo) / 2;
+        if box_dist2(&t.bounds[mid], q) > best.0 {
+            return;
+        }
         let i = t.order[mid];
         let d = self.dist2(i, q);
         if d < best.0 || (d == best.0 && i < best.1) {
@@ -226,22 +208,12 @@ impl NearestIndex {
             return;
         }
         let a = t.axis[mid] as usize;
-        let diff = q[a] - self.points[i as usize][a];
-        let (first, second) = if diff < 0.0 {
-            ((lo, mid), (mid + 1, hi))
+        if q[a] < self.points[i as usize][a] {
+            self.nearest_in(t, lo, mid, q, best);
+            self.nearest_in(t, mid + 1, hi, q, best);
         } else {
-            ((mid + 1, hi), (lo, mid))
-        };
-        self.nearest_in(t, first.0, first.1, q, off, best);
-        // The far cell lies beyond the split plane: along `a`, q is at least |diff| from
-        // it; the other axes' offsets are the parent's. Summed afresh in the order
-        // `dist2` sums (x, y, z): each term is at most a far point's (rounding is
-        // monotone), so `far` never exceeds a far point's computed distance and the
-        // pruning loses no point, not even a tie.
-        off[a] = diff * diff;
-        let far = off[0] + off[1] + off[2];
-        if far <= best.0 {
-            self.nearest_in(t, second.0, second.1, q, off, best);
+            self.nearest_in(t, mid + 1, hi, q, best);
+            self.nearest_in(t, lo, mid, q, best);
         }
     }
 
@@ -256,14 +228,14 @@ impl NearestIndex {
         }
         let mut out = Vec::new();
         for t in &self.trees {
-            if box_dist2(&t.bounds, &q) <= r2 {
-                self.within_in(t, 0, t.order.len(), &q, r2, &mut out);
-            }
+            self.within_in(t, 0, t.order.len(), &q, r2, &mut out);
         }
         out.sort_unstable();
         out
     }
 
+    /// The subtree `order[lo..hi]`'s points within `√r2` of `q`: none when its bounding
+    /// box is farther, all when its farthest corner is within.
     fn within_in(
         &self,
         t: &Tree,
@@ -277,21 +249,20 @@ impl NearestIndex {
             return;
         }
         let mid = lo + (hi - lo) / 2;
+        let b = &t.bounds[mid];
+        if box_dist2(b, q) > r2 {
+            return;
+        }
+        if box_far2(b, q) <= r2 {
+            out.extend(t.order[lo..hi].iter().map(|&i| i as usize));
+            return;
+        }
         let i = t.order[mid];
         if self.dist2(i, q) <= r2 {
             out.push(i as usize);
         }
-        if hi - lo == 1 {
-            return;
-        }
-        let a = t.axis[mid] as usize;
-        let diff = q[a] - self.points[i as usize][a];
-        if diff <= 0.0 || diff * diff <= r2 {
-            self.within_in(t, lo, mid, q, r2, out);
-        }
-        if diff >= 0.0 || diff * diff <= r2 {
-            self.within_in(t, mid + 1, hi, q, r2, out);
-        }
+        self.within_in(t, lo, mid, q, r2, out);
+        self.within_in(t, mid + 1, hi, q, r2, out);
     }
 }
 
