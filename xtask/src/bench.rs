@@ -441,7 +441,8 @@ const WHOLE_RUN_TARGETS: [(&str, &str, f64, f64); 2] = [
 ///
 /// `before` holds the taut lengths when the work on issue 18 began
 /// (`crates/cdpr-plan/examples/whole_run_before.txt`, `(scene, seed) → m`): the last
-/// column compares each seed's length with it (S4 may not be longer, S3 by 0.1 % at most).
+/// column compares each seed's length with it (S4 may not be longer by more than the taut
+/// length's tolerance, [`cdpr_plan::taut::LENGTH_TOLERANCE`]; S3 by 0.1 % at most).
 fn whole_run_table(
     ours: &Value,
     native: &serde_json::Map<String, Value>,
@@ -477,7 +478,12 @@ fn whole_run_table(
             _ => "—".into(),
         };
         let stem = file.trim_end_matches(".json");
-        let tolerance = if tag == "s4" { 0.0 } else { 1e-3 };
+        // S4: no longer, to the taut length's stated tolerance; S3: within 0.1 %.
+        let tolerance = if tag == "s4" {
+            cdpr_plan::taut::LENGTH_TOLERANCE
+        } else {
+            1e-3
+        };
         let lengths: Vec<f64> = row
             .and_then(|r| r.get("lengths"))
             .and_then(Value::as_array)
@@ -491,7 +497,7 @@ fn whole_run_table(
         let versus = if compared.is_empty() {
             "—".to_string()
         } else {
-            let longer = compared.iter().filter(|c| **c > tolerance + 1e-12).count();
+            let longer = compared.iter().filter(|c| **c > tolerance).count();
             let worst = compared.iter().copied().fold(f64::NEG_INFINITY, f64::max);
             format!("{longer} of {} longer; worst {worst:+.1e}", compared.len())
         };

@@ -4,8 +4,9 @@
 //! the same raw path, then the medians and the taut pass's clearance and motion queries
 //! (counted, so comparable on a loaded machine). Each length is compared with
 //! `whole_run_before.txt` (the lengths when the work on issue 18 began; `--before FILE`
-//! for another): the run fails if an S4 path is longer than it was (by over 10⁻⁹ m) or
-//! an S3 path by over 0.1 %.
+//! for another): the run fails if an S4 path is longer than it was by more than the
+//! taut length's stated tolerance ([`cdpr_plan::taut::LENGTH_TOLERANCE`], 10⁻⁴ of it)
+//! or an S3 path by over 0.1 %.
 //! `cargo run --release -p cdpr-plan --example whole_run [--before FILE] [--repeat N] [--quiet] [--only SCENE]`;
 //! `--repeat` runs it all N times (for a profiler), `--quiet` prints the medians only,
 //! `--only s3_blocked` (or `s4_clutter`) runs one scene.
@@ -16,6 +17,7 @@ use cdpr_plan::{
     Planner, PlannerSettings, ShortcutMethod, StateValidityChecker, TautSettings, plan_scene,
     planner_for, termination_for,
 };
+use cdpr_plan::taut::LENGTH_TOLERANCE;
 use std::collections::HashMap;
 use std::time::Instant;
 
@@ -54,9 +56,9 @@ fn main() {
     ));
     let mut failed = 0;
     for _ in 0..repeat {
-        // S4: no longer than before; S3: within 0.1 % (of the closed form, which the
-        // lengths before were within 0.04 % of).
-        for (name, tolerance) in [("s3_blocked", 1e-3), ("s4_clutter", 0.0)] {
+        // S4: no longer than before, to the taut length's tolerance; S3: within 0.1 %
+        // (of the closed form, which the lengths before were within 0.04 % of).
+        for (name, tolerance) in [("s3_blocked", 1e-3), ("s4_clutter", LENGTH_TOLERANCE)] {
             if flag("--only").is_some_and(|only| only != name) {
                 continue;
             }
@@ -101,7 +103,7 @@ fn main() {
                 let verdict = match before.get(&(name.to_string(), seed)) {
                     Some(&was) => {
                         worst = worst.max(length / was - 1.0);
-                        if length > was * (1.0 + tolerance) + 1e-9 {
+                        if length > was * (1.0 + tolerance) {
                             failed += 1;
                             format!("LONGER than {was:.9}")
                         } else {

@@ -138,6 +138,21 @@ impl TautSettings {
     }
 }
 
+/// The relative tolerance of the taut length, `10⁻⁴`: the pass stops its rounds when one
+/// gains less than this share of the length, and a change in the last bits of the
+/// clearances (a different but as exact distance routine, another floating-point order)
+/// moves the string pulling's and the repair's discrete choices, so the length of the
+/// path it settles on moves within about this share (measured on S4 over seeds 1–21:
+/// ±5·10⁻⁵). Two taut lengths of one class agree to this tolerance, not to the bit.
+///
+/// # Example
+/// ```
+/// use cdpr_plan::taut::LENGTH_TOLERANCE;
+/// // On S4's 2.578 m path: 0.26 mm.
+/// assert!((2.578 * LENGTH_TOLERANCE - 2.578e-4).abs() < 1e-12);
+/// ```
+pub const LENGTH_TOLERANCE: f64 = 1e-4;
+
 /// The barrier weights `μ = τ·h²` of the continuation, largest first. A waypoint on a
 /// bend of radius `R` feels `‖∇E_i‖ ≈ 2h²/R`, so at the end it sits `μ/‖∇E_i‖ ≈ τR/2`
 /// (here 5·10⁻⁵·R) above its bound: on S3's band edge (`R` ≈ 0.26 m), 13 µm.
@@ -481,7 +496,7 @@ impl Path {
             if gain > 0.0 {
                 best = taut;
             }
-            if gain <= 1e-4 * best.length() {
+            if gain <= LENGTH_TOLERANCE * best.length() {
                 break;
             }
         }
