@@ -260,14 +260,17 @@ fn columns_with_rotation(
             });
         }
         let u = l_vec / l;
-        match robot.motion {
+        // One call of `f` (not one per pattern): a single call site lets the compiler
+        // inline the caller's callback into the loop.
+        let (col, n) = match robot.motion {
             MotionPattern::Spatial6 => {
                 let mo = r.cross(&u);
-                f(i, &[u[0], u[1], u[2], mo[0], mo[1], mo[2]]);
+                ([u[0], u[1], u[2], mo[0], mo[1], mo[2]], 6)
             }
-            MotionPattern::Translational3 => f(i, &[u[0], u[1], u[2]]),
-            MotionPattern::Planar3 => f(i, &[u[0], u[1], r[0] * u[1] - r[1] * u[0]]),
-        }
+            MotionPattern::Translational3 => ([u[0], u[1], u[2], 0.0, 0.0, 0.0], 3),
+            MotionPattern::Planar3 => ([u[0], u[1], r[0] * u[1] - r[1] * u[0], 0.0, 0.0, 0.0], 3),
+        };
+        f(i, &col[..n]);
     }
     Ok(())
 }

@@ -3,11 +3,15 @@
 //! hot paths per run.
 //!
 //! Usage: `cargo run --release -p cdpr-tension --example profile_s2 -- MODE [N]` with MODE
-//! `full` (J, QR, clip polygon, centroid), `feasible` (`external_wrench` +
+//! `full` (J, QR, clip polygon, centroid), `centroid_at_pose` (the same on the stack,
+//! `centroid_tensions_at_pose`), `feasible` (`external_wrench` +
 //! `is_wrench_feasible`), `feasible_at_pose` (`is_feasible_at_pose`) or `wrench` (J only).
 
 use cdpr_model::{Pose, Scene};
-use cdpr_tension::{Method, Policy, TensionProblem, is_feasible_at_pose, is_wrench_feasible};
+use cdpr_tension::{
+    Method, Policy, TensionProblem, centroid_tensions_at_pose, is_feasible_at_pose,
+    is_wrench_feasible,
+};
 use std::hint::black_box;
 use std::path::PathBuf;
 
@@ -38,6 +42,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ])
     };
     let mut count = 0usize;
+    let mut t = [0.0; 8];
     for k in 0..n {
         let p = black_box(pose(k));
         let ok = match mode.as_str() {
@@ -46,6 +51,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     .distribute(Method::Clip, Some(Policy::Centroid))?
                     .feasible
             }
+            "centroid_at_pose" => centroid_tensions_at_pose(robot, &p, load, &mut t)?.is_some(),
             "feasible" => {
                 let w = robot.external_wrench(&p, load);
                 is_wrench_feasible(robot, &p, w.as_slice())?

@@ -316,15 +316,15 @@ pub(crate) fn factor<const N: usize>(
     // spares the bounds checks; the factorisation stays latency-bound; see the module docs
     // for its time against nalgebra's ColPivQR).
     match m {
-        4 => factor_m::<N, 4>(a, m, w, pose, t_p, basis),
-        5 => factor_m::<N, 5>(a, m, w, pose, t_p, basis),
-        6 => factor_m::<N, 6>(a, m, w, pose, t_p, basis),
-        7 => factor_m::<N, 7>(a, m, w, pose, t_p, basis),
-        8 => factor_m::<N, 8>(a, m, w, pose, t_p, basis),
-        9 => factor_m::<N, 9>(a, m, w, pose, t_p, basis),
-        10 => factor_m::<N, 10>(a, m, w, pose, t_p, basis),
-        12 => factor_m::<N, 12>(a, m, w, pose, t_p, basis),
-        _ => factor_m::<N, 0>(a, m, w, pose, t_p, basis),
+        4 => factor_m::<N, 4>(a, m, None, w, pose, t_p, basis),
+        5 => factor_m::<N, 5>(a, m, None, w, pose, t_p, basis),
+        6 => factor_m::<N, 6>(a, m, None, w, pose, t_p, basis),
+        7 => factor_m::<N, 7>(a, m, None, w, pose, t_p, basis),
+        8 => factor_m::<N, 8>(a, m, None, w, pose, t_p, basis),
+        9 => factor_m::<N, 9>(a, m, None, w, pose, t_p, basis),
+        10 => factor_m::<N, 10>(a, m, None, w, pose, t_p, basis),
+        12 => factor_m::<N, 12>(a, m, None, w, pose, t_p, basis),
+        _ => factor_m::<N, 0>(a, m, None, w, pose, t_p, basis),
     }
 }
 
@@ -359,11 +359,15 @@ fn axpy(y: &mut [f64], d: f64, x: &[f64]) {
 /// [`factor`] with `m = M` fixed at compile time, or read from `m_dyn` when `M = 0`.
 ///
 /// Householder QR with column pivoting `Jᵀ·P = Q·R`; then
-/// `t_p = Q₁·y = (Jᵀ·P)·R⁻¹·y` with `Rᵀ·y = −Pᵀ·w` (from a copy of `Jᵀ`, a
-/// matrix–vector product rather than `n` reflections), and `N = Q·[0; I]`.
-fn factor_m<const N: usize, const M: usize>(
+/// `t_p = Q₁·y = (Jᵀ·P)·R⁻¹·y` with `Rᵀ·y = −Pᵀ·w` (from the original `Jᵀ`, a
+/// matrix–vector product rather than `n` reflections), and `N = Q·[0; I]`. The original
+/// is `j_cols` (`J`'s `m` columns, `Jᵀ`'s rows) when the caller still has them, else a
+/// copy of `a` made first; the same numbers either way.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn factor_m<const N: usize, const M: usize>(
     a: &mut [f64],
     m_dyn: usize,
+    j_cols: Option<&[[f64; N]]>,
     w: &[f64; N],
     pose: &Pose,
     t_p: &mut [f64],
@@ -372,9 +376,19 @@ fn factor_m<const N: usize, const M: usize>(
     let m = if M == 0 { m_dyn } else { M };
     debug_assert_eq!(m, m_dyn);
     let a = &mut a[..m * N];
-    let mut orig_scratch = Scratch::<f64, 96>::new(0.0);
-    let orig = orig_scratch.slice(m * N);
-    orig.copy_from_slice(a);
+    let mut orig_scratch;
+    let orig: &[f64] = match j_cols {
+        Some(cols) => {
+            debug_assert_eq!(cols.len(), m);
+            &[]
+        }
+        None => {
+            orig_scratch = Scratch::<f64, 96>::new(0.0);
+            let orig = orig_scratch.slice(m * N);
+            orig.copy_from_slice(a);
+            orig
+        }
+    };
     let mut st = QrState::<N> {
         perm: [0; N],
         diag: [0.0; N],
@@ -422,7 +436,16 @@ fn factor_m<const N: usize, const M: usize>(
     }
     t_p.fill(0.0);
     for c in 0..N {
-        axpy(t_p, -z[c], &orig[perm[c] * m..(perm[c] + 1) * m]);
+        let (d, pc) = (-z[c], perm[c]);
+        match j_cols {
+            // Column pc of Jᵀ is entry pc of each column of J: the axpy's operations.
+            Some(cols) => {
+                for (p, col) in t_p.iter_mut().zip(&cols[..m]) {
+                    *p -= d * col[pc];
+                }
+            }
+            None => axpy(t_p, d, &orig[pc * m..(pc + 1) * m]),
+        }
     }
     // N = H₀·H₁·…·H_{n−1}·[0; I].
     for (c, col) in basis.chunks_exact_mut(m).enumerate() {
@@ -576,9 +599,9 @@ mod test {
             let mut t_p = vec![0.0; m];
             let mut basis = vec![0.0; m * 2];
             if fixed {
-                factor_m::<6, 8>(&mut a, m, &w, &pose, &mut t_p, &mut basis).unwrap();
+                factor_m::<6, 8>(&mut a, m, None, &w, &pose, &mut t_p, &mut basis).unwrap();
             } else {
-                factor_m::<6, 0>(&mut a, m, &w, &pose, &mut t_p, &mut basis).unwrap();
+                factor_m::<6, 0>(&mut a, m, None, &w, &pose, &mut t_p, &mut basis).unwrap();
             }
             (t_p, basis)
         };

@@ -23,7 +23,7 @@
 use crate::TensionProblem;
 use crate::error::TensionError;
 use crate::halfplane::{HalfPlane, cable_half_planes};
-use crate::nullspace::factor;
+use crate::nullspace::factor_m;
 use crate::polygon::vertices::Vertices;
 use crate::polygon::{centroid_of, clip_into};
 use crate::problem::{Bound, check_len, scale_of};
@@ -75,44 +75,66 @@ pub fn centroid_tensions_at_pose(
             found: tensions.len(),
         });
     }
-    if robot.motion.dof() == 6 {
-        centroid_n::<6>(robot, pose, load, tensions)
-    } else {
-        centroid_n::<3>(robot, pose, load, tensions)
+    // The two redundancy-2 shapes get a copy with `m` known at compile time (fixed
+    // lengths: the loops unroll and lose their bounds checks); any other `m` ends in an
+    // error, found in the same order by the general copy.
+    match (robot.motion.dof(), m) {
+        (6, 8) => centroid_n::<6, 8, 8>(robot, pose, load, tensions),
+        (3, 5) => centroid_n::<3, 5, 5>(robot, pose, load, tensions),
+        (6, _) => centroid_n::<6, 0, 16>(robot, pose, load, tensions),
+        _ => centroid_n::<3, 0, 32>(robot, pose, load, tensions),
     }
 }
 
-/// [`centroid_tensions_at_pose`] for `N` wrench components.
-#[inline(always)]
-fn centroid_n<const N: usize>(
+/// [`centroid_tensions_at_pose`] for `N` wrench components and `M` cables (`M = 0`: read
+/// from `robot`), its buffers on the stack for up to `C` cables (no larger than needed:
+/// the stack buffers are zero-filled on every call). Not inlined: one function per shape
+/// keeps each small enough for its own closures (the bounds and the half-plane pushes)
+/// to be inlined.
+fn centroid_n<const N: usize, const M: usize, const C: usize>(
     robot: &Robot,
     pose: &Pose,
     load: &Load,
     tensions: &mut [f64],
 ) -> Result<Option<[f64; 2]>, TensionError> {
-    let m = robot.cables.len();
-    // Jᵀ column-major (m × N): entry (i, k) is J_ki; then w in the pattern's rows.
-    let mut a_scratch = Scratch::<f64, 96>::new(0.0);
-    let a = a_scratch.slice(m * N);
-    // The first non-finite entry of J in its own (column-major) order, as the null space
-    // checks them.
-    let mut non_finite = None;
+    let m = if M == 0 { robot.cables.len() } else { M };
+    debug_assert_eq!(m, robot.cables.len());
+    // J column by column (a plain copy: the callback inlines), then transposed.
+    let mut cols_scratch = Scratch::<[f64; N], C>::new([0.0; N]);
+    let cols = cols_scratch.slice(m);
     let full = robot.for_each_wrench_column_with_external_wrench(pose, load, |i, col| {
+        cols[i].copy_from_slice(col)
+    })?;
+    let cols = &cols[..m];
+    // Jᵀ column-major (m × N): entry (i, k) is J_ki.
+    let mut a_scratch = Scratch::<[f64; N], C>::new([0.0; N]);
+    let a = &mut a_scratch.slice(m).as_flattened_mut()[..m * N];
+    let mut all_finite = true;
+    for (i, col) in cols.iter().enumerate() {
         for (k, &v) in col.iter().enumerate() {
             a[k * m + i] = v;
-            if !v.is_finite() && non_finite.is_none() {
-                non_finite = Some((i * N + k, v));
-            }
+            all_finite &= v.is_finite();
         }
-    })?;
+    }
+    // The first non-finite entry of J in its own (column-major) order, as the null space
+    // checks them.
+    let non_finite = if all_finite {
+        None
+    } else {
+        cols.as_flattened()
+            .iter()
+            .enumerate()
+            .find(|(_, v)| !v.is_finite())
+            .map(|(index, &v)| (index, v))
+    };
     let mut w = [0.0; N];
     for (wk, &k) in w.iter_mut().zip(robot.motion.spatial_components()) {
         *wk = full[k];
     }
     // The checks of `TensionProblem::at_pose`, in its order.
     check_len("w", &w, N)?;
-    let mut bounds_scratch = Scratch::<f64, 32>::new(0.0);
-    let bounds = bounds_scratch.slice(2 * m);
+    let mut bounds_scratch = Scratch::<[f64; 2], C>::new([0.0; 2]);
+    let bounds = &mut bounds_scratch.slice(m).as_flattened_mut()[..2 * m];
     let (t_min, t_max) = bounds.split_at_mut(m);
     for (i, c) in robot.cables.iter().enumerate() {
         (t_min[i], t_max[i]) = (c.t_min, c.t_max);
@@ -146,10 +168,10 @@ fn centroid_n<const N: usize>(
             found: r,
         });
     }
-    let mut out_scratch = Scratch::<f64, 48>::new(0.0);
-    let out = out_scratch.slice(3 * m);
+    let mut out_scratch = Scratch::<[f64; 3], C>::new([0.0; 3]);
+    let out = &mut out_scratch.slice(m).as_flattened_mut()[..3 * m];
     let (t_p, basis) = out.split_at_mut(m);
-    factor::<N>(a, m, &w, pose, t_p, basis)?;
+    factor_m::<N, M>(a, m, Some(cols), &w, pose, t_p, basis)?;
     let (n0, n1) = basis.split_at(m);
     // The rows' bounds lo_i = t_min,i − t_p,i and hi_i = t_max,i − t_p,i, in place.
     for ((lo, hi), &tp) in t_min.iter_mut().zip(t_max.iter_mut()).zip(t_p.iter()) {
@@ -158,13 +180,14 @@ fn centroid_n<const N: usize>(
     let (lo, hi) = (&*t_min, &*t_max);
     let row = |i: usize| (lo[i], hi[i]);
     let scale = scale_of(m, row);
-    let mut planes_scratch = Scratch::<HalfPlane, 32>::new(HalfPlane {
+    let plane = HalfPlane {
         normal: [0.0; 2],
         offset: 0.0,
         cable: 0,
         bound: Bound::Min,
-    });
-    let planes = planes_scratch.slice(2 * m);
+    };
+    let mut planes_scratch = Scratch::<[HalfPlane; 2], C>::new([plane; 2]);
+    let planes = &mut planes_scratch.slice(m).as_flattened_mut()[..2 * m];
     let mut count = 0;
     let (radius, violated) = cable_half_planes(n0, n1, row, scale, |h| {
         planes[count] = h;
