@@ -142,10 +142,13 @@ pub fn is_wrench_feasible(robot: &Robot, pose: &Pose, w: &[f64]) -> Result<bool,
 pub fn is_feasible_at_pose(robot: &Robot, pose: &Pose, load: &Load) -> Result<bool, TensionError> {
     let rows = robot.motion.spatial_components();
     let bounds = |i: usize| (robot.cables[i].t_min, robot.cables[i].t_max);
-    let (fast, w) = if rows.len() == 6 {
-        by_columns::<6>(robot, pose, load, bounds)?
-    } else {
-        by_columns::<3>(robot, pose, load, bounds)?
+    // The columns' stack buffer no larger than needed up to 8 cables (it is zero-filled
+    // on every call).
+    let (fast, w) = match (rows.len() == 6, robot.cables.len() <= 8) {
+        (true, true) => by_columns::<6, 9>(robot, pose, load, bounds)?,
+        (true, false) => by_columns::<6, 17>(robot, pose, load, bounds)?,
+        (false, true) => by_columns::<3, 9>(robot, pose, load, bounds)?,
+        (false, false) => by_columns::<3, 17>(robot, pose, load, bounds)?,
     };
     let w = &w[..rows.len()];
     match fast {
@@ -156,15 +159,16 @@ pub fn is_feasible_at_pose(robot: &Robot, pose: &Pose, load: &Load) -> Result<bo
 
 /// [`eliminate`] on `[J | −w]` written column by column from `robot` at `pose` (`R(pose)`
 /// evaluated once for `J` and `w`); also returns `w` in the pattern's rows (the first
-/// `N` entries), for the slower paths when the elimination cannot decide.
-fn by_columns<const N: usize>(
+/// `N` entries), for the slower paths when the elimination cannot decide. The columns
+/// are on the stack up to `C − 1` cables.
+fn by_columns<const N: usize, const C: usize>(
     robot: &Robot,
     pose: &Pose,
     load: &Load,
     bounds: impl Fn(usize) -> (f64, f64),
 ) -> Result<(Option<bool>, [f64; 6]), TensionError> {
     let m = robot.cables.len();
-    let mut cols_scratch = Scratch::<[f64; N], 17>::new([0.0; N]);
+    let mut cols_scratch = Scratch::<[f64; N], C>::new([0.0; N]);
     let cols = cols_scratch.slice(m + 1);
     let full = robot.for_each_wrench_column_with_external_wrench(pose, load, |i, col| {
         cols[i].copy_from_slice(col)
@@ -214,10 +218,11 @@ pub(crate) fn pivot<const N: usize>(cols: &mut [[f64; N]], k: usize, pr: usize, 
     }
 }
 
-/// [`pivot`] on the columns that are read again after it: `c` onwards (the later
+/// [`pivot`] on the columns that are read again after it: those after `c` (the later
 /// columns and `−w`) and the earlier ones in `earlier_free` (passed over for want of a
-/// pivot); the earlier basic columns, which no one reads again, are left as they are.
-/// Each column it touches gets the same values as from [`pivot`].
+/// pivot); the basic columns, `c` itself and the earlier ones, which no one reads again
+/// (`c` would become `e_k`), are not reduced. Each column it reduces gets the same
+/// values as from [`pivot`].
 #[inline(always)]
 fn pivot_from<const N: usize>(
     cols: &mut [[f64; N]],
@@ -235,7 +240,7 @@ fn pivot_from<const N: usize>(
         }
     }
     let (inv, f) = pivot_row(&cols[c], k);
-    for col in cols[c..].iter_mut() {
+    for col in cols[c + 1..].iter_mut() {
         reduce_column(col, k, inv, &f);
     }
     for &j in earlier_free {
@@ -273,27 +278,33 @@ fn eliminate<const N: usize>(
     bounds: impl Fn(usize) -> (f64, f64),
 ) -> Option<bool> {
     let m = cols.len() - 1;
-    // max |J_ij| through the bits: for finite non-negative floats the integer order is
-    // the numeric order, and an integer max is a branch-free select.
-    let mut max_bits = 0u64;
+    // max |J_ij| and whether all are finite, without branches: per row a running max and
+    // a sum of `v − v` (+0 while every v is finite, NaN from the first ±∞ or NaN on), so
+    // that the loop over the rows vectorises. `fmax` is one `maxsd`; with every |J_ij|
+    // finite and ≥ +0 the largest is the same number in any order, and so are its bits.
+    let (mut max_row, mut nan_row) = ([0.0f64; N], [0.0f64; N]);
     for col in cols[..m].iter() {
-        for &v in col {
-            if !v.is_finite() {
-                return None;
+        for k in 0..N {
+            max_row[k] = fmax(max_row[k], col[k].abs());
+            #[allow(clippy::eq_op)] // v − v is +0 exactly when v is finite
+            {
+                nan_row[k] += col[k] - col[k];
             }
-            max_bits = max_bits.max(v.abs().to_bits());
         }
     }
-    let max_abs = f64::from_bits(max_bits);
+    if !nan_row.iter().all(|&z| z == 0.0) {
+        return None;
+    }
+    let max_abs = max_row.iter().fold(0.0f64, |a, &b| fmax(a, b));
     for k in 0..N {
         cols[m][k] = -w[k];
     }
     let threshold = 1e-4 * max_abs;
     let mut basic = [usize::MAX; N];
-    let mut is_basic_scratch = Scratch::<bool, 32>::new(false);
+    let mut is_basic_scratch = Scratch::<bool, 16>::new(false);
     let is_basic = is_basic_scratch.slice(m);
     let r = m - N;
-    let mut free_scratch = Scratch::<usize, 32>::new(0);
+    let mut free_scratch = Scratch::<usize, 8>::new(0);
     let free = free_scratch.slice(r);
     let mut passed_over = 0;
     let mut k = 0;
@@ -346,20 +357,54 @@ fn eliminate<const N: usize>(
         scale = fmax(scale, c.abs());
     }
     let tol = INSIDE_TOLERANCE * scale;
-    let need = r * r + 3 * r;
-    let mut scratch = Scratch::<f64, 96>::new(0.0);
-    let buf = scratch.slice(need);
+    let (cols, c) = cols.split_at(m);
+    let c = &c[0];
+    // r known at compile time for the common redundancies: the loops unroll, the free
+    // columns are taken by reference once (no bounds checks in the loops) and the work
+    // space is a small array; the same arithmetic either way.
+    match r {
+        1 => {
+            let mut buf = [0.0; 4];
+            let fc = [&cols[free[0]]];
+            decide::<N, 1>(&fc, c, free, &basic, &bounds, tol, &mut buf)
+        }
+        2 => {
+            let mut buf = [0.0; 10];
+            let fc = [&cols[free[0]], &cols[free[1]]];
+            decide::<N, 2>(&fc, c, free, &basic, &bounds, tol, &mut buf)
+        }
+        _ => {
+            let mut fc_scratch = Scratch::<&[f64; N], 8>::new(c);
+            let fc = fc_scratch.slice(r);
+            for (d, &f) in fc.iter_mut().zip(free.iter()) {
+                *d = &cols[f];
+            }
+            let mut scratch = Scratch::<f64, 88>::new(0.0);
+            let buf = scratch.slice(r * r + 3 * r);
+            decide::<N, 0>(fc, c, free, &basic, &bounds, tol, buf)
+        }
+    }
+}
+
+/// The end of [`eliminate`] once `[J | −w]` is reduced: the closed-form point, then the
+/// dual active-set method. `fc` holds the reduced free columns (those of the cables
+/// `free`), `c` the reduced `−w`, `buf` `r² + 3r` numbers to work in; `R` as in
+/// [`closed_form_point`].
+#[inline(always)]
+fn decide<const N: usize, const R: usize>(
+    fc: &[&[f64; N]],
+    c: &[f64; N],
+    free: &[usize],
+    basic: &[usize; N],
+    bounds: &impl Fn(usize) -> (f64, f64),
+    tol: f64,
+    buf: &mut [f64],
+) -> Option<bool> {
+    let (r, m) = (free.len(), free.len() + N);
     let (g, rest) = buf.split_at_mut(r * r);
     let (rhs, rest) = rest.split_at_mut(r);
     let (lambda, row_buf) = rest.split_at_mut(r);
-    // r known at compile time for the common redundancies (the loops unroll; the same
-    // arithmetic either way).
-    let inside = match r {
-        1 => closed_form_point::<N, 1>(cols, free, &basic, &bounds, tol, g, rhs, lambda),
-        2 => closed_form_point::<N, 2>(cols, free, &basic, &bounds, tol, g, rhs, lambda),
-        _ => closed_form_point::<N, 0>(cols, free, &basic, &bounds, tol, g, rhs, lambda),
-    };
-    if inside {
+    if closed_form_point::<N, R>(fc, c, free, basic, bounds, tol, g, rhs, lambda) {
         return Some(true);
     }
     let mut ineq = Inequalities::new(r, m, tol);
@@ -370,10 +415,10 @@ fn eliminate<const N: usize>(
         ineq.push_cable(f, row_buf, lo, hi);
     }
     for row in 0..N {
-        for (q, &f) in free.iter().enumerate() {
-            row_buf[q] = -cols[f][row];
+        for (x, cq) in row_buf.iter_mut().zip(fc.iter()) {
+            *x = -cq[row];
         }
-        let c = cols[m][row];
+        let c = c[row];
         let (lo, hi) = bounds(basic[row]);
         ineq.push_cable(basic[row], row_buf, lo - c, hi - c);
     }
@@ -386,11 +431,14 @@ fn eliminate<const N: usize>(
 
 /// The closed-form point of [`eliminate`] (written to `lambda`) and whether it meets
 /// every bound within `tol`: the `λ` nearest to `t_m = (t_min + t_max)/2` in the tension
-/// norm. `R` is the redundancy `r = free.len()` when known at compile time, else 0.
+/// norm. `fc` holds the reduced free columns (those of the cables `free`), `c` the
+/// reduced `−w`. `R` is the redundancy `r = free.len()` when known at compile time,
+/// else 0.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn closed_form_point<const N: usize, const R: usize>(
-    cols: &[[f64; N]],
+    fc: &[&[f64; N]],
+    c: &[f64; N],
     free: &[usize],
     basic: &[usize; N],
     bounds: &impl Fn(usize) -> (f64, f64),
@@ -400,8 +448,13 @@ fn closed_form_point<const N: usize, const R: usize>(
     lambda: &mut [f64],
 ) -> bool {
     let r = if R == 0 { free.len() } else { R };
-    let m = cols.len() - 1;
-    let (free, g, rhs, lambda) = (&free[..r], &mut g[..r * r], &mut rhs[..r], &mut lambda[..r]);
+    let (fc, free, g, rhs, lambda) = (
+        &fc[..r],
+        &free[..r],
+        &mut g[..r * r],
+        &mut rhs[..r],
+        &mut lambda[..r],
+    );
     // The closed-form point: the λ nearest to t_m = (t_min + t_max)/2 in the tension
     // norm, λ = (I + FᵀF)⁻¹·(t_m,F + Fᵀ·(c − t_m,B)) — the same point the null-space
     // query tries first.
@@ -414,11 +467,11 @@ fn closed_form_point<const N: usize, const R: usize>(
         rhs[q] = mid(f);
     }
     for row in 0..N {
-        let resid = cols[m][row] - mid(basic[row]);
-        for (q, &fq) in free.iter().enumerate() {
-            rhs[q] += cols[fq][row] * resid;
-            for (p, &fp) in free.iter().enumerate() {
-                g[q * r + p] += cols[fq][row] * cols[fp][row];
+        let resid = c[row] - mid(basic[row]);
+        for (q, cq) in fc.iter().enumerate() {
+            rhs[q] += cq[row] * resid;
+            for (p, cp) in fc.iter().enumerate() {
+                g[q * r + p] += cq[row] * cp[row];
             }
         }
     }
@@ -439,17 +492,21 @@ fn closed_form_point<const N: usize, const R: usize>(
         }
         lambda[col] = v / g[col * r + col];
     }
-    let in_box = free.iter().zip(lambda.iter()).all(|(&f, &l)| {
+    // Every bound tested, without short cuts: plain loops with no early exit (the
+    // `Iterator::all` they replace was a call of its own); the same tests, the same
+    // answer.
+    let mut inside = true;
+    for (&f, &l) in free.iter().zip(lambda.iter()) {
         let (lo, hi) = bounds(f);
-        l >= lo - tol && l <= hi + tol
-    });
-    in_box
-        && (0..N).all(|row| {
-            let mut t = cols[m][row];
-            for (q, &f) in free.iter().enumerate() {
-                t -= cols[f][row] * lambda[q];
-            }
-            let (lo, hi) = bounds(basic[row]);
-            t >= lo - tol && t <= hi + tol
-        })
+        inside &= (l >= lo - tol) & (l <= hi + tol);
+    }
+    for row in 0..N {
+        let mut t = c[row];
+        for (cq, &l) in fc.iter().zip(lambda.iter()) {
+            t -= cq[row] * l;
+        }
+        let (lo, hi) = bounds(basic[row]);
+        inside &= (t >= lo - tol) & (t <= hi + tol);
+    }
+    inside
 }

@@ -138,6 +138,19 @@ proptest! {
     }
 
     #[test]
+    fn query_from_the_pose_agrees_with_the_query_from_the_wrench(seed in any::<u64>(), r in 1usize..=3, s in 0usize..3) {
+        let (motion, m) = shapes(r)[s];
+        let Some(c) = case(seed, motion, m) else { return Ok(()) };
+        let load = load_for(&c);
+        let w = c.robot.external_wrench(&c.pose, &load);
+        let from_pose = cdpr_tension::is_feasible_at_pose(&c.robot, &c.pose, &load);
+        prop_assert_eq!(from_pose.clone(), cdpr_tension::is_wrench_feasible(&c.robot, &c.pose, w.as_slice()));
+        if let Ok(p) = TensionProblem::at_pose(&c.robot, &c.pose, &load) {
+            prop_assert_eq!(from_pose, Ok(p.is_feasible()));
+        }
+    }
+
+    #[test]
     fn centroid_from_the_pose_on_the_stack_equals_the_owning_distribution_to_the_bit(seed in any::<u64>(), s in 0usize..3) {
         let (motion, m) = shapes(2)[s];
         let Some(c) = case(seed, motion, m) else { return Ok(()) };
