@@ -58,6 +58,7 @@ impl Pose {
     }
 
     /// Whether every coordinate is finite.
+    #[inline]
     pub fn is_finite(&self) -> bool {
         self.to_array().iter().all(|v| v.is_finite())
     }
@@ -88,6 +89,7 @@ impl Pose {
     ///                c * s * c + s * s, c * s * s - s * c, c * c];
     /// assert!(r.iter().zip(formula).all(|(a, b)| a.to_bits() == b.to_bits()));
     /// ```
+    #[inline] // small, and called across crates in the tension hot paths
     pub fn rotation(&self) -> Matrix3<f64> {
         if self.euler.iter().all(|a| a.to_bits() == 0) {
             return Matrix3::new(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, -0.0, 0.0, 1.0);

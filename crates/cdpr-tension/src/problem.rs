@@ -443,10 +443,13 @@ impl TensionProblem {
 /// ([`TensionProblem::scale`]).
 #[inline(always)]
 pub(crate) fn scale_of(m: usize, row: impl Fn(usize) -> (f64, f64)) -> f64 {
-    (0..m).fold(1.0f64, |s, i| {
+    // A plain loop: the `fold` it replaces stayed a call of its own.
+    let mut s = 1.0f64;
+    for i in 0..m {
         let (lo, hi) = row(i);
-        fmax(fmax(s, lo.abs()), hi.abs())
-    })
+        s = fmax(fmax(s, lo.abs()), hi.abs());
+    }
+    s
 }
 
 /// `v` has `expected` entries, all finite; else the error names `what`.

@@ -58,28 +58,33 @@ pub(crate) fn clip_into<'a>(
     // Start from the parallelogram of two cables' strips (a cable's Min and Max planes are
     // parallel and adjacent in the list) when two are far from parallel; else from the
     // square [−R, R]², R = 1.5·radius + 1, which holds the feasible set.
-    let strip = |k: usize| {
-        let ok = 2 * k + 1 < hs.len() && {
-            let (p, q) = (hs[2 * k], hs[2 * k + 1]);
+    // (The planes are looked at in place: copying both of a pair for each test was a
+    // tenth of the clip's instructions.)
+    let is_strip = |k: usize| {
+        2 * k + 1 < hs.len() && {
+            let (p, q) = (&hs[2 * k], &hs[2 * k + 1]);
             p.cable == q.cable
                 && (p.normal[0] + q.normal[0]).abs() < 1e-12
                 && (p.normal[1] + q.normal[1]).abs() < 1e-12
-        };
-        ok.then(|| (hs[2 * k], hs[2 * k + 1]))
+        }
     };
+    let pair = |k: usize| (hs[2 * k], hs[2 * k + 1]);
     let mut start = None;
-    if let (Some(a), Some(_)) = (strip(0), strip(1)) {
+    if is_strip(0) && is_strip(1) {
+        let a = &hs[1].normal;
         let mut best = (0.0f64, 1usize);
         for k in 1..hs.len() / 2 {
-            if let Some(b) = strip(k) {
-                let det = (a.1.normal[0] * b.1.normal[1] - a.1.normal[1] * b.1.normal[0]).abs();
+            if is_strip(k) {
+                let b = &hs[2 * k + 1].normal;
+                let det = (a[0] * b[1] - a[1] * b[0]).abs();
                 if det > best.0 {
                     best = (det, k);
                 }
             }
         }
+        // best.1 is a strip: it was set by one (a det > 0.1 > 0).
         if best.0 > 0.1 {
-            start = strip(best.1).map(|b| (a, b, best.1));
+            start = Some((pair(0), pair(best.1), best.1));
         }
     }
     let skip = match start {

@@ -192,7 +192,10 @@ pub(crate) fn canonical_in_place(v: &mut [[f64; 2]], merge: f64) -> usize {
     // Drop (near-)collinear vertices.
     while n > 2 {
         let on_a_neighbours_line = |i: usize| {
-            let (a, b, c) = (v[(i + n - 1) % n], v[i], v[(i + 1) % n]);
+            // The cyclic neighbours without `%` (an integer division each).
+            let prev = if i == 0 { n - 1 } else { i - 1 };
+            let next = if i + 1 == n { 0 } else { i + 1 };
+            let (a, b, c) = (v[prev], v[i], v[next]);
             let base = dist(a, c);
             let off_line = if base > 0.0 {
                 cross(a, c, b).abs() / base
