@@ -466,13 +466,21 @@ fn closed_form_point<const N: usize, const R: usize>(
         g[q * r + q] = 1.0;
         rhs[q] = mid(f);
     }
+    // G = I + FᵀF is symmetric, and its two triangles are the same sums of the same
+    // products (a·b and b·a are the same number) in the same order: the upper one is
+    // summed and copied.
     for row in 0..N {
         let resid = c[row] - mid(basic[row]);
         for (q, cq) in fc.iter().enumerate() {
             rhs[q] += cq[row] * resid;
-            for (p, cp) in fc.iter().enumerate() {
+            for (p, cp) in fc.iter().enumerate().skip(q) {
                 g[q * r + p] += cq[row] * cp[row];
             }
+        }
+    }
+    for q in 1..r {
+        for p in 0..q {
+            g[q * r + p] = g[p * r + q];
         }
     }
     // Gaussian elimination on the SPD system (no pivoting needed: diagonal ≥ 1).
