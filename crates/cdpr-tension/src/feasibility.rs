@@ -314,9 +314,11 @@ fn eliminate<const N: usize>(
         }
         // Partial pivoting down column c.
         let (mut pr, mut best) = (k, 0.0f64);
-        for (rr, v) in cols[c].iter().enumerate().skip(k) {
-            if v.abs() > best {
-                best = v.abs();
+        let col = &cols[c];
+        for rr in k..N {
+            let a = col[rr].abs();
+            if a > best {
+                best = a;
                 pr = rr;
             }
         }
