@@ -289,6 +289,14 @@ impl Body {
         }
     }
 
+    /// The box and its pose, when the body's core is a box.
+    pub(crate) fn as_cuboid(&self) -> Option<(&Cuboid, &Iso)> {
+        match &self.kind {
+            Kind::Cuboid { shape, pose } => Some((shape, pose)),
+            Kind::Hull(_) => None,
+        }
+    }
+
     /// The support map of the core (without the radius) and its pose, for GJK.
     pub(crate) fn support_map(&self) -> (&dyn SupportMap, Iso) {
         match &self.kind {

@@ -27,6 +27,7 @@ mod cylinder;
 mod cylinder_rim;
 mod gjk;
 mod penetration;
+mod prism;
 mod segment;
 
 pub use segment::{SegmentDistance, segment_distance};
@@ -72,15 +73,59 @@ impl ObstacleShape {
     /// assert!((cyl.signed_distance(&inside).distance + 0.03).abs() < 1e-6);
     /// ```
     pub fn signed_distance(&self, body: &Body) -> Separation {
+        self.signed_distance_with(body, true)
+    }
+
+    /// [`ObstacleShape::signed_distance`] without the prism closed form
+    /// (`distance/prism.rs`): the GJK/EPA and cylinder path every pair took before it, kept
+    /// to test the closed form against.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_collide::{Body, ObstacleShape};
+    /// use nalgebra::{Matrix3, Vector3};
+    /// let b = ObstacleShape::cuboid(Vector3::zeros(), Vector3::new(0.5, 0.5, 0.5), Matrix3::identity()).unwrap();
+    /// let platform = Body::cuboid(&Vector3::new(2.0, 0.0, 0.0), &Vector3::new(0.5, 0.5, 0.5), &Matrix3::identity()).unwrap();
+    /// let (exact, gjk) = (b.signed_distance(&platform), b.signed_distance_without_prism(&platform));
+    /// assert!((exact.distance - 1.0).abs() < 1e-15 && (gjk.distance - 1.0).abs() < 1e-9);
+    /// ```
+    #[doc(hidden)]
+    pub fn signed_distance_without_prism(&self, body: &Body) -> Separation {
+        self.signed_distance_with(body, false)
+    }
+
+    /// Whether [`ObstacleShape::signed_distance`] takes the prism closed form for `body`:
+    /// a box body sharing an axis with this box, or with this cylinder's axis, to within
+    /// `|sin θ| ≤ 1e-14`.
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_collide::{Body, ObstacleShape};
+    /// use nalgebra::{Matrix3, Rotation3, Vector3};
+    /// let about_z = Rotation3::from_euler_angles(0.0, 0.0, 0.4).into_inner();
+    /// let b = ObstacleShape::cuboid(Vector3::zeros(), Vector3::new(0.5, 0.5, 0.5), about_z).unwrap();
+    /// let platform = Body::cuboid(&Vector3::new(2.0, 0.0, 0.0), &Vector3::new(0.1, 0.1, 0.1), &Matrix3::identity()).unwrap();
+    /// assert!(b.takes_prism_form(&platform));
+    /// let tilted = Rotation3::from_euler_angles(1e-6, 0.0, 0.4).into_inner();
+    /// let t = ObstacleShape::cuboid(Vector3::zeros(), Vector3::new(0.5, 0.5, 0.5), tilted).unwrap();
+    /// assert!(!t.takes_prism_form(&platform));
+    /// ```
+    #[doc(hidden)]
+    pub fn takes_prism_form(&self, body: &Body) -> bool {
+        self.prism(body).is_some()
+    }
+
+    fn signed_distance_with(&self, body: &Body, prism: bool) -> Separation {
         let (sm_body, pose_body) = body.support_map();
         let (sm_obs, radius) = self.support_map();
-        let exact_point = self.analytic(body);
+        let exact_point = self.analytic(body, prism);
         let measured =
             exact_point.or_else(|| gjk::with_epa(sm_body, &pose_body, sm_obs, &self.pose));
         let mut sep = match measured {
             // GJK/EPA sometimes report a deep overlap as a touch (distance 0, e.g. a cable
-            // through a cylinder): search the penetration depth directly then.
-            Some(s) if s.distance.abs() <= penetration::AMBIGUOUS => {
+            // through a cylinder): search the penetration depth directly then. A closed
+            // form is exact: nothing is hidden.
+            Some(s) if exact_point.is_none() && s.distance.abs() <= penetration::AMBIGUOUS => {
                 let hint = Some(s.normal);
                 let e = penetration::search(sm_body, &pose_body, sm_obs, &self.pose, hint);
                 if e.distance < -penetration::AMBIGUOUS {
@@ -130,13 +175,34 @@ impl ObstacleShape {
     /// assert!(!cyl.is_closer_than(&platform, 0.09));
     /// ```
     pub fn is_closer_than(&self, body: &Body, limit: f64) -> bool {
+        self.is_closer_than_with(body, limit, true)
+    }
+
+    /// [`ObstacleShape::is_closer_than`] without the prism closed form, as
+    /// [`ObstacleShape::signed_distance_without_prism`].
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_collide::{Body, ObstacleShape};
+    /// use nalgebra::{Matrix3, Vector3};
+    /// let b = ObstacleShape::cuboid(Vector3::zeros(), Vector3::new(0.5, 0.5, 0.5), Matrix3::identity()).unwrap();
+    /// let platform = Body::cuboid(&Vector3::new(2.0, 0.0, 0.0), &Vector3::new(0.5, 0.5, 0.5), &Matrix3::identity()).unwrap();
+    /// assert!(b.is_closer_than_without_prism(&platform, 1.1));
+    /// assert!(!b.is_closer_than_without_prism(&platform, 0.9));
+    /// ```
+    #[doc(hidden)]
+    pub fn is_closer_than_without_prism(&self, body: &Body, limit: f64) -> bool {
+        self.is_closer_than_with(body, limit, false)
+    }
+
+    fn is_closer_than_with(&self, body: &Body, limit: f64, prism: bool) -> bool {
         let (sm_body, pose_body) = body.support_map();
         let (sm_obs, radius) = self.support_map();
         // The cores' distance is the signed distance plus both radii.
         let margin = limit + radius + body.radius();
         // A point, or a cylinder's side or cap: exact in closed form, and cheaper than GJK
         // on the curved support map near the margin.
-        if let Some(core) = self.analytic(body) {
+        if let Some(core) = self.analytic(body, prism) {
             return core.distance < margin;
         }
         if margin > 0.0 && margin.is_finite() {
@@ -145,14 +211,16 @@ impl ObstacleShape {
                 return closer;
             }
         }
-        self.signed_distance(body).distance < limit
+        self.signed_distance_with(body, prism).distance < limit
     }
 
     /// The cores' separation in closed form where there is one (a point against a box or
-    /// a cylinder; a body against a cylinder's side or cap), before the radii.
-    fn analytic(&self, body: &Body) -> Option<Separation> {
+    /// a cylinder; with `prism`, a box sharing an axis with a box or a cylinder; a body
+    /// against a cylinder's side or cap), before the radii.
+    fn analytic(&self, body: &Body, prism: bool) -> Option<Separation> {
         body.single_point()
             .and_then(|p| self.point_projection(p))
+            .or_else(|| prism.then(|| self.prism(body)).flatten())
             .or_else(|| match &self.kind {
                 Kind::Cylinder(c) => {
                     let (sm_body, pose_body) = body.support_map();
@@ -160,6 +228,17 @@ impl ObstacleShape {
                 }
                 _ => None,
             })
+    }
+
+    /// A box body and a box or a cylinder that are prisms along a shared axis: the closed
+    /// form of `distance/prism.rs`.
+    fn prism(&self, body: &Body) -> Option<Separation> {
+        let (cuboid, pose) = body.as_cuboid()?;
+        match &self.kind {
+            Kind::Cuboid(c) => prism::box_box(cuboid, pose, c, &self.pose),
+            Kind::Cylinder(c) => prism::box_cylinder(cuboid, pose, c, &self.pose),
+            _ => None,
+        }
     }
 
     /// A point against a cylinder or a box: parry's exact point projection, inside too.
