@@ -21,6 +21,13 @@
 //!   reporting the lower bound. Only when all three fail does parry's cylinder GJK run,
 //!   followed by the same certificate, a cap check on its witness and a secant search
 //!   along the rim;
+//! - prisms along a shared axis (`prism`): a box body against a box or a cylinder with an
+//!   axis parallel to one of the body's (`|sin θ| ≤ 1e-14`; the planner's axis-aligned
+//!   platform against boxes turned about z, or a cylinder along x) is a product of a
+//!   rectangle–rectangle or rectangle–disk pair in the plane and two intervals along the
+//!   axis, so the signed distance is `√(s₂₊² + s₁₊²)` apart and `max(s₂, s₁)` (the
+//!   shallower way out) overlapping, with `sₖ` the factors' signed distances: exact, and
+//!   tried before GJK and the cylinder's forms;
 //! - two segments (`segment`): [`segment_distance`], in closed form.
 
 mod cylinder;
@@ -160,8 +167,9 @@ impl ObstacleShape {
     /// `signed_distance(body).distance < limit`, but answered by GJK with a margin where it
     /// can be — an overlap or a gap beyond `limit` ends GJK early, without EPA's
     /// penetration depth or the closest points — so a rejected motion costs about as much
-    /// as an accepted one, and so do closest points found nearer than `limit`; a point, or a
-    /// cylinder's side or cap, is answered in closed form first. Only a gap within 10⁻⁹ m
+    /// as an accepted one, and so do closest points found nearer than `limit`; a point, a
+    /// box sharing an axis with a box or a cylinder (prisms), or a cylinder's side or cap,
+    /// is answered in closed form first. Only a gap within 10⁻⁹ m
     /// of `limit`, or `limit + radii ≤ 0`, goes to [`ObstacleShape::signed_distance`].
     ///
     /// # Example
@@ -200,8 +208,8 @@ impl ObstacleShape {
         let (sm_obs, radius) = self.support_map();
         // The cores' distance is the signed distance plus both radii.
         let margin = limit + radius + body.radius();
-        // A point, or a cylinder's side or cap: exact in closed form, and cheaper than GJK
-        // on the curved support map near the margin.
+        // A point, prisms along a shared axis, or a cylinder's side or cap: exact in closed
+        // form, and cheaper than GJK (on the curved support map near the margin).
         if let Some(core) = self.analytic(body, prism) {
             return core.distance < margin;
         }

@@ -40,27 +40,39 @@
 
 use super::Separation;
 use crate::convert::na;
-use parry3d_f64::math::{Mat3, Pose as Iso, Vec2, Vector};
+use parry3d_f64::math::{Mat3, Pose as Iso, Vec2};
 use parry3d_f64::shape::{Cuboid, Cylinder};
+
+// Clamps to computed bounds are written `x.max(lo).min(hi)`: `f64::clamp` panics on a NaN
+// or an inverted bound, and nothing here may panic.
 
 /// The largest `|sin θ|` between the body's and the obstacle's axes taken as parallel.
 pub(crate) const PARALLEL_SIN: f64 = 1e-14;
 
 /// The axis index pair `(body i, obstacle j)` with `|b_i × o_j| ≤ PARALLEL_SIN`, for
-/// obstacle axes among `candidates`; `n` = `R_Oᵀ·R_B` (its column `i`: body axis `i` in
-/// the obstacle frame, so `|b_i × o_j|² = Σ_{m≠j} n[m][i]²`).
+/// obstacle axes among `candidates`; `n` = `R_Oᵀ·R_B`, whose row `j` is the obstacle's
+/// axis `j` in the body frame, so `|b_i × o_j|² = Σ_{k≠i} n[j][k]²` (the small entries,
+/// accurate to ~1e-16; `i` is the row's largest entry).
 fn shared_axis(n: &Mat3, candidates: &[usize]) -> Option<(usize, usize)> {
     let limit = PARALLEL_SIN * PARALLEL_SIN;
     for &j in candidates {
-        for i in 0..3 {
-            let col = n.col(i);
-            let off = (0..3)
-                .filter(|&m| m != j)
-                .map(|m| col[m] * col[m])
-                .sum::<f64>();
-            if off <= limit {
-                return Some((i, j));
-            }
+        let row = n.row(j);
+        let sq = row * row;
+        let i = if sq.x >= sq.y && sq.x >= sq.z {
+            0
+        } else if sq.y >= sq.z {
+            1
+        } else {
+            2
+        };
+        // The two small squares, added (the row's norm minus the large one would cancel).
+        let off = match i {
+            0 => sq.y + sq.z,
+            1 => sq.x + sq.z,
+            _ => sq.x + sq.y,
+        };
+        if off <= limit {
+            return Some((i, j));
         }
     }
     None
@@ -78,11 +90,6 @@ struct Rect {
 impl Rect {
     fn e2(&self) -> Vec2 {
         self.e1.perp()
-    }
-
-    /// Half width along the unit `n`.
-    fn radius(&self, n: Vec2) -> f64 {
-        self.h.x * self.e1.dot(n).abs() + self.h.y * self.e2().dot(n).abs()
     }
 
     /// The vertices, counter-clockwise.
@@ -153,32 +160,53 @@ fn rect_rect(b: &Rect, ho: Vec2) -> Factor<Vec2> {
         e1: Vec2::X,
         h: ho,
     };
-    // SAT over the 4 edge normals: the least overlap and its axis.
-    let mut best = (f64::INFINITY, Vec2::X);
-    for n in [Vec2::X, Vec2::Y, b.e1, b.e2()] {
-        let overlap = o.radius(n) + b.radius(n) - b.c.dot(n).abs();
-        if overlap < best.0 {
-            best = (overlap, n);
+    // SAT over the 4 edge normals: the least overlap and its axis. With e₁ = (c, s),
+    // e₂ = (−s, c): r_O(x) = P, r_B(x) = p|c| + q|s|, and so on.
+    let (c, s) = (b.e1.x.abs(), b.e1.y.abs());
+    let (p, q) = (b.h.x, b.h.y);
+    let e2 = b.e2();
+    let axes = [
+        (ho.x + p * c + q * s - b.c.x.abs(), Vec2::X),
+        (ho.y + p * s + q * c - b.c.y.abs(), Vec2::Y),
+        (ho.x * c + ho.y * s + p - b.c.dot(b.e1).abs(), b.e1),
+        (ho.x * s + ho.y * c + q - b.c.dot(e2).abs(), e2),
+    ];
+    let mut best = axes[0];
+    for a in &axes[1..] {
+        if a.0 < best.0 {
+            best = *a;
         }
     }
     if best.0 < 0.0 {
-        // Disjoint: the least vertex-to-rectangle distance.
+        // Disjoint: the least vertex-to-rectangle distance. Pairs are (d², body point,
+        // obstacle point, body − obstacle).
         let mut pair = (f64::INFINITY, Vec2::ZERO, Vec2::ZERO, Vec2::X);
         for v in b.vertices() {
-            let q = v.clamp(-ho, ho);
+            let q = v.max(-ho).min(ho);
             let d = v - q;
             let d2 = d.length_squared();
             if d2 < pair.0 {
                 pair = (d2, v, q, d);
             }
         }
-        for w in o.vertices() {
-            let l = b.local(w);
-            let lc = l.clamp(-b.h, b.h);
+        // The obstacle's vertices in the body's frame: its centre there, ± its half sides
+        // along its axes there, x ↦ (e₁.x, e₂.x) and y ↦ (e₁.y, e₂.y).
+        let l0 = b.local(Vec2::ZERO);
+        let (ax, ay) = (
+            Vec2::new(b.e1.x, e2.x) * ho.x,
+            Vec2::new(b.e1.y, e2.y) * ho.y,
+        );
+        for (l, w) in [
+            (l0 + ax + ay, Vec2::new(ho.x, ho.y)),
+            (l0 - ax + ay, Vec2::new(-ho.x, ho.y)),
+            (l0 - ax - ay, Vec2::new(-ho.x, -ho.y)),
+            (l0 + ax - ay, Vec2::new(ho.x, -ho.y)),
+        ] {
+            let lc = l.max(-b.h).min(b.h);
             let d = lc - l;
             let d2 = d.length_squared();
             if d2 < pair.0 {
-                pair = (d2, b.world(lc), w, b.e1 * d.x + b.e2() * d.y);
+                pair = (d2, b.world(lc), w, b.e1 * d.x + e2 * d.y);
             }
         }
         let dist = pair.0.sqrt();
@@ -205,8 +233,8 @@ fn rect_rect(b: &Rect, ho: Vec2) -> Factor<Vec2> {
     let (top, olo, ohi) = o.face(n, t, tol);
     let (bottom, blo, bhi) = b.face(-n, t, tol);
     let tau = 0.5 * (olo.max(blo) + ohi.min(bhi));
-    let obs = n * top + t * tau.clamp(olo, ohi);
-    let body = n * -bottom + t * tau.clamp(blo, bhi);
+    let obs = n * top + t * tau.max(olo).min(ohi);
+    let body = n * -bottom + t * tau.max(blo).min(bhi);
     Factor {
         s: -depth,
         n,
@@ -258,7 +286,7 @@ fn common_point(b: &Rect, ho: Vec2) -> Option<Vec2> {
 /// Rectangle `b` against the disk of radius `r` at the origin.
 fn rect_disk(b: &Rect, r: f64) -> Factor<Vec2> {
     let l = b.local(Vec2::ZERO);
-    let lc = l.clamp(-b.h, b.h);
+    let lc = l.max(-b.h).min(b.h);
     let res = lc - l;
     let delta = res.length();
     if delta > 0.0 {
@@ -299,7 +327,7 @@ fn split(
     pose_o: &Iso,
     candidates: &[usize],
 ) -> Option<(usize, Rect, f64, f64)> {
-    let n = Mat3::from_quat(pose_o.rotation).transpose() * Mat3::from_quat(pose_b.rotation);
+    let n = Mat3::from_quat(pose_o.rotation.conjugate() * pose_b.rotation);
     let (i, j) = shared_axis(&n, candidates)?;
     let (u, v) = ((j + 1) % 3, (j + 2) % 3);
     let c = pose_o.inverse_transform_point(pose_b.translation);
@@ -317,17 +345,15 @@ fn split(
 /// The product of the 2-D factor (in the plane of axes `(j+1, j+2) mod 3`) and the
 /// interval factor (along axis `j`), in the obstacle frame, placed in the world.
 fn combine(f2: Factor<Vec2>, f1: Factor<f64>, j: usize, pose_o: &Iso) -> Option<Separation> {
-    let (u, v) = ((j + 1) % 3, (j + 2) % 3);
-    let lift = |p: Vec2, a: f64| {
-        let mut x = Vector::ZERO;
-        x[u] = p.x;
-        x[v] = p.y;
-        x[j] = a;
-        x
-    };
+    // The obstacle's axes u, v, a in the world: a point (p, a) of the frame is at
+    // t + p.x·e_u + p.y·e_v + a·e_a.
+    let r = Mat3::from_quat(pose_o.rotation);
+    let (eu, ev, ea) = (r.col((j + 1) % 3), r.col((j + 2) % 3), r.col(j));
+    let lift = |p: Vec2, a: f64| eu * p.x + ev * p.y + ea * a;
     let (distance, body, obs, normal) = if f2.s > 0.0 || f1.s > 0.0 {
         let (g2, g1) = (f2.s.max(0.0), f1.s.max(0.0));
-        let d = g2.hypot(g1);
+        // No overflow: coordinates are below 1e9 m (`MAX_COORDINATE`).
+        let d = (g2 * g2 + g1 * g1).sqrt();
         let pick2 = |p: Vec2| if f2.s > 0.0 { p } else { f2.common };
         let pick1 = |p: f64| if f1.s > 0.0 { p } else { f1.common };
         (
@@ -352,11 +378,12 @@ fn combine(f2: Factor<Vec2>, f1: Factor<f64>, j: usize, pose_o: &Iso) -> Option<
             lift(Vec2::ZERO, f1.n),
         )
     };
-    let normal = (pose_o.rotation * normal).try_normalize()?;
+    let normal = normal.try_normalize()?;
+    let t = pose_o.translation;
     distance.is_finite().then(|| Separation {
         distance,
-        body_point: na(*pose_o * body),
-        obstacle_point: na(*pose_o * obs),
+        body_point: na(t + body),
+        obstacle_point: na(t + obs),
         normal: na(normal),
     })
 }
@@ -395,7 +422,7 @@ pub(crate) fn box_cylinder(
 #[cfg(test)]
 mod test {
     use super::*;
-    use parry3d_f64::math::Rotation;
+    use parry3d_f64::math::{Rotation, Vector};
 
     fn at(x: f64, y: f64, z: f64, rotation: Rotation) -> Iso {
         Iso::from_parts(Vector::new(x, y, z), rotation)
