@@ -82,7 +82,15 @@ impl ObstacleShape {
         check_axis(path, &a, &b, radius)?;
         let axis = b - a;
         let length = axis.norm();
-        let rotation = Rotation::from_rotation_arc(Vector::Y, vec(&(axis / length)));
+        let u = vec(&(axis / length));
+        // `from_rotation_arc` loses digits as `u` nears −Y (its quaternion's `w = 1 + Y·u`
+        // cancels: 1e-12 rad off for an axis 0.015 rad from −Y), so an axis below the
+        // x–z plane turns Y to −Y exactly (half a turn about X) and then −Y to `u`.
+        let rotation = if u.y >= 0.0 {
+            Rotation::from_rotation_arc(Vector::Y, u)
+        } else {
+            Rotation::from_rotation_arc(-Vector::Y, u) * Rotation::from_xyzw(1.0, 0.0, 0.0, 0.0)
+        };
         let pose = Iso::from_parts(vec(&((a + b) * 0.5)), rotation);
         let shape = Cylinder::new(length * 0.5, radius);
         let aabb = shape.aabb(&pose);

@@ -118,7 +118,7 @@ fn box_pair() -> impl Strategy<Value = (Boxy, Boxy)> {
         (
             vec3(-1.0, 1.0),
             vec3(0.05, 0.6),
-            -3.2..3.2f64,
+            prop_oneof![Just(0.0), Just(FRAC_PI_2), -3.2..3.2f64],
             cube_rotation(),
         ),
     )
@@ -413,4 +413,25 @@ fn degenerate_rotations_do_not_panic() {
             let _ = o.is_closer_than(&body, 0.1);
         }
     }
+}
+
+#[test]
+fn a_cylinder_pointing_near_minus_y_is_placed_exactly() {
+    // Its axis along a box's −y, the box turned 0.0155 rad about z: parry's cylinder is
+    // rotated from Y by `from_rotation_arc`, which alone would leave it 1e-12 rad off.
+    let r = Rotation3::from_euler_angles(0.0, 0.0, 0.0155).into_inner();
+    let body = Body::cuboid(&Vector3::zeros(), &Vector3::new(0.05, 0.05, 0.05), &r).unwrap();
+    let a = -(r * Vector3::y());
+    let cyl = ObstacleShape::cylinder(
+        Vector3::new(0.3, 0.0, 0.0) - a,
+        Vector3::new(0.3, 0.0, 0.0) + a,
+        0.1,
+    )
+    .unwrap();
+    assert!(cyl.takes_prism_form(&body));
+    let (s, g) = (
+        cyl.signed_distance(&body),
+        cyl.signed_distance_without_prism(&body),
+    );
+    assert!((s.distance - g.distance).abs() < 1e-9, "{s:?} {g:?}");
 }

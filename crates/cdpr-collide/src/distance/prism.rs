@@ -153,8 +153,12 @@ fn interval(c: f64, hb: f64, ho: f64) -> Factor<f64> {
     }
 }
 
-/// Rectangle `b` against the axis-aligned rectangle of half sides `ho` at the origin.
-fn rect_rect(b: &Rect, ho: Vec2) -> Factor<Vec2> {
+/// Rectangle `b` against the axis-aligned rectangle of half sides `ho` at the origin, given
+/// the other factor's signed distance `other` (as [`combine`] uses them: when they
+/// overlap, only the faces' witnesses are computed if this factor is the shallower (or
+/// equal), only the common point otherwise; the fields not needed are the obstacle's
+/// witness).
+fn rect_rect(b: &Rect, ho: Vec2, other: f64) -> Factor<Vec2> {
     let o = Rect {
         c: Vec2::ZERO,
         e1: Vec2::X,
@@ -228,6 +232,17 @@ fn rect_rect(b: &Rect, ho: Vec2) -> Factor<Vec2> {
     } else {
         -best.1
     };
+    if other > 0.0 || other > -depth {
+        // Apart along the other factor, or leaving through it: a common point only.
+        let common = common_point(b, ho);
+        return Factor {
+            s: -depth,
+            n,
+            body: common,
+            obs: common,
+            common,
+        };
+    }
     let t = n.perp();
     let tol = 1e-12 * (ho.x + ho.y + b.h.x + b.h.y);
     let (top, olo, ohi) = o.face(n, t, tol);
@@ -240,13 +255,38 @@ fn rect_rect(b: &Rect, ho: Vec2) -> Factor<Vec2> {
         n,
         body,
         obs,
-        common: common_point(b, ho).unwrap_or(obs),
+        common: obs,
     }
 }
 
-/// A point of both `b` and the axis-aligned rectangle `[−ho, ho]`: the mean of the
-/// vertices of `b` clipped to it (Sutherland–Hodgman); `None` when the clip is empty.
-fn common_point(b: &Rect, ho: Vec2) -> Option<Vec2> {
+/// A point of both `b` and the axis-aligned rectangle `[−ho, ho]` (which overlap): a
+/// centre inside the other rectangle, the middle of the overlap of aligned rectangles,
+/// else the mean of the vertices of `b` clipped to `[−ho, ho]` (Sutherland–Hodgman);
+/// the point of `[−ho, ho]` nearest to `b`'s centre if the clip comes out empty (a touch,
+/// to rounding).
+fn common_point(b: &Rect, ho: Vec2) -> Vec2 {
+    if b.c.abs().cmple(ho).all() {
+        return b.c;
+    }
+    if b.local(Vec2::ZERO).abs().cmple(b.h).all() {
+        return Vec2::ZERO;
+    }
+    if b.e1.x == 0.0 || b.e1.y == 0.0 {
+        // Aligned: b is the box c ± (its half sides, swapped if e₁ = ±y).
+        let hb = if b.e1.y == 0.0 {
+            b.h
+        } else {
+            Vec2::new(b.h.y, b.h.x)
+        };
+        let lo = (b.c - hb).max(-ho);
+        let hi = (b.c + hb).min(ho);
+        return (lo + hi) * 0.5;
+    }
+    clipped_mean(b, ho).unwrap_or_else(|| b.c.max(-ho).min(ho))
+}
+
+/// The mean of the vertices of `b` clipped to `[−ho, ho]`; `None` when the clip is empty.
+fn clipped_mean(b: &Rect, ho: Vec2) -> Option<Vec2> {
     let mut poly = [Vec2::ZERO; 8];
     let mut len = 4;
     poly[..4].copy_from_slice(&b.vertices());
@@ -399,8 +439,8 @@ pub(crate) fn box_box(
     let (j, rect, c, hb) = split(body, pose_b, pose_o, &[0, 1, 2])?;
     let (u, v) = ((j + 1) % 3, (j + 2) % 3);
     let ho = obs.half_extents;
-    let f2 = rect_rect(&rect, Vec2::new(ho[u], ho[v]));
     let f1 = interval(c, hb, ho[j]);
+    let f2 = rect_rect(&rect, Vec2::new(ho[u], ho[v]), f1.s);
     combine(f2, f1, j, pose_o)
 }
 
