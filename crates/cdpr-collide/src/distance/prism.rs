@@ -40,7 +40,7 @@
 
 use super::Separation;
 use crate::convert::na;
-use parry3d_f64::math::{Mat3, Pose as Iso, Vec2};
+use parry3d_f64::math::{Mat3, Pose as Iso, Vec2, Vector};
 use parry3d_f64::shape::{Cuboid, Cylinder};
 
 // Clamps to computed bounds are written `x.max(lo).min(hi)`: `f64::clamp` panics on a NaN
@@ -365,12 +365,18 @@ fn split(
     body: &Cuboid,
     pose_b: &Iso,
     pose_o: &Iso,
+    r_o: &Mat3,
     candidates: &[usize],
 ) -> Option<(usize, Rect, f64, f64)> {
     let n = Mat3::from_quat(pose_o.rotation.conjugate() * pose_b.rotation);
     let (i, j) = shared_axis(&n, candidates)?;
     let (u, v) = ((j + 1) % 3, (j + 2) % 3);
-    let c = pose_o.inverse_transform_point(pose_b.translation);
+    // The body's centre in the obstacle frame, `R_Oᵀ·(t_B − t_O)`, by dot products with
+    // the obstacle's axes: an axis that is a world axis (exact 0s and 1 in `R_O`, as for
+    // a box turned about z or S3's cylinder) gives the coordinate differences unrounded
+    // by a quaternion rotation.
+    let d = pose_b.translation - pose_o.translation;
+    let c = Vector::new(r_o.x_axis.dot(d), r_o.y_axis.dot(d), r_o.z_axis.dot(d));
     let k1 = (i + 1) % 3;
     let k2 = (i + 2) % 3;
     let e1 = Vec2::new(n.col(k1)[u], n.col(k1)[v]).try_normalize()?;
@@ -384,10 +390,15 @@ fn split(
 
 /// The product of the 2-D factor (in the plane of axes `(j+1, j+2) mod 3`) and the
 /// interval factor (along axis `j`), in the obstacle frame, placed in the world.
-fn combine(f2: Factor<Vec2>, f1: Factor<f64>, j: usize, pose_o: &Iso) -> Option<Separation> {
-    // The obstacle's axes u, v, a in the world: a point (p, a) of the frame is at
-    // t + p.x·e_u + p.y·e_v + a·e_a.
-    let r = Mat3::from_quat(pose_o.rotation);
+fn combine(
+    f2: Factor<Vec2>,
+    f1: Factor<f64>,
+    j: usize,
+    pose_o: &Iso,
+    r: &Mat3,
+) -> Option<Separation> {
+    // The obstacle's axes u, v, a in the world (the columns of `R_O`): a point (p, a) of
+    // the frame is at t + p.x·e_u + p.y·e_v + a·e_a.
     let (eu, ev, ea) = (r.col((j + 1) % 3), r.col((j + 2) % 3), r.col(j));
     let lift = |p: Vec2, a: f64| eu * p.x + ev * p.y + ea * a;
     let (distance, body, obs, normal) = if f2.s > 0.0 || f1.s > 0.0 {
@@ -436,12 +447,13 @@ pub(crate) fn box_box(
     obs: &Cuboid,
     pose_o: &Iso,
 ) -> Option<Separation> {
-    let (j, rect, c, hb) = split(body, pose_b, pose_o, &[0, 1, 2])?;
+    let r_o = Mat3::from_quat(pose_o.rotation);
+    let (j, rect, c, hb) = split(body, pose_b, pose_o, &r_o, &[0, 1, 2])?;
     let (u, v) = ((j + 1) % 3, (j + 2) % 3);
     let ho = obs.half_extents;
     let f1 = interval(c, hb, ho[j]);
     let f2 = rect_rect(&rect, Vec2::new(ho[u], ho[v]), f1.s);
-    combine(f2, f1, j, pose_o)
+    combine(f2, f1, j, pose_o, &r_o)
 }
 
 /// Box body against a cylinder (parry's, along its local Y) with a box axis parallel to
@@ -453,16 +465,17 @@ pub(crate) fn box_cylinder(
     cyl: &Cylinder,
     pose_o: &Iso,
 ) -> Option<Separation> {
-    let (j, rect, c, hb) = split(body, pose_b, pose_o, &[1])?;
+    let r_o = Mat3::from_quat(pose_o.rotation);
+    let (j, rect, c, hb) = split(body, pose_b, pose_o, &r_o, &[1])?;
     let f2 = rect_disk(&rect, cyl.radius);
     let f1 = interval(c, hb, cyl.half_height);
-    combine(f2, f1, j, pose_o)
+    combine(f2, f1, j, pose_o, &r_o)
 }
 
 #[cfg(test)]
 mod test {
     use super::*;
-    use parry3d_f64::math::{Rotation, Vector};
+    use parry3d_f64::math::Rotation;
 
     fn at(x: f64, y: f64, z: f64, rotation: Rotation) -> Iso {
         Iso::from_parts(Vector::new(x, y, z), rotation)
