@@ -1,5 +1,6 @@
 //! cdpr-collide: one convex pair, the S1 platform's swept hull and a cable's swept triangle
-//! against the S1 cylinder, and a BVH set of 1…1000 random boxes. Targets (issue 4): a
+//! against the S1 cylinder, the platform box against boxes and cylinders sharing an axis
+//! with it (the prism closed form), and a BVH set of 1…1000 random boxes. Targets (issue 4): a
 //! convex pair ≤ 1 µs, 1000 boxes ≤ 10 µs per query.
 //!
 //! The shapes and poses are written to `target/peers/collide_shapes.json`, which
@@ -257,6 +258,55 @@ fn collide(c: &mut Criterion) {
             swept.signed_distance(&cylinder)
         })
     });
+    group.finish();
+
+    // ------------------------------------------------ prisms along a shared axis
+    // The planner's axis-aligned platform box (S1's, 0.2 × 0.2 × 0.1) against S4-like boxes
+    // turned about z only (half sides 0.05–0.3 m) and S3-like cylinders along x (radius
+    // 0.05–0.3 m), 0.1–0.6 m away: the closed form of `distance/prism.rs`, and the path it
+    // replaced (GJK, the cylinder's side/cap/rim forms) on the same pairs.
+    // Their own generator: the set benchmarks below keep their shapes.
+    let mut prng = Lcg(11);
+    let turned: Vec<ObstacleShape> = (0..NPOSE)
+        .map(|_| {
+            let h = Vector3::new(
+                prng.range(0.05, 0.3),
+                prng.range(0.05, 0.3),
+                prng.range(0.05, 0.3),
+            );
+            let gamma = prng.range(-std::f64::consts::PI, std::f64::consts::PI);
+            let r = Rotation3::from_euler_angles(0.0, 0.0, gamma).into_inner();
+            let c = prng.unit() * (h.norm() + 0.2 + prng.range(0.1, 0.6));
+            ObstacleShape::cuboid(c, h, r).unwrap()
+        })
+        .collect();
+    let along_x: Vec<ObstacleShape> = (0..NPOSE)
+        .map(|_| {
+            let r = prng.range(0.05, 0.3);
+            let c = prng.unit() * (r + 0.2 + prng.range(0.1, 0.6));
+            let e = Vector3::x() * prng.range(0.2, 1.0);
+            ObstacleShape::cylinder(c - e, c + e, r).unwrap()
+        })
+        .collect();
+    let mut group = c.benchmark_group("collide/prism");
+    for (name, obstacles) in [
+        ("box_box_about_z", &turned),
+        ("box_cylinder_along_x", &along_x),
+    ] {
+        let mut k = 0;
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                k = (k + 1) % NPOSE;
+                obstacles[k].signed_distance(black_box(&boxed))
+            })
+        });
+        group.bench_function(format!("{name}_without_prism"), |b| {
+            b.iter(|| {
+                k = (k + 1) % NPOSE;
+                obstacles[k].signed_distance_without_prism(black_box(&boxed))
+            })
+        });
+    }
     group.finish();
 
     // ------------------------------------------------ obstacle sets of random boxes
