@@ -8,7 +8,8 @@
 
 use cdpr_benches::fixture;
 use cdpr_collide::{
-    Body, CollideError, ObstacleSet, ObstacleShape, PlatformShape, SweepOptions, cable,
+    Body, CollideError, DistanceRoutine, ObstacleSet, ObstacleShape, PlatformShape, SweepOptions,
+    cable,
 };
 use cdpr_model::Pose;
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
@@ -297,13 +298,13 @@ fn collide(c: &mut Criterion) {
         group.bench_function(name, |b| {
             b.iter(|| {
                 k = (k + 1) % NPOSE;
-                obstacles[k].signed_distance(black_box(&boxed))
+                obstacles[k].signed_distance_by(black_box(&boxed), DistanceRoutine::PrismFirst)
             })
         });
         group.bench_function(format!("{name}_without_prism"), |b| {
             b.iter(|| {
                 k = (k + 1) % NPOSE;
-                obstacles[k].signed_distance_without_prism(black_box(&boxed))
+                obstacles[k].signed_distance(black_box(&boxed))
             })
         });
     }

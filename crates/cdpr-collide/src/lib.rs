@@ -66,7 +66,7 @@ pub mod swept;
 pub use body::Body;
 pub use clearances::Clearances;
 pub use collider::Collider;
-pub use distance::{SegmentDistance, Separation, segment_distance};
+pub use distance::{DistanceRoutine, SegmentDistance, Separation, segment_distance};
 pub use error::{CollideError, MAX_COORDINATE};
 pub use obstacle::ObstacleShape;
 pub use obstacle_set::{Nearest, ObstacleSet};

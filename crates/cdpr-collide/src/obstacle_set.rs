@@ -4,7 +4,7 @@
 
 use crate::body::Body;
 use crate::convert::vec;
-use crate::distance::Separation;
+use crate::distance::{DistanceRoutine, Separation};
 use crate::error::CollideError;
 use crate::obstacle::ObstacleShape;
 use crate::swept::SweptBody;
@@ -168,8 +168,35 @@ impl ObstacleSet {
         self.nearest_below(body, f64::MAX)
     }
 
+    /// As [`ObstacleSet::nearest`], the distances by `routine`
+    /// ([`ObstacleShape::signed_distance_by`]).
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_collide::{Body, DistanceRoutine, ObstacleSet, ObstacleShape};
+    /// use nalgebra::{Matrix3, Vector3};
+    /// let set = ObstacleSet::new((0..3).map(|i| ObstacleShape::cuboid(Vector3::x() * f64::from(i), Vector3::repeat(0.1), Matrix3::identity()).unwrap()).collect());
+    /// let q = Body::cuboid(&Vector3::new(1.0, 0.5, 0.0), &Vector3::repeat(0.1), &Matrix3::identity()).unwrap();
+    /// let n = set.nearest_by(&q, DistanceRoutine::PrismFirst).unwrap();
+    /// assert_eq!(n.obstacle, 1);
+    /// assert!((n.distance() - 0.3).abs() < 1e-15);
+    /// assert!((n.distance() - set.nearest(&q).unwrap().distance()).abs() < 1e-12);
+    /// ```
+    pub fn nearest_by(&self, body: &Body, routine: DistanceRoutine) -> Option<Nearest> {
+        self.nearest_below_by(body, f64::MAX, routine)
+    }
+
     /// As [`ObstacleSet::nearest`], only among obstacles closer than `max_distance`.
     pub fn nearest_below(&self, body: &Body, max_distance: f64) -> Option<Nearest> {
+        self.nearest_below_by(body, max_distance, DistanceRoutine::General)
+    }
+
+    fn nearest_below_by(
+        &self,
+        body: &Body,
+        max_distance: f64,
+        routine: DistanceRoutine,
+    ) -> Option<Nearest> {
         if self.obstacles.is_empty() {
             return None;
         }
@@ -179,7 +206,7 @@ impl ObstacleSet {
             |node, _| aabb_gap(&query, &node.aabb()),
             |leaf, _| {
                 let i = leaf as usize;
-                let separation = self.obstacles.get(i)?.signed_distance(body);
+                let separation = self.obstacles.get(i)?.signed_distance_by(body, routine);
                 Some(Nearest {
                     obstacle: i,
                     separation,
@@ -229,13 +256,29 @@ impl ObstacleSet {
     /// assert!((set.within(&q, 0.75)[0].distance() - 0.1).abs() < 1e-12);
     /// ```
     pub fn within(&self, body: &Body, bound: f64) -> Vec<Nearest> {
+        self.within_by(body, bound, DistanceRoutine::General)
+    }
+
+    /// As [`ObstacleSet::within`], the distances by `routine`
+    /// ([`ObstacleShape::signed_distance_by`]).
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_collide::{Body, DistanceRoutine, ObstacleSet, ObstacleShape};
+    /// use nalgebra::{Matrix3, Vector3};
+    /// let set = ObstacleSet::new((0..3).map(|i| ObstacleShape::cuboid(Vector3::x() * f64::from(i), Vector3::repeat(0.1), Matrix3::identity()).unwrap()).collect());
+    /// let q = Body::cuboid(&Vector3::new(1.0, 0.5, 0.0), &Vector3::repeat(0.1), &Matrix3::identity()).unwrap();
+    /// let near: Vec<usize> = set.within_by(&q, 0.9, DistanceRoutine::PrismFirst).iter().map(|n| n.obstacle).collect();
+    /// assert_eq!(near, vec![0, 1, 2]);
+    /// ```
+    pub fn within_by(&self, body: &Body, bound: f64, routine: DistanceRoutine) -> Vec<Nearest> {
         let query = body.parry_aabb().loosened(bound.max(0.0));
         let mut near: Vec<Nearest> = self
             .bvh
             .intersect_aabb(&query)
             .filter_map(|leaf| {
                 let i = leaf as usize;
-                let separation = self.obstacles.get(i)?.signed_distance(body);
+                let separation = self.obstacles.get(i)?.signed_distance_by(body, routine);
                 (separation.distance < bound).then_some(Nearest {
                     obstacle: i,
                     separation,

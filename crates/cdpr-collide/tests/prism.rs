@@ -3,7 +3,7 @@
 //! boxes and a sampled support-gap minimum, as the distance's gradient, and its dispatch:
 //! axes 1e-6 rad off keep the general path.
 
-use cdpr_collide::{Body, ObstacleShape, Separation};
+use cdpr_collide::{Body, DistanceRoutine, ObstacleShape, Separation};
 use nalgebra::{Matrix3, Rotation3, Unit, Vector3};
 use proptest::prelude::*;
 use std::f64::consts::FRAC_PI_2;
@@ -232,11 +232,11 @@ proptest! {
     fn box_box_matches_gjk_sat_and_its_gradient((body, obs) in box_pair(), dir in vec3(-1.0, 1.0)) {
         let (b, o) = (body.body(), obs.obstacle());
         prop_assert!(o.takes_prism_form(&b), "{body:?} {obs:?}");
-        let s = o.signed_distance(&b);
+        let s = o.signed_distance_by(&b, DistanceRoutine::PrismFirst);
         check_contract(&s)?;
         let sat = sat15(&body, &obs);
         if s.distance > 1e-3 {
-            let g = o.signed_distance_without_prism(&b);
+            let g = o.signed_distance(&b);
             prop_assert!((s.distance - g.distance).abs() <= 1e-9, "{s:?} {g:?}");
             prop_assert!((s.normal - g.normal).norm() <= 1e-6, "{s:?} {g:?}");
             prop_assert!(body.excess(&s.body_point) <= 1e-9 && obs.excess(&s.obstacle_point) <= 1e-9, "{s:?}");
@@ -252,7 +252,7 @@ proptest! {
         // The normal is the gradient of the distance in the body's translation.
         if let Some(dir) = dir.try_normalize(1e-3) {
             let eps = 1e-6;
-            let dist = |d: &Vector3<f64>| o.signed_distance(&body.moved(d).body()).distance;
+            let dist = |d: &Vector3<f64>| o.signed_distance_by(&body.moved(d).body(), DistanceRoutine::PrismFirst).distance;
             let (fd, smooth) = slope(dist, &dir, eps);
             let tol = 1e-7 + if s.distance > 0.0 { 2.0 * eps / s.distance } else { 0.0 };
             if s.distance.abs() > 1e-4 && (smooth || s.distance > 0.0) {
@@ -265,9 +265,9 @@ proptest! {
     fn box_cylinder_matches_today_and_its_gradient((body, cyl) in cylinder_pair(), dir in vec3(-1.0, 1.0)) {
         let (b, o) = (body.body(), cyl.obstacle());
         prop_assert!(o.takes_prism_form(&b), "{body:?} {cyl:?}");
-        let s = o.signed_distance(&b);
+        let s = o.signed_distance_by(&b, DistanceRoutine::PrismFirst);
         check_contract(&s)?;
-        let g = o.signed_distance_without_prism(&b);
+        let g = o.signed_distance(&b);
         if s.distance > 1e-3 {
             prop_assert!((s.distance - g.distance).abs() <= 1e-9, "{s:?} {g:?}");
             prop_assert!((s.normal - g.normal).norm() <= 1e-6, "{s:?} {g:?}");
@@ -287,7 +287,7 @@ proptest! {
         }
         if let Some(dir) = dir.try_normalize(1e-3) {
             let eps = 1e-6;
-            let dist = |d: &Vector3<f64>| o.signed_distance(&body.moved(d).body()).distance;
+            let dist = |d: &Vector3<f64>| o.signed_distance_by(&body.moved(d).body(), DistanceRoutine::PrismFirst).distance;
             let (fd, smooth) = slope(dist, &dir, eps);
             let tol = 1e-7 + if s.distance > 0.0 { 2.0 * eps / s.distance } else { 0.0 };
             if s.distance.abs() > 1e-4 && (smooth || s.distance > 0.0) {
@@ -303,10 +303,10 @@ proptest! {
         limit in -0.5..1.0f64,
     ) {
         for (o, b) in [(obs.obstacle(), body.body()), (cyl.obstacle(), body2.body())] {
-            let d = o.signed_distance(&b).distance;
-            prop_assert_eq!(o.is_closer_than(&b, limit), d < limit, "{} {}", d, limit);
+            let d = o.signed_distance_by(&b, DistanceRoutine::PrismFirst).distance;
+            prop_assert_eq!(o.is_closer_than_by(&b, limit, DistanceRoutine::PrismFirst), d < limit, "{} {}", d, limit);
             if (d - limit).abs() > 1e-3 {
-                prop_assert_eq!(o.is_closer_than_without_prism(&b, limit), d < limit);
+                prop_assert_eq!(o.is_closer_than(&b, limit), d < limit);
             }
         }
     }
@@ -331,8 +331,8 @@ proptest! {
         let (b, o) = (body.body(), tilted.obstacle());
         if shared_tilt > 1e-12 {
             prop_assert!(!o.takes_prism_form(&b));
-            prop_assert_eq!(o.signed_distance(&b), o.signed_distance_without_prism(&b));
-            prop_assert_eq!(o.is_closer_than(&b, limit), o.is_closer_than_without_prism(&b, limit));
+            prop_assert_eq!(o.signed_distance_by(&b, DistanceRoutine::PrismFirst), o.signed_distance(&b));
+            prop_assert_eq!(o.is_closer_than_by(&b, limit, DistanceRoutine::PrismFirst), o.is_closer_than(&b, limit));
         }
         // The cylinder's axis turned by exactly 1e-6 rad (about a normal to it; a turn below
         // ~3e-8 rad would be snapped back by `from_rotation_arc`, which builds it).
@@ -345,8 +345,8 @@ proptest! {
         prop_assert!(axis_tilt > 0.9e-6, "{axis_tilt}");
         let (b, o) = (body2.body(), c.obstacle());
         prop_assert!(!o.takes_prism_form(&b));
-        prop_assert_eq!(o.signed_distance(&b), o.signed_distance_without_prism(&b));
-        prop_assert_eq!(o.is_closer_than(&b, limit), o.is_closer_than_without_prism(&b, limit));
+        prop_assert_eq!(o.signed_distance_by(&b, DistanceRoutine::PrismFirst), o.signed_distance(&b));
+        prop_assert_eq!(o.is_closer_than_by(&b, limit, DistanceRoutine::PrismFirst), o.is_closer_than(&b, limit));
     }
 }
 
@@ -379,7 +379,7 @@ fn the_planner_cases_take_the_closed_form() {
     assert!(!b.takes_prism_form(&point));
     let ball = ObstacleShape::sphere(Vector3::zeros(), 0.3).unwrap();
     assert!(!ball.takes_prism_form(&platform));
-    let s = cyl.signed_distance(&platform);
+    let s = cyl.signed_distance_by(&platform, DistanceRoutine::PrismFirst);
     // The platform's underside (z = 0.95) above the cylinder's top (z = 0.7).
     assert!((s.distance - 0.25).abs() < 1e-15, "{s:?}");
     assert!((s.normal - Vector3::z()).norm() < 1e-15);
@@ -409,8 +409,8 @@ fn degenerate_rotations_do_not_panic() {
         )
         .unwrap();
         for o in &obstacles {
-            let _ = o.signed_distance(&body);
-            let _ = o.is_closer_than(&body, 0.1);
+            let _ = o.signed_distance_by(&body, DistanceRoutine::PrismFirst);
+            let _ = o.is_closer_than_by(&body, 0.1, DistanceRoutine::PrismFirst);
         }
     }
 }
@@ -430,8 +430,8 @@ fn a_cylinder_pointing_near_minus_y_is_placed_exactly() {
     .unwrap();
     assert!(cyl.takes_prism_form(&body));
     let (s, g) = (
+        cyl.signed_distance_by(&body, DistanceRoutine::PrismFirst),
         cyl.signed_distance(&body),
-        cyl.signed_distance_without_prism(&body),
     );
     assert!((s.distance - g.distance).abs() < 1e-9, "{s:?} {g:?}");
 }

@@ -13,11 +13,11 @@
 
 use cdpr_model::Scene;
 use cdpr_model::scene::{parse_section, read_file};
+use cdpr_plan::taut::LENGTH_TOLERANCE;
 use cdpr_plan::{
     Planner, PlannerSettings, ShortcutMethod, StateValidityChecker, TautSettings, plan_scene,
     planner_for, termination_for,
 };
-use cdpr_plan::taut::LENGTH_TOLERANCE;
 use std::collections::HashMap;
 use std::time::Instant;
 

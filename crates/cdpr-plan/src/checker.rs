@@ -6,7 +6,7 @@
 use crate::error::PlanError;
 use crate::space::StateSpace;
 use crate::validity::{CheckCounts, Clearance, MotionValidator, NearMemo, StateValidityChecker};
-use cdpr_collide::{CollideError, Collider, Nearest, OrientedPlatform};
+use cdpr_collide::{CollideError, Collider, DistanceRoutine, Nearest, OrientedPlatform};
 use cdpr_model::{Aabb, Scene};
 use nalgebra::Vector3;
 use std::cell::Cell;
@@ -99,6 +99,12 @@ pub const CERTIFY_FROM: f64 = 0.05;
 /// obstacles around a point, m; the list serves while the point stays within half this.
 pub const MEMO_REACH: f64 = 0.05;
 
+/// The routine of [`StateValidityChecker::clearance_near`], the taut pass's queries: the
+/// prism closed form first. The search's clearances and validity keep
+/// [`DistanceRoutine::General`], so its trees are the same to the bit as before the
+/// closed form (RRT\*-APF's steering follows the clearance's last bits).
+const PRISM_FIRST: DistanceRoutine = DistanceRoutine::PrismFirst;
+
 impl CdprChecker {
     fn count_clearance(&self) {
         let mut n = self.counts.get();
@@ -165,9 +171,11 @@ impl StateValidityChecker for CdprChecker {
         )
     }
 
-    /// The same value as [`clearance`](Self::clearance): the least signed distance over
-    /// the obstacles, of which only those whose Lipschitz bound from `memo` could be the
-    /// least are asked ([`NearMemo`]); the memo is listed anew (every obstacle within
+    /// The least signed distance over the obstacles, as [`clearance`](Self::clearance)
+    /// but measured by [`DistanceRoutine::PrismFirst`] (the platform box against boxes
+    /// turned about z or cylinders along a box axis in closed form: the same value to
+    /// rounding, ~10⁻¹⁶ m, several times cheaper than GJK), of which only those whose
+    /// Lipschitz bound from `memo` could be the least are asked ([`NearMemo`]); the memo is listed anew (every obstacle within
     /// [`MEMO_REACH`] above the nearest) when it is empty, `p` is more than half that from
     /// where it was listed, or the bound of the unlisted obstacles no longer proves them
     /// farther.
@@ -189,7 +197,7 @@ impl StateValidityChecker for CdprChecker {
                     if best.is_some_and(|b| d - moved - SLACK >= b.distance()) {
                         break;
                     }
-                    let separation = obstacles[j].signed_distance(&body);
+                    let separation = obstacles[j].signed_distance_by(&body, PRISM_FIRST);
                     if best.is_none_or(|b| separation.distance < b.distance()) {
                         best = Some(Nearest {
                             obstacle: j,
@@ -204,13 +212,13 @@ impl StateValidityChecker for CdprChecker {
                 }
             }
         }
-        let nearest = self.collider.obstacles.nearest(&body);
+        let nearest = self.collider.obstacles.nearest_by(&body, PRISM_FIRST);
         memo.at = Some(*p);
         memo.near.clear();
         memo.reach = f64::INFINITY;
         if let Some(n) = nearest {
             let reach = n.distance() + MEMO_REACH;
-            let within = self.collider.obstacles.within(&body, reach);
+            let within = self.collider.obstacles.within_by(&body, reach, PRISM_FIRST);
             if within.len() < obstacles.len() {
                 memo.reach = reach;
             }

@@ -29,7 +29,8 @@ pub trait StateValidityChecker {
     fn in_workspace(&self, p: &Vector3<f64>) -> bool;
     /// The platform's clearance at `p` (whether `p` is in the workspace or not).
     fn clearance(&self, p: &Vector3<f64>) -> Clearance;
-    /// [`clearance`](Self::clearance) at `p`, the same value, helped by what `memo`
+    /// [`clearance`](Self::clearance) at `p`, the same value to rounding (a checker may
+    /// measure it by a cheaper exact routine, as [`crate::CdprChecker`] does), helped by what `memo`
     /// remembers of earlier queries near `p` (one memo per point that moves a little,
     /// as a waypoint of the taut pass does). The default ignores the memo; a checker
     /// among many obstacles asks only those that may be the nearest ([`NearMemo`]).

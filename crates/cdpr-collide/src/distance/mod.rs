@@ -27,7 +27,9 @@
 //!   rectangle–rectangle or rectangle–disk pair in the plane and two intervals along the
 //!   axis, so the signed distance is `√(s₂₊² + s₁₊²)` apart and `max(s₂, s₁)` (the
 //!   shallower way out) overlapping, with `sₖ` the factors' signed distances: exact, and
-//!   tried before GJK and the cylinder's forms;
+//!   tried before GJK and the cylinder's forms by [`DistanceRoutine::PrismFirst`] (the
+//!   default, [`DistanceRoutine::General`], keeps the routine every pair took before it,
+//!   so the planner's search and the CLI's distances stay the same to the bit);
 //! - two segments (`segment`): [`segment_distance`], in closed form.
 
 mod cylinder;
@@ -61,6 +63,29 @@ pub struct Separation {
     pub normal: Vector3<f64>,
 }
 
+/// Which routine measures a body's distance to an obstacle
+/// ([`ObstacleShape::signed_distance_by`], [`crate::ObstacleSet::nearest_by`]). Both are
+/// exact to rounding; they differ in the last bits where the prism closed form applies.
+///
+/// # Example
+/// ```
+/// use cdpr_collide::DistanceRoutine;
+/// assert_eq!(DistanceRoutine::default(), DistanceRoutine::General);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum DistanceRoutine {
+    /// Closed forms for a point and for a cylinder's side or cap, else GJK/EPA: what
+    /// [`ObstacleShape::signed_distance`] and every query of the planner's search use.
+    #[default]
+    General,
+    /// First the prism closed form (a box body sharing an axis with a box, or with a
+    /// cylinder's axis, to `|sin θ| ≤ 10⁻¹⁴`: the planner's platform against boxes turned
+    /// about z or a cylinder along x), else [`DistanceRoutine::General`]; several times
+    /// cheaper than GJK on such pairs (`collide/prism` bench rows). What the taut pass's
+    /// clearance queries use.
+    PrismFirst,
+}
+
 impl ObstacleShape {
     /// The signed distance from `body` to this obstacle, with closest points and the
     /// direction away from the obstacle.
@@ -80,25 +105,26 @@ impl ObstacleShape {
     /// assert!((cyl.signed_distance(&inside).distance + 0.03).abs() < 1e-6);
     /// ```
     pub fn signed_distance(&self, body: &Body) -> Separation {
-        self.signed_distance_with(body, true)
+        self.signed_distance_by(body, DistanceRoutine::General)
     }
 
-    /// [`ObstacleShape::signed_distance`] without the prism closed form
-    /// (`distance/prism.rs`): the GJK/EPA and cylinder path every pair took before it, kept
-    /// to test the closed form against.
+    /// [`ObstacleShape::signed_distance`] by the routine `routine`: with
+    /// [`DistanceRoutine::PrismFirst`], a box body sharing an axis with this box or this
+    /// cylinder's axis is measured by the prism closed form (`distance/prism.rs`), exact
+    /// where GJK/EPA is accurate to rounding, so the two differ in the last bits.
     ///
     /// # Example
     /// ```
-    /// use cdpr_collide::{Body, ObstacleShape};
+    /// use cdpr_collide::{Body, DistanceRoutine, ObstacleShape};
     /// use nalgebra::{Matrix3, Vector3};
     /// let b = ObstacleShape::cuboid(Vector3::zeros(), Vector3::new(0.5, 0.5, 0.5), Matrix3::identity()).unwrap();
     /// let platform = Body::cuboid(&Vector3::new(2.0, 0.0, 0.0), &Vector3::new(0.5, 0.5, 0.5), &Matrix3::identity()).unwrap();
-    /// let (exact, gjk) = (b.signed_distance(&platform), b.signed_distance_without_prism(&platform));
+    /// let exact = b.signed_distance_by(&platform, DistanceRoutine::PrismFirst);
+    /// let gjk = b.signed_distance(&platform);
     /// assert!((exact.distance - 1.0).abs() < 1e-15 && (gjk.distance - 1.0).abs() < 1e-9);
     /// ```
-    #[doc(hidden)]
-    pub fn signed_distance_without_prism(&self, body: &Body) -> Separation {
-        self.signed_distance_with(body, false)
+    pub fn signed_distance_by(&self, body: &Body, routine: DistanceRoutine) -> Separation {
+        self.signed_distance_with(body, routine == DistanceRoutine::PrismFirst)
     }
 
     /// Whether [`ObstacleShape::signed_distance`] takes the prism closed form for `body`:
@@ -167,9 +193,8 @@ impl ObstacleShape {
     /// `signed_distance(body).distance < limit`, but answered by GJK with a margin where it
     /// can be — an overlap or a gap beyond `limit` ends GJK early, without EPA's
     /// penetration depth or the closest points — so a rejected motion costs about as much
-    /// as an accepted one, and so do closest points found nearer than `limit`; a point, a
-    /// box sharing an axis with a box or a cylinder (prisms), or a cylinder's side or cap,
-    /// is answered in closed form first. Only a gap within 10⁻⁹ m
+    /// as an accepted one, and so do closest points found nearer than `limit`; a point, or
+    /// a cylinder's side or cap, is answered in closed form first. Only a gap within 10⁻⁹ m
     /// of `limit`, or `limit + radii ≤ 0`, goes to [`ObstacleShape::signed_distance`].
     ///
     /// # Example
@@ -183,24 +208,23 @@ impl ObstacleShape {
     /// assert!(!cyl.is_closer_than(&platform, 0.09));
     /// ```
     pub fn is_closer_than(&self, body: &Body, limit: f64) -> bool {
-        self.is_closer_than_with(body, limit, true)
+        self.is_closer_than_by(body, limit, DistanceRoutine::General)
     }
 
-    /// [`ObstacleShape::is_closer_than`] without the prism closed form, as
-    /// [`ObstacleShape::signed_distance_without_prism`].
+    /// [`ObstacleShape::is_closer_than`] by the routine `routine`, as
+    /// [`ObstacleShape::signed_distance_by`].
     ///
     /// # Example
     /// ```
-    /// use cdpr_collide::{Body, ObstacleShape};
+    /// use cdpr_collide::{Body, DistanceRoutine, ObstacleShape};
     /// use nalgebra::{Matrix3, Vector3};
     /// let b = ObstacleShape::cuboid(Vector3::zeros(), Vector3::new(0.5, 0.5, 0.5), Matrix3::identity()).unwrap();
     /// let platform = Body::cuboid(&Vector3::new(2.0, 0.0, 0.0), &Vector3::new(0.5, 0.5, 0.5), &Matrix3::identity()).unwrap();
-    /// assert!(b.is_closer_than_without_prism(&platform, 1.1));
-    /// assert!(!b.is_closer_than_without_prism(&platform, 0.9));
+    /// assert!(b.is_closer_than_by(&platform, 1.1, DistanceRoutine::PrismFirst));
+    /// assert!(!b.is_closer_than_by(&platform, 0.9, DistanceRoutine::PrismFirst));
     /// ```
-    #[doc(hidden)]
-    pub fn is_closer_than_without_prism(&self, body: &Body, limit: f64) -> bool {
-        self.is_closer_than_with(body, limit, false)
+    pub fn is_closer_than_by(&self, body: &Body, limit: f64, routine: DistanceRoutine) -> bool {
+        self.is_closer_than_with(body, limit, routine == DistanceRoutine::PrismFirst)
     }
 
     fn is_closer_than_with(&self, body: &Body, limit: f64, prism: bool) -> bool {

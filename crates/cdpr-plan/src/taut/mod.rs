@@ -32,7 +32,8 @@
 //!    `ρ(p) ≥ ρ(a) − ‖p − a‖` from where it was last asked) carries no barrier term that
 //!    step and is not asked again until the bound no longer proves it. Every query goes
 //!    through the waypoint's own [`NearMemo`]
-//!    ([`StateValidityChecker::clearance_near`]): the same value, but among many
+//!    ([`StateValidityChecker::clearance_near`]): the same value to rounding (for
+//!    [`crate::CdprChecker`], by cdpr-collide's prism closed form where it applies), but among many
 //!    obstacles only those whose Lipschitz bound `ρ_j(a) − ‖p − a‖` could be the least
 //!    are asked.
 //! 3. **Checking**: every piece goes to the motion validator (the platform's swept body). A
@@ -312,8 +313,10 @@ fn push_out<C: StateValidityChecker + ?Sized>(
     mut u: Vector3<f64>,
     target: f64,
 ) -> Vector3<f64> {
+    // The pass's own clearance routine (`clearance_near`), as the minimisation's.
+    let mut memo = NearMemo::default();
     for _ in 0..3 {
-        let k = checker.clearance(&u);
+        let k = checker.clearance_near(&u, &mut memo);
         if !k.distance.is_finite() || k.distance >= target {
             break;
         }
