@@ -156,6 +156,10 @@ impl StateValidityChecker for CdprChecker {
         self.counts.get()
     }
 
+    fn add_counts(&self, extra: CheckCounts) {
+        self.counts.set(self.counts.get().plus(extra));
+    }
+
     fn in_workspace(&self, p: &Vector3<f64>) -> bool {
         self.space.contains(p)
     }

@@ -20,6 +20,12 @@
 //!    the candidate's only if every piece of it passes the checker's motion check: never
 //!    longer than the planner's own taut path.
 //!
+//! [`pull_and_choose`] (what [`crate::run_planner`] runs) is the same choice with the
+//! candidates searched, string-pulled and the best pulled taut on a second thread
+//! (rayon's pool, a clone of the checker) while the caller's thread pulls the planner's
+//! own path: the same path, choice and query counts as the planner's own pull followed by
+//! [`choose_class`], in about the time of the longer of the two.
+//!
 //! A planner whose own taut path is the straight segment skips the choice (nothing is
 //! shorter). Everything is counted, nothing timed (the planner's `time_limit` still stops
 //! a candidate's search, as it stops the planner's): the same seed gives the same path
@@ -28,11 +34,15 @@
 
 use crate::path::Path;
 use crate::planner::{Planner, PlannerStatus};
+use crate::problem::ProblemDefinition;
 use crate::rrt_star::RrtStar;
 use crate::settings::PlannerAlgorithm;
+use crate::settings::PlannerSettings;
+use crate::space::StateSpace;
 use crate::taut::{TautSettings, string_pull};
 use crate::termination::Termination;
-use crate::validity::{MotionValidator, StateValidityChecker};
+use crate::validity::{CheckCounts, MotionValidator, StateValidityChecker};
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::{Duration, Instant};
 
 /// The piece length of a candidate's string pulling (the class estimate), m: coarser
@@ -129,32 +139,183 @@ pub fn choose_class<C: StateValidityChecker + MotionValidator>(
     own: Path,
     started: Instant,
 ) -> (Path, ClassChoice) {
-    let settings = planner.settings();
+    if own.len() <= 2 {
+        return (own.clone(), ClassChoice::skipped(&own));
+    }
     let checker = planner.checker();
-    let mut choice = ClassChoice {
+    let own_length = OwnLength::known(own.length());
+    let found = search_candidates(
+        checker,
+        planner.space(),
+        planner.problem(),
+        planner.settings(),
+        started,
+        &own_length,
+    );
+    decide(own, found, checker, planner.settings().seed)
+}
+
+/// The planner's own raw path `raw` pulled taut ([`crate::shorten`]) and its class chosen
+/// as [`choose_class`] does, the candidates searched, string-pulled and the best pulled
+/// taut on a clone of the checker on a second thread while this one pulls the planner's
+/// own path: the same path, choice and counts (the clone's queries are added to the
+/// checker's when the sequential choice would have asked them), in about the time of the
+/// longer of the two. `None` when the own taut path fails the motion check (the caller
+/// replaces it, and no choice is made).
+///
+/// # Example
+/// ```
+/// use cdpr_model::Aabb;
+/// use cdpr_plan::class_choice::{choose_class, pieces_valid, pull_and_choose};
+/// use cdpr_plan::*;
+/// use nalgebra::Vector3;
+/// let ws = Aabb::new(Vector3::zeros(), Vector3::repeat(1.0));
+/// let spheres = vec![(Vector3::new(0.5, 0.5, 0.5), 0.2), (Vector3::new(0.3, 0.7, 0.5), 0.1)];
+/// let problem = ProblemDefinition::new(Vector3::new(0.1, 0.5, 0.5), Vector3::new(0.9, 0.5, 0.5), 0.02);
+/// let settings = PlannerSettings { taut_candidates: 4, ..PlannerSettings::default() }
+///     .with_algorithm(PlannerAlgorithm::RrtStar);
+/// let plan = |world: SphereWorld| {
+///     let mut planner = RrtStar::new(StateSpace::new(ws.clone(), Vector3::zeros()), world, problem.clone(), settings.clone());
+///     planner.solve(&Termination::Iterations(5000).or(Termination::FirstSolution));
+///     planner
+/// };
+/// let world = SphereWorld::new(ws.clone(), spheres.clone(), 0.05, 0.01);
+/// let (a, b) = (plan(world.clone()), plan(world));
+/// let raw = a.solution().unwrap();
+/// let (path, choice) = pull_and_choose(&a, &raw, std::time::Instant::now()).unwrap();
+/// // The same as pulling the own path, checking it, then choosing, on one thread.
+/// let own = raw.pull_taut(b.checker(), &TautSettings::default());
+/// assert!(pieces_valid(&own, b.checker()));
+/// assert_eq!((path, choice), choose_class(&b, own, std::time::Instant::now()));
+/// assert_eq!(a.checker().counts(), b.checker().counts());
+/// ```
+pub fn pull_and_choose<C: StateValidityChecker + MotionValidator + Clone + Send>(
+    planner: &RrtStar<C>,
+    raw: &Path,
+    started: Instant,
+) -> Option<(Path, ClassChoice)> {
+    let checker = planner.checker();
+    let own_length = OwnLength::unknown();
+    let clone = checker.clone();
+    let (space, problem, settings) = (planner.space(), planner.problem(), planner.settings());
+    // The candidates on rayon's pool (its threads are started once), the own pull here;
+    // the scope returns when both are done.
+    let mut found = None;
+    let (own_length, found_slot) = (&own_length, &mut found);
+    let own = rayon::in_place_scope(|scope| {
+        scope.spawn(move |_| {
+            *found_slot = Some(search_candidates(
+                &clone, space, problem, settings, started, own_length,
+            ));
+        });
+        let own = raw.pull_taut(checker, &TautSettings::default());
+        let valid = pieces_valid(&own, checker);
+        // An own path that is not to be pulled against: the candidate need not be pulled.
+        own_length.set(if valid && own.len() > 2 {
+            own.length()
+        } else {
+            0.0
+        });
+        valid.then_some(own)
+    });
+    let own = own?;
+    let found = found?;
+    if own.len() <= 2 {
+        return Some((own.clone(), ClassChoice::skipped(&own)));
+    }
+    checker.add_counts(found.search_counts);
+    if found.taut.is_some() && found.pull_wanted(own.length()) {
+        checker.add_counts(found.pull_counts);
+    }
+    Some(decide(own, found, checker, settings.seed))
+}
+
+/// The planner's own taut length as the candidates' thread learns it: the bits of an
+/// `f64`, NaN while the own pull runs.
+struct OwnLength(AtomicU64);
+
+impl OwnLength {
+    fn unknown() -> Self {
+        Self(AtomicU64::new(f64::NAN.to_bits()))
+    }
+    fn known(length: f64) -> Self {
+        Self(AtomicU64::new(length.to_bits()))
+    }
+    fn set(&self, length: f64) {
+        self.0.store(length.to_bits(), Ordering::Release);
+    }
+    fn get(&self) -> f64 {
+        f64::from_bits(self.0.load(Ordering::Acquire))
+    }
+}
+
+/// What the candidates gave: how many were searched and solved, the best by its
+/// string-pulled length `(e, k, path)`, its taut path when it was pulled, and the queries
+/// of the searches and estimates and of that pull.
+struct Candidates {
+    searched: u64,
+    solved: u64,
+    best: Option<(f64, u64, Path)>,
+    taut: Option<Path>,
+    search_counts: CheckCounts,
+    pull_counts: CheckCounts,
+}
+
+impl Candidates {
+    /// Whether the choice pulls the best candidate taut against an own taut length `own`.
+    fn pull_wanted(&self, own: f64) -> bool {
+        self.best
+            .as_ref()
+            .is_some_and(|(e, _, _)| *e <= PULL_RATIO * own)
+    }
+}
+
+impl ClassChoice {
+    /// The choice of a planner whose own taut path `own` is the straight segment.
+    fn skipped(own: &Path) -> Self {
+        ClassChoice {
+            searched: 0,
+            solved: 0,
+            chosen: 0,
+            chosen_seed: None,
+            own_taut_length: own.length(),
+            best_candidate: None,
+            best_candidate_estimate: None,
+            best_candidate_taut_length: None,
+        }
+    }
+}
+
+/// Steps 1–2 of the module docs with `checker`, and step 3's pull of the best candidate
+/// unless `own` already knows it is not wanted (a pull made while the own length was
+/// unknown may go unused).
+fn search_candidates<C: StateValidityChecker + MotionValidator>(
+    checker: &C,
+    space: &StateSpace,
+    problem: &ProblemDefinition,
+    settings: &PlannerSettings,
+    started: Instant,
+    own: &OwnLength,
+) -> Candidates {
+    let before = checker.counts();
+    let mut found = Candidates {
         searched: 0,
         solved: 0,
-        chosen: 0,
-        chosen_seed: None,
-        own_taut_length: own.length(),
-        best_candidate: None,
-        best_candidate_estimate: None,
-        best_candidate_taut_length: None,
+        best: None,
+        taut: None,
+        search_counts: CheckCounts::default(),
+        pull_counts: CheckCounts::default(),
     };
-    if own.len() <= 2 {
-        return (own, choice);
-    }
     let limit = cdpr_model::budget::Budget::from_secs(settings.time_limit).limit();
-    let mut best: Option<(f64, u64, Path)> = None;
     for k in 1..=settings.taut_candidates {
         let remaining = limit.saturating_sub(started.elapsed());
         if remaining == Duration::ZERO {
             break;
         }
         let mut candidate = RrtStar::new(
-            planner.space().clone(),
+            space.clone(),
             checker,
-            planner.problem().clone(),
+            problem.clone(),
             settings
                 .clone()
                 .with_algorithm(PlannerAlgorithm::RrtStar)
@@ -163,31 +324,62 @@ pub fn choose_class<C: StateValidityChecker + MotionValidator>(
         let termination = Termination::Iterations(settings.max_iterations)
             .or(Termination::WallTime(remaining))
             .or(Termination::FirstSolution);
-        choice.searched += 1;
+        found.searched += 1;
         let solved = candidate.solve(&termination) == PlannerStatus::ExactSolution;
         let Some(raw) = candidate.solution().filter(|_| solved) else {
             break;
         };
-        choice.solved += 1;
+        found.solved += 1;
         let pulled = string_pull(&raw, checker, ESTIMATE_PIECE, ESTIMATE_ROUNDS);
         let e = pulled.length();
-        if best.as_ref().is_none_or(|(b, _, _)| e < *b) {
-            best = Some((e, k, pulled));
+        if found.best.as_ref().is_none_or(|(b, _, _)| e < *b) {
+            found.best = Some((e, k, pulled));
         }
     }
-    let Some((e, k, pulled)) = best else {
+    let searched = checker.counts();
+    found.search_counts = searched.minus(before);
+    // Pulled while the own length is unknown or wants it: given up as soon as the own
+    // pull ends without wanting it (then it is not used, nor are its queries counted).
+    if let Some((e, _, pulled)) = &found.best {
+        let wanted = || {
+            let own_length = own.get();
+            own_length.is_nan() || *e <= PULL_RATIO * own_length
+        };
+        found.taut = pulled.pull_taut_while(checker, &TautSettings::default(), &wanted);
+        found.pull_counts = checker.counts().minus(searched);
+    }
+    found
+}
+
+/// Steps 3–4 of the module docs: the planner's own taut path `own` (valid, not straight)
+/// against the candidates `found`, whose taut path is checked with `checker`.
+fn decide<C: StateValidityChecker + MotionValidator>(
+    own: Path,
+    found: Candidates,
+    checker: &C,
+    seed: u64,
+) -> (Path, ClassChoice) {
+    let mut choice = ClassChoice {
+        searched: found.searched,
+        solved: found.solved,
+        ..ClassChoice::skipped(&own)
+    };
+    let wanted = found.pull_wanted(choice.own_taut_length);
+    let Some((e, k, pulled)) = found.best else {
         return (own, choice);
     };
     choice.best_candidate = Some(k);
     choice.best_candidate_estimate = Some(e);
-    if e > PULL_RATIO * choice.own_taut_length {
+    if !wanted {
         return (own, choice);
     }
-    let taut = pulled.pull_taut(checker, &TautSettings::default());
+    let taut = found
+        .taut
+        .unwrap_or_else(|| pulled.pull_taut(checker, &TautSettings::default()));
     choice.best_candidate_taut_length = Some(taut.length());
     if taut.length() < choice.own_taut_length && pieces_valid(&taut, checker) {
         choice.chosen = k;
-        choice.chosen_seed = Some(candidate_seed(settings.seed, k));
+        choice.chosen_seed = Some(candidate_seed(seed, k));
         return (taut, choice);
     }
     (own, choice)

@@ -3,7 +3,7 @@
 //! (\[P1\]'s greedy shortcut, or pulled taut), and measure it.
 
 use crate::checker::{CdprChecker, space_of};
-use crate::class_choice::{ClassChoice, choose_class, pieces_valid};
+use crate::class_choice::{ClassChoice, pieces_valid, pull_and_choose};
 use crate::error::PlanError;
 use crate::path::Path;
 use crate::planner::{Planner, PlannerStats, PlannerStatus};
@@ -42,7 +42,7 @@ pub struct PlanReport {
     /// candidates) together.
     pub checks: CheckCounts,
     /// With a taut path that passed the motion check and `taut_candidates > 0`: how its
-    /// homotopy class was chosen ([`choose_class`]); `path` is the chosen one.
+    /// homotopy class was chosen ([`crate::class_choice`]); `path` is the chosen one.
     pub class_choice: Option<ClassChoice>,
     /// Wall time of planning and shortcutting.
     pub elapsed: Duration,
@@ -174,7 +174,7 @@ pub fn plan_scene(scene: &Scene, settings: &PlannerSettings) -> Result<PlanRepor
 ///
 /// # Errors
 /// As [`planner_with`].
-pub fn plan_scene_with<C: StateValidityChecker + MotionValidator>(
+pub fn plan_scene_with<C: StateValidityChecker + MotionValidator + Clone + Send>(
     scene: &Scene,
     settings: &PlannerSettings,
     wrap: impl FnOnce(CdprChecker) -> C,
@@ -186,10 +186,11 @@ pub fn plan_scene_with<C: StateValidityChecker + MotionValidator>(
 
 /// Runs `planner` to the termination its settings ask for ([`termination_for`]), shortens
 /// its path with the planner's own checker ([`shorten`]; pulled taut, its class chosen
-/// among `taut_candidates` more by [`choose_class`]) and measures it; `started` is
+/// among `taut_candidates` more by [`pull_and_choose`], the candidates on a second
+/// thread with a clone of the checker) and measures it; `started` is
 /// when the caller began (for [`PlanReport::elapsed`]). This is [`plan_scene`] for any
 /// planner.
-pub fn run_planner<C: StateValidityChecker + MotionValidator>(
+pub fn run_planner<C: StateValidityChecker + MotionValidator + Clone + Send>(
     planner: &mut RrtStar<C>,
     started: Instant,
 ) -> PlanReport {
@@ -200,27 +201,29 @@ pub fn run_planner<C: StateValidityChecker + MotionValidator>(
         _ => planner.solution(),
     };
     let mut shortcut = settings.shortcut;
-    let mut path = raw_path
-        .as_ref()
-        .map(|p| shorten(p, planner.checker(), settings.shortcut));
     let mut class_choice = None;
-    // Every piece re-checked with the planner's checker; a taut path that fails is
-    // replaced by the greedy one, whose pieces that check accepted. A taut path that
-    // passes competes with the candidates' classes (`taut_candidates`).
-    if shortcut == ShortcutMethod::Taut
-        && let (Some(raw), Some(p)) = (&raw_path, path.take())
-    {
-        if !pieces_valid(&p, planner.checker()) {
+    // Every piece of a taut path re-checked with the planner's checker; one that fails is
+    // replaced by the greedy one, whose pieces that check accepted. One that passes
+    // competes with the candidates' classes (`taut_candidates`), searched while it is
+    // pulled.
+    let path = raw_path.as_ref().map(|raw| {
+        let checker = planner.checker();
+        let taut = match shortcut {
+            ShortcutMethod::Greedy => None,
+            ShortcutMethod::Taut if settings.taut_candidates > 0 => {
+                pull_and_choose(planner, raw, started).map(|(path, choice)| {
+                    class_choice = Some(choice);
+                    path
+                })
+            }
+            ShortcutMethod::Taut => Some(shorten(raw, checker, ShortcutMethod::Taut))
+                .filter(|p| pieces_valid(p, checker)),
+        };
+        taut.unwrap_or_else(|| {
             shortcut = ShortcutMethod::Greedy;
-            path = Some(raw.shortcut(planner.checker()));
-        } else if settings.taut_candidates > 0 {
-            let (chosen, choice) = choose_class(planner, p, started);
-            path = Some(chosen);
-            class_choice = Some(choice);
-        } else {
-            path = Some(p);
-        }
-    }
+            raw.shortcut(checker)
+        })
+    });
     let elapsed = started.elapsed();
     let cost = raw_path.as_ref().map(Path::length);
     let min_clearance = path.as_ref().map(|p| p.min_clearance(planner.checker()));

@@ -47,6 +47,11 @@ pub trait StateValidityChecker {
     fn counts(&self) -> CheckCounts {
         CheckCounts::default()
     }
+    /// Adds `extra` to the counts: the queries a clone of this checker answered for it on
+    /// another thread ([`crate::run_planner`]'s class choice). The default counts nothing.
+    fn add_counts(&self, extra: CheckCounts) {
+        let _ = extra;
+    }
 }
 
 /// What [`StateValidityChecker::clearance_near`] remembers about the obstacles around
@@ -112,6 +117,9 @@ impl<T: StateValidityChecker + ?Sized> StateValidityChecker for &T {
     fn counts(&self) -> CheckCounts {
         (**self).counts()
     }
+    fn add_counts(&self, extra: CheckCounts) {
+        (**self).add_counts(extra)
+    }
 }
 
 impl<T: MotionValidator + ?Sized> MotionValidator for &T {
@@ -130,6 +138,32 @@ pub struct CheckCounts {
     pub clearance: u64,
     /// Calls to [`MotionValidator::check_motion`].
     pub motion: u64,
+}
+
+impl CheckCounts {
+    /// Both counts summed (saturating).
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_plan::CheckCounts;
+    /// let a = CheckCounts { clearance: 3, motion: 1 };
+    /// assert_eq!(a.plus(a), CheckCounts { clearance: 6, motion: 2 });
+    /// assert_eq!(a.plus(a).minus(a), a);
+    /// ```
+    pub fn plus(self, other: CheckCounts) -> CheckCounts {
+        CheckCounts {
+            clearance: self.clearance.saturating_add(other.clearance),
+            motion: self.motion.saturating_add(other.motion),
+        }
+    }
+
+    /// The queries answered since `earlier` (saturating at zero).
+    pub fn minus(self, earlier: CheckCounts) -> CheckCounts {
+        CheckCounts {
+            clearance: self.clearance.saturating_sub(earlier.clearance),
+            motion: self.motion.saturating_sub(earlier.motion),
+        }
+    }
 }
 
 /// A ball of radius `body_radius` (the platform) among solid spheres in a box workspace:
@@ -209,6 +243,10 @@ impl StateValidityChecker for SphereWorld {
 
     fn counts(&self) -> CheckCounts {
         self.counts.get()
+    }
+
+    fn add_counts(&self, extra: CheckCounts) {
+        self.counts.set(self.counts.get().plus(extra));
     }
 
     fn in_workspace(&self, p: &Vector3<f64>) -> bool {

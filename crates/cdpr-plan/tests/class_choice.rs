@@ -16,10 +16,11 @@
 
 use cdpr_model::Scene;
 use cdpr_model::scene::{parse_section, read_file};
+use cdpr_plan::class_choice::{choose_class, pieces_valid};
 use cdpr_plan::success::{Clutter, cluttered};
 use cdpr_plan::{
-    CdprChecker, MotionValidator, Planner, PlannerAlgorithm, PlannerSettings, StateValidityChecker,
-    TautSettings, plan_scene, planner_for, termination_for,
+    CdprChecker, MotionValidator, Planner, PlannerAlgorithm, PlannerSettings, ShortcutMethod,
+    StateValidityChecker, TautSettings, plan_scene, planner_for, shorten, termination_for,
 };
 
 /// Independent seeds of the reference.
@@ -171,4 +172,33 @@ fn no_choice_is_made_without_candidates_or_with_the_greedy_shortcut() {
                 .shortcut(&CdprChecker::from_scene(&s4, greedy.settings.x_lower()).unwrap())
         )
     );
+}
+
+#[test]
+fn the_parallel_choice_is_the_sequential_one() {
+    // `plan_scene` searches the candidates on a second thread while it pulls the own path
+    // (`pull_and_choose`); the same run on one thread — pull, check, then `choose_class` —
+    // gives the same path, choice and query counts. S4's seeds 1–6 take both branches:
+    // the candidate pulled and chosen (1, 3), not pulled (2, 4), the own class kept (5).
+    let (s4, settings) = s4();
+    let mut chosen = 0;
+    for seed in 1..=6 {
+        let cfg = settings.clone().with_seed(seed);
+        let report = plan_scene(&s4, &cfg).unwrap();
+        let mut planner = planner_for(&s4, &cfg).unwrap();
+        planner.solve(&termination_for(&cfg));
+        let raw = planner.solution().unwrap();
+        let own = shorten(&raw, planner.checker(), ShortcutMethod::Taut);
+        assert!(pieces_valid(&own, planner.checker()));
+        let (path, choice) = choose_class(&planner, own, std::time::Instant::now());
+        assert_eq!(report.path.as_ref(), Some(&path), "seed {seed}: the path");
+        assert_eq!(report.class_choice.as_ref(), Some(&choice), "seed {seed}");
+        assert_eq!(
+            report.checks,
+            planner.checker().counts(),
+            "seed {seed}: counts"
+        );
+        chosen += u64::from(choice.chosen > 0);
+    }
+    assert!((1..6).contains(&chosen), "{chosen} of 6 chose a candidate");
 }

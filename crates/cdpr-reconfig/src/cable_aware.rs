@@ -152,6 +152,10 @@ impl StateValidityChecker for CableAwareChecker {
         self.inner.counts()
     }
 
+    fn add_counts(&self, extra: CheckCounts) {
+        self.inner.add_counts(extra);
+    }
+
     fn in_workspace(&self, p: &Vector3<f64>) -> bool {
         self.inner.in_workspace(p)
     }

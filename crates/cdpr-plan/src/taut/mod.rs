@@ -174,6 +174,7 @@ fn minimise<C: StateValidityChecker + ?Sized>(
     h: f64,
     settings: &TautSettings,
     taus: &[f64],
+    go_on: &dyn Fn() -> bool,
 ) {
     let n = w.len();
     if n < 3 {
@@ -203,6 +204,9 @@ fn minimise<C: StateValidityChecker + ?Sized>(
     for &tau in taus {
         let mu = tau * h * h;
         for _ in 0..settings.newton_steps {
+            if !go_on() {
+                return;
+            }
             // The far waypoints carry no barrier term this step (the merit below is
             // this step's, so the line search compares like with like); a waypoint no
             // longer surely far gets its clearance again.
@@ -483,8 +487,29 @@ impl Path {
         checker: &C,
         settings: &TautSettings,
     ) -> Path {
+        let always = || true;
+        self.pull_taut_while(checker, settings, &always)
+            .unwrap_or_else(|| self.shortcut(checker))
+    }
+
+    /// [`Path::pull_taut`], given up (`None`) as soon as `go_on` says no — asked before
+    /// every Newton step and every round: for a pull that may turn out not to be wanted
+    /// ([`crate::class_choice::pull_and_choose`]'s candidate). While `go_on` says yes it
+    /// is the same pull to the bit.
+    pub(crate) fn pull_taut_while<C: StateValidityChecker + MotionValidator + ?Sized>(
+        &self,
+        checker: &C,
+        settings: &TautSettings,
+        go_on: &dyn Fn() -> bool,
+    ) -> Option<Path> {
+        if !go_on() {
+            return None;
+        }
         let mut best = self.shortcut(checker);
         for round in 0..3 {
+            if !go_on() {
+                return None;
+            }
             // The first round may change the class (shortcuts from the far end); a later
             // one starts from a taut path, straight between its bends, so it gallops.
             let pulled = string_pull_by(
@@ -494,7 +519,11 @@ impl Path {
                 settings.coarse_rounds,
                 settings.gallop && round > 0,
             );
-            let taut = minimise_energy(&pulled, checker, settings, &TAUS).unwrap_or(pulled);
+            let taut = minimise_energy(&pulled, checker, settings, &TAUS, go_on);
+            if !go_on() {
+                return None;
+            }
+            let taut = taut.unwrap_or(pulled);
             let gain = best.length() - taut.length();
             if gain > 0.0 {
                 best = taut;
@@ -503,7 +532,7 @@ impl Path {
                 break;
             }
         }
-        best
+        Some(best)
     }
 }
 
@@ -514,6 +543,7 @@ fn minimise_energy<C: StateValidityChecker + MotionValidator + ?Sized>(
     checker: &C,
     settings: &TautSettings,
     taus: &[f64],
+    go_on: &dyn Fn() -> bool,
 ) -> Option<Path> {
     if path.len() <= 2 {
         return None;
@@ -523,7 +553,10 @@ fn minimise_energy<C: StateValidityChecker + MotionValidator + ?Sized>(
     let h = length / pieces as f64;
     let mut w = path.discretise(h).waypoints;
     let c = vec![checker.min_clearance() + settings.margin; w.len() - 2];
-    minimise(checker, &mut w, &c, h, settings, taus);
+    minimise(checker, &mut w, &c, h, settings, taus, go_on);
+    if !go_on() {
+        return None;
+    }
     let rejected: Vec<usize> = (0..w.len() - 1)
         .filter(|&i| !checker.check_motion(&w[i], &w[i + 1]))
         .collect();
