@@ -225,6 +225,36 @@ fn slope(dist: impl Fn(&Vector3<f64>) -> f64, dir: &Vector3<f64>, eps: f64) -> (
     ((p - m) / (2.0 * eps), (fwd - back).abs() < 1e-6)
 }
 
+/// The prism form's normal `s.normal` is the gradient of its distance in the body's
+/// translation: a central difference along `dir` (where the distance is smooth there, or
+/// separated; steps of 10⁻⁶ m).
+fn normal_is_the_gradient(
+    o: &ObstacleShape,
+    body: &Boxy,
+    s: &Separation,
+    dir: &Vector3<f64>,
+) -> Result<(), TestCaseError> {
+    let Some(dir) = dir.try_normalize(1e-3) else {
+        return Ok(());
+    };
+    let eps = 1e-6;
+    let dist = |d: &Vector3<f64>| {
+        o.signed_distance_by(&body.moved(d).body(), DistanceRoutine::PrismFirst)
+            .distance
+    };
+    let (fd, smooth) = slope(dist, &dir, eps);
+    let tol = 1e-7
+        + if s.distance > 0.0 {
+            2.0 * eps / s.distance
+        } else {
+            0.0
+        };
+    if s.distance.abs() > 1e-4 && (smooth || s.distance > 0.0) {
+        prop_assert!((fd - s.normal.dot(&dir)).abs() <= tol, "{fd} {s:?}");
+    }
+    Ok(())
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(1500))]
 
@@ -250,15 +280,7 @@ proptest! {
             prop_assert!((gap_along(&o, &b, &s.normal) + s.distance).abs() <= 1e-9, "{s:?}");
         }
         // The normal is the gradient of the distance in the body's translation.
-        if let Some(dir) = dir.try_normalize(1e-3) {
-            let eps = 1e-6;
-            let dist = |d: &Vector3<f64>| o.signed_distance_by(&body.moved(d).body(), DistanceRoutine::PrismFirst).distance;
-            let (fd, smooth) = slope(dist, &dir, eps);
-            let tol = 1e-7 + if s.distance > 0.0 { 2.0 * eps / s.distance } else { 0.0 };
-            if s.distance.abs() > 1e-4 && (smooth || s.distance > 0.0) {
-                prop_assert!((fd - s.normal.dot(&dir)).abs() <= tol, "{fd} {s:?}");
-            }
-        }
+        normal_is_the_gradient(&o, &body, &s, &dir)?;
     }
 
     #[test]
@@ -285,15 +307,7 @@ proptest! {
                 prop_assert!(-s.distance <= gap_along(&o, &b, &n) + 1e-12, "{s:?} along {n:?}");
             }
         }
-        if let Some(dir) = dir.try_normalize(1e-3) {
-            let eps = 1e-6;
-            let dist = |d: &Vector3<f64>| o.signed_distance_by(&body.moved(d).body(), DistanceRoutine::PrismFirst).distance;
-            let (fd, smooth) = slope(dist, &dir, eps);
-            let tol = 1e-7 + if s.distance > 0.0 { 2.0 * eps / s.distance } else { 0.0 };
-            if s.distance.abs() > 1e-4 && (smooth || s.distance > 0.0) {
-                prop_assert!((fd - s.normal.dot(&dir)).abs() <= tol, "{fd} {s:?}");
-            }
-        }
+        normal_is_the_gradient(&o, &body, &s, &dir)?;
     }
 
     #[test]
