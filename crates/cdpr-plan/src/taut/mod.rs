@@ -487,6 +487,8 @@ impl Path {
         checker: &C,
         settings: &TautSettings,
     ) -> Path {
+        // Never given up (`go_on` always says yes), so the greedy fallback is not reached;
+        // it stands in for a panic, which nothing here may do.
         let always = || true;
         self.pull_taut_while(checker, settings, &always)
             .unwrap_or_else(|| self.shortcut(checker))
