@@ -160,7 +160,8 @@ pub fn choose_class<C: StateValidityChecker + MotionValidator>(
 /// taut on a clone of the checker on a second thread while this one pulls the planner's
 /// own path: the same path, choice and counts (the clone's queries are added to the
 /// checker's when the sequential choice would have asked them), in about the time of the
-/// longer of the two. `None` when the own taut path fails the motion check (the caller
+/// longer of the two. With one core available (`std::thread::available_parallelism`,
+/// which an affinity mask or a cgroup quota lowers) it is that sequence on this thread. `None` when the own taut path fails the motion check (the caller
 /// replaces it, and no choice is made).
 ///
 /// # Example
@@ -195,6 +196,12 @@ pub fn pull_and_choose<C: StateValidityChecker + MotionValidator + Clone + Send>
     started: Instant,
 ) -> Option<(Path, ClassChoice)> {
     let checker = planner.checker();
+    if std::thread::available_parallelism().map_or(true, |n| n.get() < 2) {
+        // One core (or an affinity mask of one): a second thread would only take turns
+        // with this one, and the candidate's speculative pull would cost the core.
+        let own = raw.pull_taut(checker, &TautSettings::default());
+        return pieces_valid(&own, checker).then(|| choose_class(planner, own, started));
+    }
     let own_length = OwnLength::unknown();
     let clone = checker.clone();
     let (space, problem, settings) = (planner.space(), planner.problem(), planner.settings());
