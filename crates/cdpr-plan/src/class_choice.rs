@@ -42,6 +42,7 @@ use crate::space::StateSpace;
 use crate::taut::{TautSettings, string_pull};
 use crate::termination::Termination;
 use crate::validity::{CheckCounts, MotionValidator, StateValidityChecker};
+use std::sync::OnceLock;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::{Duration, Instant};
 
@@ -196,7 +197,7 @@ pub fn pull_and_choose<C: StateValidityChecker + MotionValidator + Clone + Send>
     started: Instant,
 ) -> Option<(Path, ClassChoice)> {
     let checker = planner.checker();
-    if std::thread::available_parallelism().map_or(true, |n| n.get() < 2) {
+    if !second_core() {
         // One core (or an affinity mask of one): a second thread would only take turns
         // with this one, and the candidate's speculative pull would cost the core.
         let own = raw.pull_taut(checker, &TautSettings::default());
@@ -235,6 +236,13 @@ pub fn pull_and_choose<C: StateValidityChecker + MotionValidator + Clone + Send>
         checker.add_counts(found.pull_counts);
     }
     Some(decide(own, found, checker, settings.seed))
+}
+
+/// Whether this process may run on two cores or more (`available_parallelism`, read once:
+/// on Linux it reads the cgroup's quota files).
+fn second_core() -> bool {
+    static CORES: OnceLock<usize> = OnceLock::new();
+    *CORES.get_or_init(|| std::thread::available_parallelism().map_or(1, |n| n.get())) >= 2
 }
 
 /// The planner's own taut length as the candidates' thread learns it: the bits of an
