@@ -227,6 +227,8 @@ pub fn pull_and_choose<C: StateValidityChecker + MotionValidator + Clone + Send>
         valid.then_some(own)
     });
     let own = own?;
+    // The scope has run the spawned search (a panic there resumes here), so `found` is
+    // set; `?` only spares an unwrap.
     let found = found?;
     if own.len() <= 2 {
         return Some((own.clone(), ClassChoice::skipped(&own)));
@@ -388,6 +390,8 @@ fn decide<C: StateValidityChecker + MotionValidator>(
     if !wanted {
         return (own, choice);
     }
+    // Pulled by `search_candidates` whenever wanted (it gives up only an unwanted pull);
+    // pulled here should that ever not hold, on `checker`, so the counts stay right.
     let taut = found
         .taut
         .unwrap_or_else(|| pulled.pull_taut(checker, &TautSettings::default()));
