@@ -12,6 +12,13 @@
 //! after a step that lowers `‖r‖` and multiplied by 4 (the step refused) otherwise. It
 //! stops when `‖r‖ ≤ tolerance`, when the step or `μ` can no longer change anything, or
 //! after `max_iterations`; [`ForwardSolution::converged`] says whether the lengths are met.
+//!
+//! The method is local. More lengths than coordinates (4 for 3, 8 for 6) can have a local
+//! minimum of `‖r‖` other than the pose sought: on one planar robot with attachments
+//! near the platform's centre, a start 0.09 rad of yaw from the truth ended at a minimum
+//! with `‖r‖` = 0.22 mm, 0.21 rad from it, behind a ridge of 1.2 mm. Such a start is
+//! reported as not converged (the returned pose is where `Jᵀr` vanishes). The nearer the
+//! start (a controller's last pose), the less room for a ridge between it and the truth.
 
 use crate::{ModelError, MotionPattern, Pose, Robot};
 use nalgebra::{DMatrix, DVector};
