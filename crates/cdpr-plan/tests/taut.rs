@@ -29,6 +29,45 @@ fn least_distance(path: &Path) -> f64 {
     least
 }
 
+/// From `a` to `b` past a ball of `radius` about the origin, with the platform's `body`
+/// and `clearance`, starting from a detour over the ball (lifted by `lift`, its plane
+/// tilted by `tilt`): the taut path starts and ends where the detour does, is no longer
+/// than the detour's shortcut, keeps its distance (re-checked every millimetre), and is
+/// within 0.1 % of the closed-form shortest path.
+fn pulls_round_the_ball(
+    (radius, body, clearance): (f64, f64, f64),
+    a: Vector3<f64>,
+    b: Vector3<f64>,
+    (lift, tilt): (f64, f64),
+) -> Result<(), TestCaseError> {
+    let ws = Aabb::new(Vector3::repeat(-4.0), Vector3::repeat(4.0));
+    let world = SphereWorld::new(ws, vec![(Vector3::zeros(), radius)], body, clearance);
+    let keep = radius + body + clearance;
+    // A detour over the sphere, valid by construction if its two pieces are.
+    let over = Vector3::new(0.0, tilt, 1.0).normalize() * (keep + lift) * 1.5;
+    let detour = Path::new(vec![a, over, b]);
+    prop_assume!(world.check_motion(&a, &over) && world.check_motion(&over, &b));
+    prop_assume!(!world.check_motion(&a, &b));
+    let taut = detour.pull_taut(&world, &TautSettings::default());
+    let shortest = around_ball(a, b, keep);
+    prop_assert_eq!(taut.waypoints.first(), Some(&a));
+    prop_assert_eq!(taut.waypoints.last(), Some(&b));
+    prop_assert!(taut.length() <= detour.shortcut(&world).length() + 1e-12);
+    // Valid, so no shorter than the shortest path; and within 0.1 % of it.
+    prop_assert!(
+        least_distance(&taut) >= keep - 1e-9,
+        "{} < {keep}",
+        least_distance(&taut)
+    );
+    prop_assert!(taut.length() >= shortest - 1e-9);
+    prop_assert!(
+        taut.length() <= shortest * 1.001,
+        "{} vs {shortest}",
+        taut.length()
+    );
+    Ok(())
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(48))]
 
@@ -42,24 +81,29 @@ proptest! {
         lift in 0.3..1.5f64,
         tilt in -1.0..1.0f64,
     ) {
-        let ws = Aabb::new(Vector3::repeat(-4.0), Vector3::repeat(4.0));
-        let world = SphereWorld::new(ws, vec![(Vector3::zeros(), radius)], body, clearance);
-        let keep = radius + body + clearance;
         let (a, b) = (Vector3::new(-ax, ay, az), Vector3::new(bx, by, bz));
-        // A detour over the sphere, valid by construction if its two pieces are.
-        let over = Vector3::new(0.0, tilt, 1.0).normalize() * (keep + lift) * 1.5;
-        let detour = Path::new(vec![a, over, b]);
-        prop_assume!(world.check_motion(&a, &over) && world.check_motion(&over, &b));
-        prop_assume!(!world.check_motion(&a, &b));
-        let taut = detour.pull_taut(&world, &TautSettings::default());
-        let shortest = around_ball(a, b, keep);
-        prop_assert_eq!(taut.waypoints.first(), Some(&a));
-        prop_assert_eq!(taut.waypoints.last(), Some(&b));
-        prop_assert!(taut.length() <= detour.shortcut(&world).length() + 1e-12);
-        // Valid, so no shorter than the shortest path; and within 0.1 % of it.
-        prop_assert!(least_distance(&taut) >= keep - 1e-9, "{} < {keep}", least_distance(&taut));
-        prop_assert!(taut.length() >= shortest - 1e-9);
-        prop_assert!(taut.length() <= shortest * 1.001, "{} vs {shortest}", taut.length());
+        pulls_round_the_ball((radius, body, clearance), a, b, (lift, tilt))?;
+    }
+}
+
+/// A detour over the top when the shortest path passes below (`a` and `b` a little under
+/// the centre, nearly opposite): the path must turn half-way round the line `ab`, and a
+/// path wrapped over the top is a saddle of the length. Newton's step with the ball's
+/// curvature headed for the saddle and stopped there, 3.65 % long, until an indefinite
+/// Hessian fell back to Gauss–Newton (found by the property test above, 1 case in about
+/// 3000).
+#[test]
+fn a_detour_over_the_far_side_comes_round() {
+    let a = Vector3::new(
+        -1.5290138960958104,
+        -0.13428440513515078,
+        -0.05707873466320538,
+    );
+    let b = Vector3::new(1.7576239918800018, 0.07842570631135959, -0.1439905695559261);
+    let sizes = (0.3674464992952711, 0.10203121996930987, 0.0190540483263951);
+    let start = (1.2999356477686435, 0.3597604267967824);
+    if let Err(e) = pulls_round_the_ball(sizes, a, b, start) {
+        panic!("{e}");
     }
 }
 

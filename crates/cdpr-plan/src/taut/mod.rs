@@ -22,8 +22,11 @@
 //!    `s_i = ρ_i − b_i`, is block tridiagonal and solved in `O(n)`. `∇²ρ` comes from
 //!    forward differences of the checker's gradient at the waypoints near their bounds:
 //!    without it, sliding the path round a curved obstacle converges at a crawl (the
-//!    multipliers `μ/s_i` times the obstacle's curvature are what turns it), and where it
-//!    does not give a descent direction the Gauss–Newton Hessian (without it) is used. A
+//!    multipliers `μ/s_i` times the obstacle's curvature are what turns it), and where the
+//!    Hessian with it is not positive definite (near a saddle of the length, such as a
+//!    path round the far side of a ball, where Newton's step would head for the saddle)
+//!    or its step is not a descent direction, the Gauss–Newton Hessian (without it) is
+//!    used. A
 //!    step starts where the first waypoint would meet its bound along the tangent of `ρ`
 //!    (the distance to a convex obstacle is convex, so it stays above its tangent) and
 //!    backtracks until `F_μ` falls (Armijo) with every waypoint above its bound and in the
@@ -229,7 +232,8 @@ fn minimise<C: StateValidityChecker + ?Sized>(
                 .collect();
             let f = barrier_merit(w, &active, &b, mu);
             // Newton with ρ's curvature where the waypoints touch their bounds; if that
-            // is not a descent direction, Gauss–Newton.
+            // Hessian is not positive definite or its step not a descent direction,
+            // Gauss–Newton.
             let curv = curvatures(
                 checker,
                 w,

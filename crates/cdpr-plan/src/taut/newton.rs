@@ -21,23 +21,88 @@ pub(super) fn clearances<C: StateValidityChecker + ?Sized>(
         .collect()
 }
 
+/// A diagonal block of the taut pass's Hessian, `d = a + c·nnᵀ`: the barrier's rank-one
+/// term `c·nnᵀ` (`c = μ/s²`, `n = ∇ρ`, unit or zero) kept apart from the rest `a`, for
+/// [`solve_tridiagonal`]. `d` is the sum as it has always been formed.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Block {
+    /// The block, `a + c·nnᵀ`.
+    pub d: Matrix3<f64>,
+    /// The block without the barrier's rank-one term.
+    pub a: Matrix3<f64>,
+    /// `n`.
+    pub normal: Vector3<f64>,
+    /// `c`, ≥ 0.
+    pub weight: f64,
+}
+
+impl Block {
+    /// A block with no rank-one term.
+    pub(super) fn plain(d: Matrix3<f64>) -> Self {
+        Self {
+            d,
+            a: d,
+            normal: Vector3::zeros(),
+            weight: 0.0,
+        }
+    }
+}
+
+/// Above this barrier weight `c` the pivot `p = a' + c·nnᵀ` is inverted by
+/// Sherman–Morrison rather than as a whole. The whole (cofactor) inverse loses the
+/// directions across `n` as `c` grows: 10⁻⁴ of the solution at `c` = 10⁷ (`s` ≈ 6·10⁻⁷ m
+/// at the first weight), nothing at all at 10¹⁹ (`s` = 10⁻¹² m), where it may even find
+/// `p` singular or fail Cholesky's test. Below it (`s` above about 2·10⁻⁵ m at the first
+/// weight) the whole inverse is exact to rounding.
+const RANK_ONE_WEIGHT: f64 = 1e4;
+
 /// Solves the block-tridiagonal system with diagonal blocks `d` and off-diagonal blocks
-/// `−2I` for right-hand side `r` (the block Thomas algorithm; the matrix is symmetric
-/// positive definite). `None` if a pivot block is singular.
+/// `−2I` for right-hand side `r` (the block Thomas algorithm, a block `LDLᵀ`
+/// factorisation of the symmetric matrix). A pivot whose barrier weight exceeds
+/// [`RANK_ONE_WEIGHT`] is inverted as `p⁻¹ = a'⁻¹ − (a'⁻¹n)(a'⁻¹n)ᵀ / (1/c + nᵀa'⁻¹n)`.
+/// `None` if a pivot block is singular, or, when `definite` is asked for, not positive
+/// definite (no Cholesky factor of `p`, or of `a'` for the Sherman–Morrison pivots): the
+/// matrix is then not positive definite, and its solution need not be a minimiser's step.
 pub(super) fn solve_tridiagonal(
-    d: &[Matrix3<f64>],
+    d: &[Block],
     r: &[Vector3<f64>],
+    definite: bool,
 ) -> Option<Vec<Vector3<f64>>> {
     const OFF: f64 = -2.0;
     let n = d.len();
     let mut c_prime: Vec<Matrix3<f64>> = Vec::with_capacity(n);
     let mut r_prime: Vec<Vector3<f64>> = Vec::with_capacity(n);
     for i in 0..n {
-        let (pivot, rhs) = match i {
-            0 => (d[0], r[0]),
-            _ => (d[i] - c_prime[i - 1] * OFF, r[i] - r_prime[i - 1] * OFF),
+        let rhs = match i {
+            0 => r[0],
+            _ => r[i] - r_prime[i - 1] * OFF,
         };
-        let inv = pivot.try_inverse()?;
+        let block = &d[i];
+        let inv = if block.weight > RANK_ONE_WEIGHT {
+            let a = match i {
+                0 => block.a,
+                _ => block.a - c_prime[i - 1] * OFF,
+            };
+            if definite {
+                a.cholesky()?;
+            }
+            let a_inv = a.try_inverse()?;
+            let u = a_inv * block.normal;
+            let denominator = 1.0 / block.weight + block.normal.dot(&u);
+            if !(denominator.is_finite() && denominator != 0.0) {
+                return None;
+            }
+            a_inv - u * u.transpose() / denominator
+        } else {
+            let pivot = match i {
+                0 => block.d,
+                _ => block.d - c_prime[i - 1] * OFF,
+            };
+            if definite {
+                pivot.cholesky()?;
+            }
+            pivot.try_inverse()?
+        };
         c_prime.push(inv * OFF);
         r_prime.push(inv * rhs);
     }
@@ -68,6 +133,14 @@ pub(super) fn barrier_merit(w: &[Vector3<f64>], k: &[Clearance], b: &[f64], mu: 
 /// `H = 2·tridiag(−1, 2, −1) ⊗ I₃ + Σ (μ ∇ρ_i ∇ρ_iᵀ/s_i² − (μ/s_i) ∇²ρ_i)`, where `curv`
 /// holds the `∇²ρ_i` known (else zero: the Gauss–Newton Hessian, positive definite);
 /// with the slope `∇F_μᵀΔ`.
+///
+/// `None` where `H` with curvature is not positive definite ([`solve_tridiagonal`]):
+/// each diagonal block is kept positive definite, but along a whole path the curvature
+/// can outweigh the energy's coupling. A path wrapped round the far side of a ball from
+/// `a` to `b` is a saddle of the length (turning it about the line `ab` shortens it), and
+/// there Newton's step heads for the saddle. The Gauss–Newton `H` is positive definite by
+/// construction and is not tested: where a waypoint nearly touches its bound, its
+/// `μ/s_i²` term (10¹⁹ at `s_i` = 10⁻¹² m) leaves Cholesky's test to rounding.
 pub(super) fn newton_step(
     w: &[Vector3<f64>],
     k: &[Clearance],
@@ -83,16 +156,26 @@ pub(super) fn newton_step(
         let mut grad = (w[i + 1] * 2.0 - w[i] - w[i + 2]) * 2.0;
         if q.distance.is_finite() {
             let slack = q.distance - bi;
+            let weight = mu / (slack * slack);
             grad -= q.direction * (mu / slack);
-            block += q.direction * q.direction.transpose() * (mu / (slack * slack));
+            block += q.direction * q.direction.transpose() * weight;
+            let mut a = Matrix3::identity() * 4.0;
             if let Some(hessian) = curv[i] {
                 block -= hessian * (mu / slack);
+                a -= hessian * (mu / slack);
             }
+            d.push(Block {
+                d: block,
+                a,
+                normal: q.direction,
+                weight,
+            });
+        } else {
+            d.push(Block::plain(block));
         }
-        d.push(block);
         r.push(-grad);
     }
-    let step = solve_tridiagonal(&d, &r)?;
+    let step = solve_tridiagonal(&d, &r, curv.iter().any(Option::is_some))?;
     let slope = -r.iter().zip(&step).map(|(g, s)| g.dot(s)).sum::<f64>();
     Some((step, slope))
 }

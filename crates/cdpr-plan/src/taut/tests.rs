@@ -19,7 +19,8 @@ fn block_thomas_solves_a_random_tridiagonal_system() {
     let r: Vec<Vector3<f64>> = (0..n)
         .map(|i| Vector3::new(f64::from(i as u32), 1.0, -2.0 * f64::from(i as u32)))
         .collect();
-    let x = solve_tridiagonal(&d, &r).unwrap();
+    let blocks: Vec<Block> = d.iter().copied().map(Block::plain).collect();
+    let x = solve_tridiagonal(&blocks, &r, true).unwrap();
     for i in 0..n {
         let mut hx = d[i] * x[i];
         if i > 0 {
@@ -33,6 +34,101 @@ fn block_thomas_solves_a_random_tridiagonal_system() {
             "row {i}: {}",
             (hx - r[i]).norm()
         );
+    }
+}
+
+#[test]
+fn an_indefinite_system_is_refused_when_definiteness_is_asked_for() {
+    // Diagonal blocks diag(α, 4, 4 + α), off-diagonal −2I, 5 blocks: the x-components
+    // alone form tridiag(−2, α, −2), whose least eigenvalue α − 4·cos(π/6) is negative for
+    // α < 3.46. Compared with the least eigenvalue of the assembled 15 × 15 matrix.
+    let n = 5;
+    for alpha in [2.5, 3.0, 3.4, 3.5, 3.9, 4.0, 4.5] {
+        let d = vec![Matrix3::from_diagonal(&Vector3::new(alpha, 4.0, 4.0 + alpha)); n];
+        let r = vec![Vector3::new(1.0, -1.0, 0.5); n];
+        let mut dense = nalgebra::DMatrix::<f64>::zeros(3 * n, 3 * n);
+        for i in 0..n {
+            dense.view_mut((3 * i, 3 * i), (3, 3)).copy_from(&d[i]);
+            if i + 1 < n {
+                for k in 0..3 {
+                    dense[(3 * i + k, 3 * i + 3 + k)] = -2.0;
+                    dense[(3 * i + 3 + k, 3 * i + k)] = -2.0;
+                }
+            }
+        }
+        let least = dense.symmetric_eigenvalues().min();
+        let blocks = vec![Block::plain(d[0]); n];
+        let definite = solve_tridiagonal(&blocks, &r, true);
+        assert_eq!(
+            definite.is_some(),
+            least > 0.0,
+            "α = {alpha}: least eigenvalue {least}"
+        );
+        // Not asked for, the solve is made either way, and it solves.
+        let x = solve_tridiagonal(&blocks, &r, false).unwrap();
+        for i in 0..n {
+            let mut hx = d[i] * x[i];
+            if i > 0 {
+                hx -= x[i - 1] * 2.0;
+            }
+            if i + 1 < n {
+                hx -= x[i + 1] * 2.0;
+            }
+            assert!((hx - r[i]).norm() < 1e-9, "α = {alpha}, row {i}");
+        }
+    }
+}
+
+/// Blocks `4I`, one of them `4I + c·nnᵀ`: the system for weight `c`.
+fn with_rank_one(c: f64) -> (Vec<Block>, Vec<Vector3<f64>>) {
+    let normal = Vector3::new(1.0, 2.0, 2.0) / 3.0;
+    let mut d = vec![Block::plain(Matrix3::identity() * 4.0); 6];
+    d[3] = Block {
+        d: Matrix3::identity() * 4.0 + normal * normal.transpose() * c,
+        a: Matrix3::identity() * 4.0,
+        normal,
+        weight: c,
+    };
+    let r = (0..6)
+        .map(|i| Vector3::new(1.0, -0.5 * f64::from(i), 0.25))
+        .collect();
+    (d, r)
+}
+
+#[test]
+fn a_nearly_touching_waypoint_keeps_the_solve_exact() {
+    // As c grows the solution tends to the one with x₃·n = 0 (the waypoint held on its
+    // bound's tangent plane), continuously across the switch to Sherman–Morrison: each
+    // solution is within rounding, plus the O(1/c) move (about 0.1/c here), of the next,
+    // and residuals of the rows without the rank-one term stay at rounding. (The whole
+    // cofactor inverse was 10⁻⁴ off at c = 10⁷.)
+    let weights = [1e2, 1e3, 1e5, 1e6, 1e7, 1e9, 1e12, 1e16, 1e19];
+    let solutions: Vec<Vec<Vector3<f64>>> = weights
+        .iter()
+        .map(|&c| {
+            let (d, r) = with_rank_one(c);
+            let x = solve_tridiagonal(&d, &r, true).unwrap();
+            for i in [0, 1, 5] {
+                let mut hx = d[i].d * x[i];
+                if i > 0 {
+                    hx -= x[i - 1] * 2.0;
+                }
+                if i + 1 < 6 {
+                    hx -= x[i + 1] * 2.0;
+                }
+                assert!((hx - r[i]).norm() < 1e-12, "c = {c:e}, row {i}");
+            }
+            assert!(x[3].dot(&d[3].normal).abs() < 10.0 / c + 1e-14, "c = {c:e}");
+            x
+        })
+        .collect();
+    for (pair, c) in solutions.windows(2).zip(weights) {
+        let gap: f64 = pair[0]
+            .iter()
+            .zip(&pair[1])
+            .map(|(a, b)| (a - b).norm())
+            .sum();
+        assert!(gap < 10.0 / c + 1e-14, "from c = {c:e}: {gap:e}");
     }
 }
 
