@@ -170,8 +170,11 @@ fn by_columns<const N: usize, const C: usize>(
     let m = robot.cables.len();
     let mut cols_scratch = Scratch::<[f64; N], C>::new([0.0; N]);
     let cols = cols_scratch.slice(m + 1);
+    // |J|'s largest entry taken as the columns are written (while they are at hand).
+    let mut largest = Largest::<N>::new();
     let full = robot.for_each_wrench_column_with_external_wrench(pose, load, |i, col| {
-        cols[i].copy_from_slice(col)
+        cols[i].copy_from_slice(col);
+        largest.add(&cols[i]);
     })?;
     let mut w = [0.0; 6];
     for (wk, &k) in w.iter_mut().zip(robot.motion.spatial_components()) {
@@ -180,7 +183,7 @@ fn by_columns<const N: usize, const C: usize>(
     let fast = if m < N || w[..N].iter().any(|x| !x.is_finite()) {
         None
     } else {
-        eliminate::<N>(cols, &w[..N], bounds)
+        eliminate::<N>(cols, largest.finite(), &w[..N], bounds)
     };
     Ok((fast, w))
 }
@@ -196,10 +199,53 @@ fn by_elimination<const N: usize>(
     // small; row operations then run down whole columns.
     let mut cols_scratch = Scratch::<[f64; N], 17>::new([0.0; N]);
     let cols = cols_scratch.slice(m + 1);
+    let mut largest = Largest::<N>::new();
     for (col, src) in cols.iter_mut().zip(j.as_slice().chunks_exact(N)) {
         col.copy_from_slice(src);
+        largest.add(col);
     }
-    eliminate::<N>(cols, w, bounds)
+    eliminate::<N>(cols, largest.finite(), w, bounds)
+}
+
+/// The largest `|J_ij|` over the columns added, and whether all were finite, without
+/// branches: per row a running max and a sum of `v − v` (+0 while every v is finite, NaN
+/// from the first ±∞ or NaN on), so that the loop over the rows vectorises. `fmax` is one
+/// `maxsd`; with every `|J_ij|` finite and ≥ +0 the largest is the same number in any
+/// order, and so are its bits.
+struct Largest<const N: usize> {
+    max_row: [f64; N],
+    nan_row: [f64; N],
+}
+
+impl<const N: usize> Largest<N> {
+    #[inline(always)]
+    fn new() -> Self {
+        Self {
+            max_row: [0.0; N],
+            nan_row: [0.0; N],
+        }
+    }
+
+    #[inline(always)]
+    #[allow(clippy::needless_range_loop)] // fixed-length row loops the compiler unrolls
+    fn add(&mut self, col: &[f64; N]) {
+        for k in 0..N {
+            self.max_row[k] = fmax(self.max_row[k], col[k].abs());
+            #[allow(clippy::eq_op)] // v − v is +0 exactly when v is finite
+            {
+                self.nan_row[k] += col[k] - col[k];
+            }
+        }
+    }
+
+    /// The largest entry, `None` if any entry added was not finite.
+    #[inline(always)]
+    fn finite(&self) -> Option<f64> {
+        if !self.nan_row.iter().all(|&z| z == 0.0) {
+            return None;
+        }
+        Some(self.max_row.iter().fold(0.0f64, |a, &b| fmax(a, b)))
+    }
 }
 
 /// One Gauss–Jordan step on the columns `cols` of `[J | −w]`: rows `k` and `pr` swapped,
@@ -268,34 +314,95 @@ fn reduce_column<const N: usize>(col: &mut [f64; N], k: usize, inv: f64, f: &[f6
     col[k] = x;
 }
 
+/// The first steps of [`eliminate`]'s reduction while column `c` has its pivot in row
+/// `k = c` (above the threshold): for `[J | −w]` of 8 cables at 6-DOF (9 columns), or of
+/// 5 at 3-DOF (6), each step with its row and column ranges known at compile time. The
+/// same operations in the same order as the general loop's (partial pivoting down column
+/// `c`, rows swapped in the columns from `c` on, every later column reduced); returns
+/// the pivots made (0 for other shapes: the general loop makes them all).
+#[inline(always)]
+fn leading_pivots<const N: usize>(cols: &mut [[f64; N]], threshold: f64) -> usize {
+    /// The step `K` of [`leading_pivots`]; `false` (nothing changed) when column `K` has
+    /// no pivot above the threshold in rows `K..N`.
+    #[inline(always)]
+    #[allow(clippy::needless_range_loop)] // fixed-length row loops the compiler unrolls
+    fn step<const N: usize, const C: usize, const K: usize>(
+        cols: &mut [[f64; N]; C],
+        threshold: f64,
+    ) -> bool {
+        let (mut pr, mut best) = (K, 0.0f64);
+        for rr in K..N {
+            let a = cols[K][rr].abs();
+            if a > best {
+                best = a;
+                pr = rr;
+            }
+        }
+        if best <= threshold {
+            return false;
+        }
+        if pr != K {
+            for col in cols[K..].iter_mut() {
+                col.swap(K, pr);
+            }
+        }
+        let (inv, f) = pivot_row(&cols[K], K);
+        for col in cols[K + 1..].iter_mut() {
+            // `reduce_column`'s values, the column written whole (row K chosen at
+            // compile time) rather than row K stored over it: the next step's wide loads
+            // of a column then come from one wide store, not a narrow one after it, which
+            // the store buffer cannot forward.
+            let x = col[K] * inv;
+            let mut out = [0.0; N];
+            for rr in 0..N {
+                out[rr] = if rr == K { x } else { col[rr] - f[rr] * x };
+            }
+            *col = out;
+        }
+        true
+    }
+    fn all<const N: usize, const C: usize>(cols: &mut [[f64; N]; C], t: f64) -> usize {
+        macro_rules! steps {
+            ($($k:literal)*) => {{
+                let mut done = 0;
+                $(
+                    if $k < N {
+                        if !step::<N, C, $k>(cols, t) {
+                            return done;
+                        }
+                        done += 1;
+                    }
+                )*
+                done
+            }};
+        }
+        steps!(0 1 2 3 4 5)
+    }
+    if N == 6 {
+        if let Ok(fixed) = <&mut [[f64; N]; 9]>::try_from(&mut *cols) {
+            return all::<N, 9>(fixed, threshold);
+        }
+    } else if N == 3 {
+        if let Ok(fixed) = <&mut [[f64; N]; 6]>::try_from(&mut *cols) {
+            return all::<N, 6>(fixed, threshold);
+        }
+    }
+    0
+}
+
 /// The Gauss–Jordan reduction and the closed-form / dual active-set decision of
 /// [`is_wrench_feasible`] on `cols` = the `m` columns of `J` and one more (overwritten
-/// with `−w`).
+/// with `−w`); `largest` is `J`'s largest `|J_ij|` ([`Largest`]), `None` when `J` is not
+/// finite (then `None`: the null-space path decides).
 #[allow(clippy::needless_range_loop)] // fixed-length row loops the compiler unrolls
 fn eliminate<const N: usize>(
     cols: &mut [[f64; N]],
+    largest: Option<f64>,
     w: &[f64],
     bounds: impl Fn(usize) -> (f64, f64),
 ) -> Option<bool> {
     let m = cols.len() - 1;
-    // max |J_ij| and whether all are finite, without branches: per row a running max and
-    // a sum of `v − v` (+0 while every v is finite, NaN from the first ±∞ or NaN on), so
-    // that the loop over the rows vectorises. `fmax` is one `maxsd`; with every |J_ij|
-    // finite and ≥ +0 the largest is the same number in any order, and so are its bits.
-    let (mut max_row, mut nan_row) = ([0.0f64; N], [0.0f64; N]);
-    for col in cols[..m].iter() {
-        for k in 0..N {
-            max_row[k] = fmax(max_row[k], col[k].abs());
-            #[allow(clippy::eq_op)] // v − v is +0 exactly when v is finite
-            {
-                nan_row[k] += col[k] - col[k];
-            }
-        }
-    }
-    if !nan_row.iter().all(|&z| z == 0.0) {
-        return None;
-    }
-    let max_abs = max_row.iter().fold(0.0f64, |a, &b| fmax(a, b));
+    let max_abs = largest?;
     for k in 0..N {
         cols[m][k] = -w[k];
     }
@@ -307,8 +414,14 @@ fn eliminate<const N: usize>(
     let mut free_scratch = Scratch::<usize, 8>::new(0);
     let free = free_scratch.slice(r);
     let mut passed_over = 0;
-    let mut k = 0;
-    for c in 0..m {
+    // While every column has its pivot (k = c), with every bound known at compile time.
+    let led = leading_pivots::<N>(cols, threshold);
+    for c in 0..led {
+        basic[c] = c;
+        is_basic[c] = true;
+    }
+    let mut k = led;
+    for c in led..m {
         if k == N {
             break;
         }
@@ -519,4 +632,87 @@ fn closed_form_point<const N: usize, const R: usize>(
         inside &= (t >= lo - tol) & (t <= hi + tol);
     }
     inside
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The general loop of [`eliminate`] while `k = c`: the reference for
+    /// [`leading_pivots`].
+    #[allow(clippy::needless_range_loop)] // as the loop it copies
+    fn general_prefix<const N: usize>(cols: &mut [[f64; N]], threshold: f64) -> usize {
+        for c in 0..N {
+            let (mut pr, mut best) = (c, 0.0f64);
+            for rr in c..N {
+                let a = cols[c][rr].abs();
+                if a > best {
+                    best = a;
+                    pr = rr;
+                }
+            }
+            if best <= threshold {
+                return c;
+            }
+            pivot_from(cols, c, pr, c, &[]);
+        }
+        N
+    }
+
+    /// Columns from a fixed linear congruential sequence in (−1, 1), column `tiny` (if
+    /// any) scaled by 10⁻⁶ so that it has no pivot.
+    fn columns<const N: usize>(m: usize, seed: u64, tiny: Option<usize>) -> Vec<[f64; N]> {
+        let mut x = seed;
+        let mut next = || {
+            x = x
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (x >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+        };
+        (0..=m)
+            .map(|c| {
+                let scale = if Some(c) == tiny { 1e-6 } else { 1.0 };
+                std::array::from_fn(|_| next() * scale)
+            })
+            .collect()
+    }
+
+    fn same_as_the_general_loop<const N: usize>(m: usize) {
+        let (mut whole, mut stopped) = (0, 0);
+        for seed in 0..200u64 {
+            for tiny in [None, Some(0), Some(1), Some(N / 2), Some(N - 1)] {
+                let start = columns::<N>(m, seed, tiny);
+                let (mut fast, mut general) = (start.clone(), start);
+                let done = leading_pivots::<N>(&mut fast, 1e-4);
+                assert_eq!(done, general_prefix::<N>(&mut general, 1e-4), "seed {seed}");
+                if tiny == Some(0) {
+                    assert_eq!(done, 0, "seed {seed}");
+                }
+                if done == N {
+                    whole += 1
+                } else {
+                    stopped += 1
+                }
+                // Bit for bit, every column.
+                let bits = |c: &Vec<[f64; N]>| -> Vec<u64> {
+                    c.as_flattened().iter().map(|v| v.to_bits()).collect()
+                };
+                assert_eq!(bits(&fast), bits(&general), "seed {seed}, tiny {tiny:?}");
+            }
+        }
+        // Both ends were compared: all N pivots made, and a stop part-way.
+        assert!(
+            whole > 100 && stopped > 100,
+            "{whole} whole, {stopped} stopped"
+        );
+    }
+
+    #[test]
+    fn leading_pivots_are_the_general_loops_to_the_bit() {
+        same_as_the_general_loop::<6>(8);
+        same_as_the_general_loop::<3>(5);
+        // Other shapes are left to the general loop.
+        let mut cols = columns::<6>(9, 1, None);
+        assert_eq!(leading_pivots::<6>(&mut cols, 1e-4), 0);
+    }
 }
