@@ -23,10 +23,11 @@
 //!    forward differences of the checker's gradient at the waypoints near their bounds:
 //!    without it, sliding the path round a curved obstacle converges at a crawl (the
 //!    multipliers `μ/s_i` times the obstacle's curvature are what turns it), and where the
-//!    Hessian with it is not positive definite (near a saddle of the length, such as a
-//!    path round the far side of a ball, where Newton's step would head for the saddle)
-//!    or its step is not a descent direction, the Gauss–Newton Hessian (without it) is
-//!    used. A
+//!    Hessian with it does not give a descent direction, the Gauss–Newton Hessian
+//!    (without it) is used. Where the decrement vanishes but that Hessian has negative
+//!    curvature (a saddle of the length, such as a path round the far side of a ball,
+//!    towards which Newton's steps head), the path leaves along the direction of negative
+//!    curvature, one piece long, if that lowers `F_μ`. A
 //!    step starts where the first waypoint would meet its bound along the tangent of `ρ`
 //!    (the distance to a convex obstacle is convex, so it stays above its tangent) and
 //!    backtracks until `F_μ` falls (Armijo) with every waypoint above its bound and in the
@@ -60,7 +61,7 @@
 use crate::path::Path;
 use crate::validity::{Clearance, MotionValidator, NearMemo, StateValidityChecker};
 use nalgebra::Vector3;
-use newton::{barrier_merit, clearances, curvatures, newton_step};
+use newton::{barrier_merit, clearances, curvatures, negative_curvature, newton_step};
 
 mod newton;
 
@@ -232,8 +233,7 @@ fn minimise<C: StateValidityChecker + ?Sized>(
                 .collect();
             let f = barrier_merit(w, &active, &b, mu);
             // Newton with ρ's curvature where the waypoints touch their bounds; if that
-            // Hessian is not positive definite or its step not a descent direction,
-            // Gauss–Newton.
+            // is not a descent direction, Gauss–Newton.
             let curv = curvatures(
                 checker,
                 w,
@@ -246,15 +246,27 @@ fn minimise<C: StateValidityChecker + ?Sized>(
                 &mut memo,
             );
             let none = vec![None; k.len()];
-            let Some((step, slope)) = newton_step(w, &active, &b, mu, &curv)
+            let Some((mut step, mut slope)) = newton_step(w, &active, &b, mu, &curv)
                 .filter(|(_, slope)| *slope < 0.0)
                 .or_else(|| newton_step(w, &active, &b, mu, &none))
             else {
                 return;
             };
-            // The Newton decrement: stop when the model gains under 10⁻¹⁶ m².
+            // The Newton decrement: stop when the model gains under 10⁻¹⁶ m², unless
+            // the Hessian there has negative curvature. Then the path is at (or heading
+            // for) a saddle of the length, such as a path round the far side of a ball,
+            // and it leaves along that direction, one piece long, if `F_μ` falls.
             if -slope < 1e-16 {
-                break;
+                let escape = if curv.iter().any(Option::is_some) {
+                    negative_curvature(w, &active, &b, mu, &curv)
+                } else {
+                    None
+                };
+                let Some((d, gd, dhd)) = escape else {
+                    break;
+                };
+                step = d.iter().map(|v| v * h).collect();
+                slope = h * gd + 0.5 * h * h * dhd;
             }
             // ρ is convex for a convex obstacle, so it stays above its tangent: no
             // waypoint crosses its bound before α = s_i / (−∇ρ_iᵀ Δ_i) (the nearest

@@ -60,14 +60,8 @@ const RANK_ONE_WEIGHT: f64 = 1e4;
 /// `−2I` for right-hand side `r` (the block Thomas algorithm, a block `LDLᵀ`
 /// factorisation of the symmetric matrix). A pivot whose barrier weight exceeds
 /// [`RANK_ONE_WEIGHT`] is inverted as `p⁻¹ = a'⁻¹ − (a'⁻¹n)(a'⁻¹n)ᵀ / (1/c + nᵀa'⁻¹n)`.
-/// `None` if a pivot block is singular, or, when `definite` is asked for, not positive
-/// definite (no Cholesky factor of `p`, or of `a'` for the Sherman–Morrison pivots): the
-/// matrix is then not positive definite, and its solution need not be a minimiser's step.
-pub(super) fn solve_tridiagonal(
-    d: &[Block],
-    r: &[Vector3<f64>],
-    definite: bool,
-) -> Option<Vec<Vector3<f64>>> {
+/// `None` if a pivot block is singular.
+pub(super) fn solve_tridiagonal(d: &[Block], r: &[Vector3<f64>]) -> Option<Vec<Vector3<f64>>> {
     const OFF: f64 = -2.0;
     let n = d.len();
     let mut c_prime: Vec<Matrix3<f64>> = Vec::with_capacity(n);
@@ -83,9 +77,6 @@ pub(super) fn solve_tridiagonal(
                 0 => block.a,
                 _ => block.a - c_prime[i - 1] * OFF,
             };
-            if definite {
-                a.cholesky()?;
-            }
             let a_inv = a.try_inverse()?;
             let u = a_inv * block.normal;
             let denominator = 1.0 / block.weight + block.normal.dot(&u);
@@ -98,9 +89,6 @@ pub(super) fn solve_tridiagonal(
                 0 => block.d,
                 _ => block.d - c_prime[i - 1] * OFF,
             };
-            if definite {
-                pivot.cholesky()?;
-            }
             pivot.try_inverse()?
         };
         c_prime.push(inv * OFF);
@@ -134,13 +122,11 @@ pub(super) fn barrier_merit(w: &[Vector3<f64>], k: &[Clearance], b: &[f64], mu: 
 /// holds the `∇²ρ_i` known (else zero: the Gauss–Newton Hessian, positive definite);
 /// with the slope `∇F_μᵀΔ`.
 ///
-/// `None` where `H` with curvature is not positive definite ([`solve_tridiagonal`]):
-/// each diagonal block is kept positive definite, but along a whole path the curvature
-/// can outweigh the energy's coupling. A path wrapped round the far side of a ball from
-/// `a` to `b` is a saddle of the length (turning it about the line `ab` shortens it), and
-/// there Newton's step heads for the saddle. The Gauss–Newton `H` is positive definite by
-/// construction and is not tested: where a waypoint nearly touches its bound, its
-/// `μ/s_i²` term (10¹⁹ at `s_i` = 10⁻¹² m) leaves Cholesky's test to rounding.
+/// Each diagonal block is kept positive definite, but along a whole path the curvature
+/// can outweigh the energy's coupling, and `H` be indefinite: a path wrapped round the
+/// far side of a ball from `a` to `b` is a saddle of the length (turning it about the line
+/// `ab` shortens it). Such steps still descend and are taken (refusing them left an S4
+/// path 0.6 % longer); where they stop, [`negative_curvature`] leaves the saddle.
 pub(super) fn newton_step(
     w: &[Vector3<f64>],
     k: &[Clearance],
@@ -148,6 +134,20 @@ pub(super) fn newton_step(
     mu: f64,
     curv: &[Option<Matrix3<f64>>],
 ) -> Option<(Vec<Vector3<f64>>, f64)> {
+    let (d, r) = hessian(w, k, b, mu, curv);
+    let step = solve_tridiagonal(&d, &r)?;
+    let slope = -r.iter().zip(&step).map(|(g, s)| g.dot(s)).sum::<f64>();
+    Some((step, slope))
+}
+
+/// The diagonal blocks of [`newton_step`]'s `H` and the right-hand side `−∇F_μ`.
+pub(super) fn hessian(
+    w: &[Vector3<f64>],
+    k: &[Clearance],
+    b: &[f64],
+    mu: f64,
+    curv: &[Option<Matrix3<f64>>],
+) -> (Vec<Block>, Vec<Vector3<f64>>) {
     let n = w.len();
     let mut d = Vec::with_capacity(n - 2);
     let mut r = Vec::with_capacity(n - 2);
@@ -175,9 +175,62 @@ pub(super) fn newton_step(
         }
         r.push(-grad);
     }
-    let step = solve_tridiagonal(&d, &r, curv.iter().any(Option::is_some))?;
-    let slope = -r.iter().zip(&step).map(|(g, s)| g.dot(s)).sum::<f64>();
-    Some((step, slope))
+    (d, r)
+}
+
+/// A direction of negative curvature of [`newton_step`]'s `H`, for leaving a saddle of
+/// `F_μ`: `(d, ∇F_μᵀd, dᵀHd)` with `∇F_μᵀd ≤ 0` and `dᵀHd < 0`, or `None` where every
+/// pivot of `H`'s block `LDLᵀ` factorisation is positive definite. At the first pivot
+/// `P_i` with an eigenvalue `λ < 0` (unit eigenvector `e`), `d` solves `Lᵀd = e_i`:
+/// `d_i = e`, `d_j = −P_j⁻¹·(−2)·d_{j+1}` below it, zero above, so that
+/// `dᵀHd = eᵀP_i e = λ`.
+pub(super) fn negative_curvature(
+    w: &[Vector3<f64>],
+    k: &[Clearance],
+    b: &[f64],
+    mu: f64,
+    curv: &[Option<Matrix3<f64>>],
+) -> Option<(Vec<Vector3<f64>>, f64, f64)> {
+    let (blocks, r) = hessian(w, k, b, mu, curv);
+    negative_curvature_of(&blocks, &r)
+}
+
+/// [`negative_curvature`] of the system with diagonal blocks `blocks` (their sums `d`),
+/// off-diagonal blocks `−2I` and right-hand side `r = −∇F_μ`.
+pub(super) fn negative_curvature_of(
+    blocks: &[Block],
+    r: &[Vector3<f64>],
+) -> Option<(Vec<Vector3<f64>>, f64, f64)> {
+    const OFF: f64 = -2.0;
+    let mut c_prime: Vec<Matrix3<f64>> = Vec::with_capacity(blocks.len());
+    for (i, block) in blocks.iter().enumerate() {
+        let pivot = match i {
+            0 => block.d,
+            _ => block.d - c_prime[i - 1] * OFF,
+        };
+        let eigen = pivot.symmetric_eigen();
+        let (least, lambda) = eigen
+            .eigenvalues
+            .iter()
+            .copied()
+            .enumerate()
+            .min_by(|a, b| a.1.total_cmp(&b.1))?;
+        if lambda < 0.0 {
+            let mut d = vec![Vector3::zeros(); blocks.len()];
+            d[i] = eigen.eigenvectors.column(least).into_owned();
+            for j in (0..i).rev() {
+                d[j] = -(c_prime[j] * d[j + 1]);
+            }
+            let mut slope = -r.iter().zip(&d).map(|(g, s)| g.dot(s)).sum::<f64>();
+            if slope > 0.0 {
+                d.iter_mut().for_each(|v| *v = -*v);
+                slope = -slope;
+            }
+            return Some((d, slope, lambda));
+        }
+        c_prime.push(pivot.try_inverse()? * OFF);
+    }
+    None
 }
 
 /// Where a waypoint's unscaled `∇²ρ` was computed, and what it was (`None`: no finite

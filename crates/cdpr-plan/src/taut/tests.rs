@@ -20,7 +20,7 @@ fn block_thomas_solves_a_random_tridiagonal_system() {
         .map(|i| Vector3::new(f64::from(i as u32), 1.0, -2.0 * f64::from(i as u32)))
         .collect();
     let blocks: Vec<Block> = d.iter().copied().map(Block::plain).collect();
-    let x = solve_tridiagonal(&blocks, &r, true).unwrap();
+    let x = solve_tridiagonal(&blocks, &r).unwrap();
     for i in 0..n {
         let mut hx = d[i] * x[i];
         if i > 0 {
@@ -38,10 +38,11 @@ fn block_thomas_solves_a_random_tridiagonal_system() {
 }
 
 #[test]
-fn an_indefinite_system_is_refused_when_definiteness_is_asked_for() {
+fn an_indefinite_system_has_a_direction_of_negative_curvature() {
     // Diagonal blocks diag(α, 4, 4 + α), off-diagonal −2I, 5 blocks: the x-components
     // alone form tridiag(−2, α, −2), whose least eigenvalue α − 4·cos(π/6) is negative for
-    // α < 3.46. Compared with the least eigenvalue of the assembled 15 × 15 matrix.
+    // α < 3.46. Compared with the least eigenvalue of the assembled 15 × 15 matrix, and
+    // dᵀHd recomputed on it.
     let n = 5;
     for alpha in [2.5, 3.0, 3.4, 3.5, 3.9, 4.0, 4.5] {
         let d = vec![Matrix3::from_diagonal(&Vector3::new(alpha, 4.0, 4.0 + alpha)); n];
@@ -58,14 +59,24 @@ fn an_indefinite_system_is_refused_when_definiteness_is_asked_for() {
         }
         let least = dense.symmetric_eigenvalues().min();
         let blocks = vec![Block::plain(d[0]); n];
-        let definite = solve_tridiagonal(&blocks, &r, true);
+        let found = negative_curvature_of(&blocks, &r);
         assert_eq!(
-            definite.is_some(),
-            least > 0.0,
+            found.is_some(),
+            least < 0.0,
             "α = {alpha}: least eigenvalue {least}"
         );
-        // Not asked for, the solve is made either way, and it solves.
-        let x = solve_tridiagonal(&blocks, &r, false).unwrap();
+        if let Some((dir, slope, dhd)) = found {
+            let dv =
+                nalgebra::DVector::from_iterator(3 * n, dir.iter().flat_map(|v| v.iter().copied()));
+            let quadratic = (dv.transpose() * &dense * &dv)[(0, 0)];
+            assert!(
+                dhd < 0.0 && (quadratic - dhd).abs() < 1e-9,
+                "α = {alpha}: {quadratic} vs {dhd}"
+            );
+            assert!(slope <= 0.0);
+        }
+        // Indefinite or not, the solve is made, and it solves.
+        let x = solve_tridiagonal(&blocks, &r).unwrap();
         for i in 0..n {
             let mut hx = d[i] * x[i];
             if i > 0 {
@@ -107,7 +118,7 @@ fn a_nearly_touching_waypoint_keeps_the_solve_exact() {
         .iter()
         .map(|&c| {
             let (d, r) = with_rank_one(c);
-            let x = solve_tridiagonal(&d, &r, true).unwrap();
+            let x = solve_tridiagonal(&d, &r).unwrap();
             for i in [0, 1, 5] {
                 let mut hx = d[i].d * x[i];
                 if i > 0 {
@@ -129,6 +140,59 @@ fn a_nearly_touching_waypoint_keeps_the_solve_exact() {
             .map(|(a, b)| (a - b).norm())
             .sum();
         assert!(gap < 10.0 / c + 1e-14, "from c = {c:e}: {gap:e}");
+    }
+}
+
+#[test]
+fn a_saddle_has_a_direction_of_negative_curvature() {
+    // A straight path from (0,0,0) to (1,0,0) pressed against a bound with a concave
+    // ∇²ρ on y at waypoint 2 of 3: H is indefinite. The direction found has dᵀHd < 0
+    // (checked on the assembled 9 × 9 matrix) and does not climb; with the curvature
+    // a tenth as strong, H is positive definite and there is none.
+    let w: Vec<Vector3<f64>> = (0..5)
+        .map(|i| Vector3::new(0.25 * f64::from(i), 0.0, 0.0))
+        .collect();
+    let near = Clearance {
+        distance: 0.1 + 1e-3,
+        direction: Vector3::z(),
+    };
+    let far = Clearance {
+        distance: f64::INFINITY,
+        direction: Vector3::zeros(),
+    };
+    let (k, b, mu) = ([far, near, far], [0.0, 0.1, 0.0], 1e-3);
+    for (strength, indefinite) in [(3.0, true), (0.3, false)] {
+        // −(μ/s)·∇²ρ = −strength on y.
+        let hessian = Matrix3::from_diagonal(&Vector3::new(0.0, strength * 1e-3 / mu, 0.0));
+        let curv = [None, Some(hessian), None];
+        let found = negative_curvature(&w, &k, &b, mu, &curv);
+        assert_eq!(found.is_some(), indefinite, "strength {strength}");
+        let Some((d, slope, dhd)) = found else {
+            continue;
+        };
+        let mut dense = nalgebra::DMatrix::<f64>::zeros(9, 9);
+        for i in 0..3 {
+            let mut block = Matrix3::identity() * 4.0;
+            if let (Some(h), true) = (curv[i], k[i].distance.is_finite()) {
+                let s = k[i].distance - b[i];
+                block += k[i].direction * k[i].direction.transpose() * (mu / (s * s));
+                block -= h * (mu / s);
+            }
+            dense.view_mut((3 * i, 3 * i), (3, 3)).copy_from(&block);
+            if i + 1 < 3 {
+                for c in 0..3 {
+                    dense[(3 * i + c, 3 * i + 3 + c)] = -2.0;
+                    dense[(3 * i + 3 + c, 3 * i + c)] = -2.0;
+                }
+            }
+        }
+        let dv = nalgebra::DVector::from_iterator(9, d.iter().flat_map(|v| v.iter().copied()));
+        let quadratic = (dv.transpose() * &dense * &dv)[(0, 0)];
+        assert!(
+            dhd < 0.0 && (quadratic - dhd).abs() < 1e-9 * dhd.abs(),
+            "{quadratic} vs {dhd}"
+        );
+        assert!(slope <= 0.0);
     }
 }
 
