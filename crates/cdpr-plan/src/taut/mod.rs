@@ -257,12 +257,9 @@ fn minimise<C: StateValidityChecker + ?Sized>(
             // for) a saddle of the length, such as a path round the far side of a ball,
             // and it leaves along that direction, one piece long, if `F_μ` falls.
             if -slope < 1e-16 {
-                let escape = if curv.iter().any(Option::is_some) {
-                    negative_curvature(w, &active, &b, mu, &curv)
-                } else {
-                    None
-                };
-                let Some((d, gd, dhd)) = escape else {
+                let curved = curv.iter().any(Option::is_some);
+                let escape = curved.then(|| negative_curvature(w, &active, &b, mu, &curv));
+                let Some((d, gd, dhd)) = escape.flatten() else {
                     break;
                 };
                 step = d.iter().map(|v| v * h).collect();
