@@ -136,7 +136,7 @@ pub fn is_wrench_feasible(robot: &Robot, pose: &Pose, w: &[f64]) -> Result<bool,
 /// ```
 /// use cdpr_model::Scene;
 /// use cdpr_tension::{is_feasible_at_pose, is_wrench_feasible};
-/// let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
+/// let scene = Scene::from_json_str(cdpr_model::examples::S2_IPANEMA1).unwrap();
 /// let (robot, load) = (&scene.robot, &scene.load);
 /// let pose = scene.default_pose().unwrap();
 /// let w = robot.external_wrench(&pose, load);
