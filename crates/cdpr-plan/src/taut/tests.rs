@@ -5,6 +5,23 @@ use super::newton::*;
 use super::*;
 use nalgebra::Matrix3;
 
+/// `H·x` for diagonal blocks `d` and off-diagonal blocks `−2I`, multiplied out.
+fn product(d: &[Matrix3<f64>], x: &[Vector3<f64>]) -> Vec<Vector3<f64>> {
+    let n = d.len();
+    (0..n)
+        .map(|i| {
+            let mut hx = d[i] * x[i];
+            if i > 0 {
+                hx -= x[i - 1] * 2.0;
+            }
+            if i + 1 < n {
+                hx -= x[i + 1] * 2.0;
+            }
+            hx
+        })
+        .collect()
+}
+
 #[test]
 fn block_thomas_solves_a_random_tridiagonal_system() {
     // Diagonal blocks 4I + a symmetric PSD part, off-diagonal −2I: check H·x = r by
@@ -21,14 +38,7 @@ fn block_thomas_solves_a_random_tridiagonal_system() {
         .collect();
     let blocks: Vec<Block> = d.iter().copied().map(Block::plain).collect();
     let x = solve_tridiagonal(&blocks, &r).unwrap();
-    for i in 0..n {
-        let mut hx = d[i] * x[i];
-        if i > 0 {
-            hx -= x[i - 1] * 2.0;
-        }
-        if i + 1 < n {
-            hx -= x[i + 1] * 2.0;
-        }
+    for (i, hx) in product(&d, &x).iter().enumerate() {
         assert!(
             (hx - r[i]).norm() < 1e-12,
             "row {i}: {}",
@@ -77,14 +87,7 @@ fn an_indefinite_system_has_a_direction_of_negative_curvature() {
         }
         // Indefinite or not, the solve is made, and it solves.
         let x = solve_tridiagonal(&blocks, &r).unwrap();
-        for i in 0..n {
-            let mut hx = d[i] * x[i];
-            if i > 0 {
-                hx -= x[i - 1] * 2.0;
-            }
-            if i + 1 < n {
-                hx -= x[i + 1] * 2.0;
-            }
+        for (i, hx) in product(&d, &x).iter().enumerate() {
             assert!((hx - r[i]).norm() < 1e-9, "α = {alpha}, row {i}");
         }
     }
@@ -119,15 +122,10 @@ fn a_nearly_touching_waypoint_keeps_the_solve_exact() {
         .map(|&c| {
             let (d, r) = with_rank_one(c);
             let x = solve_tridiagonal(&d, &r).unwrap();
+            let sums: Vec<Matrix3<f64>> = d.iter().map(|b| b.d).collect();
+            let hx = product(&sums, &x);
             for i in [0, 1, 5] {
-                let mut hx = d[i].d * x[i];
-                if i > 0 {
-                    hx -= x[i - 1] * 2.0;
-                }
-                if i + 1 < 6 {
-                    hx -= x[i + 1] * 2.0;
-                }
-                assert!((hx - r[i]).norm() < 1e-12, "c = {c:e}, row {i}");
+                assert!((hx[i] - r[i]).norm() < 1e-12, "c = {c:e}, row {i}");
             }
             assert!(x[3].dot(&d[3].normal).abs() < 10.0 / c + 1e-14, "c = {c:e}");
             x

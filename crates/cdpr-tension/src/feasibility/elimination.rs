@@ -96,6 +96,21 @@ fn pivot_from<const N: usize>(
     }
 }
 
+/// Partial pivoting down `col` from row `from`: the first row of largest `|col_r|` and
+/// that magnitude (`(from, 0)` if every entry is zero).
+#[inline(always)]
+fn partial_pivot<const N: usize>(col: &[f64; N], from: usize) -> (usize, f64) {
+    let (mut pr, mut best) = (from, 0.0f64);
+    for (rr, v) in col.iter().enumerate().skip(from) {
+        let a = v.abs();
+        if a > best {
+            best = a;
+            pr = rr;
+        }
+    }
+    (pr, best)
+}
+
 /// `1/pivot` and the pivot column with its row `k` zeroed, for [`reduce_column`].
 #[inline(always)]
 fn pivot_row<const N: usize>(col: &[f64; N], k: usize) -> (f64, [f64; N]) {
@@ -132,14 +147,7 @@ fn leading_pivots<const N: usize>(cols: &mut [[f64; N]], threshold: f64) -> usiz
         cols: &mut [[f64; N]; C],
         threshold: f64,
     ) -> bool {
-        let (mut pr, mut best) = (K, 0.0f64);
-        for rr in K..N {
-            let a = cols[K][rr].abs();
-            if a > best {
-                best = a;
-                pr = rr;
-            }
-        }
+        let (pr, best) = partial_pivot(&cols[K], K);
         if best <= threshold {
             return false;
         }
@@ -227,16 +235,7 @@ pub(super) fn eliminate<const N: usize>(
         if k == N {
             break;
         }
-        // Partial pivoting down column c.
-        let (mut pr, mut best) = (k, 0.0f64);
-        let col = &cols[c];
-        for rr in k..N {
-            let a = col[rr].abs();
-            if a > best {
-                best = a;
-                pr = rr;
-            }
-        }
+        let (pr, best) = partial_pivot(&cols[c], k);
         if best <= threshold {
             if passed_over == r {
                 // More than r columns without a pivot: fewer than N remain for the basis.
@@ -445,14 +444,7 @@ mod tests {
     #[allow(clippy::needless_range_loop)] // as the loop it copies
     fn general_prefix<const N: usize>(cols: &mut [[f64; N]], threshold: f64) -> usize {
         for c in 0..N {
-            let (mut pr, mut best) = (c, 0.0f64);
-            for rr in c..N {
-                let a = cols[c][rr].abs();
-                if a > best {
-                    best = a;
-                    pr = rr;
-                }
-            }
+            let (pr, best) = partial_pivot(&cols[c], c);
             if best <= threshold {
                 return c;
             }
