@@ -111,6 +111,9 @@ impl<T: StateValidityChecker + ?Sized> StateValidityChecker for &T {
     fn clearance(&self, p: &Vector3<f64>) -> Clearance {
         (**self).clearance(p)
     }
+    fn clearance_near(&self, p: &Vector3<f64>, memo: &mut NearMemo) -> Clearance {
+        (**self).clearance_near(p, memo)
+    }
     fn is_valid(&self, p: &Vector3<f64>) -> bool {
         (**self).is_valid(p)
     }

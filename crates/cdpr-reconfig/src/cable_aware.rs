@@ -25,7 +25,9 @@
 use crate::reach::lattice;
 use cdpr_collide::Collider;
 use cdpr_model::{Load, Pose, Robot};
-use cdpr_plan::{CdprChecker, CheckCounts, Clearance, MotionValidator, StateValidityChecker};
+use cdpr_plan::{
+    CdprChecker, CheckCounts, Clearance, MotionValidator, NearMemo, StateValidityChecker,
+};
 use nalgebra::Vector3;
 
 /// The checker: [`CdprChecker`]'s platform test plus the cables' reachability.
@@ -162,6 +164,11 @@ impl StateValidityChecker for CableAwareChecker {
 
     fn clearance(&self, p: &Vector3<f64>) -> Clearance {
         self.inner.clearance(p)
+    }
+
+    /// The platform's, as [`Self::clearance`]: the inner checker's memo and routine.
+    fn clearance_near(&self, p: &Vector3<f64>, memo: &mut NearMemo) -> Clearance {
+        self.inner.clearance_near(p, memo)
     }
 
     fn is_valid(&self, p: &Vector3<f64>) -> bool {

@@ -97,3 +97,36 @@ fn never_accepts_what_brute_force_rejects() {
         }
     }
 }
+
+/// The taut pass asks `clearance_near`: through the cable-aware checker, and through a
+/// borrowed one, it is the inner checker's own (its memo and its prism routine), to the
+/// bit, not the trait's default (`clearance`, a general routine that differs in the last
+/// bits). Along a line of points, each memo following its point as the pass's do.
+#[test]
+fn clearance_near_is_the_inner_checkers() {
+    let scene = scene();
+    let aware = checker(&scene, 0.0);
+    let inner = CdprChecker::new(
+        Collider::from_scene(&scene).unwrap(),
+        space_of(&scene).unwrap(),
+        0.01,
+    );
+    let borrowed: &CableAwareChecker = &aware;
+    let (mut m1, mut m2, mut m3) = Default::default();
+    let mut differs_from_clearance = 0;
+    for i in 0..200 {
+        let t = f64::from(i) / 199.0;
+        let p = Vector3::new(-0.4 + 0.8 * t, 0.1 - 0.2 * t, 0.2 + 0.3 * t);
+        let a = aware.clearance_near(&p, &mut m1);
+        let b = inner.clearance_near(&p, &mut m2);
+        let c = StateValidityChecker::clearance_near(&borrowed, &p, &mut m3);
+        assert_eq!(a.distance.to_bits(), b.distance.to_bits(), "{p}");
+        assert_eq!(a.direction, b.direction, "{p}");
+        assert_eq!(c.distance.to_bits(), b.distance.to_bits(), "{p}");
+        let plain = inner.clearance(&p);
+        assert!((plain.distance - b.distance).abs() <= 1e-12, "{p}");
+        differs_from_clearance += usize::from(plain.distance != b.distance);
+    }
+    // Else the test could not tell the two routines apart.
+    assert!(differs_from_clearance > 0);
+}
