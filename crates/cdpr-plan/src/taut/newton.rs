@@ -58,11 +58,8 @@ const RANK_ONE_WEIGHT: f64 = 1e4;
 
 /// Solves the block-tridiagonal system with diagonal blocks `d` and off-diagonal blocks
 /// `−2I` for right-hand side `r` (the block Thomas algorithm, a block `LDLᵀ`
-/// factorisation of the symmetric matrix). A pivot whose barrier weight exceeds
-/// [`RANK_ONE_WEIGHT`] is inverted as `p⁻¹ = a'⁻¹ − (a'⁻¹n)(a'⁻¹n)ᵀ / (1/c + nᵀa'⁻¹n)`.
-/// `None` if a pivot block is singular.
+/// factorisation of the symmetric matrix). `None` if a pivot block is singular.
 pub(super) fn solve_tridiagonal(d: &[Block], r: &[Vector3<f64>]) -> Option<Vec<Vector3<f64>>> {
-    const OFF: f64 = -2.0;
     let n = d.len();
     let mut c_prime: Vec<Matrix3<f64>> = Vec::with_capacity(n);
     let mut r_prime: Vec<Vector3<f64>> = Vec::with_capacity(n);
@@ -71,26 +68,7 @@ pub(super) fn solve_tridiagonal(d: &[Block], r: &[Vector3<f64>]) -> Option<Vec<V
             0 => r[0],
             _ => r[i] - r_prime[i - 1] * OFF,
         };
-        let block = &d[i];
-        let inv = if block.weight > RANK_ONE_WEIGHT {
-            let a = match i {
-                0 => block.a,
-                _ => block.a - c_prime[i - 1] * OFF,
-            };
-            let a_inv = a.try_inverse()?;
-            let u = a_inv * block.normal;
-            let denominator = 1.0 / block.weight + block.normal.dot(&u);
-            if !(denominator.is_finite() && denominator != 0.0) {
-                return None;
-            }
-            a_inv - u * u.transpose() / denominator
-        } else {
-            let pivot = match i {
-                0 => block.d,
-                _ => block.d - c_prime[i - 1] * OFF,
-            };
-            pivot.try_inverse()?
-        };
+        let inv = pivot_inverse(&d[i], c_prime.last())?;
         c_prime.push(inv * OFF);
         r_prime.push(inv * rhs);
     }
@@ -99,6 +77,31 @@ pub(super) fn solve_tridiagonal(d: &[Block], r: &[Vector3<f64>]) -> Option<Vec<V
         x[i] = x[i] - c_prime[i] * x[i + 1];
     }
     Some(x)
+}
+
+/// The off-diagonal blocks' factor: they are `OFF·I`.
+const OFF: f64 = -2.0;
+
+/// The inverse of the block `LDLᵀ` factorisation's pivot `p = d − c'·OFF` (`c'` the
+/// previous pivot's `p⁻¹·OFF`, none for the first), by Sherman–Morrison,
+/// `p⁻¹ = a'⁻¹ − (a'⁻¹n)(a'⁻¹n)ᵀ / (1/c + nᵀa'⁻¹n)` with `a' = a − c'·OFF`, where the
+/// barrier weight exceeds [`RANK_ONE_WEIGHT`]. `None` if the pivot is singular.
+fn pivot_inverse(block: &Block, c_prime: Option<&Matrix3<f64>>) -> Option<Matrix3<f64>> {
+    let less = |m: Matrix3<f64>| match c_prime {
+        None => m,
+        Some(c) => m - c * OFF,
+    };
+    if block.weight > RANK_ONE_WEIGHT {
+        let a_inv = less(block.a).try_inverse()?;
+        let u = a_inv * block.normal;
+        let denominator = 1.0 / block.weight + block.normal.dot(&u);
+        if !(denominator.is_finite() && denominator != 0.0) {
+            return None;
+        }
+        Some(a_inv - u * u.transpose() / denominator)
+    } else {
+        less(block.d).try_inverse()
+    }
 }
 
 /// `F_μ(V) = E(V) − μ Σ log(ρ_i − b_i)`; `+∞` if a waypoint is not above its bound.
@@ -196,17 +199,18 @@ pub(super) fn negative_curvature(
 }
 
 /// [`negative_curvature`] of the system with diagonal blocks `blocks` (their sums `d`),
-/// off-diagonal blocks `−2I` and right-hand side `r = −∇F_μ`.
+/// off-diagonal blocks `−2I` and right-hand side `r = −∇F_μ`. The factorisation is
+/// [`solve_tridiagonal`]'s (the same [`pivot_inverse`]s); only the eigenvalues are taken
+/// of the pivots formed whole.
 pub(super) fn negative_curvature_of(
     blocks: &[Block],
     r: &[Vector3<f64>],
 ) -> Option<(Vec<Vector3<f64>>, f64, f64)> {
-    const OFF: f64 = -2.0;
     let mut c_prime: Vec<Matrix3<f64>> = Vec::with_capacity(blocks.len());
     for (i, block) in blocks.iter().enumerate() {
-        let pivot = match i {
-            0 => block.d,
-            _ => block.d - c_prime[i - 1] * OFF,
+        let pivot = match c_prime.last() {
+            None => block.d,
+            Some(c) => block.d - c * OFF,
         };
         let eigen = pivot.symmetric_eigen();
         let (least, lambda) = eigen
@@ -228,7 +232,7 @@ pub(super) fn negative_curvature_of(
             }
             return Some((d, slope, lambda));
         }
-        c_prime.push(pivot.try_inverse()? * OFF);
+        c_prime.push(pivot_inverse(block, c_prime.last())? * OFF);
     }
     None
 }
