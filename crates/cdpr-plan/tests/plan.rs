@@ -618,3 +618,33 @@ fn the_rewire_factor_scales_the_rrt_star_neighbourhood() {
     let expected = gamma * ((1000f64).ln() / 1000.0).powf(1.0 / 3.0);
     assert!((radius(1.1, 1000) - expected).abs() < 1e-12);
 }
+
+#[test]
+fn s4_taut_passes_keep_to_their_query_budget() {
+    // Counted, not timed: the clearance queries of the default pull of each of S4's seeds
+    // 1–21 (its raw path from the fixture's planner, a fresh checker). Measured 533 243 in
+    // all; 601 441 before the barrier iterations stopped at their cycles (the far set —
+    // waypoints provably 0.1 m above their bounds carry no barrier term — had made a
+    // waypoint pass in and out of it every step, or an escape from a saddle lead back to
+    // it, up to the cap of 100 Newton steps) and before the continuation's middle weight
+    // (τ = 10⁻³) went.
+    let (scene, cfg) = fixture("s4_clutter.json");
+    let mut queries = 0;
+    for seed in 1..=21 {
+        let mut planner = planner_for(
+            &scene,
+            &PlannerSettings {
+                seed,
+                ..cfg.clone()
+            },
+        )
+        .unwrap();
+        planner.solve(&termination_for(planner.settings()));
+        let raw = planner.solution().unwrap();
+        let checker = CdprChecker::from_scene(&scene, cfg.x_lower()).unwrap();
+        let taut = raw.pull_taut(&checker, &TautSettings::default());
+        verify(&scene, &cfg, &taut);
+        queries += checker.counts().clearance;
+    }
+    assert!(queries <= 560_000, "{queries} clearance queries");
+}

@@ -17,7 +17,7 @@
 //!    traversed at constant speed, so its minimiser is the shortest path with `n` equal
 //!    pieces, pressed against the band's edge where it bends. It is found by a log-barrier
 //!    continuation: Newton steps on `F_μ = E − μ Σ log(ρ_i − b_i)`, `μ = τh²` for
-//!    `τ = 10⁻², 10⁻³, 10⁻⁴`. The Hessian,
+//!    `τ = 10⁻², 10⁻⁴`. The Hessian,
 //!    `2·tridiag(−1, 2, −1) ⊗ I₃ + Σ (μ ∇ρ_i ∇ρ_iᵀ/s_i² − (μ/s_i) ∇²ρ_i)` with
 //!    `s_i = ρ_i − b_i`, is block tridiagonal and solved in `O(n)`. `∇²ρ` comes from
 //!    forward differences of the checker's gradient at the waypoints near their bounds:
@@ -27,14 +27,22 @@
 //!    (without it) is used. Where the decrement vanishes but that Hessian has negative
 //!    curvature (a saddle of the length, such as a path round the far side of a ball,
 //!    towards which Newton's steps head), the path leaves along the direction of negative
-//!    curvature, one piece long, if that lowers `F_μ`. A
+//!    curvature, one piece long, if that lowers `F_μ` — unless the path came back to
+//!    the merit the last escape left from (the escape led round a cycle, see below). A
 //!    step starts where the first waypoint would meet its bound along the tangent of `ρ`
 //!    (the distance to a convex obstacle is convex, so it stays above its tangent) and
 //!    backtracks until `F_μ` falls (Armijo) with every waypoint above its bound and in the
 //!    workspace. A waypoint's `∇²ρ` is reused until it has moved `curvature_reuse`; a
 //!    waypoint provably more than `far` above its bound (`ρ` is 1-Lipschitz, so
 //!    `ρ(p) ≥ ρ(a) − ‖p − a‖` from where it was last asked) carries no barrier term that
-//!    step and is not asked again until the bound no longer proves it. Every query goes
+//!    step and is not asked again until the bound no longer proves it. The far set can
+//!    make the iteration cycle: a waypoint at its edge passes in and out of it every step
+//!    (its barrier term, there or not, moves it back across), or an escape that lowers
+//!    `F_μ` only by moving a waypoint out of it leads back to where it left; a barrier
+//!    weight ends when the merit and the near set repeat (two steps apart), or when the
+//!    path comes back to the merit of its last escape (within 10⁻¹² of it). In the pulls
+//!    of S4's whole runs over seeds 1–21, the cycles had taken 9 of 135 barrier weights to
+//!    the cap of 100 Newton steps; now none. Every query goes
 //!    through the waypoint's own [`NearMemo`]
 //!    ([`StateValidityChecker::clearance_near`]): the same value to rounding (for
 //!    [`crate::CdprChecker`], by cdpr-collide's prism closed form where it applies), but among many
@@ -160,8 +168,12 @@ pub const LENGTH_TOLERANCE: f64 = 1e-4;
 
 /// The barrier weights `μ = τ·h²` of the continuation, largest first. A waypoint on a
 /// bend of radius `R` feels `‖∇E_i‖ ≈ 2h²/R`, so at the end it sits `μ/‖∇E_i‖ ≈ τR/2`
-/// (here 5·10⁻⁵·R) above its bound: on S3's band edge (`R` ≈ 0.26 m), 13 µm.
-const TAUS: [f64; 3] = [1e-2, 1e-3, 1e-4];
+/// (here 5·10⁻⁵·R) above its bound: on S3's band edge (`R` ≈ 0.26 m), 13 µm. Two
+/// weights, a hundredfold apart: with 10⁻³ between them (as before) the pass asked S3
+/// 14 % and S4 8 % more clearances (medians over seeds 1–21) for the same lengths (to
+/// 3·10⁻¹¹ of them); starting lower (10⁻³ or 3·10⁻³) lengthens an S4 seed by more than
+/// [`LENGTH_TOLERANCE`].
+const TAUS: [f64; 2] = [1e-2, 1e-4];
 
 /// Halvings of a Newton step before the barrier weight is given up on.
 const BACKTRACKS: usize = 12;
@@ -207,6 +219,10 @@ fn minimise<C: StateValidityChecker + ?Sized>(
     };
     for &tau in taus {
         let mu = tau * h * h;
+        let mut escaped_from = None;
+        // This step's and the step before's merit and near set.
+        let mut last: Option<(f64, Vec<bool>)> = None;
+        let mut before_last: Option<(f64, Vec<bool>)> = None;
         for _ in 0..settings.newton_steps {
             if !go_on() {
                 return;
@@ -232,6 +248,18 @@ fn minimise<C: StateValidityChecker + ?Sized>(
                 .map(|(q, &near)| if near { *q } else { free })
                 .collect();
             let f = barrier_merit(w, &active, &b, mu);
+            // A waypoint at the edge of the far set can flip in and out of it every step
+            // (its barrier term, there or not, moves it back across): the same merit with
+            // the same near set as two steps before is that cycle, not progress.
+            if let Some((f2, near2)) = &before_last
+                && *near2 == near
+                && last.as_ref().is_some_and(|(_, near1)| *near1 != near)
+                && (f - f2).abs() <= 1e-12 * f.abs()
+            {
+                break;
+            }
+            before_last = last.take();
+            last = Some((f, near.clone()));
             // Newton with ρ's curvature where the waypoints touch their bounds; if that
             // is not a descent direction, Gauss–Newton.
             let curv = curvatures(
@@ -257,6 +285,12 @@ fn minimise<C: StateValidityChecker + ?Sized>(
             // for) a saddle of the length, such as a path round the far side of a ball,
             // and it leaves along that direction, one piece long, if `F_μ` falls.
             if -slope < 1e-16 {
+                // Back at the merit the last escape left from: the escape led round in a
+                // cycle (its waypoints pass in and out of the far set), not off a saddle.
+                if escaped_from.is_some_and(|fe: f64| f >= fe - 1e-12 * fe.abs()) {
+                    break;
+                }
+                escaped_from = Some(f);
                 let curved = curv.iter().any(Option::is_some);
                 let escape = curved.then(|| negative_curvature(w, &active, &b, mu, &curv));
                 let Some((d, gd, dhd)) = escape.flatten() else {
@@ -509,7 +543,7 @@ impl Path {
 
     /// [`Path::pull_taut`], given up (`None`) as soon as `go_on` says no — asked before
     /// every Newton step and every round: for a pull that may turn out not to be wanted
-    /// ([`crate::class_choice::pull_and_choose`]'s candidate). While `go_on` says yes it
+    /// ([`crate::class_choice::search_and_choose`]'s candidate). While `go_on` says yes it
     /// is the same pull to the bit.
     pub(crate) fn pull_taut_while<C: StateValidityChecker + MotionValidator + ?Sized>(
         &self,
