@@ -20,11 +20,15 @@
 //!    the candidate's only if every piece of it passes the checker's motion check: never
 //!    longer than the planner's own taut path.
 //!
-//! [`pull_and_choose`] (what [`crate::run_planner`] runs) is the same choice with the
+//! [`search_and_choose`] (what [`crate::run_planner`] runs) is the same choice with the
 //! candidates searched, string-pulled and the best pulled taut on a second thread
-//! (rayon's pool, a clone of the checker) while the caller's thread pulls the planner's
-//! own path: the same path, choice and query counts as the planner's own pull followed by
-//! [`choose_class`], in about the time of the longer of the two.
+//! (rayon's pool, a clone of the checker) from the start, while the caller's thread runs
+//! the planner's own search and pulls its path (the candidates need nothing from it): the
+//! same raw path, path, choice and query counts as the planner's search and own pull
+//! followed by [`choose_class`], in about the time of the longer of the two. (Started
+//! after the planner's search, as before, the candidates had waited for it: S4's seeds 6
+//! and 9 took 19.3 and 23.1 ms, now 15.1 and 20.9; the median, where the own pull is the
+//! longer, did not move.)
 //!
 //! A planner whose own taut path is the straight segment skips the choice (nothing is
 //! shorter). Everything is counted, nothing timed (the planner's `time_limit` still stops
@@ -156,19 +160,24 @@ pub fn choose_class<C: StateValidityChecker + MotionValidator>(
     decide(own, found, checker, planner.settings().seed)
 }
 
-/// The planner's own raw path `raw` pulled taut ([`crate::shorten`]) and its class chosen
-/// as [`choose_class`] does, the candidates searched, string-pulled and the best pulled
-/// taut on a clone of the checker on a second thread while this one pulls the planner's
-/// own path: the same path, choice and counts (the clone's queries are added to the
-/// checker's when the sequential choice would have asked them), in about the time of the
-/// longer of the two. With one core available (`std::thread::available_parallelism`,
-/// which an affinity mask or a cgroup quota lowers) it is that sequence on this thread. `None` when the own taut path fails the motion check (the caller
-/// replaces it, and no choice is made).
+/// The planner's search (`search`: solve, then what it reports `S` and the raw path,
+/// `None` if none) and its raw
+/// path pulled taut ([`crate::shorten`]) with the class chosen as [`choose_class`] does,
+/// the candidates searched, string-pulled and the best pulled taut on a clone of the
+/// checker on a second thread *while this one searches and then pulls the planner's own
+/// path* (the candidates need nothing from the planner's search): the same raw path,
+/// path, choice and counts as `search`, the own pull, then [`choose_class`] (the clone's
+/// queries are added to the checker's when the sequential choice would have asked them),
+/// in about the time of the longer of the two. With one core available
+/// (`std::thread::available_parallelism`, which an affinity mask or a cgroup quota
+/// lowers) it is that sequence on this thread. The choice is `None` when there is no raw
+/// path or the own taut path fails the motion check (the caller replaces it, and no
+/// choice is made); the candidates still being searched then stop after the one at hand.
 ///
 /// # Example
 /// ```
 /// use cdpr_model::Aabb;
-/// use cdpr_plan::class_choice::{choose_class, pieces_valid, pull_and_choose};
+/// use cdpr_plan::class_choice::{choose_class, pieces_valid, search_and_choose};
 /// use cdpr_plan::*;
 /// use nalgebra::Vector3;
 /// let ws = Aabb::new(Vector3::zeros(), Vector3::repeat(1.0));
@@ -176,72 +185,95 @@ pub fn choose_class<C: StateValidityChecker + MotionValidator>(
 /// let problem = ProblemDefinition::new(Vector3::new(0.1, 0.5, 0.5), Vector3::new(0.9, 0.5, 0.5), 0.02);
 /// let settings = PlannerSettings { taut_candidates: 4, ..PlannerSettings::default() }
 ///     .with_algorithm(PlannerAlgorithm::RrtStar);
-/// let plan = |world: SphereWorld| {
-///     let mut planner = RrtStar::new(StateSpace::new(ws.clone(), Vector3::zeros()), world, problem.clone(), settings.clone());
-///     planner.solve(&Termination::Iterations(5000).or(Termination::FirstSolution));
-///     planner
-/// };
 /// let world = SphereWorld::new(ws.clone(), spheres.clone(), 0.05, 0.01);
-/// let (a, b) = (plan(world.clone()), plan(world));
-/// let raw = a.solution().unwrap();
-/// let (path, choice) = pull_and_choose(&a, &raw, std::time::Instant::now()).unwrap();
-/// // The same as pulling the own path, checking it, then choosing, on one thread.
-/// let own = raw.pull_taut(b.checker(), &TautSettings::default());
+/// let planner = || RrtStar::new(StateSpace::new(ws.clone(), Vector3::zeros()), world.clone(), problem.clone(), settings.clone());
+/// let search = |p: &mut RrtStar<SphereWorld>| {
+///     let status = p.solve(&Termination::Iterations(5000).or(Termination::FirstSolution));
+///     (status, p.solution())
+/// };
+/// let (mut a, mut b) = (planner(), planner());
+/// let (status, raw, chosen) = search_and_choose(&mut a, search, std::time::Instant::now());
+/// assert_eq!(status, PlannerStatus::ExactSolution);
+/// let (path, choice) = chosen.unwrap();
+/// // The same as searching, pulling the own path, checking it, then choosing, on one thread.
+/// assert_eq!((status, raw.clone()), search(&mut b));
+/// let own = raw.unwrap().pull_taut(b.checker(), &TautSettings::default());
 /// assert!(pieces_valid(&own, b.checker()));
 /// assert_eq!((path, choice), choose_class(&b, own, std::time::Instant::now()));
 /// assert_eq!(a.checker().counts(), b.checker().counts());
 /// ```
-pub fn pull_and_choose<C: StateValidityChecker + MotionValidator + Clone + Send>(
-    planner: &RrtStar<C>,
-    raw: &Path,
+pub fn search_and_choose<C: StateValidityChecker + MotionValidator + Clone + Send, S>(
+    planner: &mut RrtStar<C>,
+    search: impl FnOnce(&mut RrtStar<C>) -> (S, Option<Path>),
     started: Instant,
-) -> Option<(Path, ClassChoice)> {
-    let checker = planner.checker();
+) -> (S, Option<Path>, Option<(Path, ClassChoice)>) {
     if !second_core() {
         // One core (or an affinity mask of one): a second thread would only take turns
         // with this one, and the candidate's speculative pull would cost the core.
-        let own = raw.pull_taut(checker, &TautSettings::default());
-        return pieces_valid(&own, checker).then(|| choose_class(planner, own, started));
+        let (status, raw) = search(planner);
+        let chosen = raw.as_ref().and_then(|raw| {
+            let checker = planner.checker();
+            let own = raw.pull_taut(checker, &TautSettings::default());
+            pieces_valid(&own, checker).then(|| choose_class(planner, own, started))
+        });
+        return (status, raw, chosen);
     }
     let own_length = OwnLength::unknown();
-    let clone = checker.clone();
-    let (space, problem, settings) = (planner.space(), planner.problem(), planner.settings());
-    // The candidates on rayon's pool (its threads are started once), the own pull here;
-    // the scope returns when both are done.
+    // The candidates' own copies: the planner is borrowed mutably by its search meanwhile.
+    let clone = planner.checker().clone();
+    let (space, problem, settings) = (
+        planner.space().clone(),
+        planner.problem().clone(),
+        planner.settings().clone(),
+    );
+    // The candidates on rayon's pool (its threads are started once), the own search and
+    // pull here; the scope returns when both are done.
     let mut found = None;
     let (own_length, found_slot) = (&own_length, &mut found);
-    let own = rayon::in_place_scope(|scope| {
+    let (status, raw, own) = rayon::in_place_scope(|scope| {
+        let (space, problem, settings) = (&space, &problem, &settings);
         scope.spawn(move |_| {
             *found_slot = Some(search_candidates(
                 &clone, space, problem, settings, started, own_length,
             ));
         });
-        let own = raw.pull_taut(checker, &TautSettings::default());
-        let valid = pieces_valid(&own, checker);
-        // An own path that is not to be pulled against: the candidate need not be pulled.
-        own_length.set(if valid && own.len() > 2 {
-            own.length()
-        } else {
-            0.0
+        let (status, raw) = search(planner);
+        let checker = planner.checker();
+        let own = raw
+            .as_ref()
+            .map(|raw| raw.pull_taut(checker, &TautSettings::default()))
+            .filter(|own| pieces_valid(own, checker));
+        // An own path that is not to be pulled against: the candidates need not be
+        // searched further nor pulled.
+        own_length.set(match &own {
+            Some(own) if own.len() > 2 => own.length(),
+            _ => 0.0,
         });
-        valid.then_some(own)
+        (status, raw, own)
     });
-    let own = own?;
-    // The scope has run the spawned search (a panic there resumes here), so `found` is
-    // set; `?` only spares an unwrap.
-    let found = found?;
+    let Some(own) = own else {
+        return (status, raw, None);
+    };
+    let checker = planner.checker();
     if own.len() <= 2 {
-        return Some((own.clone(), ClassChoice::skipped(&own)));
+        return (status, raw, Some((own.clone(), ClassChoice::skipped(&own))));
     }
+    // The scope has run the spawned search (a panic there resumes here), so `found` is
+    // set; the `let … else` only spares an unwrap.
+    let Some(found) = found else {
+        return (status, raw, None);
+    };
     checker.add_counts(found.search_counts);
     if found.taut.is_some() && found.pull_wanted(own.length()) {
         checker.add_counts(found.pull_counts);
     }
-    Some(decide(own, found, checker, settings.seed))
+    (
+        status,
+        raw,
+        Some(decide(own, found, checker, settings.seed)),
+    )
 }
 
-/// Whether this process may run on two cores or more (`available_parallelism`, read once:
-/// on Linux it reads the cgroup's quota files).
 fn second_core() -> bool {
     static CORES: OnceLock<usize> = OnceLock::new();
     *CORES.get_or_init(|| std::thread::available_parallelism().map_or(1, |n| n.get())) >= 2
@@ -326,7 +358,9 @@ fn search_candidates<C: StateValidityChecker + MotionValidator>(
     let limit = cdpr_model::budget::Budget::from_secs(settings.time_limit).limit();
     for k in 1..=settings.taut_candidates {
         let remaining = limit.saturating_sub(started.elapsed());
-        if remaining == Duration::ZERO {
+        // Stopped when out of time, or when the own path turned out not to be pulled
+        // against (its length set to 0: what was found is not used, nor counted).
+        if remaining == Duration::ZERO || own.get() == 0.0 {
             break;
         }
         let mut candidate = RrtStar::new(

@@ -3,7 +3,7 @@
 //! (\[P1\]'s greedy shortcut, or pulled taut), and measure it.
 
 use crate::checker::{CdprChecker, space_of};
-use crate::class_choice::{ClassChoice, pieces_valid, pull_and_choose};
+use crate::class_choice::{ClassChoice, pieces_valid, search_and_choose};
 use crate::error::PlanError;
 use crate::path::Path;
 use crate::planner::{Planner, PlannerStats, PlannerStatus};
@@ -186,42 +186,55 @@ pub fn plan_scene_with<C: StateValidityChecker + MotionValidator + Clone + Send>
 
 /// Runs `planner` to the termination its settings ask for ([`termination_for`]), shortens
 /// its path with the planner's own checker ([`shorten`]; pulled taut, its class chosen
-/// among `taut_candidates` more by [`pull_and_choose`], the candidates on a second
-/// thread with a clone of the checker) and measures it; `started` is
-/// when the caller began (for [`PlanReport::elapsed`]). This is [`plan_scene`] for any
-/// planner.
+/// among `taut_candidates` more by [`search_and_choose`], the candidates searched on a
+/// second thread with a clone of the checker from the start, while the planner searches
+/// and pulls) and measures it; `started` is when the caller began (for
+/// [`PlanReport::elapsed`]). This is [`plan_scene`] for any planner.
 pub fn run_planner<C: StateValidityChecker + MotionValidator + Clone + Send>(
     planner: &mut RrtStar<C>,
     started: Instant,
 ) -> PlanReport {
     let settings = planner.settings().clone();
-    let status = planner.solve(&termination_for(&settings));
-    let raw_path = match status {
-        PlannerStatus::InvalidStart | PlannerStatus::InvalidGoal => None,
-        _ => planner.solution(),
+    let search = |planner: &mut RrtStar<C>| {
+        let status = planner.solve(&termination_for(&settings));
+        let raw = match status {
+            PlannerStatus::InvalidStart | PlannerStatus::InvalidGoal => None,
+            _ => planner.solution(),
+        };
+        (status, raw)
     };
     let mut shortcut = settings.shortcut;
     let mut class_choice = None;
     // Every piece of a taut path re-checked with the planner's checker; one that fails is
     // replaced by the greedy one, whose pieces that check accepted. One that passes
-    // competes with the candidates' classes (`taut_candidates`), searched while it is
-    // pulled.
+    // competes with the candidates' classes (`taut_candidates`), searched meanwhile.
+    let (status, raw_path, taut) = match shortcut {
+        ShortcutMethod::Taut if settings.taut_candidates > 0 => {
+            let (status, raw, chosen) = search_and_choose(planner, search, started);
+            let taut = chosen.map(|(path, choice)| {
+                class_choice = Some(choice);
+                path
+            });
+            (status, raw, taut)
+        }
+        ShortcutMethod::Taut => {
+            let (status, raw) = search(planner);
+            let checker = planner.checker();
+            let taut = raw
+                .as_ref()
+                .map(|raw| shorten(raw, checker, ShortcutMethod::Taut))
+                .filter(|p| pieces_valid(p, checker));
+            (status, raw, taut)
+        }
+        ShortcutMethod::Greedy => {
+            let (status, raw) = search(planner);
+            (status, raw, None)
+        }
+    };
     let path = raw_path.as_ref().map(|raw| {
-        let checker = planner.checker();
-        let taut = match shortcut {
-            ShortcutMethod::Greedy => None,
-            ShortcutMethod::Taut if settings.taut_candidates > 0 => {
-                pull_and_choose(planner, raw, started).map(|(path, choice)| {
-                    class_choice = Some(choice);
-                    path
-                })
-            }
-            ShortcutMethod::Taut => Some(shorten(raw, checker, ShortcutMethod::Taut))
-                .filter(|p| pieces_valid(p, checker)),
-        };
         taut.unwrap_or_else(|| {
             shortcut = ShortcutMethod::Greedy;
-            raw.shortcut(checker)
+            raw.shortcut(planner.checker())
         })
     });
     let elapsed = started.elapsed();
