@@ -109,6 +109,10 @@ fn medians(runs: &[Lengths]) -> [f64; 4] {
 const WHOLE_RUN: [(&str, &str); 2] = [("s3", "s3_blocked.json"), ("s4", "s4_clutter.json")];
 /// Seeds of the whole-run table: 1..=21, as `cdpr plan --seed` takes them.
 const WHOLE_RUN_SEEDS: std::ops::RangeInclusive<u64> = 1..=21;
+/// Runs of each seed in the whole-run table; a seed's time is the median of its runs
+/// (the same path each time), so that one run slowed by the machine does not stand for
+/// its seed.
+const WHOLE_RUN_REPEATS: usize = 3;
 
 /// The fixture's planner settings with `seed`, shortened taut: what
 /// `cdpr plan FIXTURE --shortcut taut --seed SEED` plans with.
@@ -122,23 +126,37 @@ fn whole_run_config(file: &SceneFile, seed: u64) -> PlannerSettings {
 /// Per scene of [`WHOLE_RUN`], over [`WHOLE_RUN_SEEDS`]: the median of the whole run's
 /// time ([`plan_scene`]: checker construction, search, taut pass, re-check), of the taut
 /// pass alone on the same raw path, and each seed's taut length; into
-/// `plan_lengths.json` as `{tag}/whole_run_taut`.
+/// `plan_lengths.json` as `{tag}/whole_run_taut`. Each seed runs [`WHOLE_RUN_REPEATS`]
+/// times and counts with its median time (its path must come out the same every time).
 fn whole_run_table(out: &mut serde_json::Map<String, serde_json::Value>) {
     for (tag, file) in WHOLE_RUN {
         let scene = fixture(file);
         let (mut whole, mut pass, mut lengths) = (Vec::new(), Vec::new(), Vec::new());
         for seed in WHOLE_RUN_SEEDS {
             let cfg = whole_run_config(&scene, seed);
-            let report = plan_scene(&scene.scene, &cfg).expect("plannable");
-            whole.push(report.elapsed.as_secs_f64() * 1e3);
-            lengths.push(report.path.as_ref().map_or(f64::NAN, |p| p.length()));
-            if let Some(raw) = &report.raw_path {
-                let checker =
-                    CdprChecker::from_scene(&scene.scene, cfg.x_lower()).expect("checker");
-                let t0 = Instant::now();
-                black_box(raw.pull_taut(&checker, &TautSettings::default()));
-                pass.push(t0.elapsed().as_secs_f64() * 1e3);
+            let (mut seed_whole, mut seed_pass, mut path) = (Vec::new(), Vec::new(), None);
+            for _ in 0..WHOLE_RUN_REPEATS {
+                let report = plan_scene(&scene.scene, &cfg).expect("plannable");
+                seed_whole.push(report.elapsed.as_secs_f64() * 1e3);
+                assert!(
+                    path.as_ref().is_none_or(|p| *p == report.path),
+                    "{tag} seed {seed}: a repeated run planned another path"
+                );
+                if let Some(raw) = &report.raw_path {
+                    let checker =
+                        CdprChecker::from_scene(&scene.scene, cfg.x_lower()).expect("checker");
+                    let t0 = Instant::now();
+                    black_box(raw.pull_taut(&checker, &TautSettings::default()));
+                    seed_pass.push(t0.elapsed().as_secs_f64() * 1e3);
+                }
+                path = Some(report.path);
             }
+            whole.push(median(seed_whole));
+            if !seed_pass.is_empty() {
+                pass.push(median(seed_pass));
+            }
+            let path = path.flatten();
+            lengths.push(path.as_ref().map_or(f64::NAN, |p| p.length()));
         }
         let (whole, pass) = (median(whole), median(pass));
         println!(

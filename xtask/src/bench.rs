@@ -449,7 +449,7 @@ fn whole_run_table(
     before: &std::collections::HashMap<(String, u64), f64>,
 ) -> String {
     let mut md = String::from(
-        "\n## Whole `cdpr plan --shortcut taut` run (issue 18)\n\ncdpr: medians over seeds 1..=21 of the run's `elapsed_ms` (checker construction, search, taut pass, re-check) and of the taut pass alone; native OMPL: first solution (median). Targets: whole run ≤ the stated ms and ≤ the stated multiple of RRTConnect.\n\n| scene | cdpr whole run | cdpr taut pass | OMPL RRTConnect | OMPL RRT* first | target | met | taut lengths vs before |\n|---|---|---|---|---|---|---|---|\n",
+        "\n## Whole `cdpr plan --shortcut taut` run (issue 18)\n\ncdpr: medians over seeds 1..=21 of the run's `elapsed_ms` (checker construction, search, taut pass, re-check) and of the taut pass alone, each seed's time the median of 3 runs; native OMPL: first solution (median). Targets: whole run ≤ the stated ms and ≤ the stated multiple of RRTConnect.\n\n| scene | cdpr whole run | cdpr taut pass | OMPL RRTConnect | OMPL RRT* first | target | met | taut lengths vs before |\n|---|---|---|---|---|---|---|---|\n",
     );
     let f = |v: Option<&Value>| v.and_then(Value::as_f64).filter(|x| x.is_finite());
     let ms = |x: Option<f64>| x.map_or("—".into(), |x| format!("{x:.2} ms"));
