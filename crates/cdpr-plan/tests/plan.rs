@@ -471,6 +471,21 @@ fn s4_pulled_taut_is_valid_and_never_longer() {
     );
 }
 
+/// The planner of `scene` with `cfg` and `seed`, run to the termination its settings ask
+/// for.
+fn solved(scene: &Scene, cfg: &PlannerSettings, seed: u64) -> RrtStar<CdprChecker> {
+    let mut planner = planner_for(
+        scene,
+        &PlannerSettings {
+            seed,
+            ..cfg.clone()
+        },
+    )
+    .unwrap();
+    planner.solve(&termination_for(planner.settings()));
+    planner
+}
+
 #[test]
 fn the_default_taut_pass_is_as_short_as_the_precise_one_on_s4() {
     // The default reuses curvatures and gallops in its final shortcut; the precise
@@ -479,15 +494,7 @@ fn the_default_taut_pass_is_as_short_as_the_precise_one_on_s4() {
     // round's string pulling that follows from them).
     let (scene, cfg) = fixture("s4_clutter.json");
     for seed in [1, 9] {
-        let mut planner = planner_for(
-            &scene,
-            &PlannerSettings {
-                seed,
-                ..cfg.clone()
-            },
-        )
-        .unwrap();
-        planner.solve(&termination_for(planner.settings()));
+        let planner = solved(&scene, &cfg, seed);
         let raw = planner.solution().unwrap();
         let checker = planner.checker();
         let fast = raw.pull_taut(checker, &TautSettings::default());
@@ -631,16 +638,7 @@ fn s4_taut_passes_keep_to_their_query_budget() {
     let (scene, cfg) = fixture("s4_clutter.json");
     let mut queries = 0;
     for seed in 1..=21 {
-        let mut planner = planner_for(
-            &scene,
-            &PlannerSettings {
-                seed,
-                ..cfg.clone()
-            },
-        )
-        .unwrap();
-        planner.solve(&termination_for(planner.settings()));
-        let raw = planner.solution().unwrap();
+        let raw = solved(&scene, &cfg, seed).solution().unwrap();
         let checker = CdprChecker::from_scene(&scene, cfg.x_lower()).unwrap();
         let taut = raw.pull_taut(&checker, &TautSettings::default());
         verify(&scene, &cfg, &taut);
