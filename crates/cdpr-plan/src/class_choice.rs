@@ -161,11 +161,11 @@ pub fn choose_class<C: StateValidityChecker + MotionValidator>(
 }
 
 /// The planner's search (`search`: solve, then what it reports `S` and the raw path,
-/// `None` if none) and its raw
-/// path pulled taut ([`crate::shorten`]) with the class chosen as [`choose_class`] does,
-/// the candidates searched, string-pulled and the best pulled taut on a clone of the
-/// checker on a second thread *while this one searches and then pulls the planner's own
-/// path* (the candidates need nothing from the planner's search): the same raw path,
+/// `None` if none) and its raw path pulled taut ([`crate::shorten`]) with the class
+/// chosen as [`choose_class`] does, the candidates searched, string-pulled and the best
+/// pulled taut on a clone of the checker on a second thread *while this one searches and
+/// then pulls the planner's own path* (the candidates need nothing from the planner's
+/// search): the same raw path,
 /// path, choice and counts as `search`, the own pull, then [`choose_class`] (the clone's
 /// queries are added to the checker's when the sequential choice would have asked them),
 /// in about the time of the longer of the two. With one core available
