@@ -26,9 +26,9 @@
 //! the planner's own search and pulls its path (the candidates need nothing from it): the
 //! same raw path, path, choice and query counts as the planner's search and own pull
 //! followed by [`choose_class`], in about the time of the longer of the two. (Started
-//! after the planner's search, as before, the candidates had waited for it: S4's seeds 6
-//! and 9 took 19.3 and 23.1 ms, now 15.1 and 20.9; the median, where the own pull is the
-//! longer, did not move.)
+//! after the planner's search, as before, the candidates waited for it on the seeds
+//! where they take longer than the own pull; the median, where the own pull is the
+//! longer, is the same either way.)
 //!
 //! A planner whose own taut path is the straight segment skips the choice (nothing is
 //! shorter). Everything is counted, nothing timed (the planner's `time_limit` still stops

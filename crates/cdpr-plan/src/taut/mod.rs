@@ -75,7 +75,7 @@ mod newton;
 mod shortcut;
 
 pub(crate) use shortcut::string_pull;
-use shortcut::{gallop_shortcut, shortcut_both_ways, string_pull_by};
+use shortcut::{shortcut_by, string_pull_by};
 
 /// Settings of [`Path::pull_taut`]. Finer pieces follow a curved obstacle more closely
 /// (a chord of length `h` on a bend of radius `R` cuts `h²/(8R)` into the band, which the
@@ -174,8 +174,8 @@ pub const LENGTH_TOLERANCE: f64 = 1e-4;
 /// bend of radius `R` feels `‖∇E_i‖ ≈ 2h²/R`, so at the end it sits `μ/‖∇E_i‖ ≈ τR/2`
 /// (here 5·10⁻⁵·R) above its bound: on S3's band edge (`R` ≈ 0.26 m), 13 µm. Two
 /// weights, a hundredfold apart: with 10⁻³ between them (as before) the pass asked S3
-/// 14 % and S4 8 % more clearances (medians over seeds 1–21) for the same lengths (to
-/// 3·10⁻¹¹ of them); starting lower (10⁻³ or 3·10⁻³) lengthens an S4 seed by more than
+/// 16 % and S4 9 % more clearances (medians over seeds 1–21: 10 487 against 9 043, and
+/// 22 419 against 20 646) for the same lengths (to 3·10⁻¹¹ of them); starting lower (10⁻³ or 3·10⁻³) lengthens an S4 seed by more than
 /// [`LENGTH_TOLERANCE`].
 const TAUS: [f64; 2] = [1e-2, 1e-4];
 
@@ -526,14 +526,7 @@ fn minimise_energy<C: StateValidityChecker + MotionValidator + ?Sized>(
             return None;
         }
     }
-    if !settings.gallop {
-        return Some(shortcut_both_ways(&Path::new(valid), checker));
-    }
-    let forward = gallop_shortcut(&Path::new(valid), checker);
-    let mut backward = Path::new(forward.waypoints.into_iter().rev().collect());
-    backward = gallop_shortcut(&backward, checker);
-    backward.waypoints.reverse();
-    Some(backward)
+    Some(shortcut_by(&Path::new(valid), checker, settings.gallop))
 }
 
 #[cfg(test)]

@@ -6,7 +6,7 @@ use crate::path::Path;
 use crate::validity::MotionValidator;
 
 /// Forward then backward greedy shortcutting.
-pub(super) fn shortcut_both_ways<M: MotionValidator + ?Sized>(p: &Path, validator: &M) -> Path {
+fn shortcut_both_ways<M: MotionValidator + ?Sized>(p: &Path, validator: &M) -> Path {
     let mut q = p.shortcut(validator);
     q.waypoints.reverse();
     let mut q = q.shortcut(validator);
@@ -21,7 +21,7 @@ pub(super) fn shortcut_both_ways<M: MotionValidator + ?Sized>(p: &Path, validato
 /// where [`Path::shortcut`] tries every later waypoint from the far end (long pieces
 /// that sweep much of the scene). Never longer (triangle inequality); every piece of
 /// the result was accepted, or is a piece of `p`.
-pub(super) fn gallop_shortcut<M: MotionValidator + ?Sized>(p: &Path, validator: &M) -> Path {
+fn gallop_shortcut<M: MotionValidator + ?Sized>(p: &Path, validator: &M) -> Path {
     let w = &p.waypoints;
     if w.len() <= 2 {
         return p.clone();
@@ -69,6 +69,23 @@ pub(crate) fn string_pull<M: MotionValidator + ?Sized>(
     string_pull_by(p, validator, piece, rounds, false)
 }
 
+/// A shortcut forward, then backward: galloping ([`gallop_shortcut`]) when `gallop`,
+/// else from the far end ([`shortcut_both_ways`]).
+pub(super) fn shortcut_by<M: MotionValidator + ?Sized>(
+    p: &Path,
+    validator: &M,
+    gallop: bool,
+) -> Path {
+    if !gallop {
+        return shortcut_both_ways(p, validator);
+    }
+    let forward = gallop_shortcut(p, validator);
+    let mut backward = Path::new(forward.waypoints.into_iter().rev().collect());
+    backward = gallop_shortcut(&backward, validator);
+    backward.waypoints.reverse();
+    backward
+}
+
 /// [`string_pull`], its shortcuts galloping ([`gallop_shortcut`], forward then backward)
 /// when `gallop`, else from the far end ([`Path::shortcut`]).
 pub(super) fn string_pull_by<M: MotionValidator + ?Sized>(
@@ -78,17 +95,7 @@ pub(super) fn string_pull_by<M: MotionValidator + ?Sized>(
     rounds: usize,
     gallop: bool,
 ) -> Path {
-    let both_ways = |q: &Path| {
-        if gallop {
-            let forward = gallop_shortcut(q, validator);
-            let mut backward = Path::new(forward.waypoints.into_iter().rev().collect());
-            backward = gallop_shortcut(&backward, validator);
-            backward.waypoints.reverse();
-            backward
-        } else {
-            shortcut_both_ways(q, validator)
-        }
-    };
+    let both_ways = |q: &Path| shortcut_by(q, validator, gallop);
     let mut best = both_ways(p);
     for _ in 0..rounds {
         let next = both_ways(&best.discretise(piece));
