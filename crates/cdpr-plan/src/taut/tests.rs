@@ -3,6 +3,7 @@
 
 use super::newton::*;
 use super::*;
+use crate::validity::SphereWorld;
 use nalgebra::Matrix3;
 
 /// `H·x` for diagonal blocks `d` and off-diagonal blocks `−2I`, multiplied out.
@@ -241,7 +242,6 @@ fn the_barrier_pushes_away_and_forbids_the_bound() {
 #[test]
 fn curvature_by_differences_is_the_spheres() {
     // ρ(p) = ‖p‖ − r about a ball at the origin: ∇²ρ = (I − p̂p̂ᵀ)/‖p‖.
-    use crate::validity::SphereWorld;
     use cdpr_model::Aabb;
     let ws = Aabb::new(Vector3::repeat(-3.0), Vector3::repeat(3.0));
     let world = SphereWorld::new(ws, vec![(Vector3::zeros(), 1.0)], 0.0, 0.0);
@@ -281,4 +281,107 @@ fn curvature_by_differences_is_the_spheres() {
     let again = curvature(slack + 1.0, 1e-3);
     assert_eq!(world.counts().clearance, before);
     assert_eq!(again, curv);
+}
+
+/// The clearances of the interior waypoints of `w` and, for each, the exact `∇²ρ` of a
+/// ball's clearance `ρ(p) = ‖p − c‖ − R`: `(I − uuᵀ)/‖p − c‖`, `u` the unit `p − c`.
+fn ball_terms(
+    world: &SphereWorld,
+    w: &[Vector3<f64>],
+) -> (Vec<Clearance>, Vec<Option<Matrix3<f64>>>) {
+    let c = world.spheres[0].0;
+    let inner = &w[1..w.len() - 1];
+    let k = inner.iter().map(|p| world.clearance(p)).collect();
+    let curv = inner
+        .iter()
+        .map(|p| {
+            let v = p - c;
+            let u = v.normalize();
+            Some((Matrix3::identity() - u * u.transpose()) / v.norm())
+        })
+        .collect();
+    (k, curv)
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(64))]
+
+    /// `newton_step`'s right-hand side is `−∇F_μ` and its `H` (diagonal blocks from
+    /// `hessian`, off-diagonal `−2I`) is `∇²F_μ` when the exact `∇²ρ` is given: both
+    /// against central differences of `barrier_merit` (and of the gradient), on random
+    /// paths round a ball, each waypoint above its bound.
+    #[test]
+    fn the_barrier_gradient_and_hessian_are_the_merits_derivatives(
+        centre in proptest::array::uniform3(-0.5f64..0.5),
+        radius in 0.2f64..0.6,
+        offsets in proptest::collection::vec(proptest::array::uniform3(-1.0f64..1.0), 5),
+        lifts in proptest::collection::vec(0.05f64..0.5, 5),
+        bound_share in 0.1f64..0.9,
+        mu in 1e-4f64..1e-1,
+        v in proptest::collection::vec(proptest::array::uniform3(-1.0f64..1.0), 3),
+    ) {
+        let c = Vector3::from(centre);
+        let world = SphereWorld::new(
+            cdpr_model::Aabb { min: Vector3::repeat(-10.0), max: Vector3::repeat(10.0) },
+            vec![(c, radius)],
+            0.0,
+            0.0,
+        );
+        // Waypoints at `lift` above the ball in random directions; each bound a share of
+        // its clearance below it (slack > 0).
+        let w: Vec<Vector3<f64>> = offsets
+            .iter()
+            .zip(&lifts)
+            .map(|(o, lift)| {
+                let dir = Vector3::from(*o).try_normalize(1e-6).unwrap_or_else(Vector3::z);
+                c + dir * (radius + lift)
+            })
+            .collect();
+        let b: Vec<f64> = lifts[1..4].iter().map(|l| l * bound_share).collect();
+        let merit = |w: &[Vector3<f64>]| {
+            let (k, _) = ball_terms(&world, w);
+            barrier_merit(w, &k, &b, mu)
+        };
+        let minus_gradient = |w: &[Vector3<f64>]| {
+            let (k, curv) = ball_terms(&world, w);
+            hessian(w, &k, &b, mu, &curv)
+        };
+        let (blocks, r) = minus_gradient(&w);
+        // ∂F/∂w_ij by central differences, h = 1e-6 m.
+        let h = 1e-6;
+        for i in 0..3 {
+            for j in 0..3 {
+                let (mut up, mut down) = (w.clone(), w.clone());
+                up[i + 1][j] += h;
+                down[i + 1][j] -= h;
+                let fd = (merit(&up) - merit(&down)) / (2.0 * h);
+                let scale = 1.0 + fd.abs();
+                proptest::prop_assert!(
+                    (fd + r[i][j]).abs() < 1e-5 * scale,
+                    "∂F/∂w[{}][{j}]: differences {fd}, −r {}", i + 1, -r[i][j]
+                );
+            }
+        }
+        // H·v against the gradient's central difference along v (interior waypoints).
+        let v: Vec<Vector3<f64>> = v.iter().map(|x| Vector3::from(*x)).collect();
+        let d: Vec<Matrix3<f64>> = blocks.iter().map(|blk| blk.d).collect();
+        let hv = product(&d, &v);
+        let eps = 1e-6;
+        let moved = |s: f64| {
+            let mut m = w.clone();
+            for (i, vi) in v.iter().enumerate() {
+                m[i + 1] += vi * s;
+            }
+            minus_gradient(&m).1
+        };
+        let (r_up, r_down) = (moved(eps), moved(-eps));
+        for i in 0..3 {
+            let fd = -(r_up[i] - r_down[i]) / (2.0 * eps);
+            let scale = 1.0 + fd.norm().max(hv[i].norm());
+            proptest::prop_assert!(
+                (fd - hv[i]).norm() < 1e-4 * scale,
+                "(H·v)[{i}]: differences {fd:?}, H·v {:?}", hv[i]
+            );
+        }
+    }
 }
