@@ -400,7 +400,7 @@ fn the_planner_cases_take_the_closed_form() {
 }
 
 #[test]
-fn degenerate_rotations_do_not_panic() {
+fn degenerate_rotations_take_the_general_routine() {
     // Finite but not rotations: a zero matrix (a NaN quaternion inside) and a scaled one.
     let obstacles = [
         ObstacleShape::cuboid(
@@ -422,9 +422,21 @@ fn degenerate_rotations_do_not_panic() {
             &r,
         )
         .unwrap();
+        // No closed form for such a body: the prism routine answers as the general one.
         for o in &obstacles {
-            let _ = o.signed_distance_by(&body, DistanceRoutine::PrismFirst);
-            let _ = o.is_closer_than_by(&body, 0.1, DistanceRoutine::PrismFirst);
+            let prism = o.signed_distance_by(&body, DistanceRoutine::PrismFirst);
+            let general = o.signed_distance_by(&body, DistanceRoutine::General);
+            assert!(
+                prism.distance.is_finite() && (prism.distance - general.distance).abs() < 1e-12,
+                "{r}: {prism:?} vs {general:?}"
+            );
+            for limit in [0.1, 1.0, 2.0] {
+                assert_eq!(
+                    o.is_closer_than_by(&body, limit, DistanceRoutine::PrismFirst),
+                    o.is_closer_than_by(&body, limit, DistanceRoutine::General),
+                    "{r}: limit {limit}"
+                );
+            }
         }
     }
 }

@@ -60,19 +60,29 @@ fn the_default_mode_solves_nearly_every_seed_and_its_paths_keep_the_band() {
             "{name}: {} of {SEEDS} solved",
             rate.solved
         );
-        // One path re-checked every millimetre, independently of the planner.
-        let report = plan_scene(&scene, &cfg.clone().with_seed(0)).unwrap();
-        if report.status != PlannerStatus::ExactSolution {
-            continue;
-        }
+        // The first solved seed's path re-checked every millimetre, independently of the
+        // planner: from the task's start to its goal, at the task's orientation.
+        let report = (0..SEEDS)
+            .map(|seed| plan_scene(&scene, &cfg.clone().with_seed(seed)).unwrap())
+            .find(|r| r.status == PlannerStatus::ExactSolution)
+            .unwrap_or_else(|| panic!("{name}: no seed solved"));
+        let task = scene.task.as_ref().unwrap();
+        let (start, goal) = (task.start_pose(), task.goal_pose());
         let c = Collider::from_scene(&scene).unwrap();
         let w = &report.path.unwrap().waypoints;
+        assert!(w.len() >= 2, "{name}: {} waypoints", w.len());
+        assert_eq!(w[0], start.position, "{name}: the path starts at the start");
+        assert_eq!(
+            w[w.len() - 1],
+            goal.position,
+            "{name}: the path ends at the goal"
+        );
         for pair in w.windows(2) {
             let n = ((pair[1] - pair[0]).norm() / 1e-3).ceil().max(1.0) as usize;
             for k in 0..=n {
                 let p = pair[0].lerp(&pair[1], k as f64 / n as f64);
                 let d = c
-                    .platform(&Pose::new(p, nalgebra::Vector3::zeros()))
+                    .platform(&Pose::new(p, start.euler))
                     .unwrap()
                     .map_or(f64::INFINITY, |x| x.distance());
                 assert!(d >= cfg.x_lower() - 1e-9, "{name}: {d} at {p}");
