@@ -43,7 +43,7 @@ fn a_descent_to_the_moved_goal_reconfigures_once() {
         .filter(|s| s["reconfigured"] == true)
         .collect();
     assert_eq!(v["reconfigurations"], reconfigured.len());
-    assert!(!reconfigured.is_empty());
+    assert_eq!(reconfigured.len(), 1, "the descent reconfigures once");
     let d_min = 0.02;
     for s in segments {
         for key in [

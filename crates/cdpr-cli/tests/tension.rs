@@ -10,6 +10,24 @@ fn points(v: &Value) -> Vec<Vec<f64>> {
     v.as_array().unwrap().iter().map(numbers).collect()
 }
 
+/// `‖J·t + w‖` (N, N·m) for the tensions and wrench of a `cdpr tension --json` output,
+/// `J` from `cdpr wrench` at the same pose (`extra`: the same `--pose` flags): the
+/// equilibrium the tension command claims, checked outside it.
+fn residual(scene: &str, extra: &[&str], out: &Value) -> f64 {
+    let mut args = vec!["wrench", scene];
+    args.extend_from_slice(extra);
+    args.push("--json");
+    let j = points(&json(&cdpr(&args))["j"]);
+    let (t, w) = (numbers(&out["tensions"]), numbers(&out["wrench"]));
+    assert_eq!((j.len(), j[0].len(), w.len()), (w.len(), t.len(), j.len()));
+    j.iter()
+        .zip(&w)
+        .map(|(row, wk)| row.iter().zip(&t).map(|(a, b)| a * b).sum::<f64>() + wk)
+        .map(|r| r * r)
+        .sum::<f64>()
+        .sqrt()
+}
+
 #[test]
 fn s2_prints_every_key_with_the_right_shapes() {
     let out = cdpr(&["tension", &fixture("s2_ipanema1.json"), "--json"]);
@@ -33,6 +51,8 @@ fn s2_prints_every_key_with_the_right_shapes() {
     let w = numbers(&v["wrench"]);
     assert_eq!(w.len(), 6);
     assert!((w[2] - 290.19).abs() < 1e-9 && w[0] == 300.0 && w[5] == 10.0);
+    let r = residual(&fixture("s2_ipanema1.json"), &[], &v);
+    assert!(r < 1e-9, "‖J·t + w‖ = {r}");
 }
 
 #[test]
@@ -67,6 +87,16 @@ fn qp_min_norm_and_min_sum_give_balanced_tensions() {
         "tension", &s2, "--method", "qp", "--policy", "min-norm", "--json",
     ]));
     let sum = json(&cdpr(&["tension", &s2, "--policy", "min-sum", "--json"]));
+    for (name, out) in [("min-norm", &norm), ("min-sum", &sum)] {
+        let r = residual(&s2, &[], out);
+        assert!(r < 1e-9, "{name}: ‖J·t + w‖ = {r}");
+        let t = numbers(&out["tensions"]);
+        assert!(
+            t.iter()
+                .all(|&x| (10.0 - 1e-9..=1000.0 + 1e-9).contains(&x)),
+            "{name}: {t:?}"
+        );
+    }
     let (tn, ts) = (numbers(&norm["tensions"]), numbers(&sum["tensions"]));
     let l2 = |t: &[f64]| t.iter().map(|x| x * x).sum::<f64>();
     assert!(l2(&tn) <= l2(&ts) + 1e-6);
@@ -95,6 +125,8 @@ fn four_cable_robot_has_an_interval_and_its_midpoint() {
     assert!(v["polygon"].is_null());
     let lambda = numbers(&v["lambda"]);
     assert!((lambda[0] - 0.5 * (iv[0] + iv[1])).abs() < 1e-9);
+    let r = residual(&fixture("s1_paper.json"), &["--pose", "1.0,0.75,1.0"], &v);
+    assert!(r < 1e-9, "‖J·t + w‖ = {r}");
 }
 
 #[test]
