@@ -132,6 +132,18 @@ fn stiffness_with_huge_tensions_is_refused_not_a_panic() {
 }
 
 #[test]
+fn forward_with_a_length_no_robot_can_have_is_refused_naming_it() {
+    // Before: the residual overflowed and the run ended in exit 1, "non_finite".
+    let out = cdpr(&[
+        "forward",
+        &fixture("s1_paper.json"),
+        "--lengths",
+        "1,1e200,1,1",
+    ]);
+    assert_bad_input(&out, "--lengths: lengths[1]: must be in [0, 34641");
+}
+
+#[test]
 fn a_horizon_beyond_its_range_is_refused_not_an_overflow() {
     // Old main: an overflow panic in walk.rs (debug), 7 reconfigurations instead of 2
     // (release).

@@ -82,7 +82,8 @@ fn with_coordinates(base: &[f64; 6], free: &[usize], q: &DVector<f64>) -> Pose {
 /// # Errors
 /// [`ModelError::Length`] when `lengths` does not have one entry per cable,
 /// [`ModelError::NonFinite`] / [`ModelError::NonPositive`] for a length that is not a
-/// finite positive number, and the errors of [`Robot::kinematics`] at `from`.
+/// finite positive number no longer than the diagonal of the coordinate limits' cube
+/// ([`ModelError::OutOfRange`]), and the errors of [`Robot::kinematics`] at `from`.
 ///
 /// # Example
 /// ```
@@ -104,6 +105,9 @@ fn with_coordinates(base: &[f64; 6], free: &[usize], q: &DVector<f64>) -> Pose {
 /// let s = forward_kinematics(&robot, &lengths, &start, &ForwardOptions::default()).unwrap();
 /// assert!(s.converged && s.residual <= 1e-9);
 /// assert!((s.pose.position - truth.position).norm() < 1e-7);
+/// // Longer than any two points within the coordinate limits can be apart: named.
+/// let e = forward_kinematics(&robot, &[1e200, 1.0, 1.0, 1.0], &start, &ForwardOptions::default());
+/// assert!(e.unwrap_err().to_string().starts_with("lengths[0]: must be in [0, 34641"));
 /// ```
 pub fn forward_kinematics(
     robot: &Robot,
@@ -126,6 +130,18 @@ pub fn forward_kinematics(
         }
         if l <= 0.0 {
             return Err(ModelError::NonPositive { path, value: l });
+        }
+        // No two points within the coordinate limits are farther apart than the
+        // diagonal of their cube (a longer length would overflow the residual).
+        let longest = 2.0 * crate::limits::COORDINATE.max * 3f64.sqrt();
+        if l > longest {
+            return Err(ModelError::OutOfRange {
+                path,
+                value: l,
+                min: 0.0,
+                max: longest,
+                unit: "m",
+            });
         }
     }
     let target = DVector::from_column_slice(lengths);

@@ -18,6 +18,8 @@ VECTORISED = [cdpr.static_feasibility, cdpr.tensions, cdpr.clearances, cdpr.cabl
     [
         (np.array([[0.1, 0.1, np.nan, 0, 0, 0]]), "poses[0]", "not finite"),
         (np.array([[0.1, 0.1, 0.8], [0.1, 0.1, np.inf]]), "poses[1]", "not finite"),
+        (np.array([[0.1, 0.1, 0.8], [1e200, 0.1, 0.8]]), "poses[1]", "must be in [-10000, 10000] m"),
+        (np.array([[0.1, 0.1, 0.8, 0, 0, 1e3]]), "poses[0]", "entry 5: must be in"),
         (np.zeros(6), "poses", "got shape (6,)"),
         (np.zeros((2, 4)), "poses", "got shape (2, 4)"),
         (np.zeros((2, 6, 1)), "poses", "got shape (2, 6, 1)"),
@@ -36,7 +38,9 @@ def test_bad_poses(f, poses, path, words):
 
 @pytest.mark.parametrize(
     "pose, words",
-    [([0.1, 0.2], "got 2"), ([[0.1, 0.2, 0.3]], "got shape (1, 3)"), ([0, 0, float("nan")], "not finite")],
+    [([0.1, 0.2], "got 2"), ([[0.1, 0.2, 0.3]], "got shape (1, 3)"), ([0, 0, float("nan")], "not finite"),
+     # 1e200 m would give infinite cable lengths and an all-zero J, not an error.
+     ([1e200, 0, 0], "entry 0: must be in [-10000, 10000] m")],
 )
 def test_bad_single_pose(pose, words):
     for call in [lambda: S2.robot.wrench_matrix(pose), lambda: S2.robot.lengths(pose),

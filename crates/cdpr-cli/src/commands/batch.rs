@@ -94,10 +94,11 @@ fn evaluate(
     if let Some(t) = &tensions {
         out.insert("tensions".into(), json!(t.as_slice()));
         let s = robot.stiffness(&pose, t).context("`tensions`")?;
-        out.insert(
-            "stiffness_min_eig".into(),
-            json!(s.measure(StiffnessMeasure::MinEigenvalue)),
-        );
+        // A measure that does not converge is this line's error, never a `null`.
+        let min_eig = s
+            .try_measure(StiffnessMeasure::MinEigenvalue)
+            .context("`stiffness_min_eig`")?;
+        out.insert("stiffness_min_eig".into(), json!(min_eig));
     }
     if let Some(c) = collider {
         let mut d = c.platform(&pose)?.map(|n| n.distance());

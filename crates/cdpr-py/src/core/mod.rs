@@ -292,10 +292,12 @@ pub fn robot_dof(robot: &Robot) -> usize {
     robot.dof()
 }
 
-/// A pose from 3 (`x, y, z`) or 6 numbers (m, rad); `what` names it in errors.
+/// A pose from 3 (`x, y, z`) or 6 numbers (m, rad); `what` names it in errors. The
+/// ranges are the CLI's `--pose`'s (and the scene file's): coordinates within
+/// [`COORDINATE`](cdpr_model::limits::COORDINATE), angles within ten turns either way.
 ///
 /// # Errors
-/// Another count, or a NaN or infinite entry, named by `what`.
+/// Another count, or a NaN, infinite or out-of-range entry, named by `what`.
 ///
 /// # Example
 /// ```
@@ -303,10 +305,25 @@ pub fn robot_dof(robot: &Robot) -> usize {
 /// assert_eq!(core::pose(&[1.0, 2.0, 3.0], "pose").unwrap().to_array(), [1.0, 2.0, 3.0, 0.0, 0.0, 0.0]);
 /// let e = core::pose(&[1.0, f64::NAN, 3.0], "poses[4]").unwrap_err();
 /// assert_eq!((e.message.as_str(), e.path.as_deref()), ("poses[4]: entry 1 is not finite", Some("poses[4]")));
+/// // 1e200 m would overflow the cable lengths to infinity.
+/// let e = core::pose(&[1e200, 0.0, 0.0], "pose").unwrap_err();
+/// assert_eq!(e.message, "pose: entry 0: must be in [-10000, 10000] m, got 1e200");
 /// ```
 pub fn pose(values: &[f64], what: &str) -> Result<Pose, BadInput> {
+    use cdpr_model::limits::{ANGLE_DEG, COORDINATE, Limit, check_range};
     if let Some(i) = values.iter().position(|v| !v.is_finite()) {
         return Err(BadInput::at(what, format!("entry {i} is not finite")));
+    }
+    let radians = Limit {
+        min: ANGLE_DEG.min.to_radians(),
+        max: ANGLE_DEG.max.to_radians(),
+        unit: "rad",
+    };
+    for (i, &v) in values.iter().enumerate() {
+        let limit = if i < 3 { COORDINATE } else { radians };
+        if let Err(e) = check_range(&format!("entry {i}"), v, limit) {
+            return Err(BadInput::at(what, e));
+        }
     }
     match *values {
         [x, y, z] => Ok(Pose::from_position(Vector3::new(x, y, z))),
@@ -402,10 +419,18 @@ pub fn stiffness(
     let k = robot
         .stiffness_with(pose, &DVector::from_column_slice(t), length)
         .map_err(|e| BadInput::at("pose", e))?;
+    // A measure that does not converge is an error, never a NaN.
+    let mut measures = [0.0; 3];
+    for (m, x) in measures
+        .iter_mut()
+        .zip([M::Frobenius, M::Spectral, M::MinEigenvalue])
+    {
+        *m = k.try_measure(x).map_err(|e| BadInput::at("pose", e))?;
+    }
     Ok(StiffnessReport {
         k: k.total(),
         k_euler: k.to_euler().total(),
-        measures: [M::Frobenius, M::Spectral, M::MinEigenvalue].map(|x| k.measure(x)),
+        measures,
         k1: k.k1,
         k2: k.k2,
     })
