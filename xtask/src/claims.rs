@@ -181,7 +181,8 @@ impl Claim {
     /// A row whose paper gives no number (`paper_value` "no number in the paper", ours as
     /// text): informational, its verdict `holds` reported but never failing the run; a
     /// row that must hold compares numbers ([`Claim::compared`]), or is marked with
-    /// [`Claim::must_hold`] (a pipeline that did not run at all).
+    /// [`Claim::must_hold`] (a pipeline that did not run at all, or a computed yes/no the
+    /// paper's reading requires, such as S2's non-empty CTFR).
     pub fn new(
         scenario: &str,
         id: &str,

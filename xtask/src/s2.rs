@@ -28,6 +28,17 @@ fn vertex_gap(a: &Polygon, b: &Polygon) -> f64 {
         .fold(0.0, f64::max)
 }
 
+/// Whether a series sampled in increasing λ rises: every step up to `tol` (no step down by
+/// more), and the whole by more than `tol` (a flat series does not rise).
+fn rises(series: &[(f64, f64)], tol: f64) -> bool {
+    let steps_up = series.windows(2).all(|w| w[1].1 >= w[0].1 - tol);
+    let total = match (series.first(), series.last()) {
+        (Some(a), Some(b)) => b.1 - a.1,
+        _ => 0.0,
+    };
+    steps_up && total > tol
+}
+
 /// One cell of an `n × n` grid over the polygon's bounding box that meets the polygon.
 struct Cell {
     /// Its centre: where the figure draws it.
@@ -97,31 +108,49 @@ pub fn run(fixtures: &Path, out: &Path, quick: bool, tick: &dyn Fn(&str)) -> Res
     tick("S2: tension polygon");
 
     let area = poly.area();
-    claims.push(Claim::new(
-        SCENARIO,
-        "s2_ctfr_nonempty",
-        "Under [P2]'s pose and load the CTFR is a non-empty convex polygon (Fig. 12)",
-        "a polygon (Fig. 12; TCPR-8 geometry)",
-        format!(
-            "{} vertices, area {:.4e} N² (stand-in geometry)",
-            poly.vertices.len(),
-            area
-        ),
-        Verdict::from_bool(poly.vertices.len() >= 3 && area > 0.0),
-    ));
+    let nonempty = poly.vertices.len() >= 3 && area > 0.0;
+    claims.push(
+        Claim::new(
+            SCENARIO,
+            "s2_ctfr_nonempty",
+            "Under [P2]'s pose and load the CTFR is a non-empty convex polygon (Fig. 12)",
+            "a polygon (Fig. 12; TCPR-8 geometry)",
+            format!(
+                "{} vertices, area {:.4e} N² (stand-in geometry)",
+                poly.vertices.len(),
+                area
+            ),
+            Verdict::from_bool(nonempty),
+        )
+        .must_hold(),
+    );
     let scale = poly
         .vertices
         .iter()
         .fold(1.0f64, |m, v| m.max(v[0].abs()).max(v[1].abs()));
     let gap = vertex_gap(&poly, &poly_pairwise);
-    claims.push(Claim::new(
-        SCENARIO,
-        "s2_pairwise_equals_clip",
-        "[P2]'s method (pairwise intersections + Graham scan) gives the same polygon as half-plane clipping",
-        "(method of §IV-A)",
-        format!("largest vertex gap {gap:.2e} N over {} vertices", poly.vertices.len()),
-        Verdict::from_bool(gap <= 1e-9 * scale),
-    ));
+    claims.push(
+        Claim::new(
+            SCENARIO,
+            "s2_pairwise_equals_clip",
+            "[P2]'s method (pairwise intersections + Graham scan) gives the same polygon as half-plane clipping",
+            "(method of §IV-A)",
+            format!(
+                "largest vertex gap {gap:.2e} N over {} vertices",
+                poly.vertices.len()
+            ),
+            Verdict::from_bool(gap <= 1e-9 * scale),
+        )
+        .must_hold(),
+    );
+    if !nonempty {
+        // No polygon: nothing to draw or sample; the report names the failing row.
+        return Ok(Output {
+            claims,
+            figures,
+            tables: serde_json::json!({ "polygon": poly.vertices, "area": area }),
+        });
+    }
     let centroid = poly
         .centroid()
         .ok_or_else(|| anyhow!("the S2 polygon has no centroid"))?;
@@ -178,10 +207,12 @@ pub fn run(fixtures: &Path, out: &Path, quick: bool, tick: &dyn Fn(&str)) -> Res
             series.push((lambda[0], t[i]));
         }
     }
-    let rising = along
-        .iter()
-        .filter(|s| s.last().map(|l| l.1).unwrap_or(0.0) > s[0].1)
-        .count();
+    // Tensions along a chord are affine in λ (t = t_p + N·λ): a rising cable's steps are
+    // all equal and positive up to rounding, a few ulps of the largest tension (~1e-13 N
+    // at kN). 1e-9 of the largest tension (~1e-6 N) is far above that and far below one
+    // step of a rising cable (the chord's length × slope / samples).
+    let t_scale = along.iter().flatten().fold(1.0f64, |m, p| m.max(p.1.abs()));
+    let rising = along.iter().filter(|s| rises(s, 1e-9 * t_scale)).count();
     let mut fig = Figure::new(
         "S2: cable tensions along the α = π/4 centroid line ([P2] Fig. 10)",
         "λ₁ along the chord (N)",
@@ -201,7 +232,11 @@ pub fn run(fixtures: &Path, out: &Path, quick: bool, tick: &dyn Fn(&str)) -> Res
             "s2_tensions_rise_along_chord",
             "Along the α = π/4 centroid line every cable's tension rises with λ (Fig. 10, §V-B)",
             "all rise",
-            format!("{rising} of {} rise", robot.cable_count()),
+            format!(
+                "{rising} of {} rise at every one of {} steps",
+                robot.cable_count(),
+                samples - 1
+            ),
             Verdict::from_bool(rising == robot.cable_count()),
         )
         .informational()
@@ -339,30 +374,36 @@ pub fn run(fixtures: &Path, out: &Path, quick: bool, tick: &dyn Fn(&str)) -> Res
         .informational()
         .note("TCPR-8's dimensions (Table I) and cable properties (Table II) are not in the text; ours are the IPAnema 1 stand-in with EA = 1e5 N and δw = [P2]'s load"),
     );
-    claims.push(Claim::new(
-        SCENARIO,
-        "s2_pose_change_varies",
-        "The pose change under a fixed load varies across the CTFR: tensions control stiffness (Fig. 14)",
-        "varies (Fig. 14)",
-        format!("every component varies: {varies}"),
-        Verdict::from_bool(varies),
-    ));
+    claims.push(
+        Claim::new(
+            SCENARIO,
+            "s2_pose_change_varies",
+            "The pose change under a fixed load varies across the CTFR: tensions control stiffness (Fig. 14)",
+            "varies (Fig. 14)",
+            format!("every component varies: {varies}"),
+            Verdict::from_bool(varies),
+        )
+        .must_hold(),
+    );
     let (k1_lo, k1_hi) = grid_samples
         .iter()
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), s| {
             (a.min(s.k1), b.max(s.k1))
         });
-    claims.push(Claim::new(
-        SCENARIO,
-        "s2_k1_controllable",
-        "K₁ changes with the tensions across the CTFR (§III); K₂ = Σ k_i·u_i·u_iᵀ never sees t, so its constancy is a unit test, not a row",
-        "K₁ controllable",
-        format!(
-            "‖K₁‖_F {k1_lo:.2}…{k1_hi:.2} ({} samples)",
-            grid_samples.len()
-        ),
-        Verdict::from_bool(k1_hi - k1_lo > 1e-3 * k1_hi),
-    ));
+    claims.push(
+        Claim::new(
+            SCENARIO,
+            "s2_k1_controllable",
+            "K₁ changes with the tensions across the CTFR (§III); K₂ = Σ k_i·u_i·u_iᵀ never sees t, so its constancy is a unit test, not a row",
+            "K₁ controllable",
+            format!(
+                "‖K₁‖_F {k1_lo:.2}…{k1_hi:.2} ({} samples)",
+                grid_samples.len()
+            ),
+            Verdict::from_bool(k1_hi - k1_lo > 1e-3 * k1_hi),
+        )
+        .must_hold(),
+    );
     // Larger tensions, smaller deflection: compare the extremes of ‖δp‖.
     let deflection = |s: &Sample| s.ds.fixed_rows::<3>(0).norm();
     let stiffest = grid_samples
@@ -455,11 +496,67 @@ mod tests {
                 "{id} did not change"
             );
         }
-        // Ten times the load: no polygon, and the run says so instead of drawing one.
+        // Ten times the load: no polygon. The run reports the must-hold row that fails
+        // (and so fails the reproduction) instead of drawing a polygon or erroring out.
         v["load"]["force"] = serde_json::json!([3000.0, 3000.0, 3000.0]);
         std::fs::write(fixtures.join("s2_ipanema1.json"), v.to_string()).unwrap();
-        assert!(run(&fixtures, &out, true, &|_| {}).is_err());
+        let heavy = run(&fixtures, &out, true, &|_| {}).unwrap();
+        let row = heavy
+            .claims
+            .iter()
+            .find(|c| c.id == "s2_ctfr_nonempty")
+            .unwrap();
+        assert_eq!(row.holds, Verdict::DoesNotHold, "{row:#?}");
+        assert!(row.must_hold && row.fails(), "{row:#?}");
+        assert!(heavy.figures.is_empty(), "{:?}", heavy.figures);
+        let failed: Vec<&str> = heavy
+            .claims
+            .iter()
+            .filter(|c| c.fails())
+            .map(|c| c.id.as_str())
+            .collect();
+        assert_eq!(failed, ["s2_ctfr_nonempty"]);
         std::fs::remove_dir_all(&out).ok();
         std::fs::remove_dir_all(&fixtures).ok();
+    }
+
+    #[test]
+    fn the_must_hold_rows_are_marked() {
+        let root = crate::tidy::repo_root();
+        let out = scratch("marked");
+        let base = run(&root.join("fixtures"), &out, true, &|_| {}).unwrap();
+        let must: Vec<&str> = base
+            .claims
+            .iter()
+            .filter(|c| c.must_hold)
+            .map(|c| c.id.as_str())
+            .collect();
+        assert_eq!(
+            must,
+            [
+                "s2_ctfr_nonempty",
+                "s2_pairwise_equals_clip",
+                "s2_pose_change_varies",
+                "s2_k1_controllable"
+            ]
+        );
+        std::fs::remove_dir_all(&out).ok();
+    }
+
+    #[test]
+    fn rising_means_every_step() {
+        let tol = 1e-9;
+        let up: Vec<(f64, f64)> = (0..5).map(|k| (k as f64, 10.0 + k as f64)).collect();
+        assert!(rises(&up, tol));
+        // Last above first, but a step down on the way: does not rise.
+        let dip = [(0.0, 1.0), (1.0, 3.0), (2.0, 2.0), (3.0, 4.0)];
+        assert!(!rises(&dip, tol));
+        // Flat within the tolerance: does not rise; rounding noise below it is no dip.
+        assert!(!rises(&[(0.0, 5.0), (1.0, 5.0), (2.0, 5.0)], tol));
+        assert!(rises(
+            &[(0.0, 1.0), (1.0, 2.0), (2.0, 2.0 - 1e-12), (3.0, 3.0)],
+            tol
+        ));
+        assert!(!rises(&[], tol) && !rises(&[(0.0, 1.0)], tol));
     }
 }

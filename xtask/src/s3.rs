@@ -28,13 +28,16 @@ const SCENARIO: &str = "S3 — pulling paths taut (issue 5, beyond [P1])";
 /// Points of the band's edge in the plane `x = x0`: for `n` directions about the point
 /// `(y, z) = centre`, the distance `r` along the ray at which the platform's clearance
 /// is `x_lower`, by bisection to 10⁻¹⁰ m.
+///
+/// # Errors
+/// A pose the collision layer cannot place.
 fn band_edge(
     collider: &Collider,
     x0: f64,
     centre: (f64, f64),
     x_lower: f64,
     n: usize,
-) -> Vec<(f64, f64)> {
+) -> Result<Vec<(f64, f64)>, cdpr_collide::CollideError> {
     let clearance =
         |y: f64, z: f64| platform_clearance(collider, &Pose::from_position(Vector3::new(x0, y, z)));
     (0..n)
@@ -44,13 +47,13 @@ fn band_edge(
             let (mut lo, mut hi) = (0.0, 1.0);
             while hi - lo > 1e-10 {
                 let mid = 0.5 * (lo + hi);
-                if clearance(centre.0 + mid * c, centre.1 + mid * s) < x_lower {
+                if clearance(centre.0 + mid * c, centre.1 + mid * s)? < x_lower {
                     lo = mid;
                 } else {
                     hi = mid;
                 }
             }
-            (centre.0 + hi * c, centre.1 + hi * s)
+            Ok((centre.0 + hi * c, centre.1 + hi * s))
         })
         .collect()
 }
@@ -105,7 +108,7 @@ pub fn run(fixtures: &FsPath, out: &FsPath, quick: bool) -> Result<Output> {
     let x0 = task.start.x;
     let centre = (cyl.a.y, cyl.a.z);
     let samples = if quick { 1024 } else { 8192 };
-    let edge = band_edge(&collider, x0, centre, x_lower, samples);
+    let edge = band_edge(&collider, x0, centre, x_lower, samples)?;
     let (s, g) = ((task.start.y, task.start.z), (task.goal.y, task.goal.z));
     let shortest = hull_path_length(&edge, s, g)
         .ok_or_else(|| anyhow!("S3: start or goal inside the band edge's hull"))?;
@@ -162,8 +165,8 @@ pub fn run(fixtures: &FsPath, out: &FsPath, quick: bool) -> Result<Output> {
     let step = if quick { 0.005 } else { 0.001 };
     let orientation = task.start_pose().euler;
     let clearance = |p: &Vector3<f64>| platform_clearance(&collider, &Pose::new(*p, orientation));
-    let greedy_clear = along(&greedy.waypoints, step, clearance);
-    let taut_clear = along(&taut.waypoints, step, clearance);
+    let greedy_clear = along(&greedy.waypoints, step, clearance)?;
+    let taut_clear = along(&taut.waypoints, step, clearance)?;
     let taut_least = least(&taut_clear);
     Figure::new(
         "S3: platform–cylinder distance along the paths",

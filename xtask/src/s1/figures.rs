@@ -208,16 +208,21 @@ fn best_cable_clearance(
     i: usize,
     p: &Vector3<f64>,
     n: usize,
-) -> f64 {
+) -> Result<f64, cdpr_collide::CollideError> {
     let Some(reach) = robot.reach.as_ref().map(|r| r[i]) else {
         return cable_distance(collider, robot, i, &Pose::from_position(*p));
     };
     let b = p + robot.cables[i].attachment;
-    lattice(&reach, n)
-        .iter()
-        .filter_map(|anchor| Body::segment(anchor, &b).ok())
-        .filter_map(|body| collider.obstacles.nearest(&body))
-        .fold(f64::NEG_INFINITY, |best, near| best.max(near.distance()))
+    let mut best = f64::NEG_INFINITY;
+    for anchor in lattice(&reach, n) {
+        let body = Body::segment(&anchor, &b)?;
+        let d = collider
+            .obstacles
+            .nearest(&body)
+            .map_or(f64::INFINITY, |near| near.distance());
+        best = best.max(d);
+    }
+    Ok(best)
 }
 
 /// The cable-1 map: in the plane of the goal's x, where any anchor in cable 1's box keeps
@@ -241,9 +246,9 @@ fn cable_1_map(run: &Run<'_>, out: &FsPath, quick: bool) -> Result<String> {
                 ws.min.y + (a as f64 + 0.5) * dy,
                 ws.min.z + (b as f64 + 0.5) * dz,
             );
-            let free = run.clearance(&p) >= run.x_lower;
+            let free = run.clearance(&p)? >= run.x_lower;
             let v = if free {
-                best_cable_clearance(&run.collider, &run.scene.robot, 0, &p, grid) * 100.0
+                best_cable_clearance(&run.collider, &run.scene.robot, 0, &p, grid)? * 100.0
             } else {
                 f64::NAN
             };

@@ -68,7 +68,7 @@ impl Run<'_> {
     }
 
     /// The platform's clearance at position `p`, m.
-    fn clearance(&self, p: &Vector3<f64>) -> f64 {
+    fn clearance(&self, p: &Vector3<f64>) -> Result<f64, cdpr_collide::CollideError> {
         platform_clearance(&self.collider, &self.pose(p))
     }
 }
@@ -117,8 +117,8 @@ pub fn run(
     // The platform's clearance along both paths, sampled every millimetre.
     let step = if quick { 0.005 } else { 0.001 };
     let clearance = |p: &Vector3<f64>| platform_clearance(&collider, &pose(p));
-    let raw_clear = along(&raw.waypoints, step, clearance);
-    let short_clear = along(&path.waypoints, step, clearance);
+    let raw_clear = along(&raw.waypoints, step, clearance)?;
+    let short_clear = along(&path.waypoints, step, clearance)?;
 
     // Each cable's distance along the discretised path with the initial anchors.
     let points: Vec<Vector3<f64>> = path.discretise(reconfig.segment_length).waypoints;
@@ -131,7 +131,7 @@ pub fn run(
                 .map(|p| cable_distance(&collider, robot, i, p))
                 .collect()
         })
-        .collect();
+        .collect::<Result<_, _>>()?;
 
     // The walk, and for the story variant the walk looking ahead.
     let context = Context {

@@ -23,6 +23,11 @@
 //! the closed-form projections onto cylinder, box, sphere and capsule (a `convex` obstacle
 //! is not supported); the box–obstacle distance by alternating projections. Tolerance
 //! 1e-9 m, and 1e-9 of the largest bound for tensions.
+//!
+//! [`check_walk`] re-checks the segments it is given; [`check_route`] checks that they
+//! are the whole path: one segment per pair of consecutive points, in order, each
+//! starting where the one before ended, the first at the path's start and the last at its
+//! end — so that a truncated, gapped or empty walk cannot pass for a clear one.
 
 mod geometry;
 mod statics;
@@ -373,4 +378,175 @@ pub fn check_walk(scene: &Value, segments: &[Value], th: Thresholds) -> Result<W
         previous = anchors;
     }
     Ok(out)
+}
+
+/// The largest coordinate difference between two poses (m and rad alike).
+fn pose_gap(a: (V3, V3), b: &[f64; 6]) -> f64 {
+    let x = [a.0[0], a.0[1], a.0[2], a.1[0], a.1[1], a.1[2]];
+    x.iter()
+        .zip(b)
+        .map(|(p, q)| (p - q).abs())
+        .fold(0.0, f64::max)
+}
+
+/// Whether `segments` (`cdpr run --json`'s) walk exactly `route`, the path's points as
+/// `[x, y, z, α, β, γ]` (m, rad): `route.len() − 1` segments, segment `k` with index `k`
+/// from point `k` to point `k+1`, each starting where the one before ended, the first at
+/// the route's start and the last at its end. Returns every disagreement (none when the
+/// walk covers the route); positions and angles agree to [`TOL`].
+///
+/// # Errors
+/// A segment's `index`, `from` or `to` missing or of the wrong type.
+pub fn check_route(segments: &[Value], route: &[[f64; 6]]) -> Result<Vec<String>, String> {
+    let mut problems = Vec::new();
+    if route.len() < 2 {
+        problems.push(format!(
+            "the route has {} point(s): nothing to walk",
+            route.len()
+        ));
+    }
+    let expected = route.len().saturating_sub(1);
+    if segments.is_empty() {
+        problems.push("the walk has no segment".to_string());
+    }
+    if segments.len() != expected {
+        problems.push(format!(
+            "{} segment(s) for a route of {} points ({expected} expected)",
+            segments.len(),
+            route.len()
+        ));
+    }
+    let mut previous_to: Option<(V3, V3)> = None;
+    for (k, s) in segments.iter().enumerate() {
+        let index = s["index"].as_u64().ok_or("segments[].index")?;
+        let from = pose(&s["from"], "from")?;
+        let to = pose(&s["to"], "to")?;
+        if index != k as u64 {
+            problems.push(format!(
+                "segment at position {k} has index {index}: out of order"
+            ));
+        }
+        if let Some(p) = previous_to {
+            let x = [p.0[0], p.0[1], p.0[2], p.1[0], p.1[1], p.1[2]];
+            let gap = pose_gap(from, &x);
+            if gap > TOL {
+                problems.push(format!(
+                    "segment {index}: starts {gap} away from where segment {} ended (a gap)",
+                    k - 1
+                ));
+            }
+        }
+        for (end, at, j) in [("from", from, k), ("to", to, k + 1)] {
+            match route.get(j) {
+                Some(r) if pose_gap(at, r) > TOL => problems.push(format!(
+                    "segment {index}: `{end}` is {} away from the route's point {j}",
+                    pose_gap(at, r)
+                )),
+                None => problems.push(format!(
+                    "segment {index}: `{end}` beyond the route's {} points",
+                    route.len()
+                )),
+                _ => {}
+            }
+        }
+        previous_to = Some(to);
+    }
+    if let (Some(first), Some(start)) = (segments.first(), route.first()) {
+        if pose_gap(pose(&first["from"], "from")?, start) > TOL {
+            problems.push("the walk does not start at the route's start".to_string());
+        }
+    }
+    if let (Some(last), Some(goal)) = (segments.last(), route.last()) {
+        if pose_gap(pose(&last["to"], "to")?, goal) > TOL {
+            problems.push("the walk does not end at the route's goal".to_string());
+        }
+    }
+    Ok(problems)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+
+    /// A straight route of `n` points along x.
+    fn route(n: usize) -> Vec<[f64; 6]> {
+        (0..n)
+            .map(|k| [0.1 * k as f64, 0.5, 1.0, 0.0, 0.0, 0.0])
+            .collect()
+    }
+
+    /// The segments that walk `route` exactly (only the fields `check_route` reads).
+    fn walked(route: &[[f64; 6]]) -> Vec<Value> {
+        route
+            .windows(2)
+            .enumerate()
+            .map(|(k, w)| json!({ "index": k, "from": w[0], "to": w[1] }))
+            .collect()
+    }
+
+    #[test]
+    fn a_walk_covering_the_route_passes() {
+        let r = route(5);
+        assert_eq!(check_route(&walked(&r), &r).unwrap(), Vec::<String>::new());
+    }
+
+    #[test]
+    fn an_empty_walk_fails() {
+        let p = check_route(&[], &route(5)).unwrap();
+        assert!(p.iter().any(|p| p == "the walk has no segment"), "{p:?}");
+        assert!(p.iter().any(|p| p.starts_with("0 segment(s)")), "{p:?}");
+    }
+
+    #[test]
+    fn a_gapped_walk_fails() {
+        // Segment 2 dropped and the rest renumbered: 1 ends at point 2, 2 starts at point 3.
+        let r = route(6);
+        let mut s = walked(&r);
+        s.remove(2);
+        for (k, x) in s.iter_mut().enumerate() {
+            x["index"] = json!(k);
+        }
+        let p = check_route(&s, &r).unwrap();
+        assert!(
+            p.iter()
+                .any(|p| p.starts_with("segment 2: starts") && p.ends_with("(a gap)")),
+            "{p:?}"
+        );
+        assert!(p.iter().any(|p| p.starts_with("4 segment(s)")), "{p:?}");
+        // A gap with the count kept: segment 2 moved off the route by 1 cm.
+        let mut s = walked(&r);
+        s[2]["from"][1] = json!(0.51);
+        let p = check_route(&s, &r).unwrap();
+        assert!(p.iter().any(|p| p.contains("(a gap)")), "{p:?}");
+        assert!(
+            p.iter().any(|p| p.starts_with("segment 2: `from`")),
+            "{p:?}"
+        );
+    }
+
+    #[test]
+    fn a_truncated_or_shifted_walk_fails() {
+        let r = route(6);
+        let mut s = walked(&r);
+        s.pop();
+        let p = check_route(&s, &r).unwrap();
+        assert!(
+            p.iter()
+                .any(|p| p == "the walk does not end at the route's goal"),
+            "{p:?}"
+        );
+        // Dropping the first segment instead: the walk starts at point 1.
+        let s: Vec<Value> = walked(&r)[1..].to_vec();
+        let p = check_route(&s, &r).unwrap();
+        assert!(
+            p.iter()
+                .any(|p| p == "the walk does not start at the route's start"),
+            "{p:?}"
+        );
+        assert!(p.iter().any(|p| p.contains("out of order")), "{p:?}");
+        // A route of one point has nothing to walk.
+        let p = check_route(&[], &route(1)).unwrap();
+        assert!(p.iter().any(|p| p.contains("nothing to walk")), "{p:?}");
+    }
 }
