@@ -434,3 +434,144 @@ fn a_grid_too_big_for_the_time_limit_stops_with_exit_1() {
     assert_eq!(v["status"], "time_limit");
     assert!(String::from_utf8_lossy(&out.stderr).contains("time limit of 0.05 s"));
 }
+
+/// An empty wrench vertex list would make every pose "wrench-feasible" with margin 0 (the
+/// least margin over no vertex): it is refused, naming the field.
+#[test]
+fn an_empty_wrench_vertex_list_exits_2_naming_the_field() {
+    let scene = with_section(
+        SCENE,
+        "no_vertices.json",
+        json!({"conditions": ["wrench-feasible"], "wrench_set": {"vertices": []}, "grid": [2, 2, 2]}),
+    );
+    let out = cdpr(&["workspace", &scene, "--json"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("workspace_analysis.wrench_set.vertices") && err.contains("vertex"),
+        "{err}"
+    );
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["status"], "bad_input");
+}
+
+/// A planar scene's workspace box is flat in z (as `cdpr import caspr` writes it): the map
+/// is one layer of poses at that z whatever `--grid` asks along z, its volume is 0, and each
+/// pose's verdict is the one `cdpr tension` gives at that pose.
+#[test]
+fn a_flat_workspace_box_maps_one_layer_whose_verdicts_match_cdpr_tension() {
+    let planar = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../fixtures/caspr/kntu_planar.json"
+    );
+    let mut scene: Value = serde_json::from_str(&std::fs::read_to_string(planar).unwrap()).unwrap();
+    let ws = &scene["workspace"];
+    assert_eq!(ws["min"][2], ws["max"][2], "the imported box is flat in z");
+    // The scene's own box, untouched: the command succeeds with one layer.
+    let own = map(&[planar, "--grid", "3,3,4"]);
+    assert_eq!(own["poses"].as_array().unwrap().len(), 9);
+    // Wider in x than the anchors (x = ±1.12), so some poses are beyond them.
+    scene["workspace"] = json!({"min": [-1.3, -0.2, 0.0], "max": [1.3, 0.2, 0.0]});
+    let path = scratch("flat_planar.json");
+    std::fs::write(&path, scene.to_string()).unwrap();
+    let path = path.to_str().unwrap();
+    let v = map(&[path, "--grid", "6,2,4"]);
+    let poses = v["poses"].as_array().unwrap();
+    assert_eq!(poses.len(), 12, "6 × 2 cells × one layer");
+    assert_eq!(v["volume_m3"].as_f64(), Some(0.0));
+    let feasible = bools(&v["feasible"]);
+    for (k, (p, f)) in poses.iter().zip(&feasible).enumerate() {
+        let p: Vec<f64> = p
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        // Cell centres: x from -1.3 in steps of 2.6 / 6, y at ±0.1, z on the plane.
+        let x = -1.3 + (k % 6) as f64 * 2.6 / 6.0 + 1.3 / 6.0;
+        let y = if k < 6 { -0.1 } else { 0.1 };
+        assert!(
+            (p[0] - x).abs() < 1e-12 && (p[1] - y).abs() < 1e-12,
+            "{p:?}"
+        );
+        assert_eq!(p[2], 0.0);
+        let pose = p.iter().map(f64::to_string).collect::<Vec<_>>().join(",");
+        let t = cdpr(&["tension", path, "--pose", &pose, "--json"]);
+        let t: Value = serde_json::from_slice(&t.stdout).unwrap();
+        assert_eq!(t["feasible"].as_bool(), Some(*f), "pose {pose}: {t}");
+    }
+    assert!(feasible.contains(&true) && feasible.contains(&false));
+    // Human mode says why the volume is 0.
+    let out = cdpr(&["workspace", path, "--grid", "6,2,4"]);
+    assert!(out.status.success());
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("6×2×1 grid") && text.contains("flat box"),
+        "{text}"
+    );
+}
+
+/// The flags are held to their scene fields' ranges (`--box` as `workspace`, angles within
+/// ten turns, coordinates within ±10 km), naming the flag, before anything is written.
+#[test]
+fn out_of_range_box_orientation_and_position_flags_exit_2_naming_the_flag() {
+    let csv = scratch("out_of_range.csv");
+    let csv = csv.to_str().unwrap();
+    let huge = "-1e308,-1e308,-1e308,1e308,1e308,1e308";
+    for (args, field) in [
+        (
+            vec!["--box", huge],
+            "--box.min[0]: must be in [-10000, 10000] m",
+        ),
+        (vec!["--box", "0,0,0,1,1,20000"], "--box.max[2]"),
+        (
+            vec!["--box", "0,0,1,1,1,0.5"],
+            "--box: min[2] = 1 exceeds max[2] = 0.5",
+        ),
+        (
+            vec!["--orientation", "0,1e300,0"],
+            "--orientation[1]: must be in",
+        ),
+        (
+            vec![
+                "--map",
+                "orientation",
+                "--orientations",
+                "0:0:1,0:0:1,0:0:1",
+                "--position",
+                "0,1e6,0",
+            ],
+            "--position[1]: must be in [-10000, 10000] m",
+        ),
+        (
+            vec![
+                "--map",
+                "orientation",
+                "--orientations",
+                "0:0:1,0:0:1,-100:0:2",
+            ],
+            "--orientations[0][2]: must be in",
+        ),
+    ] {
+        std::fs::remove_file(csv).ok();
+        let mut all = vec!["workspace", SCENE, "--grid", "2,2,2", "--csv", csv];
+        all.extend(&args);
+        let out = cdpr(&all);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(field), "{field}: {err}");
+        assert!(
+            !std::path::Path::new(csv).exists(),
+            "{args:?} wrote the CSV"
+        );
+    }
+    // The largest box the scene format allows still maps.
+    let v = map(&[
+        SCENE,
+        "--grid",
+        "1,1,1",
+        "--box",
+        "-1e4,-1e4,-1e4,1e4,1e4,1e4",
+    ]);
+    assert!(v["volume_m3"].as_f64().unwrap().is_finite());
+}

@@ -123,7 +123,11 @@ def test_workspace_margins_equal_the_vectorised_call():
     [
         ({"grid": (2, 0, 2)}, "grid[1]"),
         ({"conditions": ["static", "nonsense"]}, "conditions[1]"),
-        ({"box": (0, 0, 0, 1, 1, 0)}, "box"),
+        ({"box": (0, 0, 1, 1, 1, 0)}, "box"),
+        ({"box": (-1e308, 0, 0, 1e308, 1, 1)}, "box.min[0]"),
+        ({"orientation": (0, 100.0, 0)}, "orientation[1]"),
+        ({"conditions": ["wrench-feasible"], "wrench_vertices": np.zeros((0, 3))},
+         "wrench_set.vertices"),
         ({"box": (0, 0, 0, 1, float("nan"), 1)}, "box"),
         ({"box": (0, 0, 1)}, "box"),
         ({"orientation": (0, 0)}, "orientation"),
@@ -140,6 +144,15 @@ def test_workspace_bad_input(kwargs, path):
         cdpr.workspace(scene, **kwargs)
     assert e.value.path == path, str(e.value)
     assert isinstance(e.value, ValueError)
+
+
+def test_a_flat_box_is_one_layer_as_in_the_cli(cli):
+    # Flat in z, as a planar scene's box: one layer of poses, volume 0, the CLI's verdicts.
+    box = (0.2, 0.2, 0.9, 1.8, 1.3, 0.9)
+    ours = compare(cli, "s1_story", (4, 3, 1), "static", box)
+    assert np.all(ours["poses"][:, 2] == 0.9) and ours["volume_m3"] == 0.0
+    many = cdpr.workspace(cdpr.Scene.load(fixture("s1_story")), grid=(4, 3, 5), box=box)
+    assert many["poses"].shape == (12, 6)
 
 
 def test_stiffness_refuses_a_cable_without_ea_as_the_cli_does(cli, tmp_path):

@@ -19,7 +19,8 @@ pub enum WorkspaceError {
         /// The field (e.g. `wrench_set.vertices[2][0]`).
         field: String,
     },
-    /// A box whose max is not above its min.
+    /// An orientation grid's range whose max is below its min (or differs from it for a
+    /// count of 1).
     #[error("{field}: max must exceed min along each axis")]
     EmptyBox {
         /// The field.
@@ -35,6 +36,18 @@ pub enum WorkspaceError {
         /// Entries given.
         got: usize,
     },
+    /// A wrench set given as a list of vertices with no vertex (it would make every pose
+    /// wrench-feasible: the least margin over no vertex is no constraint at all).
+    #[error("{field}: a wrench set needs at least one vertex, got none")]
+    NoVertices {
+        /// The field (`wrench_set.vertices`).
+        field: String,
+    },
+    /// A number, point or box the model's checks refuse (out of its range, not finite, a
+    /// box with `min > max`), as the scene file's own fields are checked; the message
+    /// names the field (`box.min[0]`, `orientation[2]`).
+    #[error(transparent)]
+    Model(#[from] cdpr_model::ModelError),
     /// A condition name that does not exist.
     #[error(
         "{field}: unknown condition `{name}` (known: {known})",

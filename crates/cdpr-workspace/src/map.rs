@@ -12,7 +12,8 @@
 
 use crate::condition::{Condition, Verdict};
 use crate::error::WorkspaceError;
-use cdpr_model::Pose;
+use cdpr_model::limits::check_range_vec;
+use cdpr_model::{Aabb, Pose};
 use nalgebra::Vector3;
 use rayon::prelude::*;
 
@@ -58,22 +59,39 @@ pub struct MapResult {
 }
 
 impl PositionGrid {
-    /// A grid, checked.
+    /// A grid of `cells` over the box `[min, max]` (m) at the orientation `euler` (roll,
+    /// pitch, yaw, rad), checked as the scene file's own fields are: every corner in
+    /// [`cdpr_model::limits::COORDINATE`], `min ≤ max` on every axis, every angle in
+    /// [`crate::settings::ANGLE`].
+    ///
+    /// **A flat axis** (`min[a] == max[a]`, as a planar robot's z, which a planar CASPR
+    /// import writes) is a single layer of poses on that plane, whatever `cells[a]` asks:
+    /// the grid's `cells[a]` is 1 there and its spacing 0. Such a box has no volume, so a
+    /// map's `volume_m3` is 0 (the 3-D measure of a flat set); its `feasible_fraction`
+    /// (over the one layer's cells) and, along x, its feasible intervals keep their meaning.
     ///
     /// # Errors
-    /// [`WorkspaceError::EmptyGrid`] for a zero count, [`WorkspaceError::NonFinite`] or
-    /// [`WorkspaceError::EmptyBox`] for a bad box.
+    /// [`WorkspaceError::EmptyGrid`] for a zero count; [`WorkspaceError::Model`] naming
+    /// `box.min[k]`, `box.max[k]` or `orientation[k]` for a number out of range or not
+    /// finite, or `box` for `min > max`.
     ///
     /// ```
     /// use cdpr_workspace::PositionGrid;
     /// use nalgebra::Vector3;
     /// let e = PositionGrid::new(Vector3::zeros(), Vector3::repeat(1.0), [2, 0, 2], Vector3::zeros());
     /// assert!(e.unwrap_err().to_string().contains("grid[1]"));
+    /// let huge = Vector3::repeat(1e308);
+    /// let e = PositionGrid::new(-huge, huge, [2, 2, 2], Vector3::zeros()).unwrap_err();
+    /// assert!(e.to_string().starts_with("box.min[0]: must be in"), "{e}");
+    /// // Flat in z: one layer at z = 0.5 however many cells are asked for along z.
+    /// let flat = PositionGrid::new(Vector3::new(0.0, 0.0, 0.5), Vector3::new(2.0, 1.0, 0.5), [4, 2, 10], Vector3::zeros()).unwrap();
+    /// assert_eq!((flat.cells, flat.len()), ([4, 2, 1], 8));
+    /// assert!(flat.poses().iter().all(|p| p.position.z == 0.5));
     /// ```
     pub fn new(
         min: Vector3<f64>,
         max: Vector3<f64>,
-        cells: [usize; 3],
+        mut cells: [usize; 3],
         euler: Vector3<f64>,
     ) -> Result<Self, WorkspaceError> {
         if let Some(a) = cells.iter().position(|&c| c == 0) {
@@ -82,21 +100,12 @@ impl PositionGrid {
                 value: 0,
             });
         }
-        for (name, v) in [
-            ("box.min", &min),
-            ("box.max", &max),
-            ("orientation", &euler),
-        ] {
-            if let Some(i) = v.iter().position(|x| !x.is_finite()) {
-                return Err(WorkspaceError::NonFinite {
-                    field: format!("{name}[{i}]"),
-                });
+        Aabb::new(min, max).validate("box")?;
+        check_range_vec("orientation", &euler, crate::settings::ANGLE)?;
+        for a in 0..3 {
+            if max[a] == min[a] {
+                cells[a] = 1;
             }
-        }
-        if (0..3).any(|a| max[a] <= min[a]) {
-            return Err(WorkspaceError::EmptyBox {
-                field: "box".into(),
-            });
         }
         Ok(PositionGrid {
             min,
@@ -104,6 +113,19 @@ impl PositionGrid {
             cells,
             euler,
         })
+    }
+
+    /// Whether the box is flat (`min[a] == max[a]`) along some axis: then it has no
+    /// volume and the maps' `volume_m3` is 0 (see [`PositionGrid::new`]).
+    ///
+    /// ```
+    /// use cdpr_workspace::PositionGrid;
+    /// use nalgebra::Vector3;
+    /// let g = PositionGrid::new(Vector3::zeros(), Vector3::new(1.0, 1.0, 0.0), [3, 3, 3], Vector3::zeros()).unwrap();
+    /// assert!(g.is_flat());
+    /// ```
+    pub fn is_flat(&self) -> bool {
+        (0..3).any(|a| self.max[a] == self.min[a])
     }
 
     /// Cell sizes `h` (m).

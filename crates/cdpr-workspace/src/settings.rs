@@ -161,6 +161,21 @@ pub const STIFFNESS_THRESHOLD: Limit = Limit {
     unit: "N/m",
 };
 
+/// The range of every angle of a map (`orientation`, `orientations`, `--orientation`),
+/// rad: the scene's `euler_deg` range ([`limits::ANGLE_DEG`], ten turns either way) in
+/// radians.
+///
+/// ```
+/// use cdpr_workspace::settings::ANGLE;
+/// assert_eq!((ANGLE.max, ANGLE.unit), (20.0 * std::f64::consts::PI, "rad"));
+/// assert_eq!(ANGLE.min, -ANGLE.max);
+/// ```
+pub const ANGLE: Limit = Limit {
+    min: limits::ANGLE_DEG.min.to_radians(),
+    max: limits::ANGLE_DEG.max.to_radians(),
+    unit: "rad",
+};
+
 /// The range of `tolerance` (the bisection's), m.
 pub const TOLERANCE: Limit = Limit {
     min: 1e-12,
@@ -255,11 +270,7 @@ impl WorkspaceSettings {
                 reason: format!("name at least one of {}", ConditionName::names()),
             });
         }
-        let angle = Limit {
-            min: limits::ANGLE_DEG.min.to_radians(),
-            max: limits::ANGLE_DEG.max.to_radians(),
-            unit: "rad",
-        };
+        let angle = ANGLE;
         for (k, v) in self.orientation.iter().enumerate() {
             check_range(&format!("workspace_analysis.orientation[{k}]"), *v, angle)?;
         }

@@ -181,9 +181,11 @@ impl WrenchSet {
         })
     }
 
-    /// The set's vertices, checked for length `n` and finiteness.
+    /// The set's vertices, checked: at least one, each of length `n` and finite.
     ///
     /// # Errors
+    /// [`WorkspaceError::NoVertices`] naming `wrench_set.vertices` for an empty list (the
+    /// hull of no wrench is empty: every pose would pass vacuously),
     /// [`WorkspaceError::Length`] or [`WorkspaceError::NonFinite`] naming the entry.
     ///
     /// ```
@@ -192,6 +194,8 @@ impl WrenchSet {
     /// assert_eq!(s.vertices(3).unwrap().len(), 8);
     /// let bad = WrenchSet::Vertices(vec![vec![0.0, f64::NAN, 0.0]]);
     /// assert!(bad.vertices(3).unwrap_err().to_string().contains("vertices[0][1]"));
+    /// let none = WrenchSet::Vertices(vec![]).vertices(3).unwrap_err().to_string();
+    /// assert!(none.starts_with("wrench_set.vertices: "), "{none}");
     /// ```
     pub fn vertices(&self, n: usize) -> Result<Vec<Vec<f64>>, WorkspaceError> {
         let check = |v: &[f64], field: &str| -> Result<(), WorkspaceError> {
@@ -222,6 +226,11 @@ impl WrenchSet {
                     .collect())
             }
             WrenchSet::Vertices(vs) => {
+                if vs.is_empty() {
+                    return Err(WorkspaceError::NoVertices {
+                        field: "wrench_set.vertices".into(),
+                    });
+                }
                 for (i, v) in vs.iter().enumerate() {
                     check(v, &format!("wrench_set.vertices[{i}]"))?;
                 }

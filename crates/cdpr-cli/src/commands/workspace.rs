@@ -8,14 +8,20 @@
 //! `--orientations` is a grid `RMIN:RMAX:NR,PMIN:PMAX:NP,YMIN:YMAX:NY` (rad, inclusive
 //! ends; a count of 1 needs equal ends) or, without `:`, a JSON file holding the scene
 //! format's `orientations` value (`{"grid": …}` or `{"list": [[r, p, y], …]}`). Every flag
-//! left out takes the scene's `workspace_analysis` value, else its default.
+//! left out takes the scene's `workspace_analysis` value, else its default; every flag is
+//! held to its scene field's range (`--box` as `workspace`, `--position` as a coordinate,
+//! angles within ten turns), the error naming the flag. A box flat along an axis (`min =
+//! max`, as a planar scene's) is one layer of poses there, with volume 0.
 
 use super::progress::Progress;
 use super::time_limit::TimeLimitArg;
 use super::{Failure, Output, SceneArg, load_scene, parse_numbers};
 use anyhow::{Context, anyhow, bail};
+use cdpr_model::Aabb;
 use cdpr_model::budget::Budget;
+use cdpr_model::limits::{COORDINATE, check_range_vec};
 use cdpr_workspace::orientation::orientation_poses;
+use cdpr_workspace::settings::ANGLE;
 use cdpr_workspace::{
     Condition, ConditionMap, ConditionName, ConditionSet, MapKind, OrientationSet, PositionGrid,
     Scan, TotalOrientation, WorkspaceError, WrenchSet,
@@ -209,10 +215,16 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
             if v.len() != 6 {
                 return Err(anyhow!("--box: expected 6 numbers, got {}", v.len()).into());
             }
-            (
+            let (min, max) = (
                 Vector3::new(v[0], v[1], v[2]),
                 Vector3::new(v[3], v[4], v[5]),
-            )
+            );
+            // The scene's `workspace` box's own checks: each corner in range, min ≤ max
+            // (a flat side is one layer of poses, as a planar scene's box).
+            Aabb::new(min, max)
+                .validate("--box")
+                .map_err(anyhow::Error::from)?;
+            (min, max)
         }
         None => {
             let ws = scene
@@ -223,15 +235,29 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         }
     };
     let euler = match &args.orientation {
-        Some(text) => vector3(text, "orientation", "roll,pitch,yaw")?,
+        Some(text) => {
+            let euler = vector3(text, "orientation", "roll,pitch,yaw")?;
+            check_range_vec("--orientation", &euler, ANGLE).map_err(anyhow::Error::from)?;
+            euler
+        }
         None => Vector3::from(settings.orientation),
     };
+    // Built before the conditions so that a bad box or orientation is refused first; a
+    // flat axis of the box has one cell whatever `--grid` asks (`grid.cells`).
+    let grid = PositionGrid::new(min, max, cells, euler).map_err(|e| anyhow!("--{e}"))?;
+    let cells = grid.cells;
     let orientations = match (&args.orientations, &settings.orientations) {
-        (Some(text), _) => Some(
-            parse_orientations(text)?
+        (Some(text), _) => {
+            let set = parse_orientations(text)?
                 .orientations("--orientations")
-                .map_err(bad)?,
-        ),
+                .map_err(bad)?;
+            // The range `workspace_analysis.orientations` is held to.
+            for (k, o) in set.iter().enumerate() {
+                check_range_vec(&format!("--orientations[{k}]"), o, ANGLE)
+                    .map_err(anyhow::Error::from)?;
+            }
+            Some(set)
+        }
         (None, Some(set)) => Some(
             set.orientations("workspace_analysis.orientations")
                 .map_err(bad)?,
@@ -267,9 +293,12 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         chosen = totals.iter().map(|t| t as &dyn Condition).collect();
     }
 
-    let grid = PositionGrid::new(min, max, cells, euler).map_err(|e| anyhow!("--{e}"))?;
     let position = match (&args.position, settings.position) {
-        (Some(text), _) => vector3(text, "position", "x,y,z")?,
+        (Some(text), _) => {
+            let p = vector3(text, "position", "x,y,z")?;
+            check_range_vec("--position", &p, COORDINATE).map_err(anyhow::Error::from)?;
+            p
+        }
         (None, Some(p)) => Vector3::from(p),
         (None, None) => scene
             .default_pose()
@@ -352,7 +381,11 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         _ => format!("{}×{}×{} grid", cells[0], cells[1], cells[2]),
     };
     let volume = map.volume_m3.map_or(String::new(), |v| {
-        format!(", volume {v:.6} m³ (ray-bisected)")
+        if grid.is_flat() {
+            format!(", volume {v} m³ (a flat box: one layer of poses)")
+        } else {
+            format!(", volume {v:.6} m³ (ray-bisected)")
+        }
     });
     let mut human = format!(
         "workspace of {} ({}; {} map), {shape}: feasible fraction {:.4}{volume}, {:.0} poses/s\n",

@@ -1,6 +1,7 @@
 //! `cdpr workspace … --reconfigurable`: the reconfigurable workspace on the same grid —
 //! per pose `fixed`, `after_reconfiguration`, `none_found` or `proven_none`, and the
-//! anchors found — added to the map's JSON and summary.
+//! anchors found (`[]` where none were: the output never holds `null`) — added to the
+//! map's JSON and summary.
 
 use super::Failure;
 use anyhow::anyhow;
@@ -34,7 +35,8 @@ fn wants_interference(names: &[ConditionName]) -> Result<bool, Failure> {
 }
 
 /// Maps the reconfigurable workspace over `grid` and adds `reconfigurable` (N names),
-/// `anchors` (N entries, m × 3, `null` where none was found), `reconfigurable_volume_m3`,
+/// `anchors` (N entries: m × 3 for `fixed` and `after_reconfiguration`, the empty list `[]`
+/// for `none_found` and `proven_none`), `reconfigurable_volume_m3`,
 /// `fixed_volume_m3` and `reconfigurable_elapsed_ms` to `json`, a line to `human`.
 /// The search takes the scene's `reconfig.seed`; the budget is the map's (`--time-limit`,
 /// `workspace_analysis.time_limit`).
@@ -83,7 +85,8 @@ pub fn extend(
         .iter()
         .map(|o| match &o.anchors {
             Some(a) => json!(a.iter().map(|v| [v.x, v.y, v.z]).collect::<Vec<_>>()),
-            None => Value::Null,
+            // No anchors: an empty list (never `null`), the class saying why.
+            None => json!([]),
         })
         .collect();
     let count = |c: Reconfigurability| map.outcomes.iter().filter(|o| o.class == c).count();

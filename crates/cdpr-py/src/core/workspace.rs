@@ -68,11 +68,15 @@ pub struct WorkspaceQuery {
 /// `workspace_analysis.tolerance`, within `workspace_analysis.time_limit`).
 ///
 /// # Errors
-/// Bad input: a zero cell count (`grid[i]`), a box without volume or a non-finite number
-/// (`box`, `orientation`), no box in the call or the scene (`box`), an unknown condition
-/// (`conditions[i]`), `wrench-feasible` without a wrench set or a wrench of the wrong
-/// length (`wrench_box`, `wrench_vertices`), a threshold out of range
-/// (`stiffness_threshold`). No solution: the time limit ran out.
+/// Bad input: a zero cell count (`grid[i]`), a box with `min > max` (`box`), a corner or
+/// angle out of the scene file's ranges or not finite (`box.min[k]`, `box.max[k]`,
+/// `orientation[k]`: coordinates within ±10 km, angles within ten turns), no box in the
+/// call or the scene (`box`), an unknown condition (`conditions[i]`), `wrench-feasible`
+/// without a wrench set (`conditions[i]`), with no vertex (`wrench_set.vertices`) or a
+/// wrench of the wrong length (`wrench_box`, `wrench_set.vertices[i]`), a threshold out of
+/// range (`stiffness_threshold`). No solution: the time limit ran out. A box flat along an
+/// axis (`min = max`, as a planar scene's) is one layer of poses there, whatever `grid`
+/// asks along it, and its `volume_m3` is 0.
 ///
 /// # Example
 /// ```
@@ -86,6 +90,16 @@ pub struct WorkspaceQuery {
 /// let q = WorkspaceQuery { grid: Some([4, 0, 2]), ..Default::default() };
 /// let e = core::workspace(&scene, &q).unwrap_err();
 /// assert!(matches!(e, core::Failure::BadInput(e) if e.path.as_deref() == Some("grid[1]")));
+/// let q = WorkspaceQuery { bbox: Some([-1e308, 0.0, 0.0, 1e308, 1.0, 1.0]), ..Default::default() };
+/// let e = core::workspace(&scene, &q).unwrap_err();
+/// assert!(matches!(e, core::Failure::BadInput(e) if e.path.as_deref() == Some("box.min[0]")));
+/// let q = WorkspaceQuery {
+///     conditions: Some(vec!["wrench-feasible".into()]),
+///     wrench_vertices: Some(vec![]),
+///     ..Default::default()
+/// };
+/// let e = core::workspace(&scene, &q).unwrap_err();
+/// assert!(matches!(e, core::Failure::BadInput(e) if e.path.as_deref() == Some("wrench_set.vertices")));
 /// ```
 pub fn workspace(file: &SceneFile, q: &WorkspaceQuery) -> Result<WorkspaceMap, Failure> {
     let settings = file.workspace_settings();
