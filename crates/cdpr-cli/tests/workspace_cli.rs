@@ -28,6 +28,15 @@ fn scratch(name: &str) -> PathBuf {
 }
 
 /// Runs `cdpr workspace ARGS --json`, expecting success, and returns the object.
+/// A JSON array of numbers.
+fn floats(v: &Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}
+
 fn map(args: &[&str]) -> Value {
     let mut all = vec!["workspace"];
     all.extend(args);
@@ -345,12 +354,7 @@ fn the_orientation_map_holds_every_orientation_at_one_position() {
     assert_eq!(v["map"], "orientation");
     assert!(v.get("volume_m3").is_none());
     for (k, p) in poses.iter().enumerate() {
-        let p: Vec<f64> = p
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|x| x.as_f64().unwrap())
-            .collect();
+        let p = floats(p);
         assert_eq!(&p[..3], &[0.2, 0.1, 1.0]);
         let roll = -0.4 + 0.2 * (k % 5) as f64;
         assert!((p[3] - roll).abs() < 1e-12, "pose {k}: roll {}", p[3]);
@@ -481,12 +485,7 @@ fn a_flat_workspace_box_maps_one_layer_whose_verdicts_match_cdpr_tension() {
     assert_eq!(v["volume_m3"].as_f64(), Some(0.0));
     let feasible = bools(&v["feasible"]);
     for (k, (p, f)) in poses.iter().zip(&feasible).enumerate() {
-        let p: Vec<f64> = p
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|x| x.as_f64().unwrap())
-            .collect();
+        let p = floats(p);
         // Cell centres: x from -1.3 in steps of 2.6 / 6, y at ±0.1, z on the plane.
         let x = -1.3 + (k % 6) as f64 * 2.6 / 6.0 + 1.3 / 6.0;
         let y = if k < 6 { -0.1 } else { 0.1 };

@@ -148,8 +148,12 @@ pub fn poses(obj: &Bound<'_, PyAny>) -> PyResult<Vec<Pose>> {
             let msg = format!("entry {} is not finite", i % width);
             return Err(bad(&format!("poses[{}]", i / width), msg)).or_raise(py);
         }
+        // A row out of range is named again with its index (formatted only then).
         data.chunks_exact(width)
-            .map(|row| core::pose(row, "poses"))
+            .enumerate()
+            .map(|(k, row)| {
+                core::pose(row, "poses").or_else(|_| core::pose(row, &format!("poses[{k}]")))
+            })
             .collect::<Result<_, _>>()
             .or_raise(py)
     })
