@@ -129,6 +129,33 @@ fn bad_input_exits_2_naming_the_field() {
             ],
             "--wrench-vertices: entry 2 is not finite",
         ),
+        (
+            vec![
+                "--condition",
+                "wrench-feasible",
+                "--wrench-box",
+                "-1,-1,-1,1,1e300,1",
+            ],
+            "--wrench-box[4]: must be in",
+        ),
+        (
+            vec![
+                "--condition",
+                "wrench-feasible",
+                "--wrench-vertices",
+                "0,0,0;0,0,-2e10",
+            ],
+            "--wrench-vertices[1][2]: must be in",
+        ),
+        (
+            vec![
+                "--condition",
+                "wrench-feasible",
+                "--wrench-vertices",
+                "0,0,0;0,0",
+            ],
+            "--wrench-vertices[1]: expected 3 entries",
+        ),
         (vec!["--condition", "wrench-feasible"], "wrench set"),
         (vec!["--map", "orientation"], "--orientations"),
         (
@@ -226,6 +253,10 @@ fn a_bad_workspace_analysis_section_exits_2_naming_its_path() {
         (
             json!({"wrench_set": {"vertices": [[0, 0]]}}),
             "workspace_analysis.wrench_set.vertices[0]",
+        ),
+        (
+            json!({"wrench_set": {"box": {"min": [0, 0, 0], "max": [0, 2e10, 0]}}}),
+            "workspace_analysis.wrench_set.box.max[1]",
         ),
         (
             json!({"stiffness_threshold": -2}),

@@ -1,6 +1,7 @@
 //! The one trait every workspace condition implements, and the conjunction.
 
 use cdpr_model::Pose;
+use cdpr_model::budget::Budget;
 
 /// A condition's answer at one pose.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -34,6 +35,65 @@ pub trait Condition: Sync {
     fn name(&self) -> &str;
     /// The verdict at `pose`.
     fn evaluate(&self, pose: &Pose) -> Verdict;
+
+    /// The verdict at `pose`, or `None` once `budget` (wall time) is spent — never a
+    /// verdict computed in part. What a budgeted map calls ([`crate::scan`]): by default
+    /// the budget is checked once, before [`Condition::evaluate`]; a condition whose one
+    /// verdict takes many evaluations ([`crate::TotalOrientation`] over its orientations,
+    /// [`crate::WrenchFeasibility`] over its vertices, [`All`] over its conditions) checks
+    /// it before each of them, so a map stops within about one inner evaluation of its
+    /// limit however costly a pose is. Without a spent budget it equals `evaluate`.
+    ///
+    /// ```
+    /// use cdpr_model::{Scene, budget::Budget};
+    /// use cdpr_workspace::{Condition, StaticFeasibility};
+    /// use std::time::Duration;
+    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_story.json")).unwrap();
+    /// let c = StaticFeasibility::new(&scene.robot, &scene.load);
+    /// let pose = scene.default_pose().unwrap();
+    /// let ample = Budget::new(Duration::from_secs(3600));
+    /// assert_eq!(c.evaluate_within(&pose, &ample), Some(c.evaluate(&pose)));
+    /// assert_eq!(c.evaluate_within(&pose, &Budget::new(Duration::ZERO)), None);
+    /// ```
+    fn evaluate_within(&self, pose: &Pose, budget: &Budget) -> Option<Verdict> {
+        (!budget.exceeded()).then(|| self.evaluate(pose))
+    }
+}
+
+/// Folds verdicts into a conjunction's: feasible when every one is, margin the least (0
+/// when there is none or it is not finite).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Conjunction {
+    feasible: bool,
+    margin: f64,
+}
+
+impl Conjunction {
+    /// An empty conjunction, feasible as `feasible` says until a verdict says otherwise.
+    pub(crate) fn new(feasible: bool) -> Self {
+        Conjunction {
+            feasible,
+            margin: f64::INFINITY,
+        }
+    }
+
+    /// Adds one verdict.
+    pub(crate) fn add(&mut self, v: Verdict) {
+        self.feasible &= v.feasible;
+        self.margin = self.margin.min(v.margin);
+    }
+
+    /// The conjunction's verdict.
+    pub(crate) fn verdict(self) -> Verdict {
+        Verdict {
+            feasible: self.feasible,
+            margin: if self.margin.is_finite() {
+                self.margin
+            } else {
+                0.0
+            },
+        }
+    }
 }
 
 /// The conjunction of conditions: feasible when every one is; its margin is the least
@@ -67,16 +127,20 @@ impl Condition for All<'_> {
     /// assert_eq!(v.feasible, s.evaluate(&pose).feasible && c.evaluate(&pose).feasible);
     /// ```
     fn evaluate(&self, pose: &Pose) -> Verdict {
-        let mut feasible = true;
-        let mut margin = f64::INFINITY;
+        let mut all = Conjunction::new(true);
         for c in &self.conditions {
-            let v = c.evaluate(pose);
-            feasible &= v.feasible;
-            margin = margin.min(v.margin);
+            all.add(c.evaluate(pose));
         }
-        if !margin.is_finite() {
-            margin = 0.0;
+        all.verdict()
+    }
+
+    /// Each condition's [`Condition::evaluate_within`] in turn: `None` as soon as one
+    /// gives up.
+    fn evaluate_within(&self, pose: &Pose, budget: &Budget) -> Option<Verdict> {
+        let mut all = Conjunction::new(true);
+        for c in &self.conditions {
+            all.add(c.evaluate_within(pose, budget)?);
         }
-        Verdict { feasible, margin }
+        Some(all.verdict())
     }
 }

@@ -79,15 +79,27 @@ pub enum WorkspaceError {
         /// The most allowed.
         max: usize,
     },
-    /// The wall-time budget ran out before the map was complete.
+    /// The wall-time budget ran out before a map was complete (nothing of it is kept).
     #[error(
-        "time limit of {seconds} s reached before the map was complete (--time-limit, workspace_analysis.time_limit); use a coarser grid or a longer limit"
+        "time limit of {seconds} s reached before {part} was complete (--time-limit, workspace_analysis.time_limit); use a coarser grid, fewer orientations or wrench vertices, or a longer limit"
     )]
     TimeLimit {
-        /// The budget, s.
+        /// The budget, s (the whole command's: one budget covers every part of it).
         seconds: f64,
+        /// What was cut short: [`TIME_LIMIT_MAP`], [`TIME_LIMIT_VOLUME`] or
+        /// [`TIME_LIMIT_RECONFIGURABLE`].
+        part: &'static str,
     },
 }
+
+/// [`WorkspaceError::TimeLimit`]'s part: the verdicts at the poses of the map.
+pub const TIME_LIMIT_MAP: &str = "the map";
+/// [`WorkspaceError::TimeLimit`]'s part: the ray bisection of the map's boundaries (its
+/// volume), after every pose's verdict.
+pub const TIME_LIMIT_VOLUME: &str = "the map's volume (the bisection of its boundaries)";
+/// [`WorkspaceError::TimeLimit`]'s part: the reconfigurable map
+/// ([`crate::ReconfigurableWorkspace::map`]).
+pub const TIME_LIMIT_RECONFIGURABLE: &str = "the reconfigurable map";
 
 /// `count ≤ max`, else [`WorkspaceError::TooMany`] naming `field`.
 pub(crate) fn at_most(field: &str, count: usize, max: usize) -> Result<(), WorkspaceError> {

@@ -214,11 +214,15 @@ impl PositionGrid {
         let [nx, ny, nz] = self.cells;
         let rows: Vec<(usize, usize)> =
             (0..nz).flat_map(|k| (0..ny).map(move |j| (j, k))).collect();
+        let at = |p: &Pose| Some(condition.evaluate(p));
         let intervals: Vec<LineInterval> = rows
             .par_iter()
             .flat_map_iter(|&(j, k)| {
                 let line = &verdicts[nx * (j + ny * k)..nx * (j + ny * k + 1)];
-                self.line_intervals(condition, line, j, k, tolerance)
+                // `at` always answers, so every line has its intervals.
+                self.line_intervals(&at, line, j, k, tolerance)
+                    .into_iter()
+                    .flatten()
             })
             .collect();
         let h = self.spacing();
@@ -235,14 +239,17 @@ impl PositionGrid {
         }
     }
 
+    /// The feasible intervals of x line `(j, k)` from its verdicts `line`, each boundary
+    /// bracketed with `condition` (a verdict, or `None` to give up: then `None`, as when a
+    /// budget is spent).
     pub(crate) fn line_intervals(
         &self,
-        condition: &dyn Condition,
+        condition: &(dyn Fn(&Pose) -> Option<Verdict> + Sync),
         line: &[Verdict],
         j: usize,
         k: usize,
         tolerance: f64,
-    ) -> Vec<LineInterval> {
+    ) -> Option<Vec<LineInterval>> {
         let hx = self.spacing().x;
         let x_at = |i: usize| self.min.x + (i as f64 + 0.5) * hx;
         let mut out = Vec::new();
@@ -251,13 +258,13 @@ impl PositionGrid {
             if line[i].feasible == line[i - 1].feasible {
                 continue;
             }
-            let at = |x: f64| condition.evaluate(&self.pose_at_x(x, j, k));
+            let at = |x: f64| condition(&self.pose_at_x(x, j, k));
             let edge = boundary(
                 &at,
                 (x_at(i - 1), line[i - 1]),
                 (x_at(i), line[i]),
                 tolerance,
-            );
+            )?;
             match start.take() {
                 Some(s) => out.push(LineInterval {
                     j,
@@ -276,7 +283,7 @@ impl PositionGrid {
                 end: self.max.x,
             });
         }
-        out
+        Some(out)
     }
 }
 
@@ -286,20 +293,20 @@ impl PositionGrid {
 /// nearly linear near a boundary, so it converges superlinearly) but never takes more
 /// evaluations than bisection plus one. The side of each trial point is its verdict;
 /// where the margins do not change sign across the bracket it bisects. The middle of the
-/// final bracket (width ≤ `tolerance`).
+/// final bracket (width ≤ `tolerance`); `None` as soon as `at` gives up.
 fn boundary(
-    at: &dyn Fn(f64) -> Verdict,
+    at: &dyn Fn(f64) -> Option<Verdict>,
     (mut a, va): (f64, Verdict),
     (mut b, vb): (f64, Verdict),
     tolerance: f64,
-) -> f64 {
+) -> Option<f64> {
     let a_feasible = va.feasible;
     // Signed so that the feasible side is positive, as the margins are.
     let (mut fa, mut fb) = (va.margin, vb.margin);
     let eps = 0.5 * tolerance;
     let width = b - a;
     if width <= 2.0 * eps {
-        return 0.5 * (a + b);
+        return Some(0.5 * (a + b));
     }
     let n_max = (width / (2.0 * eps)).log2().ceil().max(0.0) as i32 + 1;
     let kappa1 = 0.2 / width;
@@ -325,7 +332,7 @@ fn boundary(
         } else {
             half
         };
-        let v = at(x);
+        let v = at(x)?;
         if v.feasible == a_feasible {
             (a, fa) = (x, v.margin);
         } else {
@@ -333,7 +340,7 @@ fn boundary(
         }
         step += 1;
     }
-    0.5 * (a + b)
+    Some(0.5 * (a + b))
 }
 
 #[cfg(test)]
@@ -394,10 +401,11 @@ mod test {
                 let g = |x: f64| if flip { -f(x) } else { f(x) };
                 let at = |x: f64| {
                     calls.set(calls.get() + 1);
-                    Verdict::from_margin(g(x))
+                    Some(Verdict::from_margin(g(x)))
                 };
                 let tol = 1e-7;
-                let edge = boundary(&at, (0.0, at(0.0)), (1.0, at(1.0)), tol);
+                let ends = (at(0.0).unwrap(), at(1.0).unwrap());
+                let edge = boundary(&at, (0.0, ends.0), (1.0, ends.1), tol).unwrap();
                 let evaluations = calls.get() - 2;
                 assert!((edge - root).abs() <= tol, "{edge} vs {root}");
                 let bisection = (1.0 / tol).log2().ceil() as usize;

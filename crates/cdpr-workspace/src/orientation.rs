@@ -9,9 +9,10 @@
 //!   orientations feasible; margin = the least margin over the set), so a position grid
 //!   maps it, bisection of the boundaries included, like any other condition.
 
-use crate::condition::{Condition, Verdict};
+use crate::condition::{Condition, Conjunction, Verdict};
 use crate::error::{WorkspaceError, at_most};
 use cdpr_model::Pose;
+use cdpr_model::budget::Budget;
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
@@ -180,16 +181,41 @@ impl Condition for TotalOrientation<'_> {
     /// assert_eq!(v.margin, each[0].min(each[1]));
     /// ```
     fn evaluate(&self, pose: &Pose) -> Verdict {
-        let mut feasible = !self.orientations.is_empty();
-        let mut margin = f64::INFINITY;
+        let mut all = Conjunction::new(!self.orientations.is_empty());
         for o in &self.orientations {
-            let v = self.inner.evaluate(&Pose::new(pose.position, *o));
-            feasible &= v.feasible;
-            margin = margin.min(v.margin);
+            all.add(self.inner.evaluate(&Pose::new(pose.position, *o)));
         }
-        Verdict {
-            feasible,
-            margin: if margin.is_finite() { margin } else { 0.0 },
+        all.verdict()
+    }
+
+    /// As [`TotalOrientation::evaluate`], the budget checked before each orientation
+    /// (through `inner`'s own [`Condition::evaluate_within`]): a set of many orientations
+    /// stops within one of them once the budget is spent (`None`).
+    ///
+    /// ```
+    /// use cdpr_model::{Pose, Scene, budget::Budget};
+    /// use cdpr_workspace::{Condition, StaticFeasibility, TotalOrientation};
+    /// use nalgebra::Vector3;
+    /// use std::time::Duration;
+    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_story.json")).unwrap();
+    /// let s = StaticFeasibility::new(&scene.robot, &scene.load);
+    /// let pose = scene.default_pose().unwrap();
+    /// // Far more orientations than a millisecond holds: given up part-way, where the
+    /// // default (one check before the whole set) would have answered.
+    /// let total = TotalOrientation::new(&s, vec![Vector3::zeros(); 200_000]);
+    /// assert_eq!(total.evaluate_within(&pose, &Budget::new(Duration::from_millis(1))), None);
+    /// let few = TotalOrientation::new(&s, vec![Vector3::zeros(); 3]);
+    /// let ample = Budget::new(Duration::from_secs(3600));
+    /// assert_eq!(few.evaluate_within(&pose, &ample), Some(few.evaluate(&pose)));
+    /// ```
+    fn evaluate_within(&self, pose: &Pose, budget: &Budget) -> Option<Verdict> {
+        let mut all = Conjunction::new(!self.orientations.is_empty());
+        for o in &self.orientations {
+            all.add(
+                self.inner
+                    .evaluate_within(&Pose::new(pose.position, *o), budget)?,
+            );
         }
+        Some(all.verdict())
     }
 }

@@ -490,6 +490,7 @@ impl<'a> ReconfigurableWorkspace<'a> {
         if out_of_time.load(Ordering::Relaxed) {
             return Err(WorkspaceError::TimeLimit {
                 seconds: budget.limit().as_secs_f64(),
+                part: crate::error::TIME_LIMIT_RECONFIGURABLE,
             });
         }
         Ok(ReconfigurableMap {

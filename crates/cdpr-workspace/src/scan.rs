@@ -1,22 +1,26 @@
 //! Evaluating several conditions over many poses within a wall-time budget, with a
 //! progress count: what `cdpr workspace` runs.
 //!
-//! Poses are evaluated in chunks of [`CHUNK`] with rayon; each chunk first checks the
-//! budget, so a scan stops within one chunk per thread of its limit
-//! ([`WorkspaceError::TimeLimit`]). The result is in pose order whatever the thread count.
+//! Poses are evaluated in chunks of [`CHUNK`] with rayon, each verdict through
+//! [`Condition::evaluate_within`]: the budget is checked before every pose, and inside a
+//! pose before each of its inner evaluations (every orientation of a
+//! [`crate::TotalOrientation`], every vertex of a [`crate::WrenchFeasibility`]), so a scan
+//! stops within about one inner evaluation per thread of its limit, however many
+//! orientations or vertices a pose costs ([`WorkspaceError::TimeLimit`], nothing of the map
+//! kept). The result is in pose order whatever the thread count.
 //! [`PositionGrid::map_conditions`] maps a list of conditions over a grid: every condition
 //! at every pose once, their conjunction's verdict from those, and the ray-bisected volume
-//! of the conjunction (its bisection also checks the budget, line by line).
+//! of the conjunction (its bisection checks the budget the same way, at every evaluation).
 
 use crate::condition::{All, Condition, Verdict};
-use crate::error::{WorkspaceError, at_most};
+use crate::error::{TIME_LIMIT_MAP, TIME_LIMIT_VOLUME, WorkspaceError, at_most};
 use crate::map::{LineInterval, PositionGrid};
 use cdpr_model::Pose;
 use cdpr_model::budget::Budget;
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-/// Poses per chunk between two budget checks.
+/// Poses per chunk of work handed to a thread (and counted by the progress bar).
 pub const CHUNK: usize = 256;
 
 /// The most poses one scan may hold (about 0.25 GB of poses and verdicts).
@@ -25,19 +29,28 @@ pub const MAX_POSES: usize = 4_000_000;
 /// How a scan is bounded and watched.
 #[derive(Debug, Default, Clone, Copy)]
 pub struct Scan<'a> {
-    /// Stop with [`WorkspaceError::TimeLimit`] once spent; `None` runs to the end.
+    /// Stop with [`WorkspaceError::TimeLimit`] once spent; `None` runs to the end. One
+    /// budget may serve several scans (and a [`crate::ReconfigurableWorkspace::map`]) of
+    /// one command: it is started once and never restarted.
     pub budget: Option<Budget>,
     /// Incremented by the number of poses of each chunk evaluated (for a progress bar).
     pub progress: Option<&'a AtomicUsize>,
 }
 
 impl Scan<'_> {
-    fn check(&self) -> Result<(), WorkspaceError> {
-        match self.budget {
-            Some(b) if b.exceeded() => Err(WorkspaceError::TimeLimit {
-                seconds: b.limit().as_secs_f64(),
-            }),
-            _ => Ok(()),
+    /// The error for `part` cut short by the budget.
+    fn time_limit(&self, part: &'static str) -> WorkspaceError {
+        WorkspaceError::TimeLimit {
+            seconds: self.budget.map_or(0.0, |b| b.limit().as_secs_f64()),
+            part,
+        }
+    }
+
+    /// `condition` at `pose` within the budget, `None` once it is spent.
+    fn verdict(&self, condition: &dyn Condition, pose: &Pose) -> Option<Verdict> {
+        match &self.budget {
+            Some(b) => condition.evaluate_within(pose, b),
+            None => Some(condition.evaluate(pose)),
         }
     }
 }
@@ -79,11 +92,16 @@ pub fn evaluate(
     let chunks: Vec<Vec<Vec<Verdict>>> = poses
         .par_chunks(CHUNK)
         .map(|chunk| {
-            scan.check()?;
             let out = conditions
                 .iter()
-                .map(|c| chunk.iter().map(|p| c.evaluate(p)).collect())
-                .collect();
+                .map(|c| {
+                    chunk
+                        .iter()
+                        .map(|p| scan.verdict(*c, p))
+                        .collect::<Option<Vec<Verdict>>>()
+                })
+                .collect::<Option<Vec<_>>>()
+                .ok_or_else(|| scan.time_limit(TIME_LIMIT_MAP))?;
             if let Some(p) = scan.progress {
                 p.fetch_add(chunk.len(), Ordering::Relaxed);
             }
@@ -207,12 +225,13 @@ impl PositionGrid {
         let [nx, ny, nz] = self.cells;
         let rows: Vec<(usize, usize)> =
             (0..nz).flat_map(|k| (0..ny).map(move |j| (j, k))).collect();
+        let at = |p: &Pose| scan.verdict(&all, p);
         let lines: Vec<Vec<LineInterval>> = rows
             .par_iter()
             .map(|&(j, k)| {
-                scan.check()?;
                 let line = &map.all[nx * (j + ny * k)..nx * (j + ny * k + 1)];
-                Ok(self.line_intervals(&all, line, j, k, tolerance))
+                self.line_intervals(&at, line, j, k, tolerance)
+                    .ok_or_else(|| scan.time_limit(TIME_LIMIT_VOLUME))
             })
             .collect::<Result<_, WorkspaceError>>()?;
         map.intervals = lines.into_iter().flatten().collect();

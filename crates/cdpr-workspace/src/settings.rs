@@ -298,12 +298,9 @@ impl WorkspaceSettings {
             }
         }
         if let Some(set) = &self.wrench_set {
-            for (k, w) in set.vertices(dof).map_err(invalid)?.iter().enumerate() {
-                for (a, v) in w.iter().enumerate() {
-                    let path = format!("workspace_analysis.wrench_set: vertex {k}, entry {a}");
-                    check_range(&path, *v, limits::MOMENT)?;
-                }
-            }
+            // Lengths, finiteness and the range of every entry: the one check every entry
+            // point's wrench set gets (`WrenchSet::vertices`).
+            set.vertices(dof).map_err(invalid)?;
         }
         check_range(
             "workspace_analysis.stiffness_threshold",

@@ -14,6 +14,8 @@
 use crate::condition::{Condition, Verdict};
 use crate::error::WorkspaceError;
 use crate::lp::MaxMinSlack;
+use cdpr_model::budget::Budget;
+use cdpr_model::limits::{Limit, MOMENT, check_range};
 use cdpr_model::{Load, Pose, Robot};
 use cdpr_tension::free_tensions::{MAX_CABLES, MAX_FREE};
 use cdpr_tension::{FreeTensions, NullSpace};
@@ -154,11 +156,53 @@ pub enum WrenchSet {
     Vertices(Vec<Vec<f64>>),
 }
 
+/// The range of every entry of a wrench set, N or N·m: [`cdpr_model::limits::MOMENT`]'s,
+/// the wider of the force and moment ranges (a row is a force or a moment by the motion
+/// pattern). Every entry point holds its wrench set to it — the scene's
+/// `workspace_analysis.wrench_set`, `cdpr workspace --wrench-box`/`--wrench-vertices`,
+/// Python's `wrench_box`/`wrench_vertices` — so no margin LP meets a wrench that swamps
+/// the tensions' scale.
+///
+/// ```
+/// use cdpr_workspace::static_feasibility::WRENCH_ENTRY;
+/// assert_eq!((WRENCH_ENTRY.min, WRENCH_ENTRY.max), (-1e10, 1e10));
+/// ```
+pub const WRENCH_ENTRY: Limit = Limit {
+    min: MOMENT.min,
+    max: MOMENT.max,
+    unit: "N or N*m",
+};
+
+/// One wrench of `n` entries (N, N·m), each finite and in [`WRENCH_ENTRY`]; errors name
+/// `field` (its length) or `field[i]` (an entry).
+fn check_wrench(w: &[f64], n: usize, field: &str) -> Result<(), WorkspaceError> {
+    if w.len() != n {
+        return Err(WorkspaceError::Length {
+            field: field.into(),
+            expected: n,
+            got: w.len(),
+        });
+    }
+    for (i, &x) in w.iter().enumerate() {
+        if !x.is_finite() {
+            return Err(WorkspaceError::NonFinite {
+                field: format!("{field}[{i}]"),
+            });
+        }
+        check_range(&format!("{field}[{i}]"), x, WRENCH_ENTRY)?;
+    }
+    Ok(())
+}
+
 impl WrenchSet {
-    /// The box from `2n` numbers: the `n` lower, then the `n` upper bounds (N, N·m).
+    /// The box from `2n` numbers: the `n` lower, then the `n` upper bounds (N, N·m), each
+    /// finite and in [`WRENCH_ENTRY`] (checked here, naming `field` or its entry
+    /// `field[i]`, `i` counting over all `2n` numbers).
     ///
     /// # Errors
-    /// [`WorkspaceError::Length`] naming `field` when there are not `2n` numbers.
+    /// [`WorkspaceError::Length`] naming `field` when there are not `2n` numbers,
+    /// [`WorkspaceError::NonFinite`] or [`WorkspaceError::Model`] (out of range) naming
+    /// `field[i]`.
     ///
     /// ```
     /// use cdpr_workspace::WrenchSet;
@@ -166,27 +210,54 @@ impl WrenchSet {
     /// assert_eq!(s, WrenchSet::Box { min: vec![-1.0, -2.0], max: vec![1.0, 2.0] });
     /// let e = WrenchSet::from_bounds(&[0.0; 3], 2, "wrench_box").unwrap_err();
     /// assert_eq!(e.to_string(), "wrench_box: expected 4 entries, got 3");
+    /// let e = WrenchSet::from_bounds(&[0.0, 0.0, 1e300, 0.0], 2, "--wrench-box").unwrap_err();
+    /// assert_eq!(e.to_string(), "--wrench-box[2]: must be in [-1e10, 1e10] N or N*m, got 1e300");
     /// ```
     pub fn from_bounds(bounds: &[f64], n: usize, field: &str) -> Result<Self, WorkspaceError> {
-        if bounds.len() != 2 * n {
-            return Err(WorkspaceError::Length {
-                field: field.into(),
-                expected: 2 * n,
-                got: bounds.len(),
-            });
-        }
+        check_wrench(bounds, 2 * n, field)?;
         Ok(WrenchSet::Box {
             min: bounds[..n].to_vec(),
             max: bounds[n..].to_vec(),
         })
     }
 
-    /// The set's vertices, checked: at least one, each of length `n` and finite.
+    /// The hull of `vertices` (each `n` numbers, N, N·m), checked as
+    /// [`WrenchSet::vertices`] checks a scene's, naming `field` (no vertex), `field[k]`
+    /// (vertex `k`'s length) or `field[k][i]` (an entry not finite or out of
+    /// [`WRENCH_ENTRY`]).
+    ///
+    /// # Errors
+    /// [`WorkspaceError::NoVertices`], [`WorkspaceError::Length`],
+    /// [`WorkspaceError::NonFinite`], [`WorkspaceError::Model`] (out of range).
+    ///
+    /// ```
+    /// use cdpr_workspace::WrenchSet;
+    /// let s = WrenchSet::from_vertices(vec![vec![0.0, 1.0]], 2, "wrench_vertices").unwrap();
+    /// assert_eq!(s, WrenchSet::Vertices(vec![vec![0.0, 1.0]]));
+    /// let e = WrenchSet::from_vertices(vec![vec![0.0; 2], vec![0.0, -1e11]], 2, "wrench_vertices");
+    /// assert!(e.unwrap_err().to_string().starts_with("wrench_vertices[1][1]: must be in"));
+    /// let e = WrenchSet::from_vertices(vec![], 2, "--wrench-vertices").unwrap_err();
+    /// assert!(e.to_string().starts_with("--wrench-vertices: "), "{e}");
+    /// ```
+    pub fn from_vertices(
+        vertices: Vec<Vec<f64>>,
+        n: usize,
+        field: &str,
+    ) -> Result<Self, WorkspaceError> {
+        let set = WrenchSet::Vertices(vertices);
+        set.checked(n, field)?;
+        Ok(set)
+    }
+
+    /// The set's vertices, checked: at least one, each of length `n`, every entry finite
+    /// and in [`WRENCH_ENTRY`]; errors name the scene's fields (`wrench_set.box.min[i]`,
+    /// `wrench_set.vertices[k][i]`).
     ///
     /// # Errors
     /// [`WorkspaceError::NoVertices`] naming `wrench_set.vertices` for an empty list (the
     /// hull of no wrench is empty: every pose would pass vacuously),
-    /// [`WorkspaceError::Length`] or [`WorkspaceError::NonFinite`] naming the entry.
+    /// [`WorkspaceError::Length`], [`WorkspaceError::NonFinite`] or
+    /// [`WorkspaceError::Model`] (out of range) naming the entry.
     ///
     /// ```
     /// use cdpr_workspace::WrenchSet;
@@ -196,45 +267,46 @@ impl WrenchSet {
     /// assert!(bad.vertices(3).unwrap_err().to_string().contains("vertices[0][1]"));
     /// let none = WrenchSet::Vertices(vec![]).vertices(3).unwrap_err().to_string();
     /// assert!(none.starts_with("wrench_set.vertices: "), "{none}");
+    /// let huge = WrenchSet::Box { min: vec![0.0; 3], max: vec![0.0, 2e10, 0.0] };
+    /// let e = huge.vertices(3).unwrap_err().to_string();
+    /// assert!(e.starts_with("wrench_set.box.max[1]: must be in [-1e10, 1e10]"), "{e}");
     /// ```
     pub fn vertices(&self, n: usize) -> Result<Vec<Vec<f64>>, WorkspaceError> {
-        let check = |v: &[f64], field: &str| -> Result<(), WorkspaceError> {
-            if v.len() != n {
-                return Err(WorkspaceError::Length {
-                    field: field.into(),
-                    expected: n,
-                    got: v.len(),
-                });
-            }
-            match v.iter().position(|x| !x.is_finite()) {
-                Some(i) => Err(WorkspaceError::NonFinite {
-                    field: format!("{field}[{i}]"),
-                }),
-                None => Ok(()),
-            }
+        let field = match self {
+            WrenchSet::Box { .. } => "wrench_set.box",
+            WrenchSet::Vertices(_) => "wrench_set.vertices",
         };
+        self.checked(n, field)?;
+        Ok(match self {
+            WrenchSet::Box { min, max } => (0..1usize << n)
+                .map(|bits| {
+                    (0..n)
+                        .map(|k| if bits >> k & 1 == 1 { max[k] } else { min[k] })
+                        .collect()
+                })
+                .collect(),
+            WrenchSet::Vertices(vs) => vs.clone(),
+        })
+    }
+
+    /// The checks of [`WrenchSet::vertices`], naming `field.min`/`field.max` (a box) or
+    /// `field` (a vertex list).
+    fn checked(&self, n: usize, field: &str) -> Result<(), WorkspaceError> {
         match self {
             WrenchSet::Box { min, max } => {
-                check(min, "wrench_set.min")?;
-                check(max, "wrench_set.max")?;
-                Ok((0..1usize << n)
-                    .map(|bits| {
-                        (0..n)
-                            .map(|k| if bits >> k & 1 == 1 { max[k] } else { min[k] })
-                            .collect()
-                    })
-                    .collect())
+                check_wrench(min, n, &format!("{field}.min"))?;
+                check_wrench(max, n, &format!("{field}.max"))
             }
             WrenchSet::Vertices(vs) => {
                 if vs.is_empty() {
                     return Err(WorkspaceError::NoVertices {
-                        field: "wrench_set.vertices".into(),
+                        field: field.into(),
                     });
                 }
-                for (i, v) in vs.iter().enumerate() {
-                    check(v, &format!("wrench_set.vertices[{i}]"))?;
+                for (k, v) in vs.iter().enumerate() {
+                    check_wrench(v, n, &format!("{field}[{k}]"))?;
                 }
-                Ok(vs.clone())
+                Ok(())
             }
         }
     }
@@ -279,19 +351,55 @@ impl Condition for WrenchFeasibility<'_> {
     /// assert!((wf.evaluate(&pose).margin - s.evaluate(&pose).margin).abs() < 1e-9);
     /// ```
     fn evaluate(&self, pose: &Pose) -> Verdict {
+        self.least_margin(pose, None)
+            .unwrap_or(Verdict::from_margin(0.0))
+    }
+
+    /// As [`WrenchFeasibility::evaluate`], the budget checked before each vertex's LP: a
+    /// long vertex list stops within one LP once the budget is spent (`None`).
+    ///
+    /// ```
+    /// use cdpr_model::{Scene, budget::Budget};
+    /// use cdpr_workspace::{Condition, WrenchFeasibility, WrenchSet};
+    /// use std::time::Duration;
+    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_story.json")).unwrap();
+    /// let pose = scene.default_pose().unwrap();
+    /// // Far more LPs than a millisecond holds: given up part-way, where the default (one
+    /// // check before all the vertices) would have answered.
+    /// let many = WrenchSet::Vertices(vec![vec![0.0; 3]; 200_000]);
+    /// let wf = WrenchFeasibility::new(&scene.robot, &scene.load, &many).unwrap();
+    /// assert_eq!(wf.evaluate_within(&pose, &Budget::new(Duration::from_millis(1))), None);
+    /// let one = WrenchSet::Vertices(vec![vec![0.0; 3]]);
+    /// let wf = WrenchFeasibility::new(&scene.robot, &scene.load, &one).unwrap();
+    /// let ample = Budget::new(Duration::from_secs(3600));
+    /// assert_eq!(wf.evaluate_within(&pose, &ample), Some(wf.evaluate(&pose)));
+    /// ```
+    fn evaluate_within(&self, pose: &Pose, budget: &Budget) -> Option<Verdict> {
+        self.least_margin(pose, Some(budget))
+    }
+}
+
+impl WrenchFeasibility<'_> {
+    /// The least margin over the vertices; `None` once `budget` is spent (checked before
+    /// each vertex).
+    fn least_margin(&self, pose: &Pose, budget: Option<&Budget>) -> Option<Verdict> {
         let w0 = external_wrench(self.robot, pose, &self.load);
         let n = self.robot.dof();
-        let margin = self
-            .vertices
-            .iter()
-            .map(|v| {
-                let mut w = w0;
-                for (wk, vk) in w.iter_mut().zip(v) {
-                    *wk += vk;
-                }
-                margin_for_wrench(self.robot, pose, &w[..n])
-            })
-            .fold(f64::INFINITY, f64::min);
-        Verdict::from_margin(if margin.is_finite() { margin } else { 0.0 })
+        let mut margin = f64::INFINITY;
+        for v in &self.vertices {
+            if budget.is_some_and(Budget::exceeded) {
+                return None;
+            }
+            let mut w = w0;
+            for (wk, vk) in w.iter_mut().zip(v) {
+                *wk += vk;
+            }
+            margin = margin.min(margin_for_wrench(self.robot, pose, &w[..n]));
+        }
+        Some(Verdict::from_margin(if margin.is_finite() {
+            margin
+        } else {
+            0.0
+        }))
     }
 }

@@ -157,7 +157,10 @@ fn parse_orientations(text: &str) -> anyhow::Result<OrientationSet> {
     Ok(OrientationSet::Grid { min, max, counts })
 }
 
-/// `--wrench-box` or `--wrench-vertices`, else the scene's `wrench_set`.
+/// `--wrench-box` or `--wrench-vertices`, else the scene's `wrench_set`; the flags are
+/// held to the scene's checks (n entries per wrench, each in
+/// [`cdpr_workspace::static_feasibility::WRENCH_ENTRY`]), the message naming the flag and
+/// the entry (`--wrench-box[4]`, `--wrench-vertices[1][0]`).
 fn wrench_set(args: &Args, dof: usize, scene: Option<&WrenchSet>) -> anyhow::Result<WrenchSet> {
     if let Some(text) = &args.wrench_box {
         let v = parse_numbers(text, "wrench-box")?;
@@ -168,7 +171,9 @@ fn wrench_set(args: &Args, dof: usize, scene: Option<&WrenchSet>) -> anyhow::Res
             .split(';')
             .map(|v| parse_numbers(v, "wrench-vertices"))
             .collect::<anyhow::Result<_>>()?;
-        return Ok(WrenchSet::Vertices(vertices));
+        // The lengths and the range of the scene's `wrench_set`, naming the flag's entry.
+        return WrenchSet::from_vertices(vertices, dof, "--wrench-vertices")
+            .map_err(|e| anyhow!("{e}"));
     }
     scene.cloned().ok_or_else(|| {
         anyhow!("--condition wrench-feasible needs a wrench set: --wrench-box, --wrench-vertices or workspace_analysis.wrench_set")
@@ -189,6 +194,10 @@ use cdpr_workspace::scan::MAX_POSES;
 pub fn run(args: &Args) -> Result<Output, Failure> {
     let file = load_scene(&args.scene.scene)?;
     let settings = file.workspace_settings();
+    // One budget for the whole command, started once: the map, its volume's bisection
+    // and the reconfigurable map all draw on it, so the command ends near the limit.
+    let limit = args.time_limit.resolve(settings.time_limit);
+    let budget = Budget::from_secs(limit);
     let scene = &file.scene;
     let robot = &scene.robot;
     let names = match &args.condition {
@@ -304,14 +313,13 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
             .default_pose()
             .map_or(0.5 * (min + max), |p| p.position),
     };
-    let limit = args.time_limit.resolve(settings.time_limit);
     let scan_total = match kind {
         MapKind::Orientation => orientations.as_ref().map_or(0, Vec::len),
         _ => cells.iter().fold(1usize, |a, &c| a.saturating_mul(c)),
     };
     let progress = Progress::start(scan_total);
     let scan = Scan {
-        budget: Some(Budget::from_secs(limit)),
+        budget: Some(budget),
         progress: Some(&progress.done),
     };
     let start = Instant::now();
@@ -407,7 +415,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
             &file,
             &grid,
             &names,
-            &Budget::from_secs(limit),
+            &budget,
             (&mut json, &mut human),
         )?;
     }

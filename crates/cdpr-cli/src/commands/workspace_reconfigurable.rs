@@ -38,12 +38,14 @@ fn wants_interference(names: &[ConditionName]) -> Result<bool, Failure> {
 /// `anchors` (N entries: m × 3 for `fixed` and `after_reconfiguration`, the empty list `[]`
 /// for `none_found` and `proven_none`), `reconfigurable_volume_m3`,
 /// `fixed_volume_m3` and `reconfigurable_elapsed_ms` to `json`, a line to `human`.
-/// The search takes the scene's `reconfig.seed`; the budget is the map's (`--time-limit`,
-/// `workspace_analysis.time_limit`).
+/// The search takes the scene's `reconfig.seed`; the budget is the map's own, already
+/// started (`--time-limit`, `workspace_analysis.time_limit`: one limit for the whole
+/// command, not one per part).
 ///
 /// # Errors
 /// Bad input (exit 2) for conditions it cannot judge or a scene whose obstacles the
-/// collider refuses; no solution (exit 1, status `time_limit`) when the budget runs out.
+/// collider refuses; no solution (exit 1, status `time_limit`, the reason naming the
+/// reconfigurable map) when the budget runs out.
 pub fn extend(
     file: &SceneFile,
     grid: &PositionGrid,

@@ -99,7 +99,7 @@ pub struct WorkspaceQuery {
 ///     ..Default::default()
 /// };
 /// let e = core::workspace(&scene, &q).unwrap_err();
-/// assert!(matches!(e, core::Failure::BadInput(e) if e.path.as_deref() == Some("wrench_set.vertices")));
+/// assert!(matches!(e, core::Failure::BadInput(e) if e.path.as_deref() == Some("wrench_vertices")));
 /// ```
 pub fn workspace(file: &SceneFile, q: &WorkspaceQuery) -> Result<WorkspaceMap, Failure> {
     let settings = file.workspace_settings();
@@ -155,7 +155,10 @@ pub fn workspace(file: &SceneFile, q: &WorkspaceQuery) -> Result<WorkspaceMap, F
         (Some(b), None) => {
             Some(WrenchSet::from_bounds(b, robot.dof(), "wrench_box").map_err(field_error)?)
         }
-        (None, Some(v)) => Some(WrenchSet::Vertices(v.clone())),
+        (None, Some(v)) => Some(
+            WrenchSet::from_vertices(v.clone(), robot.dof(), "wrench_vertices")
+                .map_err(field_error)?,
+        ),
         (None, None) => settings.wrench_set.clone(),
     };
     let collider =
