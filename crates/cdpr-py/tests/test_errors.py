@@ -86,6 +86,11 @@ def test_bad_names():
     assert "needs redundancy r = 1" in str(e.value)
     with pytest.raises(cdpr.BadInput, match="mode: unknown `fast`"):
         cdpr.run(S1, mode="fast")
+    # The horizon's range is the CLI's --horizon's, whatever the mode.
+    for horizon in (0, 100_001):
+        with pytest.raises(cdpr.BadInput) as e:
+            cdpr.run(S1, mode="look-ahead", horizon=horizon)
+        assert e.value.path == "horizon" and f"got {horizon}" in str(e.value)
     with pytest.raises(cdpr.BadInput, match="planner: unknown"):
         cdpr.plan(S1, planner="prm")
     with pytest.raises(cdpr.BadInput, match="shortcut: unknown"):

@@ -34,6 +34,17 @@ pub enum Mode {
     },
 }
 
+/// The valid look-ahead horizons of [`Mode::LookAhead`], in segments: at least one (a
+/// horizon of none would be [`Mode::Paper`] under another name), at most 100 000 (more
+/// than any discretised path of a scene holds; a longer horizon counts the same segments).
+/// `cdpr run --horizon` and Python's `run(horizon=…)` refuse values outside it.
+///
+/// ```
+/// use cdpr_reconfig::walk::HORIZON;
+/// assert!(HORIZON.contains(&40) && !HORIZON.contains(&0) && !HORIZON.contains(&100_001));
+/// ```
+pub const HORIZON: std::ops::RangeInclusive<usize> = 1..=100_000;
+
 /// What the swarm did at one reconfiguration.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Search {

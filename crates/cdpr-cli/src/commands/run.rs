@@ -4,6 +4,7 @@
 use super::{Failure, Output, SceneArg, load_scene};
 use anyhow::anyhow;
 use cdpr_plan::to_arrays;
+use cdpr_reconfig::walk::HORIZON;
 use cdpr_reconfig::{Mode, ReconfigError, RunError, run_scene};
 use serde_json::json;
 
@@ -24,11 +25,12 @@ pub struct Args {
     /// Reconfiguration mode.
     #[arg(long, value_enum, default_value = "paper")]
     mode: ModeArg,
-    /// Look-ahead horizon in segments, 1 to 100000.
+    /// Look-ahead horizon in segments, 1 to 100000 (`cdpr_reconfig::walk::HORIZON`).
     #[arg(
         long,
         default_value_t = 40,
-        value_parser = clap::value_parser!(u64).range(1..=100_000),
+        value_parser = clap::value_parser!(u64)
+            .range(*HORIZON.start() as u64..=*HORIZON.end() as u64),
         allow_hyphen_values = true
     )]
     horizon: u64,

@@ -5,6 +5,7 @@ use cdpr_collide::Collider;
 use cdpr_plan::{
     PlannerAlgorithm, PlannerSettings, PlannerStatus, ShortcutMethod, plan_scene, to_arrays,
 };
+use cdpr_reconfig::walk::HORIZON;
 use cdpr_reconfig::{Mode, ReconfigError, RunError, run_scene};
 use serde_json::{Value, json};
 
@@ -155,10 +156,18 @@ pub fn plan(
 }
 
 /// What `cdpr run --json` prints: `mode` is `"paper"` or `"look-ahead"` (with `horizon`
-/// segments).
+/// segments, in [`cdpr_reconfig::walk::HORIZON`] as `cdpr run --horizon`).
 ///
 /// # Errors
-/// [`Failure::NoSolution`] when no path or no anchors are found.
+/// [`Failure::NoSolution`] when no path or no anchors are found; bad input naming `mode`
+/// or `horizon` (checked whatever the mode, as the CLI checks its flag).
+///
+/// ```
+/// use cdpr_py::core;
+/// let scene = core::scene_from_json(include_str!("../../../../fixtures/s1_story.json")).unwrap();
+/// let e = core::run(&scene, "look-ahead", 0, None, None).unwrap_err();
+/// assert!(matches!(e, core::Failure::BadInput(e) if e.path.as_deref() == Some("horizon")));
+/// ```
 pub fn run(
     file: &SceneFile,
     mode: &str,
@@ -166,6 +175,11 @@ pub fn run(
     planner_name: Option<&str>,
     seed: Option<u64>,
 ) -> Result<Value, Failure> {
+    if !HORIZON.contains(&horizon) {
+        let (lo, hi) = (HORIZON.start(), HORIZON.end());
+        let msg = format!("must be {lo} to {hi} segments, got {horizon}");
+        return Err(BadInput::at("horizon", msg).into());
+    }
     let mode = match mode.replace('_', "-").as_str() {
         "paper" => Mode::Paper,
         "look-ahead" => Mode::LookAhead { horizon },

@@ -72,9 +72,10 @@ pub struct WorkspaceQuery {
 /// angle out of the scene file's ranges or not finite (`box.min[k]`, `box.max[k]`,
 /// `orientation[k]`: coordinates within ±10 km, angles within ten turns), no box in the
 /// call or the scene (`box`), an unknown condition (`conditions[i]`), `wrench-feasible`
-/// without a wrench set (`conditions[i]`), with no vertex (`wrench_set.vertices`) or a
-/// wrench of the wrong length (`wrench_box`, `wrench_set.vertices[i]`), a threshold out of
-/// range (`stiffness_threshold`). No solution: the time limit ran out. A box flat along an
+/// without a wrench set (`conditions[i]`), with no vertex (`wrench_vertices`), a wrench of
+/// the wrong length (`wrench_box`, `wrench_vertices[k]`) or an entry out of
+/// [`cdpr_workspace::static_feasibility::WRENCH_ENTRY`] (`wrench_box[i]`,
+/// `wrench_vertices[k][i]`), a threshold out of range (`stiffness_threshold`). No solution: the time limit ran out. A box flat along an
 /// axis (`min = max`, as a planar scene's) is one layer of poses there, whatever `grid`
 /// asks along it, and its `volume_m3` is 0.
 ///
