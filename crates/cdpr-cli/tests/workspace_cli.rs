@@ -2,16 +2,12 @@
 //! the scene's `workspace_analysis` section, the time limit, and exit 2 naming the field
 //! for bad input.
 
+mod common;
+
+use common::{cdpr, numbers};
 use serde_json::{Value, json};
 use std::path::PathBuf;
 use std::process::Command;
-
-fn cdpr(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_cdpr"))
-        .args(args)
-        .output()
-        .unwrap()
-}
 
 const SCENE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../fixtures/s1_story.json");
 const PAPER: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../fixtures/s1_paper.json");
@@ -28,15 +24,6 @@ fn scratch(name: &str) -> PathBuf {
 }
 
 /// Runs `cdpr workspace ARGS --json`, expecting success, and returns the object.
-/// A JSON array of numbers.
-fn floats(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect()
-}
-
 fn map(args: &[&str]) -> Value {
     let mut all = vec!["workspace"];
     all.extend(args);
@@ -385,7 +372,7 @@ fn the_orientation_map_holds_every_orientation_at_one_position() {
     assert_eq!(v["map"], "orientation");
     assert!(v.get("volume_m3").is_none());
     for (k, p) in poses.iter().enumerate() {
-        let p = floats(p);
+        let p = numbers(p);
         assert_eq!(&p[..3], &[0.2, 0.1, 1.0]);
         let roll = -0.4 + 0.2 * (k % 5) as f64;
         assert!((p[3] - roll).abs() < 1e-12, "pose {k}: roll {}", p[3]);
@@ -516,7 +503,7 @@ fn a_flat_workspace_box_maps_one_layer_whose_verdicts_match_cdpr_tension() {
     assert_eq!(v["volume_m3"].as_f64(), Some(0.0));
     let feasible = bools(&v["feasible"]);
     for (k, (p, f)) in poses.iter().zip(&feasible).enumerate() {
-        let p = floats(p);
+        let p = numbers(p);
         // Cell centres: x from -1.3 in steps of 2.6 / 6, y at ±0.1, z on the plane.
         let x = -1.3 + (k % 6) as f64 * 2.6 / 6.0 + 1.3 / 6.0;
         let y = if k < 6 { -0.1 } else { 0.1 };
