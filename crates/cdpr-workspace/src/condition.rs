@@ -37,12 +37,15 @@ pub trait Condition: Sync {
     fn evaluate(&self, pose: &Pose) -> Verdict;
 
     /// The verdict at `pose`, or `None` once `budget` (wall time) is spent — never a
-    /// verdict computed in part. What a budgeted map calls ([`crate::scan`]): by default
-    /// the budget is checked once, before [`Condition::evaluate`]; a condition whose one
-    /// verdict takes many evaluations ([`crate::TotalOrientation`] over its orientations,
-    /// [`crate::WrenchFeasibility`] over its vertices, [`All`] over its conditions) checks
-    /// it before each of them, so a map stops within about one inner evaluation of its
-    /// limit however costly a pose is. Without a spent budget it equals `evaluate`.
+    /// verdict computed in part. What a budgeted map calls ([`crate::scan`]), which
+    /// checks the budget itself between chunks of poses ([`crate::scan::CHUNK`]); a
+    /// condition whose one verdict takes many evaluations ([`crate::TotalOrientation`]
+    /// over its orientations, [`crate::WrenchFeasibility`] over its vertices, [`All`]
+    /// over its conditions) checks it every [`INNER_CHECK_EVERY`] of them, so a map stops
+    /// within a few inner evaluations of its limit however costly a pose is. A condition
+    /// of one evaluation (the default) answers as [`Condition::evaluate`] does: a clock
+    /// read per pose would cost more than a cheap verdict is worth (about 40 ns against
+    /// a few hundred).
     ///
     /// ```
     /// use cdpr_model::{Scene, budget::Budget};
@@ -53,11 +56,25 @@ pub trait Condition: Sync {
     /// let pose = scene.default_pose().unwrap();
     /// let ample = Budget::new(Duration::from_secs(3600));
     /// assert_eq!(c.evaluate_within(&pose, &ample), Some(c.evaluate(&pose)));
-    /// assert_eq!(c.evaluate_within(&pose, &Budget::new(Duration::ZERO)), None);
+    /// // One evaluation is not cut: the scan checks between chunks of poses.
+    /// let spent = Budget::new(Duration::ZERO);
+    /// assert_eq!(c.evaluate_within(&pose, &spent), Some(c.evaluate(&pose)));
     /// ```
-    fn evaluate_within(&self, pose: &Pose, budget: &Budget) -> Option<Verdict> {
-        (!budget.exceeded()).then(|| self.evaluate(pose))
+    fn evaluate_within(&self, pose: &Pose, _budget: &Budget) -> Option<Verdict> {
+        Some(self.evaluate(pose))
     }
+}
+
+/// How many inner evaluations a condition of many ([`crate::TotalOrientation`],
+/// [`crate::WrenchFeasibility`]) runs between two reads of the budget's clock in
+/// [`Condition::evaluate_within`]: the first is checked before it starts, then every
+/// eighth, so the clock costs under 2 % of even the cheapest inner evaluation.
+pub const INNER_CHECK_EVERY: usize = 8;
+
+/// Whether inner evaluation `i` of a condition of many is the one to check `budget` at,
+/// and it is spent.
+pub(crate) fn spent_at(i: usize, budget: &Budget) -> bool {
+    i.is_multiple_of(INNER_CHECK_EVERY) && budget.exceeded()
 }
 
 /// Folds verdicts into a conjunction's: feasible when every one is, margin the least (0

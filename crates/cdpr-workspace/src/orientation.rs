@@ -9,7 +9,7 @@
 //!   orientations feasible; margin = the least margin over the set), so a position grid
 //!   maps it, bisection of the boundaries included, like any other condition.
 
-use crate::condition::{Condition, Conjunction, Verdict};
+use crate::condition::{Condition, Conjunction, Verdict, spent_at};
 use crate::error::{WorkspaceError, at_most};
 use cdpr_model::Pose;
 use cdpr_model::budget::Budget;
@@ -188,9 +188,10 @@ impl Condition for TotalOrientation<'_> {
         all.verdict()
     }
 
-    /// As [`TotalOrientation::evaluate`], the budget checked before each orientation
-    /// (through `inner`'s own [`Condition::evaluate_within`]): a set of many orientations
-    /// stops within one of them once the budget is spent (`None`).
+    /// As [`TotalOrientation::evaluate`], the budget checked before the first orientation
+    /// and every [`crate::condition::INNER_CHECK_EVERY`] after it (and inside `inner`'s
+    /// own [`Condition::evaluate_within`]): a set of many orientations stops within a few
+    /// of them once the budget is spent (`None`).
     ///
     /// ```
     /// use cdpr_model::{Pose, Scene, budget::Budget};
@@ -210,7 +211,10 @@ impl Condition for TotalOrientation<'_> {
     /// ```
     fn evaluate_within(&self, pose: &Pose, budget: &Budget) -> Option<Verdict> {
         let mut all = Conjunction::new(!self.orientations.is_empty());
-        for o in &self.orientations {
+        for (i, o) in self.orientations.iter().enumerate() {
+            if spent_at(i, budget) {
+                return None;
+            }
             all.add(
                 self.inner
                     .evaluate_within(&Pose::new(pose.position, *o), budget)?,

@@ -2,15 +2,17 @@
 //! progress count: what `cdpr workspace` runs.
 //!
 //! Poses are evaluated in chunks of [`CHUNK`] with rayon, each verdict through
-//! [`Condition::evaluate_within`]: the budget is checked before every pose, and inside a
-//! pose before each of its inner evaluations (every orientation of a
-//! [`crate::TotalOrientation`], every vertex of a [`crate::WrenchFeasibility`]), so a scan
-//! stops within about one inner evaluation per thread of its limit, however many
-//! orientations or vertices a pose costs ([`WorkspaceError::TimeLimit`], nothing of the map
-//! kept). The result is in pose order whatever the thread count.
+//! [`Condition::evaluate_within`]: the budget is checked before every chunk, and inside a
+//! pose every [`crate::condition::INNER_CHECK_EVERY`] inner evaluations of a condition of
+//! many (the orientations of a [`crate::TotalOrientation`], the vertices of a
+//! [`crate::WrenchFeasibility`]), so a scan stops within one chunk of cheap poses, or a
+//! few inner evaluations of a costly one, per thread of its limit
+//! ([`WorkspaceError::TimeLimit`], nothing of the map kept). The result is in pose order
+//! whatever the thread count.
 //! [`PositionGrid::map_conditions`] maps a list of conditions over a grid: every condition
 //! at every pose once, their conjunction's verdict from those, and the ray-bisected volume
-//! of the conjunction (its bisection checks the budget the same way, at every evaluation).
+//! of the conjunction (its bisection checks the budget the same way: before every line,
+//! and inside a costly pose).
 
 use crate::condition::{All, Condition, Verdict};
 use crate::error::{TIME_LIMIT_MAP, TIME_LIMIT_VOLUME, WorkspaceError, at_most};
@@ -20,7 +22,8 @@ use cdpr_model::budget::Budget;
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-/// Poses per chunk of work handed to a thread (and counted by the progress bar).
+/// Poses per chunk of work handed to a thread, between two budget checks (and counted by
+/// the progress bar).
 pub const CHUNK: usize = 256;
 
 /// The most poses one scan may hold (about 0.25 GB of poses and verdicts).
@@ -44,6 +47,11 @@ impl Scan<'_> {
             seconds: self.budget.map_or(0.0, |b| b.limit().as_secs_f64()),
             part,
         }
+    }
+
+    /// Whether the budget is spent (checked between chunks and lines).
+    fn spent(&self) -> bool {
+        self.budget.is_some_and(|b| b.exceeded())
     }
 
     /// `condition` at `pose` within the budget, `None` once it is spent.
@@ -92,6 +100,9 @@ pub fn evaluate(
     let chunks: Vec<Vec<Vec<Verdict>>> = poses
         .par_chunks(CHUNK)
         .map(|chunk| {
+            if scan.spent() {
+                return Err(scan.time_limit(TIME_LIMIT_MAP));
+            }
             let out = conditions
                 .iter()
                 .map(|c| {
@@ -229,6 +240,9 @@ impl PositionGrid {
         let lines: Vec<Vec<LineInterval>> = rows
             .par_iter()
             .map(|&(j, k)| {
+                if scan.spent() {
+                    return Err(scan.time_limit(TIME_LIMIT_VOLUME));
+                }
                 let line = &map.all[nx * (j + ny * k)..nx * (j + ny * k + 1)];
                 self.line_intervals(&at, line, j, k, tolerance)
                     .ok_or_else(|| scan.time_limit(TIME_LIMIT_VOLUME))

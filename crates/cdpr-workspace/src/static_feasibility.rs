@@ -11,7 +11,7 @@
 //! list) is feasible ⇔ every vertex is, since the feasible wrenches `{−J t : t in the box}`
 //! form a convex set; the margin is the least vertex margin.
 
-use crate::condition::{Condition, Verdict};
+use crate::condition::{Condition, Verdict, spent_at};
 use crate::error::WorkspaceError;
 use crate::lp::MaxMinSlack;
 use cdpr_model::budget::Budget;
@@ -355,8 +355,9 @@ impl Condition for WrenchFeasibility<'_> {
             .unwrap_or(Verdict::from_margin(0.0))
     }
 
-    /// As [`WrenchFeasibility::evaluate`], the budget checked before each vertex's LP: a
-    /// long vertex list stops within one LP once the budget is spent (`None`).
+    /// As [`WrenchFeasibility::evaluate`], the budget checked before the first vertex's LP
+    /// and every [`crate::condition::INNER_CHECK_EVERY`] after it: a long vertex list stops
+    /// within a few LPs once the budget is spent (`None`).
     ///
     /// ```
     /// use cdpr_model::{Scene, budget::Budget};
@@ -380,14 +381,14 @@ impl Condition for WrenchFeasibility<'_> {
 }
 
 impl WrenchFeasibility<'_> {
-    /// The least margin over the vertices; `None` once `budget` is spent (checked before
-    /// each vertex).
+    /// The least margin over the vertices; `None` once `budget` is spent (checked every
+    /// [`crate::condition::INNER_CHECK_EVERY`] vertices).
     fn least_margin(&self, pose: &Pose, budget: Option<&Budget>) -> Option<Verdict> {
         let w0 = external_wrench(self.robot, pose, &self.load);
         let n = self.robot.dof();
         let mut margin = f64::INFINITY;
-        for v in &self.vertices {
-            if budget.is_some_and(Budget::exceeded) {
+        for (i, v) in self.vertices.iter().enumerate() {
+            if budget.is_some_and(|b| spent_at(i, b)) {
                 return None;
             }
             let mut w = w0;
