@@ -246,6 +246,10 @@ fn a_bad_workspace_analysis_section_exits_2_naming_its_path() {
             "workspace_analysis.wrench_set.box.max[1]",
         ),
         (
+            json!({"orientations": {"list": [[0, 0, 0], [0, 0, 99]]}}),
+            "workspace_analysis.orientations[1][2]: must be in",
+        ),
+        (
             json!({"stiffness_threshold": -2}),
             "workspace_analysis.stiffness_threshold",
         ),

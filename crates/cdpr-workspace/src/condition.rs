@@ -40,9 +40,10 @@ pub trait Condition: Sync {
     /// verdict computed in part. What a budgeted map calls ([`crate::scan`]), which
     /// checks the budget itself between chunks of poses ([`crate::scan::CHUNK`]); a
     /// condition whose one verdict takes many evaluations ([`crate::TotalOrientation`]
-    /// over its orientations, [`crate::WrenchFeasibility`] over its vertices, [`All`]
-    /// over its conditions) checks it every [`INNER_CHECK_EVERY`] of them, so a map stops
-    /// within a few inner evaluations of its limit however costly a pose is. A condition
+    /// over its orientations, [`crate::WrenchFeasibility`] over its vertices) checks it
+    /// every [`INNER_CHECK_EVERY`] of them, and [`All`] hands it to each of its
+    /// conditions, so a map stops within a few inner evaluations of its limit however
+    /// costly a pose is. A condition
     /// of one evaluation (the default) answers as [`Condition::evaluate`] does: a clock
     /// read per pose would cost more than a cheap verdict is worth (about 40 ns against
     /// a few hundred).

@@ -11,8 +11,10 @@
 
 use crate::condition::{Condition, Conjunction, Verdict, spent_at};
 use crate::error::{WorkspaceError, at_most};
+use crate::settings::ANGLE;
 use cdpr_model::Pose;
 use cdpr_model::budget::Budget;
+use cdpr_model::limits::check_range_vec;
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
@@ -46,7 +48,8 @@ impl OrientationSet {
     /// [`WorkspaceError::EmptyGrid`] for a zero count or an empty list,
     /// [`WorkspaceError::NonFinite`], [`WorkspaceError::EmptyBox`] for `min > max` (or a
     /// count of 1 with `min ≠ max`), [`WorkspaceError::TooMany`] beyond
-    /// [`MAX_ORIENTATIONS`].
+    /// [`MAX_ORIENTATIONS`], [`WorkspaceError::Model`] naming `field[k][a]` for an angle
+    /// outside [`crate::settings::ANGLE`].
     ///
     /// ```
     /// use cdpr_workspace::OrientationSet;
@@ -56,6 +59,9 @@ impl OrientationSet {
     /// assert_eq!((o[0].x, o[2].x, o[5].z), (-0.1, 0.1, 0.2));
     /// let bad = OrientationSet::Grid { min: [0.0; 3], max: [0.1, 0.0, 0.0], counts: [1, 1, 1] };
     /// assert!(bad.orientations("orientations").unwrap_err().to_string().contains("orientations.max[0]"));
+    /// let far = OrientationSet::List(vec![[0.0; 3], [0.0, 100.0, 0.0]]);
+    /// let e = far.orientations("--orientations").unwrap_err().to_string();
+    /// assert!(e.starts_with("--orientations[1][1]: must be in"), "{e}");
     /// ```
     pub fn orientations(&self, field: &str) -> Result<Vec<Vector3<f64>>, WorkspaceError> {
         let finite = |v: &[f64; 3], name: &str| match v.iter().position(|x| !x.is_finite()) {
@@ -64,7 +70,7 @@ impl OrientationSet {
             }),
             None => Ok(()),
         };
-        match self {
+        let out = match self {
             OrientationSet::Grid { min, max, counts } => {
                 finite(min, "min")?;
                 finite(max, "max")?;
@@ -99,7 +105,7 @@ impl OrientationSet {
                         }
                     }
                 }
-                Ok(out)
+                out
             }
             OrientationSet::List(list) => {
                 if list.is_empty() {
@@ -112,9 +118,14 @@ impl OrientationSet {
                 for (k, v) in list.iter().enumerate() {
                     finite(v, &format!("list[{k}]"))?;
                 }
-                Ok(list.iter().map(|v| Vector3::from(*v)).collect())
+                list.iter().map(|v| Vector3::from(*v)).collect()
             }
+        };
+        // Every orientation in the range of a map's angles (a scene's, a flag's).
+        for (k, o) in out.iter().enumerate() {
+            check_range_vec(&format!("{field}[{k}]"), o, ANGLE)?;
         }
+        Ok(out)
     }
 }
 

@@ -270,9 +270,8 @@ impl WorkspaceSettings {
                 reason: format!("name at least one of {}", ConditionName::names()),
             });
         }
-        let angle = ANGLE;
         for (k, v) in self.orientation.iter().enumerate() {
-            check_range(&format!("workspace_analysis.orientation[{k}]"), *v, angle)?;
+            check_range(&format!("workspace_analysis.orientation[{k}]"), *v, ANGLE)?;
         }
         for (k, v) in self.position.iter().flatten().enumerate() {
             check_range(
@@ -282,20 +281,8 @@ impl WorkspaceSettings {
             )?;
         }
         if let Some(set) = &self.orientations {
-            for (k, o) in set
-                .orientations("orientations")
-                .map_err(invalid)?
-                .iter()
-                .enumerate()
-            {
-                for (a, v) in o.iter().enumerate() {
-                    check_range(
-                        &format!("workspace_analysis.orientations[{k}][{a}]"),
-                        *v,
-                        angle,
-                    )?;
-                }
-            }
+            // Counts, finiteness and every angle's range (`OrientationSet::orientations`).
+            set.orientations("orientations").map_err(invalid)?;
         }
         if let Some(set) = &self.wrench_set {
             // Lengths, finiteness and the range of every entry: the one check every entry

@@ -17,11 +17,9 @@ use super::progress::Progress;
 use super::time_limit::TimeLimitArg;
 use super::{Failure, Output, SceneArg, load_scene, parse_numbers};
 use anyhow::{Context, anyhow, bail};
-use cdpr_model::Aabb;
 use cdpr_model::budget::Budget;
 use cdpr_model::limits::{COORDINATE, check_range_vec};
 use cdpr_workspace::orientation::orientation_poses;
-use cdpr_workspace::settings::ANGLE;
 use cdpr_workspace::{
     Condition, ConditionMap, ConditionName, ConditionSet, MapKind, OrientationSet, PositionGrid,
     Scan, TotalOrientation, WorkspaceError, WrenchSet,
@@ -224,16 +222,10 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
             if v.len() != 6 {
                 return Err(anyhow!("--box: expected 6 numbers, got {}", v.len()).into());
             }
-            let (min, max) = (
+            (
                 Vector3::new(v[0], v[1], v[2]),
                 Vector3::new(v[3], v[4], v[5]),
-            );
-            // The scene's `workspace` box's own checks: each corner in range, min ≤ max
-            // (a flat side is one layer of poses, as a planar scene's box).
-            Aabb::new(min, max)
-                .validate("--box")
-                .map_err(anyhow::Error::from)?;
-            (min, max)
+            )
         }
         None => {
             let ws = scene
@@ -244,29 +236,22 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         }
     };
     let euler = match &args.orientation {
-        Some(text) => {
-            let euler = vector3(text, "orientation", "roll,pitch,yaw")?;
-            check_range_vec("--orientation", &euler, ANGLE).map_err(anyhow::Error::from)?;
-            euler
-        }
+        Some(text) => vector3(text, "orientation", "roll,pitch,yaw")?,
         None => Vector3::from(settings.orientation),
     };
-    // Built before the conditions so that a bad box or orientation is refused first; a
-    // flat axis of the box has one cell whatever `--grid` asks (`grid.cells`).
+    // Built before the conditions so that a bad box or orientation is refused first,
+    // checked as the scene's `workspace` box and `orientation` are (each corner and angle
+    // in range, min ≤ max: `--box.min[0]`, `--orientation[1]`); a flat axis of the box has
+    // one cell whatever `--grid` asks (`grid.cells`).
     let grid = PositionGrid::new(min, max, cells, euler).map_err(|e| anyhow!("--{e}"))?;
     let cells = grid.cells;
     let orientations = match (&args.orientations, &settings.orientations) {
-        (Some(text), _) => {
-            let set = parse_orientations(text)?
+        // Checked as `workspace_analysis.orientations` is, every angle's range included.
+        (Some(text), _) => Some(
+            parse_orientations(text)?
                 .orientations("--orientations")
-                .map_err(bad)?;
-            // The range `workspace_analysis.orientations` is held to.
-            for (k, o) in set.iter().enumerate() {
-                check_range_vec(&format!("--orientations[{k}]"), o, ANGLE)
-                    .map_err(anyhow::Error::from)?;
-            }
-            Some(set)
-        }
+                .map_err(bad)?,
+        ),
         (None, Some(set)) => Some(
             set.orientations("workspace_analysis.orientations")
                 .map_err(bad)?,
