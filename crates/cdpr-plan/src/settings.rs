@@ -386,7 +386,7 @@ impl PlannerSettings {
 /// The share of plain RRT\* iterations in RRT\*-APF's `dimensionless` mode when
 /// `uniform_share` is not set: 0.1, the share the S3 and S4 fixtures are solved with
 /// (`cargo xtask bench` prints the success rates of both modes; the crate's
-/// `tests/success.rs` holds the default to nearly every seed).
+/// `tests/it/success.rs` holds the default to nearly every seed).
 pub const DEFAULT_UNIFORM_SHARE: f64 = 0.1;
 /// `step`'s default share of the workspace's diagonal: `v_step = 0.0075·L`.
 pub const STEP_SHARE: f64 = 0.0075;

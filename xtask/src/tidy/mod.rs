@@ -6,11 +6,13 @@ mod citations;
 mod layers;
 mod schema;
 mod shipped;
+mod test_binaries;
 
 pub use citations::no_file_cites_the_private_reading;
 pub use layers::{layers_depend_only_downwards, layers_match_the_diagram};
 pub use schema::{scene_schema_is_current, write_scene_schema};
 pub use shipped::shipped_scenes_match_the_fixtures;
+pub use test_binaries::integration_tests_are_one_binary;
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -46,6 +48,7 @@ pub fn check_all(root: &Path) -> Vec<String> {
     problems.extend(no_file_cites_the_private_reading(root));
     problems.extend(shipped_scenes_match_the_fixtures(root));
     problems.extend(scene_schema_is_current(root));
+    problems.extend(integration_tests_are_one_binary(root));
     problems
 }
 

@@ -2,10 +2,10 @@
 //! `tests/*.rs` file (docs/ARCHITECTURE.md, "Testing": one test binary per crate links
 //! the workspace once instead of once per file).
 
-mod common;
 mod check_workspace;
 mod clearance;
 mod cli;
+mod common;
 mod determinism;
 mod import;
 mod new_user;

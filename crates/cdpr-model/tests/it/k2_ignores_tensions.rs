@@ -6,7 +6,8 @@ use nalgebra::DVector;
 
 #[test]
 fn k2_is_the_same_for_any_tensions_and_k1_is_not() {
-    let scene = Scene::from_json_str(include_str!("../../../../fixtures/s2_ipanema1.json")).unwrap();
+    let scene =
+        Scene::from_json_str(include_str!("../../../../fixtures/s2_ipanema1.json")).unwrap();
     let pose = scene.default_pose().unwrap();
     let m = scene.robot.cables.len();
     let low = DVector::from_element(m, 10.0);

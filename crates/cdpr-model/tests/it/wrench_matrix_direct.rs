@@ -53,7 +53,8 @@ fn direct_fill_equals_the_kinematics_route_for_every_motion_pattern() {
 
 #[test]
 fn bad_poses_and_shapes_are_errors() {
-    let scene = Scene::from_json_str(include_str!("../../../../fixtures/s2_ipanema1.json")).unwrap();
+    let scene =
+        Scene::from_json_str(include_str!("../../../../fixtures/s2_ipanema1.json")).unwrap();
     let robot = &scene.robot;
     let nan = Pose::from_array([f64::NAN, 0.0, 1.0, 0.0, 0.0, 0.0]);
     assert!(robot.wrench_matrix(&nan).is_err());

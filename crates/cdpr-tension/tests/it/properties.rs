@@ -3,11 +3,11 @@
 
 use crate::common;
 
+use crate::common::{Case, case};
 use cdpr_model::{Load, MotionPattern};
 use cdpr_tension::polygon::{clip, pairwise_hull};
 use cdpr_tension::{Bound, LpSolver, Method, Policy, Polygon};
 use cdpr_tension::{HalfPlanes, TensionProblem, centroid_tensions_at_pose};
-use crate::common::{Case, case};
 use nalgebra::DVector;
 use proptest::prelude::*;
 

@@ -8,11 +8,11 @@
 
 use crate::common;
 
+use crate::common::{random_pose, random_robot};
 use cdpr_model::{Load, MotionPattern};
 use cdpr_tension::NullSpace;
 use cdpr_workspace::lp::MaxMinSlack;
 use cdpr_workspace::{Condition, StaticFeasibility};
-use crate::common::{random_pose, random_robot};
 use nalgebra::Matrix3;
 use proptest::prelude::*;
 use rand::SeedableRng;

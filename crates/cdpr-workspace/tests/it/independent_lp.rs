@@ -5,13 +5,13 @@
 
 use crate::common;
 
+use crate::common::{random_pose, random_robot};
 use cdpr_model::{Load, MotionPattern};
 use cdpr_workspace::{Condition, StaticFeasibility, WrenchClosure};
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
     DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
 };
-use crate::common::{random_pose, random_robot};
 use nalgebra::DMatrix;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;

@@ -5,7 +5,8 @@ use cdpr_workspace::{Condition, PositionGrid, StaticFeasibility};
 use nalgebra::Vector3;
 
 fn scene() -> Scene {
-    let mut scene = Scene::from_json_str(include_str!("../../../../fixtures/s1_story.json")).unwrap();
+    let mut scene =
+        Scene::from_json_str(include_str!("../../../../fixtures/s1_story.json")).unwrap();
     // Half the box again on every side, so x lines leave the workspace.
     let ws = scene.workspace.as_mut().unwrap();
     let pad = 0.5 * (ws.max - ws.min);

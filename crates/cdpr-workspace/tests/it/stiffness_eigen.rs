@@ -12,7 +12,8 @@ use rand_chacha::ChaCha8Rng;
 
 #[test]
 fn the_least_eigenvalue_brackets_positive_definiteness() {
-    let scene = Scene::from_json_str(include_str!("../../../../fixtures/s2_ipanema1.json")).unwrap();
+    let scene =
+        Scene::from_json_str(include_str!("../../../../fixtures/s2_ipanema1.json")).unwrap();
     let ws = scene.workspace.unwrap();
     let mut rng = ChaCha8Rng::seed_from_u64(3);
     let mut checked = 0;

@@ -1,24 +1,21 @@
-//! The fixed-size hot paths allocate nothing: a counting global allocator
-//! (`stats_alloc`) watches the S2 robot (8 cables, 6-DOF) at its analysis pose and at a
+//! The fixed-size hot paths allocate nothing: the test binary's global allocator
+//! (`assert_no_alloc`'s, installed in `main.rs`) counts the allocator calls made on this
+//! test's own thread, so the other tests running beside it do not count, while it watches the S2 robot (8 cables, 6-DOF) at its analysis pose and at a
 //! batch of nearby poses. The calls counted are the ones the criterion rows
 //! `tension/s2/full_distribution_clip_centroid` ([`centroid_tensions_at_pose`]) and
 //! `tension/s2/feasibility` ([`is_feasible_at_pose`]) time, plus the wrench columns.
-//! One test function, so no other test's allocations are counted.
 
+use crate::allocator_calls;
 use cdpr_model::{Pose, Scene};
 use cdpr_tension::{
     Method, Policy, TensionProblem, centroid_tensions_at_pose, is_feasible_at_pose,
     is_wrench_feasible,
 };
-use stats_alloc::{INSTRUMENTED_SYSTEM, Region, StatsAlloc};
-use std::alloc::System;
-
-#[global_allocator]
-static GLOBAL: &StatsAlloc<System> = &INSTRUMENTED_SYSTEM;
 
 #[test]
 fn the_centroid_distribution_feasibility_and_the_wrench_columns_allocate_nothing() {
-    let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
+    let scene =
+        Scene::from_json_str(include_str!("../../../../fixtures/s2_ipanema1.json")).unwrap();
     let (robot, load) = (&scene.robot, &scene.load);
     let pose = scene.default_pose().unwrap();
     let arr = pose.to_array();
@@ -59,12 +56,8 @@ fn the_centroid_distribution_feasibility_and_the_wrench_columns_allocate_nothing
     let mut answers = [false; 20];
     let mut tensions = [[0.0; 8]; 20];
 
-    // The counter is global: the test harness's own thread may allocate while the loop
-    // runs (it did once, under load). The hot path's allocations would repeat in every
-    // round, so the least count over a few rounds is the hot path's.
-    let mut change = None;
-    for _ in 0..5 {
-        let region = Region::new(GLOBAL);
+    // (Re)allocations and frees on this thread while the hot paths run.
+    let calls = allocator_calls(|| {
         for ((a, t), p) in answers.iter_mut().zip(&mut tensions).zip(&poses) {
             *a = is_feasible_at_pose(robot, p, load).unwrap();
             centroid_tensions_at_pose(robot, p, load, t)
@@ -75,13 +68,7 @@ fn the_centroid_distribution_feasibility_and_the_wrench_columns_allocate_nothing
                 .unwrap();
             robot.fill_wrench_matrix(p, &mut j).unwrap();
         }
-        let c = region.change();
-        let least = change.get_or_insert(c);
-        if c.allocations + c.reallocations < least.allocations + least.reallocations {
-            *least = c;
-        }
-    }
-    let change = change.unwrap();
+    });
 
     assert_eq!(answers.as_slice(), expected.as_slice());
     for (t, e) in tensions.iter().zip(&expected_tensions) {
@@ -90,13 +77,8 @@ fn the_centroid_distribution_feasibility_and_the_wrench_columns_allocate_nothing
     assert_eq!(j, robot.wrench_matrix(poses.last().unwrap()).unwrap());
     assert!(sum.is_finite());
     // The counter does count: building J as a matrix allocates.
-    let probe = Region::new(GLOBAL);
-    let built = robot.wrench_matrix(&pose).unwrap();
-    assert!(probe.change().allocations > 0);
-    assert_eq!(built.cable_count(), 8);
-    assert_eq!(
-        (change.allocations, change.reallocations),
-        (0, 0),
-        "the hot path allocated: {change:?}"
-    );
+    let mut built = None;
+    assert!(allocator_calls(|| built = Some(robot.wrench_matrix(&pose).unwrap())) > 0);
+    assert_eq!(built.unwrap().cable_count(), 8);
+    assert_eq!(calls, 0, "the hot path made {calls} allocator calls");
 }
