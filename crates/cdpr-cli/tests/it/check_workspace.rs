@@ -3,7 +3,6 @@
 //! the same thing; given what was lacking (the flag), the map runs; on the scene as it is,
 //! both say ok.
 
-use crate::common;
 use crate::common::*;
 use serde_json::{Value, json};
 use std::path::PathBuf;

@@ -1,7 +1,6 @@
 //! `cdpr clearance` end to end: the JSON keys, values against the S1 geometry, the swept
 //! variant, and exit status 2 for bad input.
 
-use crate::common;
 use crate::common::*;
 
 #[test]

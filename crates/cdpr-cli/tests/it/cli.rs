@@ -1,6 +1,5 @@
 //! The `cdpr` binary end to end: JSON keys and shapes, exit codes, error messages.
 
-use crate::common;
 use crate::common::*;
 
 use serde_json::Value;

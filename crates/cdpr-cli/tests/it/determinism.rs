@@ -4,7 +4,6 @@
 //! serde_json reads back from the shortest round-trip text it writes, so equal values are
 //! equal bits.
 
-use crate::common;
 use crate::common::*;
 
 use serde_json::Value;

@@ -1,7 +1,6 @@
 //! `cdpr import caspr`: each shipped CASPR model imports, checks and holds its weight at
 //! `q_initial`; bad model files exit 2 naming the file and line.
 
-use crate::common;
 use crate::common::*;
 
 use std::path::PathBuf;

@@ -2,7 +2,6 @@
 //! run together, `--tensions auto`, `--pose-name`, `clearance` naming its pose, and
 //! `--method`/`--policy` combinations that work or are refused.
 
-use crate::common;
 use crate::common::*;
 
 use serde_json::Value;

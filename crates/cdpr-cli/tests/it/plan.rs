@@ -1,7 +1,6 @@
 //! `cdpr plan` end to end: docs/scene-format.md's JSON keys, determinism by seed, exit 1 with the reason
 //! when there is no path, exit 2 for bad input.
 
-use crate::common;
 use crate::common::*;
 
 use serde_json::Value;

@@ -3,7 +3,6 @@
 //! every cable keeps `D_min`, re-checked here every millimetre with this file's own
 //! point–cylinder distance; and settings a plan does not read are reported.
 
-use crate::common;
 use crate::common::*;
 
 use nalgebra::Vector3;

@@ -3,7 +3,6 @@
 //! the closed stdout, the non-finite "success", `check` disagreeing with the other
 //! subcommands, the messages — and the output rule over every subcommand and fixture.
 
-use crate::common;
 use crate::common::*;
 
 use serde_json::{Value, json};

@@ -1,7 +1,6 @@
 //! `cdpr run` end to end: a task whose walk reconfigures once and re-verifies, the
 //! printed S1 goal that no anchor can serve, and reach boxes shrunk to points.
 
-use crate::common;
 use crate::common::*;
 
 use serde_json::Value;

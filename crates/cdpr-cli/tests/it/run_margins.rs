@@ -5,7 +5,6 @@
 //! cable pairs, cables in the platform, tensions along each segment, anchors in their
 //! boxes, anchor moves and the platform.
 
-use crate::common;
 use crate::common::*;
 
 use serde_json::Value;

@@ -1,7 +1,6 @@
 //! `cdpr tension` end to end: the JSON keys of docs/scene-format.md, both polygon methods agreeing,
 //! the r = 1 interval, exit 1 with a status when infeasible, exit 2 for bad input.
 
-use crate::common;
 use crate::common::*;
 
 use serde_json::Value;

@@ -3,7 +3,6 @@
 //! bad inputs (a plan of another scene, a run of another robot) that exit 2.
 //! The page in a real browser is tested by `.ci/browser-test`.
 
-use crate::common;
 use crate::common::*;
 
 use serde_json::{Value, json};

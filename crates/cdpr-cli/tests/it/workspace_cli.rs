@@ -2,8 +2,6 @@
 //! the scene's `workspace_analysis` section, the time limit, and exit 2 naming the field
 //! for bad input.
 
-use crate::common;
-
 use crate::common::{cdpr, numbers};
 use serde_json::{Value, json};
 use std::path::PathBuf;

@@ -1,7 +1,6 @@
 //! Malformed, wrong and unsupported models are refused with the element and the line at
 //! fault; none of them imports as a different robot.
 
-use crate::common;
 use crate::common::*;
 
 use cdpr_import::caspr::{ImportOptions, import, import_files};

@@ -2,7 +2,6 @@
 //! what the importer writes today, and the imported IPAnema 1 has the wrench matrix of
 //! `fixtures/s2_ipanema1.json`.
 
-use crate::common;
 use crate::common::*;
 
 use cdpr_import::caspr::{ImportOptions, JointType, import_files};

@@ -8,7 +8,6 @@
 //! `(y, z, x)` and `(x, z, −y)` of CASPR's; cable lengths, which no choice of axes
 //! changes, are compared too.
 
-use crate::common;
 use crate::common::*;
 
 use cdpr_import::caspr::{ImportOptions, import};

@@ -1,8 +1,6 @@
 //! Property tests on random robots with redundancy r = 1, 2, 3 (6-DOF with 7/8/9 cables,
 //! translational and planar 3-DOF with 4/5/6 cables): every identity of docs/conventions.md, "Tension distribution" that could fail.
 
-use crate::common;
-
 use crate::common::{Case, case};
 use cdpr_model::{Load, MotionPattern};
 use cdpr_tension::polygon::{clip, pairwise_hull};

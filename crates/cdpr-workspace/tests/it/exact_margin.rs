@@ -6,8 +6,6 @@
 //! Degenerate cases, skipped and counted: `σ_min(J) < 1e-6·σ_max(J)` (near rank loss, where
 //! the two coordinates' pivot tests may disagree on "rank-deficient").
 
-use crate::common;
-
 use crate::common::{random_pose, random_robot};
 use cdpr_model::{Load, MotionPattern};
 use cdpr_tension::NullSpace;

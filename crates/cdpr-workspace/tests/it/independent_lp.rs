@@ -3,8 +3,6 @@
 //! `t_min + s ≤ t ≤ t_max − s`; and `max s` s.t. `J t = 0`, `s ≤ t ≤ 1`), for random
 //! robots of every motion pattern with m = n+1 … n+4 cables.
 
-use crate::common;
-
 use crate::common::{random_pose, random_robot};
 use cdpr_model::{Load, MotionPattern};
 use cdpr_workspace::{Condition, StaticFeasibility, WrenchClosure};
