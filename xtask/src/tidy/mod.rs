@@ -49,6 +49,7 @@ pub fn check_all(root: &Path) -> Vec<String> {
     problems.extend(shipped_scenes_match_the_fixtures(root));
     problems.extend(scene_schema_is_current(root));
     problems.extend(integration_tests_are_one_binary(root));
+    problems.extend(readme_names_every_crate(root));
     problems
 }
 
@@ -135,6 +136,33 @@ pub fn architecture_names_every_crate(root: &Path) -> Vec<String> {
             }
         }
     }
+    problems
+}
+
+/// README.md's crate table (rows starting `` | `cdpr-… ` | ``) has a row for every crate
+/// under `crates/`, and no row for a crate that does not exist.
+pub fn readme_names_every_crate(root: &Path) -> Vec<String> {
+    let readme = fs::read_to_string(root.join("README.md")).unwrap_or_default();
+    let rows: Vec<&str> = readme
+        .lines()
+        .filter_map(|l| {
+            l.strip_prefix("| `")?
+                .split_once("` |")
+                .map(|(name, _)| name)
+        })
+        .filter(|name| name.starts_with("cdpr-"))
+        .collect();
+    let crates = crate_names(root);
+    let mut problems: Vec<String> = crates
+        .iter()
+        .filter(|c| !rows.contains(&c.as_str()))
+        .map(|c| format!("README.md's crate table has no row for `{c}`"))
+        .collect();
+    problems.extend(
+        rows.iter()
+            .filter(|r| !crates.iter().any(|c| c == *r))
+            .map(|r| format!("README.md's crate table names `{r}`, which is not under crates/")),
+    );
     problems
 }
 
@@ -250,6 +278,30 @@ pub(crate) mod tests {
     #[test]
     fn crate_sources_are_at_most_600_lines() {
         assert_clean(source_files_are_short(&repo_root()));
+    }
+
+    #[test]
+    fn readme_table_names_every_crate() {
+        assert_clean(readme_names_every_crate(&repo_root()));
+    }
+
+    #[test]
+    fn the_readme_check_sees_a_missing_and_a_stale_row() {
+        let dir = scratch_dir("tidy-readme-table");
+        write(&dir, "crates/cdpr-a/Cargo.toml", "");
+        write(&dir, "crates/cdpr-b/Cargo.toml", "");
+        write(
+            &dir,
+            "README.md",
+            "| crate | what |\n|---|---|\n| `cdpr-a` | a |\n| `cdpr-gone` | g |\n",
+        );
+        let problems = readme_names_every_crate(&dir);
+        fs::remove_dir_all(&dir).ok();
+        assert_eq!(problems.len(), 2, "{problems:?}");
+        assert!(
+            problems[0].contains("cdpr-b") && problems[1].contains("cdpr-gone"),
+            "{problems:?}"
+        );
     }
 
     #[test]
