@@ -9,7 +9,7 @@
 //! `#[serde(deserialize_with = …)]`; [`read_array`] is the one reader they share, public so
 //! that the layers above read their own arrays (the planner's `band`) alike.
 
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 use serde::de::{DeserializeSeed, Deserializer, Error as _, IgnoredAny, SeqAccess, Visitor};
 use std::fmt;
 
@@ -137,6 +137,61 @@ pub(crate) fn positions<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<Vector3<f
         .map(|v| v.into_iter().map(Vector3::from).collect())
 }
 
+/// What a row of the inertia tensor is, as its messages say it.
+const INERTIA_ROW: &str = "[I_r0, I_r1, I_r2] in kg·m² (a row of the inertia tensor)";
+
+/// The three rows of a 3 × 3 tensor, each read by [`Numbers`].
+#[derive(Clone, Copy)]
+struct Rows;
+
+impl<'de> DeserializeSeed<'de> for Rows {
+    type Value = Matrix3<f64>;
+    fn deserialize<D: Deserializer<'de>>(self, d: D) -> Result<Matrix3<f64>, D::Error> {
+        d.deserialize_seq(self)
+    }
+}
+
+impl<'de> Visitor<'de> for Rows {
+    type Value = Matrix3<f64>;
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("3 rows [[Ixx, Ixy, Ixz], [Ixy, Iyy, Iyz], [Ixz, Iyz, Izz]] in kg·m²")
+    }
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Matrix3<f64>, A::Error> {
+        let mut rows = Vec::with_capacity(3);
+        while let Some(row) = seq.next_element_seed(Numbers::<3> { what: INERTIA_ROW })? {
+            rows.push(row);
+        }
+        match rows.as_slice() {
+            [a, b, c] => Ok(Matrix3::new(
+                a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2],
+            )),
+            _ => Err(A::Error::custom(format_args!(
+                "expected 3 rows [[Ixx, Ixy, Ixz], [Ixy, Iyy, Iyz], [Ixz, Iyz, Izz]] in kg·m², \
+                 got {}",
+                rows.len()
+            ))),
+        }
+    }
+}
+
+/// An optional inertia tensor `[[Ixx, Ixy, Ixz], [Ixy, Iyy, Iyz], [Ixz, Iyz, Izz]]` in
+/// kg·m² (the platform's), row by row.
+pub(crate) fn optional_inertia<'de, D: Deserializer<'de>>(
+    d: D,
+) -> Result<Option<Matrix3<f64>>, D::Error> {
+    d.deserialize_option(Optional(Rows))
+}
+
+/// Writes an inertia tensor as [`optional_inertia`] reads it: three rows (nalgebra's own
+/// serialisation is one flat list in column order).
+pub(crate) fn serialize_optional_inertia<S: serde::Serializer>(
+    inertia: &Option<Matrix3<f64>>,
+    s: S,
+) -> Result<S::Ok, S::Error> {
+    let rows = inertia.map(|i| [0, 1, 2].map(|r| [i[(r, 0)], i[(r, 1)], i[(r, 2)]]));
+    serde::Serialize::serialize(&rows, s)
+}
+
 /// Euler angles `[α, β, γ]` in degrees.
 pub(crate) fn angles_deg<'de, D: Deserializer<'de>>(d: D) -> Result<Vector3<f64>, D::Error> {
     read_array::<D, 3>(d, "[α, β, γ] in degrees").map(Vector3::from)
@@ -199,6 +254,16 @@ mod tests {
             "box: expected 3 numbers [x, y, z] in m, got 2"
         );
         assert_eq!(
+            message::<Platform>(r#"{"mass": 1, "inertia": [[1, 0, 0], [0, 1, 0]]}"#),
+            "inertia: expected 3 rows [[Ixx, Ixy, Ixz], [Ixy, Iyy, Iyz], [Ixz, Iyz, Izz]] in \
+             kg·m², got 2"
+        );
+        assert_eq!(
+            message::<Platform>(r#"{"mass": 1, "inertia": [[1, 0, 0], [0, 1], [0, 0, 1]]}"#),
+            "inertia[1]: expected 3 numbers [I_r0, I_r1, I_r2] in kg·m² (a row of the \
+             inertia tensor), got 2"
+        );
+        assert_eq!(
             message::<ConvexSpec>(r#"{"points": [[0, 0, 0], [1, 0, 0, 0]]}"#),
             "points[1]: expected 3 numbers [x, y, z] in m, got 4"
         );
@@ -225,6 +290,14 @@ mod tests {
         assert_eq!(p.box_size, None);
         let p: Platform = parse_json(r#"{"mass": 1, "box": [1, 2, 3]}"#).unwrap();
         assert_eq!(p.box_size.unwrap().y, 2.0);
+        // The inertia reads row by row and writes back the same rows.
+        let text = r#"{"mass":1.0,"com":[0.0,0.0,0.0],"inertia":[[1.0,2.0,3.0],[2.0,5.0,6.0],[3.0,6.0,9.0]]}"#;
+        let p: Platform = parse_json(text).unwrap();
+        let i = p.inertia.unwrap();
+        assert_eq!((i[(0, 1)], i[(1, 2)], i[(2, 0)]), (2.0, 6.0, 3.0));
+        assert_eq!(serde_json::to_string(&p).unwrap(), text);
+        let p: Platform = parse_json(r#"{"mass": 1}"#).unwrap();
+        assert!(!serde_json::to_string(&p).unwrap().contains("inertia"));
         let c: ConvexSpec = parse_json(r#"{"points": [[0, 0, 0], [1, 2, 3]]}"#).unwrap();
         assert_eq!(c.points[1].z, 3.0);
         // Serialising writes what reading reads.

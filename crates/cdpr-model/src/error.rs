@@ -136,6 +136,19 @@ pub enum ModelError {
         /// The cable's index (0-based, as in the JSON path).
         cable: usize,
     },
+    /// A quantity defined for a platform at rest asked of a moving one: the external wrench
+    /// of a state with a non-zero twist or acceleration needs the platform's inertial
+    /// wrench, which is not modelled yet ([`crate::external`]).
+    #[error(
+        "the platform moves (twist {twist:?}, acceleration {acceleration:?}): its inertial \
+         wrench is not modelled yet, so the external wrench is defined at rest only"
+    )]
+    NotAtRest {
+        /// The state's twist `(v, ω)`, m/s and rad/s, world frame.
+        twist: [f64; 6],
+        /// The state's acceleration `(a, α)`, m/s² and rad/s², world frame.
+        acceleration: [f64; 6],
+    },
     /// The stiffness matrix cannot be inverted at this pose, so `δS = K⁻¹·δw` is undefined.
     #[error("stiffness matrix is singular at pose {pose}")]
     SingularStiffness {

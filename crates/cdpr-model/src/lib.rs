@@ -2,11 +2,13 @@
 //!
 //! The foundation of **cdpr**: the geometry and statics of a cable-driven parallel robot.
 //!
-//! - [`Robot`], [`Cable`], [`Platform`] and the three [`MotionPattern`]s;
-//! - [`Pose`] with Euler angles, `R = Rz(γ)·Ry(β)·Rx(α)`;
+//! - [`Robot`], [`Cable`], [`Platform`] (mass, centre of mass, inertia tensor, box) and the
+//!   three [`MotionPattern`]s;
+//! - [`Pose`] with Euler angles, `R = Rz(γ)·Ry(β)·Rx(α)`; the [`MotionState`] (pose,
+//!   [`Twist`], [`Acceleration`], world frame) and a [`Trajectory`] of states in time;
 //! - [`Kinematics`]: attachment points, cable lengths and unit vectors at a pose;
-//! - the wrench matrix [`WrenchMatrix`] `J` and the external wrench (gravity and load), with
-//!   equilibrium `J·t + w = 0`;
+//! - the wrench matrix [`WrenchMatrix`] `J` and the external wrench (gravity and load, a
+//!   function of the motion state; [`external`]), with equilibrium `J·t + w = 0`;
 //! - the stiffness [`Stiffness`] `K = K₁ + K₂` in twist and Euler coordinates, its scalar
 //!   [`StiffnessMeasure`]s and the pose change `δS = K⁻¹·δw`;
 //! - the [`Scene`]: the robot and its world (load, obstacles, workspace, task, named
@@ -51,26 +53,34 @@ pub mod budget;
 pub mod check;
 pub mod error;
 pub mod examples;
+pub mod external;
 pub mod forward;
 pub mod kinematics;
 pub mod limits;
 pub mod motion;
 pub mod obstacle;
+pub mod platform;
 pub mod pose;
 pub mod robot;
 pub mod scene;
+pub mod state;
 pub mod stiffness;
 pub mod task;
+pub mod trajectory;
 pub mod unbounded;
 pub mod wrench;
 
 pub use error::ModelError;
+pub use external::Load;
 pub use kinematics::Kinematics;
 pub use motion::MotionPattern;
 pub use obstacle::{CapsuleSpec, ConvexSpec, CuboidSpec, CylinderSpec, Obstacle, SphereSpec};
+pub use platform::Platform;
 pub use pose::Pose;
-pub use robot::{Aabb, Cable, Platform, Robot};
+pub use robot::{Aabb, Cable, Robot};
 pub use scene::{Scene, SceneError};
+pub use state::{Acceleration, MotionState, Twist};
 pub use stiffness::{CableLength, Stiffness, StiffnessMeasure};
 pub use task::{NamedPose, Task};
-pub use wrench::{Load, WrenchMatrix};
+pub use trajectory::{Trajectory, TrajectorySample};
+pub use wrench::WrenchMatrix;

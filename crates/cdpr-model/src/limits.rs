@@ -55,6 +55,13 @@ pub const MASS: Limit = Limit {
     max: 1e6,
     unit: "kg",
 };
+/// Entries of a platform's inertia tensor, kg·m²: a 1000 t platform 30 m across is
+/// about 10⁸; products of inertia may be negative.
+pub const INERTIA: Limit = Limit {
+    min: -1e12,
+    max: 1e12,
+    unit: "kg*m^2",
+};
 /// Components of gravity, m/s².
 pub const GRAVITY: Limit = Limit {
     min: -1e3,

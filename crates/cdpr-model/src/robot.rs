@@ -4,12 +4,15 @@
 
 use crate::check::check_finite;
 use crate::error::ModelError;
+use crate::external::{self, Load};
 use crate::kinematics::Kinematics;
 use crate::limits::{self, check_range, check_range_vec};
 use crate::motion::MotionPattern;
+use crate::platform::Platform;
 use crate::pose::Pose;
+use crate::state::MotionState;
 use crate::stiffness::{CableLength, Stiffness};
-use crate::wrench::{self, Load, WrenchMatrix};
+use crate::wrench::{self, WrenchMatrix};
 use nalgebra::{DVector, Matrix3, Vector3};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
@@ -43,48 +46,6 @@ pub struct Cable {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     #[schemars(transform = limits::AXIAL_STIFFNESS.schema_range())]
     pub ea: Option<f64>,
-}
-
-/// The moving platform: a rigid body with a mass, a centre of mass and, for collision
-/// checks, an optional box shape aligned with the platform frame, centred on its origin or
-/// at `box_center`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
-#[serde(deny_unknown_fields)]
-pub struct Platform {
-    /// Mass, kilograms (> 0).
-    #[schemars(transform = limits::MASS.schema_range())]
-    pub mass: f64,
-    /// Centre of mass in the platform frame, metres.
-    #[serde(
-        default = "Vector3::<f64>::zeros",
-        deserialize_with = "crate::arrays::position"
-    )]
-    #[schemars(with = "[f64; 3]", transform = limits::COORDINATE.schema_range())]
-    pub com: Vector3<f64>,
-    /// Full side lengths of the platform's box along its X, Y, Z axes, metres; the box is
-    /// centred at [`Platform::box_center`].
-    #[serde(
-        rename = "box",
-        default,
-        skip_serializing_if = "Option::is_none",
-        deserialize_with = "crate::arrays::optional_position"
-    )]
-    #[schemars(with = "Option<[f64; 3]>", transform = limits::SIZE.schema_range())]
-    pub box_size: Option<Vector3<f64>>,
-    /// Centre of the platform's box in the platform frame, metres (`box_center`; default
-    /// the origin): the box is the points `box_center + x`, `|x_k| ≤ box[k]/2`. Without a
-    /// box it has no effect.
-    #[serde(
-        default = "Vector3::<f64>::zeros",
-        skip_serializing_if = "is_origin",
-        deserialize_with = "crate::arrays::position"
-    )]
-    #[schemars(with = "[f64; 3]", transform = limits::COORDINATE.schema_range())]
-    pub box_center: Vector3<f64>,
-}
-
-fn is_origin(v: &Vector3<f64>) -> bool {
-    *v == Vector3::zeros()
 }
 
 /// An axis-aligned box `[min, max]` in the world frame, metres. A flat side
@@ -154,7 +115,8 @@ impl Aabb {
 /// A cable robot: a platform held by `m` cables, moving in one [`MotionPattern`].
 ///
 /// Build one from a scene file with [`Scene::from_json_str`](crate::Scene::from_json_str),
-/// or directly and then call [`Robot::validate`].
+/// or with [`Robot::new`] and the `with_*` methods (the struct is `#[non_exhaustive]`, so
+/// a new field does not break its users) and then call [`Robot::validate`].
 ///
 /// # Example
 /// ```
@@ -167,19 +129,19 @@ impl Aabb {
 ///     t_max: 300.0,
 ///     ea: Some(1.0e4),
 /// };
-/// let robot = Robot {
-///     name: "point robot".into(),
-///     motion: MotionPattern::Translational3,
-///     gravity: Vector3::new(0.0, 0.0, 9.81),
-///     platform: Platform { mass: 1.0, com: Vector3::zeros(), box_size: None, box_center: Vector3::zeros() },
-///     cables: vec![corner(0.0, 0.0), corner(2.0, 0.0), corner(2.0, 1.5), corner(0.0, 1.5)],
-///     reach: None,
-/// };
+/// let robot = Robot::new(
+///     "point robot",
+///     MotionPattern::Translational3,
+///     Platform::new(1.0, Vector3::zeros()),
+///     vec![corner(0.0, 0.0), corner(2.0, 0.0), corner(2.0, 1.5), corner(0.0, 1.5)],
+/// )
+/// .with_gravity(Vector3::new(0.0, 0.0, 9.81));
 /// robot.validate().unwrap();
 /// assert_eq!(robot.redundancy(), 1);
 /// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
+#[non_exhaustive]
 pub struct Robot {
     /// A human-readable name.
     pub name: String,
@@ -207,6 +169,66 @@ fn default_gravity() -> Vector3<f64> {
 }
 
 impl Robot {
+    /// A robot named `name` moving in `motion`, with `platform` and `cables` (in order),
+    /// under the default gravity `(0, 0, −9.81)` m/s² and without reach boxes. Not
+    /// validated: see [`Robot::validate`].
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_model::{MotionPattern, Platform, Robot};
+    /// use nalgebra::Vector3;
+    /// let robot = Robot::new("empty", MotionPattern::Spatial6, Platform::new(1.0, Vector3::zeros()), vec![]);
+    /// assert_eq!((robot.gravity.z, robot.cable_count(), robot.reach.is_none()), (-9.81, 0, true));
+    /// assert!(robot.validate().is_err()); // no cables
+    /// ```
+    pub fn new(
+        name: impl Into<String>,
+        motion: MotionPattern,
+        platform: Platform,
+        cables: Vec<Cable>,
+    ) -> Self {
+        Self {
+            name: name.into(),
+            motion,
+            gravity: default_gravity(),
+            platform,
+            cables,
+            reach: None,
+        }
+    }
+
+    /// This robot under gravity `gravity` (world frame, m/s²).
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_model::{MotionPattern, Platform, Robot};
+    /// use nalgebra::Vector3;
+    /// let robot = Robot::new("r", MotionPattern::Spatial6, Platform::new(1.0, Vector3::zeros()), vec![])
+    ///     .with_gravity(Vector3::new(0.0, -9.81, 0.0));
+    /// assert_eq!(robot.gravity.y, -9.81);
+    /// ```
+    pub fn with_gravity(mut self, gravity: Vector3<f64>) -> Self {
+        self.gravity = gravity;
+        self
+    }
+
+    /// This robot made reconfigurable: anchor `i` may move in `reach[i]` (one box per
+    /// cable, checked by [`Robot::validate`]).
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_model::{Aabb, MotionPattern, Platform, Robot};
+    /// use nalgebra::Vector3;
+    /// let reach = vec![Aabb::new(Vector3::zeros(), Vector3::new(1.0, 1.0, 0.0))];
+    /// let robot = Robot::new("r", MotionPattern::Spatial6, Platform::new(1.0, Vector3::zeros()), vec![])
+    ///     .with_reach(reach.clone());
+    /// assert_eq!(robot.reach, Some(reach));
+    /// ```
+    pub fn with_reach(mut self, reach: Vec<Aabb>) -> Self {
+        self.reach = Some(reach);
+        self
+    }
+
     /// Number of cables `m`.
     pub fn cable_count(&self) -> usize {
         self.cables.len()
@@ -253,23 +275,14 @@ impl Robot {
     }
 
     /// Checks every field: at least `n` cables; finite numbers; `0 ≤ t_min < t_max`;
-    /// `ea > 0`; `mass > 0`; positive box sides; one non-empty reach box per cable.
+    /// `ea > 0`; the platform ([`Platform::validate`]: mass, box, inertia); one non-empty
+    /// reach box per cable.
     ///
     /// # Errors
     /// The first problem found, with the JSON path of the field (`robot.cables[3].t_min`).
     pub fn validate(&self) -> Result<(), ModelError> {
         check_range_vec("robot.gravity", &self.gravity, limits::GRAVITY)?;
-        let p = &self.platform;
-        check_range("robot.platform.mass", p.mass, limits::MASS)?;
-        check_range_vec("robot.platform.com", &p.com, limits::COORDINATE)?;
-        if let Some(size) = &p.box_size {
-            check_range_vec("robot.platform.box", size, limits::SIZE)?;
-        }
-        check_range_vec(
-            "robot.platform.box_center",
-            &p.box_center,
-            limits::COORDINATE,
-        )?;
+        self.platform.validate(self.motion)?;
         if self.cables.len() < self.dof() {
             return Err(ModelError::TooFewCables {
                 cables: self.cables.len(),
@@ -324,8 +337,8 @@ impl Robot {
 ///
 /// Every quantity of the robot at one pose, in one place. Each method delegates to the
 /// module that owns the concept (as nalgebra's `Matrix::qr` calls `QR::new`): the cable
-/// geometry to [`crate::kinematics`], the wrench matrix and the external wrench to
-/// [`crate::wrench`], the stiffness to [`crate::stiffness`].
+/// geometry to [`crate::kinematics`], the wrench matrix to [`crate::wrench`], the external
+/// wrench to [`crate::external`], the stiffness to [`crate::stiffness`].
 impl Robot {
     /// The cable geometry at `pose`.
     ///
@@ -433,13 +446,23 @@ impl Robot {
     }
 
     /// The spatial external wrench `w = (m·g + f, (R·c) × m·g + μ)` (6 entries, N and N·m)
-    /// acting on the platform at `pose`: gravity at the centre of mass `c` plus `load`.
+    /// acting on the platform at rest at `pose`: gravity at the centre of mass `c` plus
+    /// `load` ([`crate::external`]).
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_model::{Load, Pose, Scene};
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S2_IPANEMA1).unwrap();
+    /// let w = scene.robot.spatial_external_wrench(&Pose::from_array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0]), &Load::default());
+    /// assert_eq!(w[2], scene.robot.platform.mass * scene.robot.gravity.z);
+    /// ```
     pub fn spatial_external_wrench(&self, pose: &Pose, load: &Load) -> [f64; 6] {
-        wrench::spatial_external_wrench(self, pose, load)
+        external::spatial_external_wrench(self, pose, load)
     }
 
     /// The external wrench `w` (`n` entries) in the rows of this robot's motion pattern
-    /// (see [`MotionPattern::spatial_components`]). Equilibrium is `J·t + w = 0`.
+    /// (see [`MotionPattern::spatial_components`]), the platform at rest at `pose`.
+    /// Equilibrium is `J·t + w = 0`.
     ///
     /// # Example
     /// ```
@@ -450,7 +473,56 @@ impl Robot {
     /// assert_eq!(w.as_slice(), &[0.0, 0.0, 9.81]);
     /// ```
     pub fn external_wrench(&self, pose: &Pose, load: &Load) -> DVector<f64> {
-        wrench::external_wrench(self, pose, load)
+        external::external_wrench(self, pose, load)
+    }
+
+    /// The spatial external wrench at a motion state (6 entries, N and N·m): the wrench
+    /// that acts on the platform besides the cables, so that `J·t + w = 0` holds at the
+    /// state. At rest it is [`Robot::spatial_external_wrench`] at the state's pose, bit
+    /// for bit; the inertial (d'Alembert) part of a moving state is the dynamics' hook
+    /// ([`crate::external`]).
+    ///
+    /// # Errors
+    /// [`ModelError::NonFinitePose`] or [`ModelError::NonFinite`] for a NaN or infinite
+    /// state; [`ModelError::NotAtRest`] for a state that moves (its inertial wrench is not
+    /// modelled yet).
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_model::{Load, MotionState, Pose, Scene};
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S2_IPANEMA1).unwrap();
+    /// let pose = Pose::from_array([0.1, 0.1, 0.8, 0.05, 0.05, 0.05]);
+    /// let w = scene.robot.spatial_external_wrench_at(&MotionState::at_rest(pose), &scene.load).unwrap();
+    /// assert_eq!(w, scene.robot.spatial_external_wrench(&pose, &scene.load));
+    /// ```
+    pub fn spatial_external_wrench_at(
+        &self,
+        state: &MotionState,
+        load: &Load,
+    ) -> Result<[f64; 6], ModelError> {
+        external::spatial_external_wrench_at(self, state, load)
+    }
+
+    /// [`Robot::spatial_external_wrench_at`] in the rows of this robot's motion pattern
+    /// (`n` entries): at rest, [`Robot::external_wrench`] at the state's pose, bit for bit.
+    ///
+    /// # Errors
+    /// As [`Robot::spatial_external_wrench_at`].
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_model::{Load, MotionState, Pose, Scene};
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S1_PAPER).unwrap();
+    /// let pose = Pose::from_array([1.0, 0.75, 1.0, 0.0, 0.0, 0.0]);
+    /// let w = scene.robot.external_wrench_at(&MotionState::at_rest(pose), &Load::default()).unwrap();
+    /// assert_eq!(w.as_slice(), &[0.0, 0.0, 9.81]);
+    /// ```
+    pub fn external_wrench_at(
+        &self,
+        state: &MotionState,
+        load: &Load,
+    ) -> Result<DVector<f64>, ModelError> {
+        external::external_wrench_at(self, state, load)
     }
 
     /// The stiffness at `pose` under tensions `t` (N, one per cable), with

@@ -12,12 +12,12 @@
 //! the one parser with JSON paths that every section uses.
 
 use crate::error::ModelError;
+use crate::external::Load;
 use crate::limits::{self, check_range_vec};
 use crate::obstacle::Obstacle;
 use crate::pose::Pose;
 use crate::robot::{Aabb, Robot};
 use crate::task::{NamedPose, Task};
-use crate::wrench::Load;
 use serde::de::{DeserializeOwned, DeserializeSeed, Deserializer, IgnoredAny, MapAccess, Visitor};
 use serde::{Deserialize, Serialize};
 use std::marker::PhantomData;

@@ -1,18 +1,17 @@
-//! The wrench (structure) matrix `J` and the external wrench `w` (gravity and load).
+//! The wrench (structure) matrix `J`.
 //!
 //! Equilibrium of the platform is `J·t + w = 0` (\[P2\] eq. 4), where `t` are the cable
-//! tensions and `w` the external wrench acting on the platform, gravity included. Called
-//! as [`Robot::wrench_matrix`] and [`Robot::external_wrench`] (in `robot.rs`, with the
+//! tensions and `w` the external wrench acting on the platform, gravity included
+//! ([`crate::external`]). Called as [`Robot::wrench_matrix`] (in `robot.rs`, with the
 //! robot's other methods).
 
 use crate::error::ModelError;
+use crate::external::Load;
 use crate::kinematics::Kinematics;
 use crate::motion::MotionPattern;
 use crate::pose::Pose;
 use crate::robot::Robot;
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix3xX, Matrix6xX, Vector3};
-use schemars::JsonSchema;
-use serde::{Deserialize, Serialize};
 
 /// The wrench matrix `J` (`n × m`): column `i` is the unit wrench that cable `i` applies
 /// to the platform per newton of tension.
@@ -93,27 +92,6 @@ impl WrenchMatrix {
         let d = self.to_dmatrix();
         d.row_iter().map(|r| r.iter().copied().collect()).collect()
     }
-}
-
-/// A wrench `(f, μ)` given in a scene file besides gravity: force (N) at the platform's
-/// reference point and moment (N·m), both in the world frame.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize, JsonSchema)]
-#[serde(deny_unknown_fields)]
-pub struct Load {
-    /// Force, newtons.
-    #[serde(
-        default = "Vector3::<f64>::zeros",
-        deserialize_with = "crate::arrays::force"
-    )]
-    #[schemars(with = "[f64; 3]", transform = crate::limits::FORCE.schema_range())]
-    pub force: Vector3<f64>,
-    /// Moment about the platform's reference point, newton-metres.
-    #[serde(
-        default = "Vector3::<f64>::zeros",
-        deserialize_with = "crate::arrays::moment"
-    )]
-    #[schemars(with = "[f64; 3]", transform = crate::limits::MOMENT.schema_range())]
-    pub moment: Vector3<f64>,
 }
 
 impl Kinematics {
@@ -222,8 +200,9 @@ pub(crate) fn for_each_wrench_column(
     columns_with_rotation(robot, &pose.position, &pose.rotation(), f)
 }
 
-/// [`for_each_wrench_column`] and [`spatial_external_wrench`] from one evaluation of
-/// `R(pose)` (its three `sin_cos` are the dearest part of either)
+/// [`for_each_wrench_column`] and the static external wrench
+/// ([`crate::external::static_wrench`], the one place it is written) from one evaluation
+/// of `R(pose)` (its three `sin_cos` are the dearest part of either)
 /// ([`Robot::for_each_wrench_column_with_external_wrench`]); the same values as the two
 /// calls.
 pub(crate) fn for_each_wrench_column_with_external_wrench(
@@ -237,7 +216,7 @@ pub(crate) fn for_each_wrench_column_with_external_wrench(
     }
     let rotation = pose.rotation();
     columns_with_rotation(robot, &pose.position, &rotation, f)?;
-    Ok(spatial_wrench_with_rotation(robot, &rotation, load))
+    Ok(crate::external::static_wrench(robot, &rotation, load))
 }
 
 /// The loop of [`for_each_wrench_column`] for a finite pose given as `p` and `R`.
@@ -273,28 +252,4 @@ fn columns_with_rotation(
         f(i, &col[..n]);
     }
     Ok(())
-}
-
-/// The spatial external wrench `w = (m·g + f, (R·c) × m·g + μ)` on `robot`'s platform at
-/// `pose` ([`Robot::spatial_external_wrench`]).
-pub(crate) fn spatial_external_wrench(robot: &Robot, pose: &Pose, load: &Load) -> [f64; 6] {
-    spatial_wrench_with_rotation(robot, &pose.rotation(), load)
-}
-
-/// [`spatial_external_wrench`] with the platform's orientation given as `R`.
-#[inline(always)]
-fn spatial_wrench_with_rotation(robot: &Robot, rotation: &Matrix3<f64>, load: &Load) -> [f64; 6] {
-    let weight = robot.gravity * robot.platform.mass;
-    let lever = rotation * robot.platform.com;
-    let f = weight + load.force;
-    let mu = lever.cross(&weight) + load.moment;
-    [f.x, f.y, f.z, mu.x, mu.y, mu.z]
-}
-
-/// The rows of [`spatial_external_wrench`] that `robot`'s motion pattern keeps
-/// ([`Robot::external_wrench`]).
-pub(crate) fn external_wrench(robot: &Robot, pose: &Pose, load: &Load) -> DVector<f64> {
-    let full = spatial_external_wrench(robot, pose, load);
-    let rows = robot.motion.spatial_components();
-    DVector::from_iterator(rows.len(), rows.iter().map(|&k| full[k]))
 }

@@ -43,14 +43,12 @@
 //!         }
 //!     })
 //!     .collect();
-//! let robot = Robot {
-//!     name: "IPAnema-like".into(),
-//!     motion: MotionPattern::Spatial6,
-//!     gravity: Vector3::new(0.0, 0.0, -9.81),
-//!     platform: Platform { mass: 1.0, com: Vector3::zeros(), box_size: None, box_center: Vector3::zeros() },
+//! let robot = Robot::new(
+//!     "IPAnema-like",
+//!     MotionPattern::Spatial6,
+//!     Platform::new(1.0, Vector3::zeros()),
 //!     cables,
-//!     reach: None,
-//! };
+//! );
 //! let load = Load { force: Vector3::new(300.0, 300.0, 300.0), moment: Vector3::new(10.0, 10.0, 10.0) };
 //! let d5 = 5f64.to_radians();
 //! let pose = Pose::from_array([0.1, 0.1, 0.8, d5, d5, d5]);

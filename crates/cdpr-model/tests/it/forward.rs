@@ -36,19 +36,12 @@ fn robot(motion: MotionPattern, jitter: &[[f64; 6]]) -> Robot {
             }
         })
         .collect();
-    Robot {
-        name: "random".into(),
+    Robot::new(
+        "random",
         motion,
-        gravity: Vector3::new(0.0, 0.0, -9.81),
-        platform: Platform {
-            mass: 1.0,
-            com: Vector3::zeros(),
-            box_size: None,
-            box_center: Vector3::zeros(),
-        },
+        Platform::new(1.0, Vector3::zeros()),
         cables,
-        reach: None,
-    }
+    )
 }
 
 fn jitters(m: usize) -> impl Strategy<Value = Vec<[f64; 6]>> {

@@ -54,19 +54,7 @@ fn case() -> impl Strategy<Value = Case> {
             0.5..5.0f64,
         )
             .prop_map(move |(cables, p, euler, tensions, com, mass)| Case {
-                robot: Robot {
-                    name: "random".into(),
-                    motion,
-                    gravity: Vector3::new(0.0, 0.0, -9.81),
-                    platform: Platform {
-                        mass,
-                        com,
-                        box_size: None,
-                        box_center: Vector3::zeros(),
-                    },
-                    cables,
-                    reach: None,
-                },
+                robot: Robot::new("random", motion, Platform::new(mass, com), cables),
                 pose: Pose::new(p, euler),
                 tensions,
             })
@@ -311,17 +299,11 @@ proptest! {
 
 #[test]
 fn zero_length_cable_names_the_cable_and_the_pose() {
-    let robot = Robot {
-        name: "degenerate".into(),
-        motion: MotionPattern::Translational3,
-        gravity: Vector3::new(0.0, 0.0, 9.81),
-        platform: Platform {
-            mass: 1.0,
-            com: Vector3::zeros(),
-            box_size: None,
-            box_center: Vector3::zeros(),
-        },
-        cables: (0..4)
+    let robot = Robot::new(
+        "degenerate",
+        MotionPattern::Translational3,
+        Platform::new(1.0, Vector3::zeros()),
+        (0..4)
             .map(|i| Cable {
                 anchor: Vector3::new(i as f64, 0.0, 0.0),
                 attachment: Vector3::zeros(),
@@ -330,8 +312,8 @@ fn zero_length_cable_names_the_cable_and_the_pose() {
                 ea: Some(1e4),
             })
             .collect(),
-        reach: None,
-    };
+    )
+    .with_gravity(Vector3::new(0.0, 0.0, 9.81));
     let pose = Pose::from_position(Vector3::new(2.0, 0.0, 0.0));
     let err = robot.kinematics(&pose).unwrap_err();
     assert_eq!(

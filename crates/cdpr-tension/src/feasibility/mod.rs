@@ -92,13 +92,12 @@ impl TensionProblem {
 ///     anchor: Vector3::new(x, y, 2.0), attachment: Vector3::zeros(),
 ///     t_min: 1.0, t_max: 100.0, ea: Some(1e5),
 /// };
-/// let robot = Robot {
-///     name: "hanging point".into(), motion: MotionPattern::Translational3,
-///     gravity: Vector3::new(0.0, 0.0, -9.81),
-///     platform: Platform { mass: 1.0, com: Vector3::zeros(), box_size: None, box_center: Vector3::zeros() },
-///     cables: vec![cable(1.0, 1.0), cable(-1.0, 1.0), cable(-1.0, -1.0), cable(1.0, -1.0)],
-///     reach: None,
-/// };
+/// let robot = Robot::new(
+///     "hanging point",
+///     MotionPattern::Translational3,
+///     Platform::new(1.0, Vector3::zeros()),
+///     vec![cable(1.0, 1.0), cable(-1.0, 1.0), cable(-1.0, -1.0), cable(1.0, -1.0)],
+/// );
 /// let pose = Pose::from_position(Vector3::new(0.0, 0.0, 1.0));
 /// let w = robot.external_wrench(&pose, &Load::default());
 /// assert!(is_wrench_feasible(&robot, &pose, w.as_slice()).unwrap());

@@ -109,19 +109,12 @@ pub fn case(seed: u64, motion: MotionPattern, m: usize) -> Option<Case> {
             }
         })
         .collect();
-    let robot = Robot {
-        name: format!("random {seed}"),
+    let robot = Robot::new(
+        format!("random {seed}"),
         motion,
-        gravity: Vector3::new(0.0, 0.0, -9.81),
-        platform: Platform {
-            mass: 1.0,
-            com: Vector3::zeros(),
-            box_size: None,
-            box_center: Vector3::zeros(),
-        },
+        Platform::new(1.0, Vector3::zeros()),
         cables,
-        reach: None,
-    };
+    );
     let pose = Pose::from_array([
         g.uniform(-0.5, 0.5),
         g.uniform(-0.5, 0.5),

@@ -42,19 +42,13 @@ pub fn random_robot(rng: &mut ChaCha8Rng, motion: MotionPattern, m: usize) -> Ro
     } else {
         Vector3::new(0.0, 0.0, -9.81)
     };
-    Robot {
-        name: "random".into(),
+    Robot::new(
+        "random",
         motion,
-        gravity,
-        platform: Platform {
-            mass: rng.random_range(0.1..3.0),
-            com: Vector3::zeros(),
-            box_size: None,
-            box_center: Vector3::zeros(),
-        },
+        Platform::new(rng.random_range(0.1..3.0), Vector3::zeros()),
         cables,
-        reach: None,
-    }
+    )
+    .with_gravity(gravity)
 }
 
 /// A pose within 0.5 m of the origin and 0.3 rad of level, in the pattern's coordinates.
