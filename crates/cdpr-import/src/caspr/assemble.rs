@@ -46,9 +46,18 @@ pub(crate) fn import(
     let joint = body.joint;
     let axes = joint.axes();
     let robot = robot(&body, &set, options, &mut warnings);
-    robot.validate().map_err(|e| ImportError::Scene {
-        place: set.place.clone(),
-        source: SceneError::Invalid(e),
+    robot.validate().map_err(|e| {
+        // A tensor no rigid body has is the `<inertia>` element's fault.
+        let place = match (&body.inertia, SceneError::Invalid(e.clone()).path()) {
+            (Some((_, place)), Some(path)) if path.starts_with("robot.platform.inertia") => {
+                place.clone()
+            }
+            _ => set.place.clone(),
+        };
+        ImportError::Scene {
+            place,
+            source: SceneError::Invalid(e),
+        }
     })?;
 
     let mut poses: Vec<(NamedPose, Place)> = Vec::new();
@@ -214,19 +223,19 @@ fn robot(
         });
         size
     });
-    Robot {
-        name: format!("{}, CASPR cable set {}", body.name, set.id),
-        motion: body.joint.motion(),
-        gravity: axes * CASPR_GRAVITY,
-        platform: Platform {
-            mass: body.mass,
-            com: axes * body.com,
-            box_size: Some(box_size),
-            box_center: Vector3::zeros(),
-        },
+    let platform = Platform::new(body.mass, axes * body.com).with_box(box_size);
+    let platform = match &body.inertia {
+        // The link frame turned into cdpr's axes: `Q·I·Qᵀ`.
+        Some((i, _)) => platform.with_inertia(axes * i * axes.transpose()),
+        None => platform,
+    };
+    Robot::new(
+        format!("{}, CASPR cable set {}", body.name, set.id),
+        body.joint.motion(),
+        platform,
         cables,
-        reach: None,
-    }
+    )
+    .with_gravity(axes * CASPR_GRAVITY)
 }
 
 /// A named pose of CASPR coordinates.
@@ -382,9 +391,16 @@ fn notes(
                  (for collision checks only)."
             .into(),
     });
+    if body.inertia.is_some() {
+        notes.push(
+            "The inertia is CASPR's <inertia ref=\"com\">, about the centre of mass in the \
+             link frame (the platform frame)."
+                .into(),
+        );
+    }
     notes.push(
-        "Not imported (statics does not need them): inertia, the angle limits of q_min and \
-         q_max, end_location."
+        "Not imported (statics does not need them): the angle limits of q_min and q_max, \
+         end_location."
             .into(),
     );
     notes

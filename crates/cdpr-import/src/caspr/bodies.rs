@@ -1,11 +1,13 @@
 //! CASPR's bodies file: the one rigid link, its joint, `q_initial`, `q_min`/`q_max`, mass,
-//! centre of mass and parent location.
+//! centre of mass, inertia tensor about the centre of mass and parent location.
 //!
 //! ```text
 //! <bodies_system><links>
 //!   <link_rigid num="1" name="...">
 //!     <joint type="SPATIAL_EULER_XYZ" q_initial="..." q_min="..." q_max="..."/>
-//!     <physical><mass>..</mass><com_location>x y z</com_location>...</physical>
+//!     <physical><mass>..</mass><com_location>x y z</com_location>
+//!       <inertia ref="com"><Ixx>..</Ixx><Iyy>..</Iyy><Izz>..</Izz>
+//!         <Ixy>..</Ixy><Ixz>..</Ixz><Iyz>..</Iyz></inertia>...</physical>
 //!     <parent><num>0</num><location>x y z</location></parent>
 //!   </link_rigid>
 //! </links></bodies_system>
@@ -15,7 +17,7 @@ use super::Warning;
 use super::joint::{JointType, UNSUPPORTED_JOINTS};
 use super::xml::Xml;
 use crate::error::{ImportError, Input, Place};
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 use roxmltree::Node;
 
 /// A coordinate vector `q` as written in the file, with its place.
@@ -41,14 +43,18 @@ pub(crate) struct Body {
     pub mass: f64,
     /// Centre of mass in the joint frame, m.
     pub com: Vector3<f64>,
+    /// The `<inertia ref="com">` tensor about the centre of mass in the link (joint)
+    /// frame, kg·m², `[[Ixx, Ixy, Ixz], [Ixy, Iyy, Iyz], [Ixz, Iyz, Izz]]`, with the
+    /// element's place; `None` when the file gives none.
+    pub inertia: Option<(Matrix3<f64>, Place)>,
     /// The joint's `<parent><location>` in the world frame, m.
     pub parent_location: Vector3<f64>,
     /// Where the `<links>` element is.
     pub place: Place,
 }
 
-/// Children of `<physical>` that statics does not need.
-const PHYSICAL_IGNORED: &[&str] = &["end_location", "inertia"];
+/// Children of `<physical>` that cdpr does not need.
+const PHYSICAL_IGNORED: &[&str] = &["end_location"];
 
 /// Parses the bodies file.
 pub(crate) fn parse(text: &str, warnings: &mut Vec<Warning>) -> Result<Body, ImportError> {
@@ -138,9 +144,14 @@ pub(crate) fn parse(text: &str, warnings: &mut Vec<Warning>) -> Result<Body, Imp
         return Err(xml.invalid(mass_node, format!("the mass must be > 0 kg, got {mass}")));
     }
     let com = xml.child_vector(physical, "com_location")?;
+    let inertia = match Xml::child(physical, "inertia") {
+        Some(node) => Some((inertia(&xml, node)?, xml.place(node))),
+        None => None,
+    };
     for child in Xml::elements(physical) {
         let name = child.tag_name().name();
-        if !matches!(name, "mass" | "com_location") && !PHYSICAL_IGNORED.contains(&name) {
+        if !matches!(name, "mass" | "com_location" | "inertia") && !PHYSICAL_IGNORED.contains(&name)
+        {
             warnings.push(ignored(&xml, child));
         }
     }
@@ -169,9 +180,39 @@ pub(crate) fn parse(text: &str, warnings: &mut Vec<Warning>) -> Result<Body, Imp
         bounds,
         mass,
         com,
+        inertia,
         parent_location,
         place: xml.place(links),
     })
+}
+
+/// The tensor of `<inertia ref="com">`: its six entries `Ixx, Iyy, Izz, Ixy, Ixz, Iyz`
+/// (each required, one number each) as `[[Ixx, Ixy, Ixz], [Ixy, Iyy, Iyz], [Ixz, Iyz, Izz]]`.
+/// Another `ref` (or none) is refused: cdpr's tensor is the one about the centre of mass.
+fn inertia(xml: &Xml<'_, '_>, node: Node<'_, '_>) -> Result<Matrix3<f64>, ImportError> {
+    let reference = xml.required_attribute(node, "ref")?.trim();
+    if reference != "com" {
+        return Err(xml.unsupported(
+            node,
+            format!(
+                "ref = `{reference}`: cdpr imports the inertia about the centre of mass \
+                 (ref=\"com\")"
+            ),
+        ));
+    }
+    let entry = |name: &str| xml.child_number(node, name);
+    let (ixx, iyy, izz) = (entry("Ixx")?, entry("Iyy")?, entry("Izz")?);
+    let (ixy, ixz, iyz) = (entry("Ixy")?, entry("Ixz")?, entry("Iyz")?);
+    for child in Xml::elements(node) {
+        let name = child.tag_name().name();
+        if !matches!(name, "Ixx" | "Iyy" | "Izz" | "Ixy" | "Ixz" | "Iyz") {
+            return Err(xml.invalid(
+                child,
+                format!("<{name}> in <inertia>: expected Ixx, Iyy, Izz, Ixy, Ixz, Iyz"),
+            ));
+        }
+    }
+    Ok(Matrix3::new(ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz))
 }
 
 /// The `type` of `<joint>`, if cdpr imports it.

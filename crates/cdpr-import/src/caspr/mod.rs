@@ -9,6 +9,7 @@
 //! |---|---|
 //! | joint type | `robot.motion` ([`JointType`]: spatial6, translational3, planar3) |
 //! | `<mass>`, `<com_location>` | `robot.platform.mass`, `robot.platform.com` |
+//! | `<inertia ref="com">` `Ixx` … `Iyz` | `robot.platform.inertia` (about the COM, link frame; turned into cdpr's axes for the YZ and XZ planar joints) |
 //! | `<cable_ideal>` link 0 / link 1 `<location>` | `cables[i].anchor` / `cables[i].attachment` (joint frame) |
 //! | `force_min`, `force_max` | `cables[i].t_min`, `cables[i].t_max` |
 //! | `q_initial` | `poses[0]`, named `q_initial` |
@@ -21,8 +22,8 @@
 //! platform box ([`default_platform_box`]). What cdpr does not model — several links,
 //! spring or variable-stiffness cables, pulleys with a `cable_entry_vector`, spherical
 //! and other joints — is an [`ImportError::Unsupported`] naming the element and its line,
-//! never a silently different robot. Inertia, angle limits, `end_location`, velocities
-//! and times are not needed by statics and are not read.
+//! never a silently different robot. Angle limits, `end_location`, velocities and times
+//! are not needed by statics and are not read.
 
 mod assemble;
 mod bodies;

@@ -4,5 +4,6 @@
 
 mod common;
 mod errors;
+mod inertia;
 mod models;
 mod transform;
