@@ -258,6 +258,14 @@ impl Robot {
         self.parts().mass
     }
 
+    /// The platform's inertia tensor about its centre of mass, platform frame, (3, 3),
+    /// kg·m²: the scene's `robot.platform.inertia`, or its documented default (the solid
+    /// box's; zero without a box). Read-only.
+    #[getter]
+    fn inertia<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        convert::rows_out(py, core::platform_inertia(&self.robot).concat(), 3)
+    }
+
     /// A copy with the anchors moved: (m, 3), m, in the world frame.
     fn with_anchors(&self, py: Python<'_>, anchors: &Bound<'_, PyAny>) -> PyResult<Self> {
         let a = convert::points(anchors, "anchors")?;

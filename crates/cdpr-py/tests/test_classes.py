@@ -5,6 +5,7 @@ import json
 import pickle
 
 import numpy as np
+import pytest
 
 import cdpr
 from conftest import FIXTURES, fixture, scene_poses
@@ -54,6 +55,25 @@ def test_robot_from_arrays_is_the_file_robot(scene):
     s = scene.with_robot(built)
     p = scene_poses(scene, 5)
     np.testing.assert_array_equal(cdpr.tensions(s, p), cdpr.tensions(scene, p))
+
+
+def test_inertia_is_the_scenes_or_the_solid_boxs():
+    s = cdpr.Scene.load(fixture("s1_paper"))
+    text = json.loads(s.to_json())
+    platform = text["robot"]["platform"]
+    assert "inertia" not in platform and platform.get("box_center") is None
+    a, b, c = platform["box"]
+    box = np.diag([b * b + c * c, a * a + c * c, a * a + b * b]) * platform["mass"] / 12
+    np.testing.assert_allclose(s.robot.inertia, box, rtol=1e-15)
+    given = [[1.0, 0.1, 0.0], [0.1, 2.0, 0.0], [0.0, 0.0, 2.5]]
+    platform["inertia"] = given
+    t = cdpr.Scene.from_json(json.dumps(text))
+    assert t.robot.inertia.tolist() == given
+    assert json.loads(t.to_json())["robot"]["platform"]["inertia"] == given
+    platform["inertia"] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]  # not PSD
+    with pytest.raises(cdpr.BadInput) as e:
+        cdpr.Scene.from_json(json.dumps(text))
+    assert e.value.path == "robot.platform.inertia"
 
 
 def test_scalar_bounds_broadcast():

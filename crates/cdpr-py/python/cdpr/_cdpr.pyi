@@ -131,6 +131,14 @@ class Robot:
     def mass(self) -> float:
         """Platform mass, kg."""
 
+    @property
+    def inertia(self) -> _FloatArray:
+        """(3, 3) inertia tensor about the centre of mass, platform frame, kg·m².
+
+        The scene's ``robot.platform.inertia``, or its documented default (the solid box's;
+        zero without a box). Read-only.
+        """
+
     def with_anchors(self, anchors: ArrayLike) -> Robot:
         """A copy with the anchors moved: (m, 3), m, world frame."""
 

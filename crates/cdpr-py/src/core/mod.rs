@@ -253,6 +253,22 @@ pub fn robot_from_parts(p: &RobotParts) -> Result<Robot, BadInput> {
     Ok(file.scene.robot)
 }
 
+/// The platform's inertia tensor about its centre of mass, rows, kg·m²
+/// ([`cdpr_model::Platform::inertia_about_com`]: the scene's, or the solid box's default).
+///
+/// # Example
+/// ```
+/// use cdpr_py::core;
+/// let scene = core::scene_from_json(cdpr_model::examples::S1_PAPER).unwrap();
+/// // S1: a 1 kg box 0.2 × 0.2 × 0.1 m about its centre.
+/// let i = core::platform_inertia(&scene.scene.robot);
+/// assert!((i[2][2] - (0.04 + 0.04) / 12.0).abs() < 1e-15);
+/// ```
+pub fn platform_inertia(r: &Robot) -> [[f64; 3]; 3] {
+    let i = r.platform.inertia_about_com();
+    [0, 1, 2].map(|k| [i[(k, 0)], i[(k, 1)], i[(k, 2)]])
+}
+
 /// The robot's arrays.
 pub fn robot_parts(r: &Robot) -> RobotParts {
     let v = |x: &Vector3<f64>| [x[0], x[1], x[2]];
