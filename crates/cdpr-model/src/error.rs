@@ -140,14 +140,17 @@ pub enum ModelError {
     /// of a state with a non-zero twist or acceleration needs the platform's inertial
     /// wrench, which is not modelled yet ([`crate::external`]).
     #[error(
-        "the platform moves (twist {twist:?}, acceleration {acceleration:?}): its inertial \
-         wrench is not modelled yet, so the external wrench is defined at rest only"
+        "the platform moves (twist {:?}, acceleration {:?}): its inertial wrench is not \
+         modelled yet, so the external wrench is defined at rest only",
+        twist.to_array(),
+        acceleration.to_array()
     )]
     NotAtRest {
-        /// The state's twist `(v, ω)`, m/s and rad/s, world frame.
-        twist: [f64; 6],
+        /// The state's twist `(v, ω)`, m/s and rad/s, world frame (boxed: the error stays
+        /// small).
+        twist: Box<crate::state::Twist>,
         /// The state's acceleration `(a, α)`, m/s² and rad/s², world frame.
-        acceleration: [f64; 6],
+        acceleration: Box<crate::state::Acceleration>,
     },
     /// The stiffness matrix cannot be inverted at this pose, so `δS = K⁻¹·δw` is undefined.
     #[error("stiffness matrix is singular at pose {pose}")]

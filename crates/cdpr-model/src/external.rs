@@ -90,8 +90,8 @@ pub(crate) fn spatial_external_wrench_at(
     // The hook: `w − (M·ẍ + C·ẋ)` (the inertial wrench about the reference point, world
     // frame) goes here when the dynamics is modelled.
     Err(ModelError::NotAtRest {
-        twist: state.twist.to_array(),
-        acceleration: state.acceleration.to_array(),
+        twist: Box::new(state.twist),
+        acceleration: Box::new(state.acceleration),
     })
 }
 
