@@ -9,7 +9,7 @@
 //! (dumped by `cargo run -p cdpr-tension --example s2_qp_problem`).
 
 use cdpr_benches::{fixture, s2};
-use cdpr_model::{Cable, Pose, Scene, WrenchMatrix};
+use cdpr_model::{Pose, Scene, WrenchMatrix};
 use cdpr_tension::polygon::{clip, pairwise_hull};
 use cdpr_tension::{
     LpSolver, Method, NullSpace, Policy, TensionProblem, centroid_tensions_at_pose,
@@ -207,10 +207,7 @@ fn with_more_cables(
 ) -> TensionProblem {
     let more: Vec<_> = scene.robot.cables[..extra]
         .iter()
-        .map(|c| Cable {
-            anchor: to(c.anchor),
-            ..c.clone()
-        })
+        .map(|c| c.with_anchor(to(c.anchor)))
         .collect();
     scene.robot.cables.extend(more);
     TensionProblem::at_pose(&scene.robot, &pose, &scene.load).unwrap()

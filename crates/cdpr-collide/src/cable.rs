@@ -1,8 +1,12 @@
 //! Cables: the segment from anchor to attachment, the triangles a cable sweeps (\[P1\] §IV,
-//! Fig. 5), cable–cable distances and cable–platform interference.
+//! Fig. 5), cable–cable distances and cable–platform interference. The geometry is the
+//! model's ([`cdpr_model::cable`]: [`Cable::span`], [`Cable::attachment_point`],
+//! [`Cable::fixed_exit`]); this module turns it into collision bodies, in
+//! [`span_body`] for the span at a pose.
 //!
-//! - Platform moving, anchor `a` fixed: the attachment runs from `B(S₀)` to `B(S₁)`; for a
-//!   translation the cable sweeps exactly the triangle `(a, B(S₀), B(S₁))`. For a rotation
+//! - Platform moving, exit point `a` fixed (a point anchor, [`Cable::fixed_exit`]): the
+//!   attachment runs from `B(S₀)` to `B(S₁)`; for a translation the cable sweeps exactly
+//!   the triangle `(a, B(S₀), B(S₁))`. For a rotation
 //!   `B(s)` runs on an arc, and the motion is cut into `k` triangles with the margin
 //!   `δ = ‖b‖·(θ/k)²/8` (each cable point `a + λ·(B(s) − a)` is within `λ·δ ≤ δ` of a
 //!   triangle, by the bound of [`crate::swept`]).
@@ -14,7 +18,7 @@ use crate::distance::{SegmentDistance, segment_distance};
 use crate::error::{CollideError, check_point, check_pose};
 use crate::platform::PlatformShape;
 use crate::swept::{SweepOptions, SweptBody, interpolate_rotation, rotation_angle, subdivision};
-use cdpr_model::{Pose, Robot};
+use cdpr_model::{Cable, Pose, Robot, Span};
 use nalgebra::Vector3;
 
 /// The world attachment point `B_i = p + R·b_i` of every cable at `pose`, m.
@@ -37,7 +41,7 @@ pub fn attachments(robot: &Robot, pose: &Pose) -> Result<Vec<Vector3<f64>>, Coll
     Ok(robot
         .cables
         .iter()
-        .map(|c| pose.position + r * c.attachment)
+        .map(|c| c.attachment_point(&pose.position, &r))
         .collect())
 }
 
@@ -60,12 +64,51 @@ pub fn attachments(robot: &Robot, pose: &Pose) -> Result<Vec<Vector3<f64>>, Coll
 pub fn segment(robot: &Robot, i: usize, pose: &Pose) -> Result<Body, CollideError> {
     check_pose(pose)?;
     let cable = cable_at(robot, i)?;
-    let b = pose.position + pose.rotation() * cable.attachment;
-    Body::segment(&cable.anchor, &b)
+    span_body(i, &cable.span(&pose.position, &pose.rotation()))
+}
+
+/// The collision body of cable `i`'s free span ([`Cable::span`]): the segment `[e_i, B_i]`
+/// of a straight span.
+///
+/// # Errors
+/// [`CollideError::NonFiniteInput`] for a NaN end; [`CollideError::UnsupportedSpan`] for a
+/// span this layer does not model (none today).
+///
+/// # Example
+/// ```
+/// use cdpr_collide::{cable, ObstacleShape};
+/// use cdpr_model::{Pose, Scene};
+/// use nalgebra::Vector3;
+/// let scene = Scene::from_json_str(cdpr_model::examples::S1_PAPER).unwrap();
+/// let pose = Pose::from_array([1.0, 0.75, 1.2, 0.0, 0.0, 0.0]);
+/// let span = scene.robot.cables[0].span(&pose.position, &pose.rotation());
+/// let seg = cable::span_body(0, &span).unwrap();
+/// assert!((seg.support(&Vector3::z()) - Vector3::new(0.9, 0.65, 1.15)).norm() < 1e-15);
+/// ```
+pub fn span_body(i: usize, span: &Span) -> Result<Body, CollideError> {
+    let (exit, attachment) = straight(i, span)?;
+    Body::segment(&exit, &attachment)
+}
+
+/// The ends `(e_i, B_i)` of cable `i`'s span when it is a straight segment: the one place
+/// this layer reads the span's shape.
+fn straight(i: usize, span: &Span) -> Result<(Vector3<f64>, Vector3<f64>), CollideError> {
+    match *span {
+        Span::Straight { exit, attachment } => Ok((exit, attachment)),
+        _ => Err(CollideError::UnsupportedSpan { cable: i }),
+    }
+}
+
+/// Cable `i`'s exit point when it does not move with the pose ([`Cable::fixed_exit`]): the
+/// apex of its swept triangles.
+fn fixed_exit(i: usize, cable: &Cable) -> Result<Vector3<f64>, CollideError> {
+    cable
+        .fixed_exit()
+        .ok_or(CollideError::UnsupportedSpan { cable: i })
 }
 
 /// Cable `i` of `robot`, or [`CollideError::CableIndex`].
-fn cable_at(robot: &Robot, i: usize) -> Result<&cdpr_model::Cable, CollideError> {
+fn cable_at(robot: &Robot, i: usize) -> Result<&Cable, CollideError> {
     robot.cables.get(i).ok_or(CollideError::CableIndex {
         index: i,
         count: robot.cables.len(),
@@ -100,21 +143,22 @@ pub fn swept_by_platform(
     check_pose(from)?;
     check_pose(to)?;
     let cable = cable_at(robot, i)?;
-    if !crate::error::usable(&cable.anchor) {
-        check_point(&format!("anchor of cable {i}"), &cable.anchor)?;
+    let exit = fixed_exit(i, cable)?;
+    if !crate::error::usable(&exit) {
+        check_point(&format!("anchor of cable {i}"), &exit)?;
     }
     let angle = rotation_angle(from, to);
     let sub = subdivision(angle, cable.attachment.norm(), options);
     let mut pieces = Vec::with_capacity(sub.pieces);
-    let mut b0 = from.position + from.rotation() * cable.attachment;
+    let mut b0 = cable.attachment_point(&from.position, &from.rotation());
     for k in 1..=sub.pieces {
         let b1 = if angle == 0.0 {
-            to.position + from.rotation() * cable.attachment
+            cable.attachment_point(&to.position, &from.rotation())
         } else {
             let (p, r) = interpolate_rotation(from, to, k as f64 / sub.pieces as f64);
-            p + r * cable.attachment
+            cable.attachment_point(&p, &r)
         };
-        pieces.push(Body::triangle(&cable.anchor, &b0, &b1)?);
+        pieces.push(Body::triangle(&exit, &b0, &b1)?);
         b0 = b1;
     }
     Ok(SweptBody::new(pieces, sub.margin))
@@ -146,8 +190,9 @@ pub fn swept_by_anchor(
 ) -> Result<Body, CollideError> {
     check_pose(pose)?;
     let cable = cable_at(robot, i)?;
-    let b = pose.position + pose.rotation() * cable.attachment;
-    Body::triangle(&cable.anchor, new_anchor, &b)
+    let (exit, b) = straight(i, &cable.span(&pose.position, &pose.rotation()))?;
+    let moved = fixed_exit(i, &cable.with_anchor(*new_anchor))?;
+    Body::triangle(&exit, &moved, &b)
 }
 
 /// The distance between two cables' segments.
@@ -178,17 +223,20 @@ pub struct CablePair {
 /// assert!((pairs[0].segments.distance - 0.2).abs() < 1e-12);
 /// ```
 pub fn cable_pairs(robot: &Robot, pose: &Pose) -> Result<Vec<CablePair>, CollideError> {
-    let b = attachments(robot, pose)?;
+    check_pose(pose)?;
+    let rotation = pose.rotation();
+    let ends = robot
+        .cables
+        .iter()
+        .enumerate()
+        .map(|(i, c)| straight(i, &c.span(&pose.position, &rotation)))
+        .collect::<Result<Vec<_>, _>>()?;
     let m = robot.cables.len();
     let mut out = Vec::with_capacity(m * m.saturating_sub(1) / 2);
     for i in 0..m {
         for j in i + 1..m {
-            let segments = segment_distance(
-                &robot.cables[i].anchor,
-                &b[i],
-                &robot.cables[j].anchor,
-                &b[j],
-            );
+            let ((ei, bi), (ej, bj)) = (&ends[i], &ends[j]);
+            let segments = segment_distance(ei, bi, ej, bj);
             out.push(CablePair { i, j, segments });
         }
     }

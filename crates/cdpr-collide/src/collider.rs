@@ -165,7 +165,7 @@ impl Collider {
     /// let scene = Scene::from_json_str(cdpr_model::examples::S1_PAPER).unwrap();
     /// let c = Collider::from_scene(&scene).unwrap();
     /// let pose = Pose::from_array([1.0, 0.75, 1.2, 0.0, 0.0, 0.0]);
-    /// let still: Vec<Vector3<f64>> = scene.robot.cables.iter().map(|k| k.anchor).collect();
+    /// let still: Vec<Vector3<f64>> = scene.robot.anchors();
     /// let swept = c.anchors_motion(&scene.robot, &pose, &still).unwrap();
     /// let now = c.cables(&scene.robot, &pose).unwrap();
     /// // Anchors that do not move sweep just the cables.
@@ -237,7 +237,7 @@ impl Collider {
             .cables
             .iter()
             .zip(&b)
-            .map(|(c, b)| cable::platform_interference(&self.platform, pose, &c.anchor, b))
+            .map(|(c, b)| cable::platform_interference(&self.platform, pose, &c.exit_point(b), b))
             .collect()
     }
 }

@@ -94,6 +94,17 @@ pub enum CollideError {
         /// The number given.
         found: usize,
     },
+    /// A cable's free span (or its exit point's motion) has a shape this layer does not
+    /// build a body for: every span of today's cable model is a straight segment from a
+    /// fixed exit point, so none is refused; a new cable model is taught here
+    /// (docs/ARCHITECTURE.md, "A new cable model").
+    #[error(
+        "cable {cable}: its free span is not a straight segment from a fixed exit point, which the collision layer does not model"
+    )]
+    UnsupportedSpan {
+        /// The cable's index (from 0).
+        cable: usize,
+    },
     /// The model layer rejected the input (e.g. a zero-length cable).
     #[error(transparent)]
     Model(#[from] ModelError),

@@ -1,14 +1,17 @@
 //! Forward kinematics: the pose at which the cables have given lengths.
 //!
 //! The inverse kinematics `l_i(x) = ‖a_i − p − R(x)·b_i‖` (docs/conventions.md, "Cables
-//! and kinematics") is closed-form; its inverse is not. [`forward_kinematics`] solves
+//! and kinematics"; the cable model's [`Cable::at`](crate::Cable::at), through
+//! [`Robot::kinematics`]) is closed-form; its inverse is not. [`forward_kinematics`] solves
 //! `min_q ½‖l(x(q)) − l*‖²` over the motion pattern's free coordinates `q` (x, y, z for
 //! `translational3`; x, y, yaw for `planar3`, z, roll and pitch held at the start pose's;
 //! all six for `spatial6`) by damped Gauss–Newton (Levenberg–Marquardt):
 //!
 //! `(JᵀJ + μ·(diag(JᵀJ) + I))·δ = −Jᵀ·r`,  `r = l(x) − l*`,
 //!
-//! with the Jacobian `J = ∂l/∂q` by central differences (step 1e-7), `μ` divided by 3
+//! with the Jacobian `J = ∂l/∂q` by central differences (step 1e-7: of whatever length
+//! the cable model gives, so a new cable model needs nothing here; the straight cable's
+//! analytic `∂l/∂S` is [`CableGeometry::length_derivative`](crate::CableGeometry::length_derivative)), `μ` divided by 3
 //! after a step that lowers `‖r‖` and multiplied by 4 (the step refused) otherwise. It
 //! stops when `‖r‖ ≤ tolerance`, when the step or `μ` can no longer change anything, or
 //! after `max_iterations`; [`ForwardSolution::converged`] says whether the lengths are met.

@@ -1,19 +1,20 @@
 //! Inverse kinematics: attachment points in the world, cable vectors, lengths and unit
-//! vectors at a pose (\[P1\] eq. 1). Called as [`Robot::kinematics`] (in `robot.rs`, with
-//! the robot's other methods).
+//! vectors at a pose (\[P1\] eq. 1), every cable's [`Cable::at`](crate::Cable::at) in
+//! matrices. Called as [`Robot::kinematics`] (in `robot.rs`, with the robot's other
+//! methods).
 
 use crate::error::ModelError;
 use crate::pose::Pose;
 use crate::robot::Robot;
 use nalgebra::{DVector, Matrix3, Matrix3xX, Vector3};
 
-/// Cables shorter than this (metres) count as zero-length: their direction is undefined.
-pub const MIN_CABLE_LENGTH: f64 = 1e-9;
+pub use crate::cable::MIN_CABLE_LENGTH;
 
 /// The geometry of every cable at one pose. Column `i` of each matrix belongs to cable `i`.
 ///
-/// With `r_i = R·b_i` and `B_i = p + r_i`: `L_i = a_i − B_i`, `l_i = ‖L_i‖`,
-/// `u_i = L_i / l_i` (from the platform towards the anchor: the direction of the pull).
+/// With `r_i = R·b_i` and `B_i = p + r_i`: `L_i = e_i − B_i` (`e_i` the exit point, the
+/// anchor `a_i`), `l_i = ‖L_i‖`, `u_i = L_i / l_i` (from the platform towards the anchor:
+/// the direction of the pull) — [`crate::cable`]'s formulas, cable by cable.
 ///
 /// # Example
 /// ```
@@ -63,20 +64,11 @@ impl Kinematics {
         let mut unit_vectors = Matrix3xX::zeros(m);
         let mut lengths = DVector::zeros(m);
         for (i, cable) in robot.cables.iter().enumerate() {
-            let r = rotation * cable.attachment;
-            let b = position + r;
-            let l_vec = cable.anchor - b;
-            let l = l_vec.norm();
-            if l.is_nan() || l < MIN_CABLE_LENGTH {
-                return Err(ModelError::ZeroLengthCable {
-                    cable: i,
-                    pose: Pose::from_rotation(*position, rotation),
-                });
-            }
-            arms.set_column(i, &r);
-            attachments.set_column(i, &b);
-            unit_vectors.set_column(i, &(l_vec / l));
-            lengths[i] = l;
+            let g = cable.at(i, position, rotation)?;
+            arms.set_column(i, &g.arm);
+            attachments.set_column(i, &g.attachment);
+            unit_vectors.set_column(i, &g.direction);
+            lengths[i] = g.length;
         }
         Ok(Kinematics {
             position: *position,

@@ -3,6 +3,8 @@
 //! The foundation of **cdpr**: the geometry and statics of a cable-driven parallel robot.
 //!
 //! - [`Robot`], [`Cable`], [`Platform`] and the three [`MotionPattern`]s;
+//! - the cable model [`Cable::at`] → [`CableGeometry`]: exit point, attachment point, free
+//!   [`Span`], length, direction and the derivative of the length, written once;
 //! - [`Pose`] with Euler angles, `R = Rz(γ)·Ry(β)·Rx(α)`;
 //! - [`Kinematics`]: attachment points, cable lengths and unit vectors at a pose;
 //! - the wrench matrix [`WrenchMatrix`] `J` and the external wrench (gravity and load), with
@@ -48,6 +50,7 @@ pub struct ReadmeDoctest;
 
 pub mod arrays;
 pub mod budget;
+pub mod cable;
 pub mod check;
 pub mod error;
 pub mod examples;
@@ -64,6 +67,7 @@ pub mod task;
 pub mod unbounded;
 pub mod wrench;
 
+pub use cable::{CableGeometry, Span};
 pub use error::ModelError;
 pub use kinematics::Kinematics;
 pub use motion::MotionPattern;

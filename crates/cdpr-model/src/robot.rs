@@ -2,7 +2,7 @@
 //! method of the robot at a pose (kinematics, wrench matrix, external wrench, stiffness),
 //! each delegating to the module of its concept.
 
-use crate::check::check_finite;
+pub use crate::cable::Cable;
 use crate::error::ModelError;
 use crate::kinematics::Kinematics;
 use crate::limits::{self, check_range, check_range_vec};
@@ -13,37 +13,6 @@ use crate::wrench::{self, Load, WrenchMatrix};
 use nalgebra::{DVector, Matrix3, Vector3};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
-
-/// One cable: where it leaves the frame, where it is tied to the platform, its tension
-/// limits and its axial stiffness.
-///
-/// In scene files: `{ "anchor": [x, y, z], "attachment": [x, y, z], "t_min": N, "t_max": N,
-/// "ea": N }`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
-#[serde(deny_unknown_fields)]
-pub struct Cable {
-    /// Anchor point `a_i` in the world frame, metres (the exit point of the pulley).
-    #[serde(deserialize_with = "crate::arrays::position")]
-    #[schemars(with = "[f64; 3]", transform = limits::COORDINATE.schema_range())]
-    pub anchor: Vector3<f64>,
-    /// Attachment point `b_i` in the platform frame, metres.
-    #[serde(deserialize_with = "crate::arrays::position")]
-    #[schemars(with = "[f64; 3]", transform = limits::COORDINATE.schema_range())]
-    pub attachment: Vector3<f64>,
-    /// Lowest admissible tension, newtons (≥ 0).
-    #[schemars(transform = limits::TENSION.schema_range())]
-    pub t_min: f64,
-    /// Highest admissible tension, newtons (> `t_min`).
-    #[schemars(transform = limits::TENSION.schema_range())]
-    pub t_max: f64,
-    /// Axial stiffness `E·A` (Young's modulus times cross-section), newtons. The cable's
-    /// spring constant is `k_i = E·A / l_i`. Needed only by the stiffness (and what uses
-    /// it, the reconfiguration's objective); absent, those say
-    /// [`ModelError::MissingEa`].
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    #[schemars(transform = limits::AXIAL_STIFFNESS.schema_range())]
-    pub ea: Option<f64>,
-}
 
 /// The moving platform: a rigid body with a mass, a centre of mass and, for collision
 /// checks, an optional box shape aligned with the platform frame, centred on its origin or
@@ -160,12 +129,8 @@ impl Aabb {
 /// ```
 /// use cdpr_model::{Cable, MotionPattern, Platform, Robot};
 /// use nalgebra::Vector3;
-/// let corner = |x: f64, y: f64| Cable {
-///     anchor: Vector3::new(x, y, 0.0),
-///     attachment: Vector3::zeros(),
-///     t_min: 1.0,
-///     t_max: 300.0,
-///     ea: Some(1.0e4),
+/// let corner = |x: f64, y: f64| {
+///     Cable::new(Vector3::new(x, y, 0.0), Vector3::zeros(), 1.0, 300.0).with_ea(1.0e4)
 /// };
 /// let robot = Robot {
 ///     name: "point robot".into(),
@@ -233,6 +198,20 @@ impl Robot {
         nalgebra::DVector::from_iterator(self.cables.len(), self.cables.iter().map(|c| c.t_max))
     }
 
+    /// The anchors `a_i` (world, m), one per cable, in order: the reconfiguration's
+    /// decision variables. The geometry at a pose is [`Cable::at`].
+    ///
+    /// # Example
+    /// ```
+    /// use cdpr_model::Scene;
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S1_PAPER).unwrap();
+    /// let moved = scene.robot.with_anchors(&scene.robot.anchors()).unwrap();
+    /// assert_eq!(moved, scene.robot);
+    /// ```
+    pub fn anchors(&self) -> Vec<Vector3<f64>> {
+        self.cables.iter().map(|c| c.anchor).collect()
+    }
+
     /// A copy of this robot with the anchors moved to `anchors` (one per cable).
     ///
     /// # Errors
@@ -247,7 +226,7 @@ impl Robot {
         }
         let mut robot = self.clone();
         for (cable, anchor) in robot.cables.iter_mut().zip(anchors) {
-            cable.anchor = *anchor;
+            *cable = cable.with_anchor(*anchor);
         }
         Ok(robot)
     }
@@ -277,32 +256,7 @@ impl Robot {
             });
         }
         for (i, c) in self.cables.iter().enumerate() {
-            let path = format!("robot.cables[{i}]");
-            check_range_vec(&format!("{path}.anchor"), &c.anchor, limits::COORDINATE)?;
-            check_range_vec(
-                &format!("{path}.attachment"),
-                &c.attachment,
-                limits::COORDINATE,
-            )?;
-            check_finite(&format!("{path}.t_min"), c.t_min)?;
-            if c.t_min < 0.0 {
-                return Err(ModelError::NegativeMinTension {
-                    path: format!("{path}.t_min"),
-                    value: c.t_min,
-                });
-            }
-            check_range(&format!("{path}.t_min"), c.t_min, limits::TENSION)?;
-            check_range(&format!("{path}.t_max"), c.t_max, limits::TENSION)?;
-            if c.t_min >= c.t_max {
-                return Err(ModelError::TensionBounds {
-                    path,
-                    t_min: c.t_min,
-                    t_max: c.t_max,
-                });
-            }
-            if let Some(ea) = c.ea {
-                check_range(&format!("{path}.ea"), ea, limits::AXIAL_STIFFNESS)?;
-            }
+            c.validate(&format!("robot.cables[{i}]"))?;
         }
         if let Some(reach) = &self.reach {
             if reach.len() != self.cables.len() {

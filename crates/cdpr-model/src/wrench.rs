@@ -122,16 +122,8 @@ impl Kinematics {
         let m = self.cable_count();
         let mut j = Matrix6xX::zeros(m);
         for i in 0..m {
-            let u = self.unit_vectors.fixed_view::<3, 1>(0, i);
-            let r = self.arms.fixed_view::<3, 1>(0, i);
-            let moment = r.cross(&u);
-            let mut col = j.column_mut(i);
-            col[0] = u[0];
-            col[1] = u[1];
-            col[2] = u[2];
-            col[3] = moment[0];
-            col[4] = moment[1];
-            col[5] = moment[2];
+            let w = crate::cable::unit_wrench(&self.arm(i), &self.unit_vector(i));
+            j.column_mut(i).copy_from_slice(&w);
         }
         j
     }
@@ -145,11 +137,8 @@ impl Kinematics {
                 let m = self.cable_count();
                 let mut j = Matrix3xX::zeros(m);
                 for i in 0..m {
-                    let u = self.unit_vectors.fixed_view::<3, 1>(0, i);
-                    let r = self.arms.fixed_view::<3, 1>(0, i);
-                    j[(0, i)] = u[0];
-                    j[(1, i)] = u[1];
-                    j[(2, i)] = r[0] * u[1] - r[1] * u[0];
+                    let w = crate::cable::unit_wrench(&self.arm(i), &self.unit_vector(i));
+                    j.column_mut(i).copy_from_slice(&[w[0], w[1], w[5]]);
                 }
                 WrenchMatrix::Three(j)
             }
@@ -157,10 +146,9 @@ impl Kinematics {
     }
 }
 
-/// `J` at `pose` filled column by column straight from the cables (no intermediate
-/// kinematics matrices): with `r_i = R·a_i`, `l_i = A_i − (p + r_i)` and `u_i = l_i/‖l_i‖`,
-/// column `i` is `[u_i ; r_i × u_i]` (spatial6), `u_i` (translational3) or
-/// `[u_x, u_y, r_x·u_y − r_y·u_x]` (planar3) — the same values as
+/// `J` at `pose` filled column by column straight from the cable model ([`Cable::at`](crate::Cable::at),
+/// no intermediate kinematics matrices): column `i` is `[u_i ; r_i × u_i]` (spatial6),
+/// `u_i` (translational3) or `[u_x, u_y, (r_i × u_i)_z]` (planar3) — the same values as
 /// [`Kinematics::wrench_matrix`] ([`Robot::wrench_matrix`]).
 pub(crate) fn wrench_matrix_at(robot: &Robot, pose: &Pose) -> Result<WrenchMatrix, ModelError> {
     let m = robot.cables.len();
@@ -208,9 +196,9 @@ pub(crate) fn fill_wrench_matrix(
 }
 
 /// Calls `f(i, J_i)` for each cable `i` with its wrench column at `pose`
-/// ([`Robot::for_each_wrench_column`]): `r_i = R·a_i`, `l_i = A_i − (p + r_i)`,
-/// `u_i = l_i/‖l_i‖`, `J_i = [u_i ; r_i × u_i]` (spatial6), `u_i` (translational3) or
-/// `[u_x, u_y, r_x·u_y − r_y·u_x]` (planar3).
+/// ([`Robot::for_each_wrench_column`]): the cable model's unit wrench
+/// [`CableGeometry::wrench`](crate::CableGeometry::wrench) `[u_i ; r_i × u_i]` (spatial6),
+/// `u_i` (translational3) or `[u_x, u_y, (r_i × u_i)_z]` (planar3).
 pub(crate) fn for_each_wrench_column(
     robot: &Robot,
     pose: &Pose,
@@ -250,25 +238,20 @@ fn columns_with_rotation(
 ) -> Result<(), ModelError> {
     let (position, rotation) = (*position, *rotation);
     for (i, cable) in robot.cables.iter().enumerate() {
-        let r = rotation * cable.attachment;
-        let l_vec = cable.anchor - (position + r);
-        let l = l_vec.norm();
-        if l.is_nan() || l < crate::kinematics::MIN_CABLE_LENGTH {
-            return Err(ModelError::ZeroLengthCable {
-                cable: i,
-                pose: Pose::from_rotation(position, &rotation),
-            });
-        }
-        let u = l_vec / l;
+        let g = cable.at(i, &position, &rotation)?;
         // One call of `f` (not one per pattern): a single call site lets the compiler
-        // inline the caller's callback into the loop.
+        // inline the caller's callback into the loop. The unit wrench inside each arm, so
+        // that the 3-DOF patterns compute only the components they keep.
         let (col, n) = match robot.motion {
-            MotionPattern::Spatial6 => {
-                let mo = r.cross(&u);
-                ([u[0], u[1], u[2], mo[0], mo[1], mo[2]], 6)
+            MotionPattern::Spatial6 => (g.wrench(), 6),
+            MotionPattern::Translational3 => {
+                let u = g.direction;
+                ([u[0], u[1], u[2], 0.0, 0.0, 0.0], 3)
             }
-            MotionPattern::Translational3 => ([u[0], u[1], u[2], 0.0, 0.0, 0.0], 3),
-            MotionPattern::Planar3 => ([u[0], u[1], r[0] * u[1] - r[1] * u[0], 0.0, 0.0, 0.0], 3),
+            MotionPattern::Planar3 => {
+                let w = g.wrench();
+                ([w[0], w[1], w[5], 0.0, 0.0, 0.0], 3)
+            }
         };
         f(i, &col[..n]);
     }

@@ -112,13 +112,16 @@ impl CableAwareChecker {
         let r = pp.rotation();
         let mut chosen = Vec::with_capacity(self.robot.cables.len());
         for i in 0..self.robot.cables.len() {
-            let attachment = self.robot.cables[i].attachment;
-            let (bp, bq) = (p + r * attachment, q + r * attachment);
+            let cable = self.robot.cables[i];
+            let (bp, bq) = (cable.attachment_point(p, &r), cable.attachment_point(q, &r));
             let clear = self.candidates[i].iter().find(|a| {
+                // The cable with its anchor at the candidate: its segment, or the triangle
+                // its fixed exit point spans with the attachment's motion.
+                let exit = cable.with_anchor(**a).exit_point(&bp);
                 let body = if p == q {
-                    cdpr_collide::Body::segment(a, &bp)
+                    cdpr_collide::Body::segment(&exit, &bp)
                 } else {
-                    cdpr_collide::Body::triangle(a, &bp, &bq)
+                    cdpr_collide::Body::triangle(&exit, &bp, &bq)
                 };
                 body.is_ok_and(|body| {
                     !self

@@ -501,9 +501,9 @@ impl SegmentProblem<'_> {
     /// The current anchors as a decision vector.
     pub fn current(&self) -> Vec<f64> {
         self.robot
-            .cables
+            .anchors()
             .iter()
-            .flat_map(|c| [c.anchor.x, c.anchor.y, c.anchor.z])
+            .flat_map(|a| [a.x, a.y, a.z])
             .collect()
     }
 

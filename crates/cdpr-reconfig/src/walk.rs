@@ -214,7 +214,7 @@ impl<'a> Context<'a> {
         for k in 0..path.len() - 1 {
             deadline.check(k)?;
             let problem = self.problem(&robot, path, k);
-            let current: Vec<Vector3<f64>> = robot.cables.iter().map(|c| c.anchor).collect();
+            let current: Vec<Vector3<f64>> = robot.anchors();
             let mut margins = segment_margins(&problem, &current, false, TENSION_SAMPLES)?;
             let mut search = None;
             // The trigger, and every other constraint's margin with the current anchors:
@@ -232,7 +232,7 @@ impl<'a> Context<'a> {
             }
             segments.push(self.record(&robot, path, k, search, margins)?);
         }
-        let final_anchors = robot.cables.iter().map(|c| arr3(&c.anchor)).collect();
+        let final_anchors = robot.anchors().iter().map(arr3).collect();
         Ok(Walk {
             segments,
             reconfigurations,
@@ -271,7 +271,7 @@ impl<'a> Context<'a> {
             index: k,
             from: from.to_array(),
             to: to.to_array(),
-            anchors: robot.cables.iter().map(|c| arr3(&c.anchor)).collect(),
+            anchors: robot.anchors().iter().map(arr3).collect(),
             tensions,
             platform_clearance,
             cable_clearance,
@@ -294,8 +294,7 @@ impl<'a> Context<'a> {
         for i in 0..self.robot.cables.len() {
             deadline.check(last - 1)?;
             let clearance = |x: &[f64]| -> (f64, Option<usize>) {
-                let mut anchors: Vec<Vector3<f64>> =
-                    self.robot.cables.iter().map(|c| c.anchor).collect();
+                let mut anchors: Vec<Vector3<f64>> = self.robot.anchors();
                 anchors[i] = Vector3::new(x[0], x[1], x[2]);
                 let near = self
                     .robot

@@ -214,7 +214,7 @@ mod test {
         let mut robot = scene.robot.clone();
         let nan = [f64::NAN, 0.0, 0.0, 0.0, 0.0, 0.0];
         assert_eq!(FreeTensions::at_pose(&robot, &pose, &nan).unwrap(), None);
-        let extra = robot.cables[0].clone();
+        let extra = robot.cables[0];
         robot.cables.extend(std::iter::repeat_n(extra, 9));
         assert_eq!(
             FreeTensions::at_pose(&robot, &pose, &[0.0; 6]).unwrap(),

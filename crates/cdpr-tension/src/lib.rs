@@ -34,13 +34,13 @@
 //! let cables = (0..8)
 //!     .map(|k| {
 //!         let (x, y) = corner(k);
-//!         Cable {
-//!             anchor: Vector3::new(2.0 * x, 1.5 * y, if k < 4 { 2.0 } else { 0.0 }),
-//!             attachment: Vector3::new(0.06 * x, 0.06 * y, 0.0),
-//!             t_min: 10.0,
-//!             t_max: 1000.0,
-//!             ea: Some(1e5),
-//!         }
+//!         Cable::new(
+//!             Vector3::new(2.0 * x, 1.5 * y, if k < 4 { 2.0 } else { 0.0 }),
+//!             Vector3::new(0.06 * x, 0.06 * y, 0.0),
+//!             10.0,
+//!             1000.0,
+//!         )
+//!         .with_ea(1e5)
 //!     })
 //!     .collect();
 //! let robot = Robot {

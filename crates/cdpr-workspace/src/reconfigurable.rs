@@ -37,7 +37,7 @@ use crate::condition::{Condition, Verdict};
 use crate::error::WorkspaceError;
 use crate::map::{MapResult, PositionGrid};
 use crate::static_feasibility::StaticFeasibility;
-use cdpr_collide::{Body, Clearances, Collider, cable};
+use cdpr_collide::{Clearances, Collider, cable};
 use cdpr_model::budget::Budget;
 use cdpr_model::{Aabb, Load, Pose, Robot};
 use cdpr_reconfig::certify::{CertifyOptions, certify_no_anchor};
@@ -303,7 +303,7 @@ impl<'a> ReconfigurableWorkspace<'a> {
     /// assert!(moved.cables.iter().zip(scene.robot.reach.as_ref().unwrap()).all(|(c, b)| b.contains(&c.anchor, 1e-12)));
     /// ```
     pub fn outcome(&self, pose: &Pose) -> PoseOutcome {
-        let initial: Vec<Vector3<f64>> = self.robot.cables.iter().map(|c| c.anchor).collect();
+        let initial: Vec<Vector3<f64>> = self.robot.anchors();
         let (fixed, platform) = self.fixed_verdict(pose);
         if fixed.feasible {
             return PoseOutcome {
@@ -411,21 +411,26 @@ impl<'a> ReconfigurableWorkspace<'a> {
         let Some(i) = &self.interference else {
             return false;
         };
-        let Ok(attachments) = cable::attachments(self.robot, pose) else {
+        if cable::attachments(self.robot, pose).is_err() {
             return false;
-        };
+        }
         let options = CertifyOptions {
             max_evaluations: self.certify_evaluations,
             ..CertifyOptions::default()
         };
-        attachments.iter().enumerate().any(|(k, b)| {
-            let clearance = |a: &Vector3<f64>| match Body::segment(a, b) {
-                Ok(body) => i
-                    .collider
-                    .obstacles
-                    .nearest(&body)
-                    .map_or(f64::INFINITY, |n| n.distance()),
-                Err(_) => f64::NAN,
+        let rotation = pose.rotation();
+        self.robot.cables.iter().enumerate().any(|(k, c)| {
+            // The cable with its anchor at `a`, the platform still at `pose`.
+            let clearance = |a: &Vector3<f64>| {
+                let span = c.with_anchor(*a).span(&pose.position, &rotation);
+                match cable::span_body(k, &span) {
+                    Ok(body) => i
+                        .collider
+                        .obstacles
+                        .nearest(&body)
+                        .map_or(f64::INFINITY, |n| n.distance()),
+                    Err(_) => f64::NAN,
+                }
             };
             certify_no_anchor(&self.reach_box(k), i.clearances.cable, clearance, &options)
                 .is_ok_and(|c| c.is_proof())

@@ -6,7 +6,7 @@ use super::Run;
 use crate::figure::{Figure, HeatMap, Legend, Series, Style, projected, write_heat_maps};
 use crate::measure::cable_distance;
 use anyhow::Result;
-use cdpr_collide::{Body, Collider, ObstacleShape};
+use cdpr_collide::{Collider, ObstacleShape};
 use cdpr_model::{Pose, Robot};
 use cdpr_reconfig::reach::lattice;
 use nalgebra::Vector3;
@@ -179,11 +179,7 @@ fn anchors(run: &Run<'_>, out: &FsPath) -> Result<String> {
             ));
         }
     }
-    let before: Vec<(f64, f64)> = robot
-        .cables
-        .iter()
-        .map(|c| (c.anchor.x, c.anchor.y))
-        .collect();
+    let before: Vec<(f64, f64)> = robot.anchors().iter().map(|a| (a.x, a.y)).collect();
     fig = fig.with(Series::new("initial anchors", before, Style::Points, 0));
     if let Ok(w) = &run.walk {
         let after: Vec<(f64, f64)> = w.final_anchors.iter().map(|a| (a[0], a[1])).collect();
@@ -212,10 +208,12 @@ fn best_cable_clearance(
     let Some(reach) = robot.reach.as_ref().map(|r| r[i]) else {
         return cable_distance(collider, robot, i, &Pose::from_position(*p));
     };
-    let b = p + robot.cables[i].attachment;
+    let (pose, cable) = (Pose::from_position(*p), robot.cables[i]);
+    let rotation = pose.rotation();
     let mut best = f64::NEG_INFINITY;
     for anchor in lattice(&reach, n) {
-        let body = Body::segment(&anchor, &b)?;
+        let span = cable.with_anchor(anchor).span(&pose.position, &rotation);
+        let body = cdpr_collide::cable::span_body(i, &span)?;
         let d = collider
             .obstacles
             .nearest(&body)

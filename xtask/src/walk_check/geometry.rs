@@ -1,5 +1,11 @@
 //! The re-check's geometry: vectors as arrays, `R = Rz(γ)·Ry(β)·Rx(α)`, the Euclidean
 //! projections onto the obstacle shapes and the distances built on them.
+//!
+//! A `convex` obstacle (the hull of its points) is projected onto exactly by Wolfe's
+//! nearest-point algorithm (P. Wolfe, "Finding the nearest point in a polytope", Math.
+//! Programming 11, 1976, doi:10.1007/BF01580381) on the explicit point list: no hull is
+//! built and no support mapping is used, so it shares nothing with the library's
+//! quickhull-and-GJK path (parry) but the answer.
 
 pub(super) type V3 = [f64; 3];
 
@@ -62,6 +68,8 @@ pub(super) enum Shape {
     Ball(V3, f64),
     /// Capsule: axis `a → b`, radius.
     Capsule(V3, V3, f64),
+    /// The convex hull of points.
+    Hull(Vec<V3>),
 }
 
 impl Shape {
@@ -103,12 +111,120 @@ impl Shape {
                 let l = norm(d);
                 if l > *r { add(q, scale(d, r / l)) } else { p }
             }
+            Self::Hull(points) => project_hull(points, p),
         }
     }
 
     pub(super) fn distance(&self, p: V3) -> f64 {
         norm(sub(p, self.project(p)))
     }
+}
+
+/// The nearest point of the convex hull of `points` to `p` (`p` itself inside), by Wolfe's
+/// algorithm on `q_j = points_j − p`: the least-norm point `x` of the hull of the `q_j` is
+/// kept as a convex combination of an affinely independent subset `S`; a major cycle adds
+/// the point most opposed to `x` (least `x·q_j`) while it improves on `x·x` by more than
+/// 1e-14 of the largest `‖q_j‖²`; minor cycles move `x` to the least-norm point of the
+/// affine hull of `S` as far as the weights stay non-negative, dropping the point whose
+/// weight reaches zero.
+pub(super) fn project_hull(points: &[V3], p: V3) -> V3 {
+    let q: Vec<V3> = points.iter().map(|v| sub(*v, p)).collect();
+    let big = q.iter().map(|v| dot(*v, *v)).fold(0.0f64, f64::max);
+    let Some(first) = (0..q.len()).min_by(|&a, &b| dot(q[a], q[a]).total_cmp(&dot(q[b], q[b])))
+    else {
+        return p;
+    };
+    let combine = |s: &[usize], w: &[f64]| {
+        s.iter()
+            .zip(w)
+            .fold([0.0; 3], |x, (&j, &wj)| add(x, scale(q[j], wj)))
+    };
+    let (mut s, mut w) = (vec![first], vec![1.0]);
+    let mut x = q[first];
+    for _ in 0..1000 {
+        let Some(j) = (0..q.len()).min_by(|&a, &b| dot(x, q[a]).total_cmp(&dot(x, q[b]))) else {
+            break;
+        };
+        if dot(x, x) - dot(x, q[j]) <= 1e-14 * big || s.contains(&j) {
+            break;
+        }
+        s.push(j);
+        w.push(0.0);
+        loop {
+            let Some(v) = affine_least_norm(&q, &s) else {
+                // Affinely dependent to rounding: keep the last hull point found.
+                s.pop();
+                w.pop();
+                return add(p, x);
+            };
+            if v.iter().all(|&vi| vi > 0.0) {
+                w = v;
+                x = combine(&s, &w);
+                break;
+            }
+            // Step towards the affine minimum until a weight reaches zero; drop it.
+            let (mut theta, mut drop) = (1.0f64, 0);
+            for (k, (&wk, &vk)) in w.iter().zip(&v).enumerate() {
+                if vk <= 0.0 {
+                    let t = wk / (wk - vk);
+                    if t < theta {
+                        (theta, drop) = (t, k);
+                    }
+                }
+            }
+            for (wk, vk) in w.iter_mut().zip(&v) {
+                *wk = (1.0 - theta) * *wk + theta * vk;
+            }
+            w[drop] = 0.0;
+            let mut k = 0;
+            while k < s.len() {
+                if w[k] <= 0.0 {
+                    s.remove(k);
+                    w.remove(k);
+                } else {
+                    k += 1;
+                }
+            }
+            x = combine(&s, &w);
+        }
+    }
+    add(p, x)
+}
+
+/// The weights `v` (summing to 1) of the least-norm point of the affine hull of
+/// `{q_j : j ∈ s}`: `[QᵀQ 1; 1ᵀ 0]·[v; μ] = [0; 1]` by Gaussian elimination with partial
+/// pivoting; `None` when singular.
+fn affine_least_norm(q: &[V3], s: &[usize]) -> Option<Vec<f64>> {
+    let n = s.len();
+    let mut a: Vec<Vec<f64>> = (0..=n)
+        .map(|r| {
+            let mut row: Vec<f64> = (0..n)
+                .map(|c| if r < n { dot(q[s[r]], q[s[c]]) } else { 1.0 })
+                .collect();
+            row.push(if r < n { 1.0 } else { 0.0 });
+            row.push(if r < n { 0.0 } else { 1.0 });
+            row
+        })
+        .collect();
+    let size = n + 1;
+    let norm_a = a.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+    for col in 0..size {
+        let piv = (col..size).max_by(|&x, &y| a[x][col].abs().total_cmp(&a[y][col].abs()))?;
+        if a[piv][col].abs() <= 1e-13 * norm_a {
+            return None;
+        }
+        a.swap(col, piv);
+        let pivot = a[col].clone();
+        for (r, row) in a.iter_mut().enumerate() {
+            let f = row[col] / pivot[col];
+            if r != col && f != 0.0 {
+                for (x, p) in row.iter_mut().zip(&pivot).skip(col) {
+                    *x -= f * p;
+                }
+            }
+        }
+    }
+    Some((0..n).map(|r| a[r][size] / a[r][r]).collect())
 }
 
 pub(super) fn closest_on_segment(p: V3, a: V3, b: V3) -> V3 {
@@ -203,6 +319,55 @@ pub(super) fn length_inside(p: V3, q: V3, c: V3, h: V3, rot: &[V3; 3]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_hull_of_a_cube_projects_as_the_box_does() {
+        // The eight corners of [−1, 1]³ and points inside, against the box's clamp.
+        let mut points: Vec<V3> = (0..8)
+            .map(|k| [0, 1, 2].map(|a| if k >> a & 1 == 1 { 1.0 } else { -1.0 }))
+            .collect();
+        points.extend([[0.0; 3], [0.5, -0.2, 0.9], [-0.99, 0.99, 0.0]]);
+        let hull = Shape::Hull(points);
+        let cube = Shape::Cuboid([0.0; 3], [1.0; 3], rotation([0.0; 3]));
+        // A fixed linear congruential sequence: faces, edges, corners and the inside.
+        let mut seed = 12345u64;
+        let mut next = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 6.0 - 3.0
+        };
+        for _ in 0..2000 {
+            let p = [next(), next(), next()];
+            let (a, b) = (hull.project(p), cube.project(p));
+            assert!(norm(sub(a, b)) < 1e-12, "{p:?}: {a:?} vs {b:?}");
+        }
+    }
+
+    #[test]
+    fn a_tetrahedron_is_reached_at_its_face_edge_and_vertex() {
+        let hull = Shape::Hull(vec![
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, 0.0, 1.0],
+        ]);
+        // Off the slanted face's centre, below an edge of the base, beyond the origin.
+        let face = hull.project([1.0, 1.0, 1.0]);
+        assert!(norm(sub(face, [1.0 / 3.0; 3])) < 1e-14, "{face:?}");
+        let d = hull.distance([0.5, 0.5, -1.0]);
+        assert!((d - 1.0).abs() < 1e-14, "{d}");
+        assert!((hull.distance([-1.0, -1.0, -1.0]) - 3f64.sqrt()).abs() < 1e-14);
+        assert_eq!(hull.distance([0.1, 0.2, 0.3]), 0.0);
+        // A segment passing over the slanted face, parallel to it at 0.5 m.
+        let n = 1.0 / 3f64.sqrt();
+        let (p, q) = (
+            add([0.5, 0.5, 0.0], scale([n; 3], 0.5)),
+            add([0.0, 0.5, 0.5], scale([n; 3], 0.5)),
+        );
+        let d = segment_distance(p, q, &hull);
+        assert!((d - 0.5).abs() < 1e-9, "{d}");
+    }
 
     #[test]
     fn the_distances_are_right_on_known_cases() {

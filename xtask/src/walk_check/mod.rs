@@ -20,8 +20,9 @@
 //! and the platform move by at most that much between two, so the true least lies within
 //! `h/2` of the sampled one) and `h_a` the anchor's step. Distances to a convex set are
 //! convex along a segment, so a segment's distance is found by golden-section search on
-//! the closed-form projections onto cylinder, box, sphere and capsule (a `convex` obstacle
-//! is not supported); the box–obstacle distance by alternating projections. Tolerance
+//! the closed-form projections onto cylinder, box, sphere and capsule, and Wolfe's exact
+//! nearest-point algorithm for a `convex` obstacle (the hull of its points; see
+//! `geometry`); the box–obstacle distance by alternating projections. Tolerance
 //! 1e-9 m, and 1e-9 of the largest bound for tensions.
 //!
 //! [`check_walk`] re-checks the segments it is given; [`check_route`] checks that they
@@ -136,6 +137,14 @@ fn obstacles(scene: &Value) -> Result<Vec<Shape>, String> {
                     vec3(&c["b"], &w)?,
                     num(&c["radius"], &w)?,
                 ))
+            } else if let Some(c) = o.get("convex") {
+                let points = c["points"]
+                    .as_array()
+                    .ok_or_else(|| format!("{w}.convex.points: not a list"))?
+                    .iter()
+                    .map(|p| vec3(p, &w))
+                    .collect::<Result<Vec<_>, _>>()?;
+                Ok(Shape::Hull(points))
             } else {
                 Err(format!("{w}: shape not supported by the re-check"))
             }
@@ -187,6 +196,10 @@ pub fn check_walk(scene: &Value, segments: &[Value], th: Thresholds) -> Result<W
         .get("box")
         .map(|b| vec3(b, "robot.platform.box").map(|b| scale(b, 0.5)))
         .transpose()?;
+    // The box's centre in the platform frame (default its origin).
+    let box_center = robot["platform"]
+        .get("box_center")
+        .map_or(Ok([0.0; 3]), |c| vec3(c, "robot.platform.box_center"))?;
     let shapes = obstacles(scene)?;
     let statics = Statics::read(scene)?;
     let (t_min, t_max): (Vec<f64>, Vec<f64>) = cables.iter().map(|c| (c.t_min, c.t_max)).unzip();
@@ -288,12 +301,13 @@ pub fn check_walk(scene: &Value, segments: &[Value], th: Thresholds) -> Result<W
                 .iter()
                 .map(|c| add(p, apply(&rot, c.attachment)))
                 .collect();
+            let centre = add(p, apply(&rot, box_center));
             for shape in &shapes {
                 for c in 0..m {
                     cable_least = cable_least.min(segment_distance(anchors[c], tips[c], shape));
                 }
                 if let Some(h) = half {
-                    platform_least = platform_least.min(box_distance(p, h, &rot, shape));
+                    platform_least = platform_least.min(box_distance(centre, h, &rot, shape));
                 } else {
                     platform_least = platform_least.min(shape.distance(p));
                 }
@@ -307,7 +321,8 @@ pub fn check_walk(scene: &Value, segments: &[Value], th: Thresholds) -> Result<W
                         pair_least.min(segment_segment(anchors[a], tips[a], anchors[b], tips[b]));
                 }
                 if let Some(h) = half {
-                    inside_most = inside_most.max(length_inside(anchors[a], tips[a], p, h, &rot));
+                    inside_most =
+                        inside_most.max(length_inside(anchors[a], tips[a], centre, h, &rot));
                 }
             }
             let (jm, w) = statics.at(p, &rot, &anchors, &cables);
@@ -483,6 +498,19 @@ mod tests {
             .enumerate()
             .map(|(k, w)| json!({ "index": k, "from": w[0], "to": w[1] }))
             .collect()
+    }
+
+    #[test]
+    fn a_convex_obstacle_is_read_not_refused() {
+        let scene = json!({ "obstacles": [
+            { "convex": { "points": [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]] } },
+            { "sphere": { "center": [5, 0, 0], "radius": 1 } },
+        ] });
+        let shapes = obstacles(&scene).unwrap();
+        assert!(matches!(&shapes[0], Shape::Hull(p) if p.len() == 4));
+        assert!((shapes[0].distance([-1.0, 0.0, 0.0]) - 1.0).abs() < 1e-14);
+        let bad = json!({ "obstacles": [{ "convex": { "points": [[0, 0]] } }] });
+        assert!(obstacles(&bad).is_err());
     }
 
     #[test]

@@ -449,12 +449,13 @@
     const tensions = tl.tensions[i];
     const range = data.tension_range;
     for (let c = 0; c < m; c++) {
-      const a = v3(set[c]);
+      // The cable runs from where it leaves the frame to where it meets the platform.
+      const e = v3(tl.exits[i][c]);
       const b = v3(tl.attachments[i][c]);
-      anchors[c].position.copy(a);
-      const d = new THREE.Vector3().subVectors(b, a);
+      anchors[c].position.copy(v3(set[c]));
+      const d = new THREE.Vector3().subVectors(b, e);
       const len = d.length();
-      cables[c].position.copy(a).addScaledVector(d, 0.5);
+      cables[c].position.copy(e).addScaledVector(d, 0.5);
       cables[c].quaternion.setFromUnitVectors(unitY, len > 0 ? d.divideScalar(len) : unitY);
       cables[c].scale.set(cableRadius, len, cableRadius);
       let colour;

@@ -117,6 +117,9 @@ fn a_run_view_shows_the_runs_points_anchors_and_tensions() {
         let set = &sets[tl["anchor_set"][i].as_u64().unwrap() as usize];
         for c in 0..4 {
             assert!(close(&set[c], &seg["anchors"][c], 0.0), "segment {k}");
+            // A point anchor's cable leaves the frame at its anchor: the page draws it from
+            // the cable model's exit point.
+            assert!(close(&tl["exits"][i][c], &set[c], 0.0), "segment {k}");
         }
         let point = json!(points[k].as_array().unwrap()[..3]);
         assert!(close(&tl["position"][i], &point, 1e-12));

@@ -169,12 +169,14 @@ fn robot(
     let cables: Vec<Cable> = set
         .cables
         .iter()
-        .map(|c| Cable {
-            anchor: axes * c.anchor,
-            attachment: axes * c.attachment,
-            t_min: c.force_min,
-            t_max: c.force_max,
-            ea: Some(ea),
+        .map(|c| {
+            Cable::new(
+                axes * c.anchor,
+                axes * c.attachment,
+                c.force_min,
+                c.force_max,
+            )
+            .with_ea(ea)
         })
         .collect();
     let attachments: Vec<Vector3<f64>> = cables.iter().map(|c| c.attachment).collect();

@@ -27,13 +27,13 @@ fn robot(motion: MotionPattern, jitter: &[[f64; 6]]) -> Robot {
         .enumerate()
         .map(|(i, j)| {
             let c = corners[i % corners.len()];
-            Cable {
-                anchor: Vector3::new(c[0] + j[0], c[1] + j[1], c[2] + j[2]),
-                attachment: Vector3::new(j[3], j[4], j[5]) * 0.5,
-                t_min: 1.0,
-                t_max: 1000.0,
-                ea: Some(1e5),
-            }
+            Cable::new(
+                Vector3::new(c[0] + j[0], c[1] + j[1], c[2] + j[2]),
+                Vector3::new(j[3], j[4], j[5]) * 0.5,
+                1.0,
+                1000.0,
+            )
+            .with_ea(1e5)
         })
         .collect();
     Robot {

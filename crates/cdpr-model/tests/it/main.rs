@@ -2,6 +2,7 @@
 //! `tests/*.rs` file (docs/ARCHITECTURE.md, "Testing": one test binary per crate links
 //! the workspace once instead of once per file).
 
+mod cable_model;
 mod forward;
 mod k2_ignores_tensions;
 mod properties;

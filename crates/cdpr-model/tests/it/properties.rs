@@ -38,12 +38,8 @@ fn case() -> impl Strategy<Value = Case> {
             1.0e4..1.0e5f64,
         )
             .prop_filter("direction must not vanish", |(d, _, _, _)| d.norm() > 0.1)
-            .prop_map(|(d, radius, attachment, ea)| Cable {
-                anchor: d.normalize() * radius,
-                attachment,
-                t_min: 0.0,
-                t_max: 2000.0,
-                ea: Some(ea),
+            .prop_map(|(d, radius, attachment, ea)| {
+                Cable::new(d.normalize() * radius, attachment, 0.0, 2000.0).with_ea(ea)
             });
         (
             prop::collection::vec(cable, m),
@@ -322,12 +318,14 @@ fn zero_length_cable_names_the_cable_and_the_pose() {
             box_center: Vector3::zeros(),
         },
         cables: (0..4)
-            .map(|i| Cable {
-                anchor: Vector3::new(i as f64, 0.0, 0.0),
-                attachment: Vector3::zeros(),
-                t_min: 1.0,
-                t_max: 10.0,
-                ea: Some(1e4),
+            .map(|i| {
+                Cable::new(
+                    Vector3::new(i as f64, 0.0, 0.0),
+                    Vector3::zeros(),
+                    1.0,
+                    10.0,
+                )
+                .with_ea(1e4)
             })
             .collect(),
         reach: None,

@@ -259,7 +259,7 @@ pub fn robot_parts(r: &Robot) -> RobotParts {
     RobotParts {
         name: r.name.clone(),
         motion: r.motion.name().to_owned(),
-        anchors: r.cables.iter().map(|c| v(&c.anchor)).collect(),
+        anchors: r.anchors().iter().map(v).collect(),
         attachments: r.cables.iter().map(|c| v(&c.attachment)).collect(),
         t_min: r.cables.iter().map(|c| c.t_min).collect(),
         t_max: r.cables.iter().map(|c| c.t_max).collect(),

@@ -88,9 +88,8 @@ impl TensionProblem {
 /// use cdpr_tension::is_wrench_feasible;
 /// use nalgebra::Vector3;
 /// // A 1 kg point hanging from four cables at the top corners of a 2 × 2 × 2 m frame.
-/// let cable = |x: f64, y: f64| Cable {
-///     anchor: Vector3::new(x, y, 2.0), attachment: Vector3::zeros(),
-///     t_min: 1.0, t_max: 100.0, ea: Some(1e5),
+/// let cable = |x: f64, y: f64| {
+///     Cable::new(Vector3::new(x, y, 2.0), Vector3::zeros(), 1.0, 100.0).with_ea(1e5)
 /// };
 /// let robot = Robot {
 ///     name: "hanging point".into(), motion: MotionPattern::Translational3,

@@ -238,7 +238,7 @@ pub fn read_run(file: &Path, fingerprint: &str, robot: &Robot) -> anyhow::Result
             run.segments.len()
         );
     }
-    let mut current: Vec<Vector3<f64>> = robot.cables.iter().map(|c| c.anchor).collect();
+    let mut current: Vec<Vector3<f64>> = robot.anchors();
     let mut segments = Vec::with_capacity(run.segments.len());
     for (k, s) in run.segments.into_iter().enumerate() {
         let anchors: Vec<Vector3<f64>> = s.anchors.into_iter().map(Vector3::from).collect();

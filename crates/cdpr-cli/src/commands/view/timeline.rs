@@ -125,7 +125,7 @@ fn sample(points: &[Pose], sets: &[usize]) -> Vec<Sample> {
 }
 
 fn anchors_of(robot: &Robot) -> Vec<Vector3<f64>> {
-    robot.cables.iter().map(|c| c.anchor).collect()
+    robot.anchors()
 }
 
 impl Timeline {
@@ -213,11 +213,16 @@ impl Timeline {
             let robot = &robots[sample.anchor_set];
             let pose = &sample.pose;
             let rotation = pose.rotation();
-            let attachments: Vec<[f64; 3]> = robot
+            // The cable model's span ends: where each cable leaves the frame and where it
+            // meets the platform.
+            let (exits, attachments): (Vec<[f64; 3]>, Vec<[f64; 3]>) = robot
                 .cables
                 .iter()
-                .map(|cable| (pose.position + rotation * cable.attachment).into())
-                .collect();
+                .map(|cable| {
+                    let (e, b) = cable.span(&pose.position, &rotation).ends();
+                    (e.into(), b.into())
+                })
+                .unzip();
             let tensions = TensionProblem::at_pose(robot, pose, &scene.load)
                 .and_then(|p| p.distribute(method, Some(policy)))
                 .ok()
@@ -259,6 +264,7 @@ impl Timeline {
             // Row-major: nalgebra stores columns, so the transpose's storage is the rows.
             c.rotation.push(json!(rotation.transpose().as_slice()));
             c.anchor_set.push(json!(sample.anchor_set));
+            c.exits.push(json!(exits));
             c.attachments.push(json!(attachments));
             c.tensions.push(json!(tensions));
         }
@@ -281,6 +287,8 @@ struct Columns {
     rotation: Vec<Value>,
     /// The anchor set in use.
     anchor_set: Vec<Value>,
+    /// Each cable's exit point in the world (where it leaves the frame: its anchor), m.
+    exits: Vec<Value>,
     /// Each cable's attachment point in the world, m.
     attachments: Vec<Value>,
     /// The tensions as `cdpr run` chooses them (N), or null where none are feasible.

@@ -100,13 +100,7 @@ pub fn case(seed: u64, motion: MotionPattern, m: usize) -> Option<Case> {
                 g.uniform(-0.1, 0.1),
                 g.uniform(-0.05, 0.05),
             );
-            Cable {
-                anchor,
-                attachment,
-                t_min,
-                t_max,
-                ea: Some(1e5),
-            }
+            Cable::new(anchor, attachment, t_min, t_max).with_ea(1e5)
         })
         .collect();
     let robot = Robot {

@@ -28,13 +28,7 @@ pub fn random_robot(rng: &mut ChaCha8Rng, motion: MotionPattern, m: usize) -> Ro
                 anchor.z = 0.0;
                 attachment.z = 0.0;
             }
-            Cable {
-                anchor,
-                attachment,
-                t_min: 1.0,
-                t_max: rng.random_range(20.0..200.0),
-                ea: Some(1e5),
-            }
+            Cable::new(anchor, attachment, 1.0, rng.random_range(20.0..200.0)).with_ea(1e5)
         })
         .collect();
     let gravity = if planar {
