@@ -220,7 +220,7 @@ impl Timeline {
                 .iter()
                 .map(|cable| {
                     let (e, b) = cable.span(&pose.position, &rotation).ends();
-                    (e.into(), b.into())
+                    (<[f64; 3]>::from(e), <[f64; 3]>::from(b))
                 })
                 .unzip();
             let tensions = TensionProblem::at_pose(robot, pose, &scene.load)
