@@ -120,7 +120,7 @@ impl Shape {
     }
 }
 
-/// The nearest point of the convex hull of `points` to `p` (`p` itself inside), by Wolfe's
+/// The nearest point of the convex hull of `points` to `p` (`p` to rounding inside), by Wolfe's
 /// algorithm on `q_j = points_j − p`: the least-norm point `x` of the hull of the `q_j` is
 /// kept as a convex combination of an affinely independent subset `S`; a major cycle adds
 /// the point most opposed to `x` (least `x·q_j`) while it improves on `x·x` by more than
@@ -358,7 +358,8 @@ mod tests {
         let d = hull.distance([0.5, 0.5, -1.0]);
         assert!((d - 1.0).abs() < 1e-14, "{d}");
         assert!((hull.distance([-1.0, -1.0, -1.0]) - 3f64.sqrt()).abs() < 1e-14);
-        assert_eq!(hull.distance([0.1, 0.2, 0.3]), 0.0);
+        // Inside: zero to rounding (the weights of four vertices).
+        assert!(hull.distance([0.1, 0.2, 0.3]) < 1e-15);
         // A segment passing over the slanted face, parallel to it at 0.5 m.
         let n = 1.0 / 3f64.sqrt();
         let (p, q) = (
