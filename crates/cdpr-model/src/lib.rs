@@ -4,6 +4,8 @@
 //!
 //! - [`Robot`], [`Cable`], [`Platform`] (mass, centre of mass, inertia tensor, box) and the
 //!   three [`MotionPattern`]s;
+//! - the cable model [`Cable::at`] → [`CableGeometry`]: exit point, attachment point, free
+//!   [`Span`], length, direction and the derivative of the length, written once;
 //! - [`Pose`] with Euler angles, `R = Rz(γ)·Ry(β)·Rx(α)`; the [`MotionState`] (pose,
 //!   [`Twist`], [`Acceleration`], world frame) and a [`Trajectory`] of states in time;
 //! - [`Kinematics`]: attachment points, cable lengths and unit vectors at a pose;
@@ -50,6 +52,7 @@ pub struct ReadmeDoctest;
 
 pub mod arrays;
 pub mod budget;
+pub mod cable;
 pub mod check;
 pub mod error;
 pub mod examples;
@@ -70,6 +73,7 @@ pub mod trajectory;
 pub mod unbounded;
 pub mod wrench;
 
+pub use cable::{CableGeometry, Span};
 pub use error::ModelError;
 pub use external::Load;
 pub use kinematics::Kinematics;
