@@ -1,4 +1,5 @@
-//! cdpr-plan: RRT*-APF and RRT* on S1, S3 and S4 with the exact-box clearance rule.
+//! cdpr-plan: RRT*-APF, RRT* and RRT-Connect on S1, S3 and S4 with the exact-box
+//! clearance rule.
 //! Targets (issue 5): first solution on S3 ≤ 5 ms median; length after shortcutting within
 //! 5 % of OMPL RRT*'s after 1 s (`benches/peers/ompl_plan.py`, run in the same session).
 //!
@@ -46,9 +47,10 @@ const SCENES: [(&str, &str); 3] = [
     ("s3", "s3_blocked.json"),
     ("s4", "s4_clutter.json"),
 ];
-const PLANNERS: [(&str, PlannerAlgorithm); 2] = [
+const PLANNERS: [(&str, PlannerAlgorithm); 3] = [
     ("rrt_star_apf", PlannerAlgorithm::RrtStarApf),
     ("rrt_star", PlannerAlgorithm::RrtStar),
+    ("rrt_connect", PlannerAlgorithm::RrtConnect),
 ];
 const SEEDS: u64 = 21;
 /// Seeds of the success-rate table.
@@ -71,7 +73,7 @@ struct Lengths {
     taut_s: f64,
 }
 
-fn lengths(planner: &cdpr_plan::RrtStar<cdpr_plan::CdprChecker>) -> Option<Lengths> {
+fn lengths<P: Planner>(planner: &P) -> Option<Lengths> {
     let raw = planner.solution()?;
     let greedy = raw.shortcut(planner.checker());
     let t0 = Instant::now();

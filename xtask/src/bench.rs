@@ -398,7 +398,7 @@ fn lengths_table(
         let native_1s = f(native
             .get(file)
             .and_then(|p| p.pointer("/RRTstar-budget/simplified")));
-        for planner in ["rrt_star_apf", "rrt_star"] {
+        for planner in ["rrt_star_apf", "rrt_star", "rrt_connect"] {
             let Some(row) = ours.get(format!("{tag}/{planner}")) else {
                 continue;
             };

@@ -205,7 +205,7 @@ pub fn class_files(root: &Path, ours: &Value) -> Vec<(String, PathBuf)> {
 /// The planning table: cdpr's search alone (medians over the seeds that reached the
 /// goal, from `plan_lengths.json`) with its success rate, beside native OMPL's RRT* and
 /// RRTConnect (or, labelled, the Python peer) — RRT* against RRT*, RRT*-APF against
-/// both, each labelled.
+/// both, RRT-Connect against RRTConnect, each labelled.
 pub fn planning_table(
     ours: &Value,
     native: &serde_json::Map<String, Value>,
@@ -234,6 +234,7 @@ pub fn planning_table(
             ("rrt_star", "RRTstar-first"),
             ("rrt_star_apf", "RRTstar-first"),
             ("rrt_star_apf", "RRTConnect"),
+            ("rrt_connect", "RRTConnect"),
         ] {
             let Some(row) = ours.get(format!("{tag}/{planner}")) else {
                 continue;
@@ -266,4 +267,52 @@ pub fn planning_table(
         }
     }
     md
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+
+    #[test]
+    fn rrt_connect_stands_beside_ompl_rrtconnect_in_the_planning_table() {
+        let ours = json!({
+            "s3/rrt_connect": { "solved": 21, "seeds": 21, "t_first_ms": 1.25, "taut": 1.2083 },
+            "s4/rrt_connect": { "solved": 20, "seeds": 21, "t_first_ms": 9.5, "taut": 2.6 },
+            "s4/rrt_star": { "solved": 21, "seeds": 21, "t_first_ms": 30.0, "taut": 2.7 },
+        });
+        let native: serde_json::Map<String, Value> = serde_json::from_value(json!({
+            "s3_blocked.json": {
+                "RRTConnect": { "t_median_ms": 3.0, "solved": 9, "runs": 9 },
+                "RRTstar-first": { "t_median_ms": 4.2, "solved": 9, "runs": 9 },
+                "RRTstar-budget": { "simplified": 1.258 },
+            },
+            "s4_clutter.json": {
+                "RRTConnect": { "t_median_ms": 33.0, "solved": 8, "runs": 9 },
+                "RRTstar-first": { "t_median_ms": 86.0, "solved": 9, "runs": 9 },
+            },
+        }))
+        .unwrap();
+        let md = planning_table(&ours, &native, None);
+        let row = |prefix: &str| {
+            md.lines()
+                .find(|l| l.starts_with(prefix))
+                .unwrap_or_else(|| panic!("no row {prefix} in {md}"))
+                .to_owned()
+        };
+        assert_eq!(
+            row("| s3 | rrt_connect |"),
+            "| s3 | rrt_connect | 1.2500 ms | 21/21 | native OMPL RRTConnect | 3.0000 ms | 9/9 | 1.2083 m | 1.2580 m |"
+        );
+        assert_eq!(
+            row("| s4 | rrt_connect |"),
+            "| s4 | rrt_connect | 9.5000 ms | 20/21 | native OMPL RRTConnect | 33.0000 ms | 8/9 | 2.6000 m | — |"
+        );
+        // RRT* stays against RRT*; a planner the bench did not run has no row.
+        assert!(row("| s4 | rrt_star |").contains("| native OMPL RRTstar | 86.0000 ms | 9/9 |"));
+        assert!(!md.contains("| s1 |"));
+        // Without the native peer or the Python one: cdpr's figures, the peer's a dash.
+        let md = planning_table(&ours, &serde_json::Map::new(), None);
+        assert!(md.contains("| s3 | rrt_connect | 1.2500 ms | 21/21 | Python OMPL (fallback) RRTConnect | — | — |"), "{md}");
+    }
 }

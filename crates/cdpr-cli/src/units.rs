@@ -44,6 +44,7 @@ const UNITS: &[(&str, &str)] = &[
     ("x_lower", "m"),
     ("step", "m"),
     ("neighbour_radius", "m"),
+    ("range", "m"),
     ("cable_clearance", "m"),
     ("cable_clearance_required", "m"),
     ("elapsed_ms", "ms"),

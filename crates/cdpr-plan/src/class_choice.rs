@@ -5,8 +5,10 @@
 //! m where the best class gives 2.578 m). [`choose_class`] spends a fixed count of extra
 //! searches on the choice:
 //!
-//! 1. `K = planner.taut_candidates` plain-RRT\* first solutions with the planner's own
-//!    checker, problem and settings (algorithm `rrt_star`), seeded
+//! 1. `K = planner.taut_candidates` first solutions with the planner's own checker,
+//!    problem and settings, by the planner's candidate algorithm
+//!    ([`crate::PlannerAlgorithm::candidate`]: plain RRT\* for RRT\*-APF and RRT\*, RRT-Connect
+//!    for RRT-Connect), seeded
 //!    [`candidate_seed`]`(seed, k)` for `k = 1…K`; a candidate that finds no path within
 //!    the planner's iteration budget ends the search (the next would spend as much).
 //! 2. Each is string-pulled ([`crate::taut`]'s stage 1, pieces of [`ESTIMATE_PIECE`]):
@@ -36,11 +38,10 @@
 //! on any machine and thread count. The raw path, its cost and the planner's counters
 //! stay the planner's own; the candidates' queries are counted in the checker's counts.
 
+use crate::any_planner::AnyPlanner;
 use crate::path::Path;
 use crate::planner::{Planner, PlannerStatus};
 use crate::problem::ProblemDefinition;
-use crate::rrt_star::RrtStar;
-use crate::settings::PlannerAlgorithm;
 use crate::settings::PlannerSettings;
 use crate::space::StateSpace;
 use crate::taut::{TautSettings, string_pull};
@@ -139,11 +140,7 @@ pub fn pieces_valid<M: MotionValidator + ?Sized>(path: &Path, checker: &M) -> bo
 /// assert!(pieces_valid(&path, planner.checker()));
 /// assert_eq!(choice.searched, 4);
 /// ```
-pub fn choose_class<C: StateValidityChecker + MotionValidator>(
-    planner: &RrtStar<C>,
-    own: Path,
-    started: Instant,
-) -> (Path, ClassChoice) {
+pub fn choose_class<P: Planner>(planner: &P, own: Path, started: Instant) -> (Path, ClassChoice) {
     if own.len() <= 2 {
         return (own.clone(), ClassChoice::skipped(&own));
     }
@@ -202,11 +199,15 @@ pub fn choose_class<C: StateValidityChecker + MotionValidator>(
 /// assert_eq!((path, choice), choose_class(&b, own, std::time::Instant::now()));
 /// assert_eq!(a.checker().counts(), b.checker().counts());
 /// ```
-pub fn search_and_choose<C: StateValidityChecker + MotionValidator + Clone + Send, S>(
-    planner: &mut RrtStar<C>,
-    search: impl FnOnce(&mut RrtStar<C>) -> (S, Option<Path>),
+pub fn search_and_choose<P, S>(
+    planner: &mut P,
+    search: impl FnOnce(&mut P) -> (S, Option<Path>),
     started: Instant,
-) -> (S, Option<Path>, Option<(Path, ClassChoice)>) {
+) -> (S, Option<Path>, Option<(Path, ClassChoice)>)
+where
+    P: Planner,
+    P::Checker: Clone + Send,
+{
     if !second_core() {
         // One core (or an affinity mask of one): a second thread would only take turns
         // with this one, and the candidate's speculative pull would cost the core.
@@ -363,13 +364,13 @@ fn search_candidates<C: StateValidityChecker + MotionValidator>(
         if remaining == Duration::ZERO || own.get() == 0.0 {
             break;
         }
-        let mut candidate = RrtStar::new(
+        let mut candidate = AnyPlanner::new(
             space.clone(),
             checker,
             problem.clone(),
             settings
                 .clone()
-                .with_algorithm(PlannerAlgorithm::RrtStar)
+                .with_algorithm(settings.algorithm.candidate())
                 .with_seed(candidate_seed(settings.seed, k)),
         );
         let termination = Termination::Iterations(settings.max_iterations)

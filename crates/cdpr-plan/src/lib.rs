@@ -2,7 +2,9 @@
 //!
 //! Path planning for a cable robot's platform among obstacles (docs/conventions.md, "Path planning"): \[P1\]'s
 //! **RRT\*-APF** — RRT\* whose step follows an artificial potential field inside a safe
-//! band of platform–obstacle distance — and a plain **RRT\*** baseline, with greedy
+//! band of platform–obstacle distance — a plain **RRT\*** baseline, and bidirectional
+//! **RRT-Connect** (Kuffner and LaValle 2000, as OMPL's `RRTConnect`: two trees, one
+//! extended toward a sample, the other connected to it greedily, in turn), with greedy
 //! shortcutting, pulling taut (beyond \[P1\]: the shortest path in the homotopy class) and
 //! discretisation.
 //!
@@ -15,7 +17,10 @@
 //! - [`Path::shortcut`] (\[P1\]'s greedy pass), [`Path::pull_taut`] and
 //!   [`Path::discretise`] (OMPL's `PathSimplifier` and `PathGeometric::interpolate`).
 //!
-//! The planners are generic over the checker: [`SphereWorld`] is an analytic one (a ball
+//! Every planner implements [`Planner`] ([`RrtStar`] for both RRT\* variants,
+//! [`RrtConnect`]); [`AnyPlanner`] is the one a scene's `planner.algorithm` names, chosen
+//! at run time, and [`run_planner`], the class choice and the success rate are generic
+//! over [`Planner`]. The planners are generic over the checker: [`SphereWorld`] is an analytic one (a ball
 //! among spheres) for tests; [`CdprChecker`] is the robot's, on `cdpr-collide`: the
 //! platform box's exact signed distance to the obstacle set must be `≥ x_lower` and its
 //! reference point inside the workspace. Nearest and radius queries use a k-d forest
@@ -23,7 +28,9 @@
 //! bit for bit.
 //!
 //! The planners' settings are the scene file's `planner` section as it is:
-//! [`PlannerSettings`] (with [`PlannerAlgorithm`], [`ApfMode`] and [`ShortcutMethod`]).
+//! [`PlannerSettings`] (with [`PlannerAlgorithm`], [`ApfMode`] and [`ShortcutMethod`]);
+//! [`algorithm`] gives each algorithm's own settings ([`AlgorithmSettings`]) and the keys
+//! it reads, from which the CLI and Python report the keys a run leaves unused.
 //! [`class_choice`] chooses the homotopy class the taut path takes among extra seeded
 //! first solutions. [`success`] measures a planner's success rate over seeds on a scene and draws seeded
 //! clutter scenes to measure it on.
@@ -55,6 +62,8 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod algorithm;
+pub mod any_planner;
 pub mod apf;
 pub mod checker;
 pub mod class_choice;
@@ -63,6 +72,7 @@ pub mod nearest;
 pub mod path;
 pub mod planner;
 pub mod problem;
+pub mod rrt_connect;
 pub mod rrt_star;
 pub mod scene_plan;
 pub mod settings;
@@ -72,6 +82,10 @@ pub mod taut;
 pub mod termination;
 pub mod validity;
 
+pub use algorithm::{
+    AlgorithmSettings, RrtConnectSettings, RrtStarApfSettings, RrtStarSettings,
+};
+pub use any_planner::AnyPlanner;
 pub use apf::{ApfMode, ApfParams, BandRegime};
 pub use checker::{CdprChecker, space_of};
 pub use error::PlanError;
@@ -79,6 +93,7 @@ pub use nearest::NearestIndex;
 pub use path::{Path, to_arrays};
 pub use planner::{Planner, PlannerStats, PlannerStatus};
 pub use problem::ProblemDefinition;
+pub use rrt_connect::RrtConnect;
 pub use rrt_star::RrtStar;
 pub use scene_plan::{
     PlanReport, plan_scene, plan_scene_with, planner_for, planner_with, run_planner, shorten,

@@ -84,7 +84,8 @@ struct Node {
     clearance: Option<Clearance>,
 }
 
-/// RRT\* with either sampling and steering rule, over any checker.
+/// RRT\* with either sampling and steering rule, over any checker (`settings.algorithm`
+/// `rrt_star_apf`, else plain RRT\*).
 ///
 /// # Example
 /// ```
@@ -367,7 +368,9 @@ impl<C: StateValidityChecker + MotionValidator> RrtStar<C> {
     fn iterate(&mut self) {
         let step = match self.settings.algorithm {
             PlannerAlgorithm::RrtStarApf => self.apf_step(),
-            PlannerAlgorithm::RrtStar => self.uniform_step(),
+            // [`AnyPlanner`](crate::AnyPlanner) builds an `RrtStar` for the RRT* variants
+            // only; one built by hand for another algorithm runs plain RRT*.
+            _ => self.uniform_step(),
         };
         let Some((x_new, checked, radius)) = step else {
             return;
@@ -432,6 +435,8 @@ impl<C: StateValidityChecker + MotionValidator> RrtStar<C> {
 }
 
 impl<C: StateValidityChecker + MotionValidator> Planner for RrtStar<C> {
+    type Checker = C;
+
     fn solve(&mut self, termination: &Termination) -> PlannerStatus {
         let t0 = Instant::now();
         let before = self.stats.elapsed;
@@ -499,5 +504,21 @@ impl<C: StateValidityChecker + MotionValidator> Planner for RrtStar<C> {
 
     fn name(&self) -> &'static str {
         self.settings.algorithm.name()
+    }
+
+    fn checker(&self) -> &C {
+        &self.checker
+    }
+
+    fn space(&self) -> &StateSpace {
+        &self.space
+    }
+
+    fn problem(&self) -> &ProblemDefinition {
+        &self.problem
+    }
+
+    fn settings(&self) -> &PlannerSettings {
+        &self.settings
     }
 }

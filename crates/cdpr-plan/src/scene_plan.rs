@@ -2,13 +2,13 @@
 //! run the configured planner to its termination, shorten the raw path the configured way
 //! (\[P1\]'s greedy shortcut, or pulled taut), and measure it.
 
+use crate::any_planner::AnyPlanner;
 use crate::checker::{CdprChecker, space_of};
 use crate::class_choice::{ClassChoice, pieces_valid, search_and_choose};
 use crate::error::PlanError;
 use crate::path::Path;
 use crate::planner::{Planner, PlannerStats, PlannerStatus};
 use crate::problem::ProblemDefinition;
-use crate::rrt_star::RrtStar;
 use crate::settings::{PlannerSettings, ShortcutMethod};
 use crate::taut::TautSettings;
 use crate::termination::Termination;
@@ -48,7 +48,8 @@ pub struct PlanReport {
     pub elapsed: Duration,
 }
 
-/// The planner for a scene's task with `settings`, checking states with the scene's
+/// The planner for a scene's task with `settings` (the one `settings.algorithm` names,
+/// [`AnyPlanner`]), checking states with the scene's
 /// exact-box [`CdprChecker`] (valid states keep [`PlannerSettings::x_lower`]) as `wrap`
 /// turns it into the checker planned with: the identity for `cdpr plan`, a checker that
 /// adds conditions of its own for a layer above (the cable-aware planning of
@@ -61,14 +62,14 @@ pub fn planner_with<C: StateValidityChecker + MotionValidator>(
     scene: &Scene,
     settings: &PlannerSettings,
     wrap: impl FnOnce(CdprChecker) -> C,
-) -> Result<RrtStar<C>, PlanError> {
+) -> Result<AnyPlanner<C>, PlanError> {
     let task = scene
         .task
         .as_ref()
         .ok_or(PlanError::Missing { field: "task" })?;
     let checker = wrap(CdprChecker::from_scene(scene, settings.x_lower())?);
     let problem = ProblemDefinition::new(task.start, task.goal, settings.goal_radius);
-    Ok(RrtStar::new(
+    Ok(AnyPlanner::new(
         space_of(scene)?,
         checker,
         problem,
@@ -83,7 +84,7 @@ pub fn planner_with<C: StateValidityChecker + MotionValidator>(
 pub fn planner_for(
     scene: &Scene,
     settings: &PlannerSettings,
-) -> Result<RrtStar<CdprChecker>, PlanError> {
+) -> Result<AnyPlanner<CdprChecker>, PlanError> {
     planner_with(scene, settings, |checker| checker)
 }
 
@@ -189,13 +190,15 @@ pub fn plan_scene_with<C: StateValidityChecker + MotionValidator + Clone + Send>
 /// among `taut_candidates` more by [`search_and_choose`], the candidates searched on a
 /// second thread with a clone of the checker from the start, while the planner searches
 /// and pulls) and measures it; `started` is when the caller began (for
-/// [`PlanReport::elapsed`]). This is [`plan_scene`] for any planner.
-pub fn run_planner<C: StateValidityChecker + MotionValidator + Clone + Send>(
-    planner: &mut RrtStar<C>,
-    started: Instant,
-) -> PlanReport {
+/// [`PlanReport::elapsed`]). This is [`plan_scene`] for any [`Planner`] over any checker
+/// that can be cloned to a second thread.
+pub fn run_planner<P>(planner: &mut P, started: Instant) -> PlanReport
+where
+    P: Planner,
+    P::Checker: Clone + Send,
+{
     let settings = planner.settings().clone();
-    let search = |planner: &mut RrtStar<C>| {
+    let search = |planner: &mut P| {
         let status = planner.solve(&termination_for(&settings));
         let raw = match status {
             PlannerStatus::InvalidStart | PlannerStatus::InvalidGoal => None,

@@ -1,46 +1,19 @@
 //! The planner's settings (docs/conventions.md, "Path planning"): the scene file's `planner` section, read as it is by
-//! serde and handed as it is to [`RrtStar`](crate::RrtStar) and
-//! [`plan_scene`](crate::plan_scene). Every field has a default (docs/scene-format.md's example
+//! serde and handed as it is to the planners ([`RrtStar`](crate::RrtStar),
+//! [`RrtConnect`](crate::RrtConnect), chosen by [`AnyPlanner`](crate::AnyPlanner)) and
+//! [`plan_scene`](crate::plan_scene); each algorithm's own settings and the keys it reads
+//! are [`crate::algorithm`]'s. Every field has a default (docs/scene-format.md's example
 //! values); distances in metres. The lengths that must grow with the robot — `step`,
 //! `neighbour_radius`, `range` — default to shares of the workspace's diagonal `L`
 //! ([`PlannerSettings::resolved_for`]), so that a 15 m frame plans as a 2 m one does.
 
 use crate::apf::{ApfMode, ApfParams};
+pub use crate::algorithm::PlannerAlgorithm;
 use cdpr_model::ModelError;
 use cdpr_model::check::check_share;
 use cdpr_model::limits::{self, Limit, check_count_range, check_range};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
-
-/// The path planner to run.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
-#[serde(rename_all = "snake_case")]
-pub enum PlannerAlgorithm {
-    /// RRT\* guided by an artificial potential field inside a safe-distance band (\[P1\]):
-    /// goal-ball sampling and the potential-field step.
-    #[default]
-    RrtStarApf,
-    /// Plain RRT\* with uniform sampling and goal bias, steering to within `range`: the
-    /// baseline.
-    RrtStar,
-}
-
-impl PlannerAlgorithm {
-    /// The name in scene files and reports.
-    ///
-    /// # Example
-    /// ```
-    /// use cdpr_plan::PlannerAlgorithm;
-    /// assert_eq!(PlannerAlgorithm::RrtStarApf.name(), "rrt_star_apf");
-    /// assert_eq!(PlannerAlgorithm::RrtStar.name(), "rrt_star");
-    /// ```
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::RrtStarApf => "rrt_star_apf",
-            Self::RrtStar => "rrt_star",
-        }
-    }
-}
 
 /// How the planner's raw path is shortened before it is used (docs/conventions.md, "Path planning", `cdpr plan`'s
 /// `path`).
@@ -137,8 +110,9 @@ pub struct PlannerSettings {
     /// goal itself. Default 0.05 (OMPL's).
     #[schemars(range(min = 0.0, max = 1.0))]
     pub goal_bias: f64,
-    /// RRT\*: the longest edge, m; also the largest neighbourhood radius. Default none:
-    /// 0.2 × the workspace's diagonal (OMPL's `range`).
+    /// RRT\*: the longest edge, m; also the largest neighbourhood radius. RRT-Connect: the
+    /// longest extension of a tree. Default none: 0.2 × the workspace's diagonal (OMPL's
+    /// `range`).
     #[serde(skip_serializing_if = "Option::is_none")]
     #[schemars(transform = limits::SIZE.schema_range())]
     pub range: Option<f64>,
@@ -157,8 +131,9 @@ pub struct PlannerSettings {
     /// `[0.001, 86400]`; planning stops there with no path. Default 10.
     #[schemars(transform = cdpr_model::budget::TIME_LIMIT.schema_range())]
     pub time_limit: f64,
-    /// With `shortcut = "taut"`: how many extra plain-RRT\* first solutions, seeded from
-    /// `seed` ([`crate::class_choice::candidate_seed`]), compete with the planner's own
+    /// With `shortcut = "taut"`: how many extra first solutions of the candidate algorithm
+    /// ([`PlannerAlgorithm::candidate`]: plain RRT\*, or RRT-Connect for RRT-Connect), seeded
+    /// from `seed` ([`crate::class_choice::candidate_seed`]), compete with the planner's own
     /// path for the homotopy class the taut path takes ([`crate::class_choice`]); 0: the
     /// planner's path alone. Default 6 ([`DEFAULT_TAUT_CANDIDATES`]).
     /// (Left out of the serialised settings at its default, so the scene fingerprints of

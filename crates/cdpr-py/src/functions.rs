@@ -258,8 +258,8 @@ fn workspace<'py>(
     Ok(dict)
 }
 
-/// Plans the scene's task (`cdpr plan`): `seed`, `planner` (`rrt-star-apf`, `rrt-star`)
-/// and `shortcut` (`greedy`, `taut`) override the scene's. The dict of `cdpr plan
+/// Plans the scene's task (`cdpr plan`): `seed`, `planner` (`rrt-star-apf`, `rrt-star`,
+/// `rrt-connect`) and `shortcut` (`greedy`, `taut`) override the scene's. The dict of `cdpr plan
 /// --json` (paths as (k, 3) arrays in m); raises NoSolution when no path reaches the goal.
 #[pyfunction]
 #[pyo3(signature = (scene, seed=None, planner=None, shortcut=None))]

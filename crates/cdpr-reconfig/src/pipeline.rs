@@ -9,8 +9,10 @@ use cdpr_collide::Collider;
 use cdpr_model::budget::Budget;
 use cdpr_model::{ModelError, Pose, Scene};
 use cdpr_plan::{
-    PlanError, PlanReport, PlannerSettings, PlannerStatus, plan_scene, plan_scene_with,
+    AnyPlanner, PlanError, PlanReport, PlannerSettings, PlannerStatus, plan_scene, planner_with,
+    run_planner,
 };
+use std::time::Instant;
 
 /// Why the pipeline stopped.
 #[derive(Debug, thiserror::Error)]
@@ -163,6 +165,9 @@ pub fn plan_for_run(
 /// `tensions` the robot must also hold the platform (static feasibility) at both ends of
 /// every piece of `segment_length`.
 ///
+/// Any algorithm of `planner.algorithm` plans so ([`cable_aware_planner`], run by
+/// [`run_planner`], which is generic over the planner).
+///
 /// # Errors
 /// As [`plan_scene`].
 pub fn plan_with_cables(
@@ -171,7 +176,24 @@ pub fn plan_with_cables(
     reconfig: &ReconfigSettings,
     tensions: bool,
 ) -> Result<PlanReport, PlanError> {
-    plan_scene_with(scene, planner, |platform| {
+    let started = Instant::now();
+    let mut planner = cable_aware_planner(scene, planner, reconfig, tensions)?;
+    Ok(run_planner(&mut planner, started))
+}
+
+/// The planner `planner.algorithm` names ([`AnyPlanner`]) for the scene's task, checking
+/// with the [`CableAwareChecker`] around the exact-box checker as [`plan_with_cables`]
+/// describes; a [`cdpr_plan::Planner`] like any other.
+///
+/// # Errors
+/// As [`plan_scene`].
+pub fn cable_aware_planner(
+    scene: &Scene,
+    planner: &PlannerSettings,
+    reconfig: &ReconfigSettings,
+    tensions: bool,
+) -> Result<AnyPlanner<CableAwareChecker>, PlanError> {
+    planner_with(scene, planner, |platform| {
         CableAwareChecker::new(
             platform,
             &scene.robot,

@@ -1,6 +1,7 @@
-//! `cdpr plan SCENE [--planner rrt-star-apf|rrt-star] [--seed N] [--shortcut greedy|taut]
-//! [--cables [--static-feasibility]]`: plan the scene's task with RRT*-APF or the RRT*
-//! baseline, shorten the path (\[P1\]'s greedy shortcut, or pulled taut), and report it
+//! `cdpr plan SCENE [--planner rrt-star-apf|rrt-star|rrt-connect] [--seed N] [--shortcut
+//! greedy|taut] [--cables [--static-feasibility]]`: plan the scene's task with RRT*-APF,
+//! the RRT* baseline or RRT-Connect (the names and the list are `cdpr_plan`'s
+//! [`PlannerAlgorithm::ALL`]), shorten the path (\[P1\]'s greedy shortcut, or pulled taut), and report it
 //! (docs/conventions.md, "Path planning", §7). With `--cables` (or the scene's
 //! `reconfig.cable_aware_planning`) every state and motion also keeps each cable's swept
 //! triangle `reconfig.d_min + reconfig.cable_slack` from the obstacles (its fixed anchor,
@@ -14,13 +15,23 @@ use cdpr_plan::{
 };
 use serde_json::json;
 
-/// The planner named on the command line.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum PlannerArg {
-    /// RRT*-APF (P1).
-    RrtStarApf,
-    /// Plain RRT*, the baseline.
-    RrtStar,
+/// The planner named on the command line: one of [`PlannerAlgorithm::ALL`], by its
+/// [`PlannerAlgorithm::cli_name`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct PlannerArg(pub PlannerAlgorithm);
+
+/// Every algorithm as a command-line value.
+static PLANNER_ARGS: std::sync::LazyLock<Vec<PlannerArg>> =
+    std::sync::LazyLock::new(|| PlannerAlgorithm::ALL.into_iter().map(PlannerArg).collect());
+
+impl clap::ValueEnum for PlannerArg {
+    fn value_variants<'a>() -> &'a [Self] {
+        &PLANNER_ARGS
+    }
+
+    fn to_possible_value(&self) -> Option<clap::builder::PossibleValue> {
+        Some(clap::builder::PossibleValue::new(self.0.cli_name()).help(self.0.description()))
+    }
 }
 
 impl PlannerArg {
@@ -31,11 +42,8 @@ impl PlannerArg {
         settings: &mut PlannerSettings,
         seed: Option<u64>,
     ) {
-        if let Some(p) = planner {
-            settings.algorithm = match p {
-                Self::RrtStarApf => PlannerAlgorithm::RrtStarApf,
-                Self::RrtStar => PlannerAlgorithm::RrtStar,
-            };
+        if let Some(PlannerArg(algorithm)) = planner {
+            settings.algorithm = algorithm;
         }
         if let Some(s) = seed {
             settings.seed = s;
@@ -168,6 +176,7 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         "taut_choice": report.class_choice,
         "step": report.settings.step,
         "neighbour_radius": report.settings.neighbour_radius,
+        "range": report.settings.range,
         "elapsed_ms": report.elapsed.as_secs_f64() * 1e3,
         "first_solution_iteration": s.first_solution_iteration,
         "cost_history": s.cost_history,
@@ -223,11 +232,29 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
             .map_err(|e| anyhow!("--path {}: {e}", out.display()))?;
     }
     let path = waypoints.len();
+    // The lengths the algorithm steps by.
+    let lengths = match report.settings.algorithm {
+        PlannerAlgorithm::RrtConnect => format!(
+            "range {} m{}",
+            report.settings.range.unwrap_or_default(),
+            if file.planner_settings().range.is_none() {
+                " (scaled from the workspace's diagonal: 0.2·L)"
+            } else {
+                ""
+            }
+        ),
+        _ => format!(
+            "step {} m, neighbour radius {} m{}",
+            report.settings.step.unwrap_or_default(),
+            report.settings.neighbour_radius.unwrap_or_default(),
+            scaled_note(&file),
+        ),
+    };
     let mut human = format!(
         "{algorithm} (seed {}): {} after {} iterations, tree of {} nodes, {:.1} ms\n\
          raw path: {} waypoints, length {:.4} m\n\
          shortcut path ({shortcut}): {path} waypoints, length {:.4} m, least clearance {:.4} m (x_lower {})\n\
-         step {} m, neighbour radius {} m{}\n",
+         {lengths}\n",
         report.settings.seed,
         report.status.name(),
         s.iterations,
@@ -238,9 +265,6 @@ pub fn run(args: &Args) -> Result<Output, Failure> {
         report.path.as_ref().map_or(f64::NAN, |p| p.length()),
         report.min_clearance.unwrap_or(f64::INFINITY),
         report.settings.x_lower(),
-        report.settings.step.unwrap_or_default(),
-        report.settings.neighbour_radius.unwrap_or_default(),
-        scaled_note(&file),
     );
     if let Some(c) = &report.class_choice {
         human.push_str(&class_choice_line(c));

@@ -2,7 +2,7 @@
 //! the JSON as `unused_settings` (`[{"setting": JSON path, "reason": …}]`, empty when all
 //! are used) and as a `warning:` line on stderr — instead of being silently ignored.
 
-use cdpr_plan::{PlannerAlgorithm, PlannerSettings, ShortcutMethod};
+use cdpr_plan::PlannerSettings;
 use serde_json::{Value, json};
 use std::path::Path;
 
@@ -40,46 +40,10 @@ fn given(file: &Path, section: &str) -> anyhow::Result<Vec<String>> {
         .unwrap_or_default())
 }
 
-/// The `planner` keys the configured planner does not read, each with why.
+/// The `planner` keys the configured planner does not read, each with why: cdpr-plan's
+/// list ([`PlannerSettings::unread_keys`], from each algorithm's own keys).
 fn planner_unused(settings: &PlannerSettings) -> Vec<(&'static str, String)> {
-    let mut unused = algorithm_unused(settings);
-    if settings.shortcut != ShortcutMethod::Taut {
-        unused.push((
-            "taut_candidates",
-            "read only with shortcut taut (the class of the taut path)".to_owned(),
-        ));
-    }
-    unused
-}
-
-/// The `planner` keys the configured algorithm does not read, each with why.
-fn algorithm_unused(settings: &PlannerSettings) -> Vec<(&'static str, String)> {
-    match settings.algorithm {
-        PlannerAlgorithm::RrtStar => [
-            "step",
-            "sample_radius",
-            "eta",
-            "k",
-            "apf_mode",
-            "uniform_share",
-            "neighbour_radius",
-        ]
-        .into_iter()
-        .map(|k| (k, "RRT*-APF only; the planner is rrt_star".to_owned()))
-        .collect(),
-        PlannerAlgorithm::RrtStarApf if settings.effective_uniform_share() == 0.0 => {
-            ["goal_bias", "range", "rewire_factor"]
-                .into_iter()
-                .map(|k| {
-                    (
-                        k,
-                        "read by plain RRT* iterations only, and uniform_share is 0".to_owned(),
-                    )
-                })
-                .collect()
-        }
-        PlannerAlgorithm::RrtStarApf => Vec::new(),
-    }
+    settings.unread_keys()
 }
 
 /// The `reconfig` keys a plan (not a run) reads: with the cables, the clearance they
@@ -157,6 +121,7 @@ fn planner_keys(file: &Path, settings: &PlannerSettings) -> anyhow::Result<Unuse
 #[cfg(test)]
 mod tests {
     use super::*;
+    use cdpr_plan::{PlannerAlgorithm, ShortcutMethod};
 
     #[test]
     fn taut_candidates_is_read_with_the_taut_shortcut_only() {
@@ -172,5 +137,7 @@ mod tests {
         assert!(!names(&taut).contains(&"taut_candidates"));
         let rrt = taut.with_algorithm(PlannerAlgorithm::RrtStar);
         assert!(names(&rrt).contains(&"eta") && !names(&rrt).contains(&"taut_candidates"));
+        let connect = rrt.with_algorithm(PlannerAlgorithm::RrtConnect);
+        assert!(names(&connect).contains(&"goal_bias") && !names(&connect).contains(&"range"));
     }
 }

@@ -11,6 +11,7 @@ mod import;
 mod new_user;
 mod plan;
 mod plan_cables;
+mod plan_rrt_connect;
 mod robustness;
 mod run;
 mod run_margins;

@@ -7,6 +7,7 @@ mod exact_clearance;
 mod motion_certificate;
 mod near_memo;
 mod plan;
+mod rrt_connect;
 mod scaled_defaults;
 mod success;
 mod taut;

@@ -211,7 +211,7 @@ fn start_or_goal_in_collision_or_outside_is_reported_before_planning() {
         (free, outside, PlannerStatus::InvalidGoal),
     ] {
         let scene = with_task(&s3, start, goal);
-        for algorithm in [PlannerAlgorithm::RrtStarApf, PlannerAlgorithm::RrtStar] {
+        for algorithm in PlannerAlgorithm::ALL {
             let report = plan(&scene, &cfg, Some(algorithm), None);
             assert_eq!(report.status, expect);
             assert_eq!(report.stats.iterations, 0);
@@ -245,7 +245,7 @@ fn a_sealed_goal_gives_no_path_within_the_budget_and_no_panic() {
     let (s1, cfg) = fixture("s1_paper.json");
     let goal = Vector3::new(1.4, 0.75, 1.4);
     let scene = sealed_around(&with_task(&s1, Vector3::new(0.3, 0.3, 0.2), goal), goal);
-    for algorithm in [PlannerAlgorithm::RrtStarApf, PlannerAlgorithm::RrtStar] {
+    for algorithm in PlannerAlgorithm::ALL {
         let mut cfg = cfg.clone();
         cfg.algorithm = algorithm;
         cfg.uniform_share = Some(0.1);
@@ -473,7 +473,7 @@ fn s4_pulled_taut_is_valid_and_never_longer() {
 
 /// The planner of `scene` with `cfg` and `seed`, run to the termination its settings ask
 /// for.
-fn solved(scene: &Scene, cfg: &PlannerSettings, seed: u64) -> RrtStar<CdprChecker> {
+fn solved(scene: &Scene, cfg: &PlannerSettings, seed: u64) -> AnyPlanner<CdprChecker> {
     let mut planner = planner_for(
         scene,
         &PlannerSettings {

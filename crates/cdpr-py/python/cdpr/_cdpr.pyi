@@ -303,7 +303,7 @@ def workspace(
 def plan(
     scene: Scene,
     seed: Optional[int] = None,
-    planner: Optional[Literal["rrt-star-apf", "rrt-star"]] = None,
+    planner: Optional[Literal["rrt-star-apf", "rrt-star", "rrt-connect"]] = None,
     shortcut: Optional[Literal["greedy", "taut"]] = None,
 ) -> dict[str, Any]:
     """Plans the scene's task (``cdpr plan``); arguments override the scene's settings.
@@ -319,7 +319,7 @@ def run(
     scene: Scene,
     mode: Literal["paper", "look-ahead"] = "paper",
     horizon: int = 40,
-    planner: Optional[Literal["rrt-star-apf", "rrt-star"]] = None,
+    planner: Optional[Literal["rrt-star-apf", "rrt-star", "rrt-connect"]] = None,
     seed: Optional[int] = None,
 ) -> dict[str, Any]:
     """Plan, discretise, walk and reconfigure (``cdpr run``).

@@ -44,21 +44,22 @@ pub fn clearances(
     })
 }
 
-/// The scene's planner settings with the planner (`rrt-star-apf`, `rrt-star`) and the seed
+/// The scene's planner settings with the planner (one of [`PlannerAlgorithm::ALL`] by its
+/// [`PlannerAlgorithm::cli_name`]: `rrt-star-apf`, `rrt-star`, `rrt-connect`) and the seed
 /// overridden where given.
 fn planner_settings(
     file: &SceneFile,
     name: Option<&str>,
     seed: Option<u64>,
 ) -> Result<PlannerSettings, BadInput> {
-    use PlannerAlgorithm::{RrtStar, RrtStarApf};
-    let label = |a| match a {
-        RrtStarApf => "rrt-star-apf",
-        RrtStar => "rrt-star",
-    };
     let mut settings = file.planner_settings();
     if let Some(n) = name {
-        settings.algorithm = parse_name(n, &[RrtStarApf, RrtStar], label, "planner")?;
+        settings.algorithm = parse_name(
+            n,
+            &PlannerAlgorithm::ALL,
+            PlannerAlgorithm::cli_name,
+            "planner",
+        )?;
     }
     if let Some(s) = seed {
         settings.seed = s;
@@ -124,7 +125,7 @@ pub fn plan(
         "shortcut": report.shortcut.name(),
         "iterations": s.iterations, "tree_size": s.tree_size, "cost": report.cost,
         "path_length": report.path.as_ref().map(|p| p.length()), "min_clearance": report.min_clearance,
-        "x_lower": x_lower, "step": c.step, "neighbour_radius": c.neighbour_radius, "elapsed_ms": report.elapsed.as_secs_f64() * 1e3,
+        "x_lower": x_lower, "step": c.step, "neighbour_radius": c.neighbour_radius, "range": c.range, "elapsed_ms": report.elapsed.as_secs_f64() * 1e3,
         "cable_clearance": cable_clearance, "cables_checked": cables, "tensions_checked": false,
         "cable_clearance_required": cables.then_some(reconfig.d_min + reconfig.cable_slack),
         "apf_mode": c.apf_mode.name(), "uniform_share": c.effective_uniform_share(),
