@@ -183,8 +183,13 @@ pub struct RrtStarSettings {
 
 impl RrtStarSettings {
     /// The `planner` keys plain RRT\* reads besides [`COMMON_KEYS`].
-    pub const KEYS: &'static [&'static str] =
-        &["goal_radius", "goal_bias", "range", "rewire_factor", "anytime"];
+    pub const KEYS: &'static [&'static str] = &[
+        "goal_radius",
+        "goal_bias",
+        "range",
+        "rewire_factor",
+        "anytime",
+    ];
 }
 
 /// RRT\*-APF's own settings, the lengths resolved.
@@ -380,7 +385,8 @@ mod test {
     fn every_key_is_read_by_some_algorithm_and_listed_once() {
         for k in SECTION_KEYS {
             assert!(
-                COMMON_KEYS.contains(&k) || PlannerAlgorithm::ALL.iter().any(|a| a.keys().contains(&k)),
+                COMMON_KEYS.contains(&k)
+                    || PlannerAlgorithm::ALL.iter().any(|a| a.keys().contains(&k)),
                 "{k} is read by nothing"
             );
             assert_eq!(SECTION_KEYS.iter().filter(|&&x| x == k).count(), 1);
@@ -396,7 +402,12 @@ mod test {
         };
         s.seed = 2;
         let json = serde_json::to_value(&s).unwrap();
-        let mut keys: Vec<&str> = json.as_object().unwrap().keys().map(String::as_str).collect();
+        let mut keys: Vec<&str> = json
+            .as_object()
+            .unwrap()
+            .keys()
+            .map(String::as_str)
+            .collect();
         let mut listed = SECTION_KEYS.to_vec();
         keys.sort_unstable();
         listed.sort_unstable();
@@ -413,11 +424,22 @@ mod test {
         let keys: Vec<&str> = rrt.unread_keys().into_iter().map(|(k, _)| k).collect();
         assert_eq!(
             keys,
-            ["step", "sample_radius", "eta", "k", "apf_mode", "uniform_share", "neighbour_radius"]
+            [
+                "step",
+                "sample_radius",
+                "eta",
+                "k",
+                "apf_mode",
+                "uniform_share",
+                "neighbour_radius"
+            ]
         );
         let apf = PlannerSettings::default().with_uniform_share(0.0);
         let keys: Vec<&str> = apf.unread_keys().into_iter().map(|(k, _)| k).collect();
-        assert_eq!(keys, ["goal_bias", "range", "rewire_factor", "taut_candidates"]);
+        assert_eq!(
+            keys,
+            ["goal_bias", "range", "rewire_factor", "taut_candidates"]
+        );
         let apf = PlannerSettings::default().with_uniform_share(0.2);
         assert_eq!(apf.unread_keys().len(), 1);
     }

@@ -82,9 +82,7 @@ pub mod taut;
 pub mod termination;
 pub mod validity;
 
-pub use algorithm::{
-    AlgorithmSettings, RrtConnectSettings, RrtStarApfSettings, RrtStarSettings,
-};
+pub use algorithm::{AlgorithmSettings, RrtConnectSettings, RrtStarApfSettings, RrtStarSettings};
 pub use any_planner::AnyPlanner;
 pub use apf::{ApfMode, ApfParams, BandRegime};
 pub use checker::{CdprChecker, space_of};

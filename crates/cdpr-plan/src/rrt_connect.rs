@@ -135,7 +135,11 @@ impl<C: StateValidityChecker + MotionValidator> RrtConnect<C> {
             AlgorithmSettings::RrtConnect(own) => own,
             // Built for another algorithm by hand: its `range` all the same.
             _ => RrtConnectSettings {
-                range: settings.clone().resolved_for(diagonal).range.unwrap_or_default(),
+                range: settings
+                    .clone()
+                    .resolved_for(diagonal)
+                    .range
+                    .unwrap_or_default(),
             },
         };
         let settings = settings.resolved_for(diagonal);
@@ -176,7 +180,10 @@ impl<C: StateValidityChecker + MotionValidator> RrtConnect<C> {
 
     /// Sizes of the start and goal trees.
     pub fn tree_sizes(&self) -> [usize; 2] {
-        [self.trees[START].points.len(), self.trees[GOAL].points.len()]
+        [
+            self.trees[START].points.len(),
+            self.trees[GOAL].points.len(),
+        ]
     }
 
     fn push(&mut self, t: usize, p: Vector3<f64>, parent: Option<usize>) -> usize {
@@ -374,7 +381,11 @@ mod test {
         (
             StateSpace::new(ws, Vector3::zeros()),
             SphereWorld::new(ws, spheres, 0.05, 0.01),
-            ProblemDefinition::new(Vector3::new(0.5, 0.5, 0.1), Vector3::new(0.5, 0.5, 0.9), 0.02),
+            ProblemDefinition::new(
+                Vector3::new(0.5, 0.5, 0.1),
+                Vector3::new(0.5, 0.5, 0.9),
+                0.02,
+            ),
         )
     }
 
@@ -389,7 +400,10 @@ mod test {
     fn every_edge_is_at_most_range_long_and_both_trees_grow() {
         let (space, world, problem) = world();
         let mut p = RrtConnect::new(space, world, problem, settings(3, 0.1));
-        assert_eq!(p.solve(&Termination::Iterations(10_000)), PlannerStatus::ExactSolution);
+        assert_eq!(
+            p.solve(&Termination::Iterations(10_000)),
+            PlannerStatus::ExactSolution
+        );
         let edges = p.edges();
         assert!(edges.iter().all(|(a, b)| (b - a).norm() <= 0.1 + 1e-12));
         let [s, g] = p.tree_sizes();
@@ -398,8 +412,15 @@ mod test {
         // Every waypoint of the path is a node of one of the trees, and the pieces are
         // edges: no piece longer than `range`.
         let path = p.solution().unwrap();
-        assert!(path.waypoints.windows(2).all(|w| (w[1] - w[0]).norm() <= 0.1 + 1e-12));
-        assert_eq!(p.stats().cost_history, vec![(p.stats().iterations, path.length())]);
+        assert!(
+            path.waypoints
+                .windows(2)
+                .all(|w| (w[1] - w[0]).norm() <= 0.1 + 1e-12)
+        );
+        assert_eq!(
+            p.stats().cost_history,
+            vec![(p.stats().iterations, path.length())]
+        );
     }
 
     #[test]
@@ -418,8 +439,16 @@ mod test {
     fn an_invalid_goal_is_reported_and_a_start_at_the_goal_is_solved_at_once() {
         let (space, world, mut problem) = world();
         problem.goal = Vector3::new(0.5, 0.5, 0.5); // inside the sphere
-        let mut p = RrtConnect::new(space.clone(), world.clone(), problem.clone(), settings(1, 0.2));
-        assert_eq!(p.solve(&Termination::Iterations(100)), PlannerStatus::InvalidGoal);
+        let mut p = RrtConnect::new(
+            space.clone(),
+            world.clone(),
+            problem.clone(),
+            settings(1, 0.2),
+        );
+        assert_eq!(
+            p.solve(&Termination::Iterations(100)),
+            PlannerStatus::InvalidGoal
+        );
         assert_eq!(p.solution(), None);
         // Start and goal the same point: solved at once, a path of one point.
         problem.goal = problem.start;

@@ -7,8 +7,8 @@
 //! `neighbour_radius`, `range` — default to shares of the workspace's diagonal `L`
 //! ([`PlannerSettings::resolved_for`]), so that a 15 m frame plans as a 2 m one does.
 
-use crate::apf::{ApfMode, ApfParams};
 pub use crate::algorithm::PlannerAlgorithm;
+use crate::apf::{ApfMode, ApfParams};
 use cdpr_model::ModelError;
 use cdpr_model::check::check_share;
 use cdpr_model::limits::{self, Limit, check_count_range, check_range};

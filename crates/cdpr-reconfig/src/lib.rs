@@ -30,9 +30,7 @@ pub mod tension_margin;
 pub mod walk;
 
 pub use error::{ReconfigError, Unsolvable};
-pub use pipeline::{
-    Run, RunError, cable_aware_planner, plan_for_run, plan_with_cables, run_scene,
-};
+pub use pipeline::{Run, RunError, cable_aware_planner, plan_for_run, plan_with_cables, run_scene};
 pub use problem::{Assessment, Constraint, Margin, Reachable, SegmentProblem};
 pub use pso::{Evaluation, Objective, Parallelism, ParticleSwarm, PsoError, PsoResult, StopReason};
 pub use settings::ReconfigSettings;

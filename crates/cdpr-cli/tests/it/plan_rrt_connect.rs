@@ -19,14 +19,19 @@ fn points(v: &Value) -> Vec<Vector3<f64>> {
 
 /// The independent re-check of `path` on `file`'s scene.
 fn recheck(file: &str, path: &[Vector3<f64>], x_lower: f64) {
-    let scene = cdpr_scene::SceneFile::from_file(file.as_ref()).unwrap().scene;
+    let scene = cdpr_scene::SceneFile::from_file(file.as_ref())
+        .unwrap()
+        .scene;
     let task = scene.task.as_ref().unwrap();
     assert_eq!(path.first(), Some(&task.start), "{file}");
     assert_eq!(path.last(), Some(&task.goal), "{file}");
     let checker = CdprChecker::from_scene(&scene, x_lower).unwrap();
     for w in path.windows(2) {
         assert!(checker.check_motion(&w[0], &w[1]), "{file}: {w:?}");
-        assert!(checker.motion_clearance(&w[0], &w[1]) >= x_lower - 1e-9, "{file}");
+        assert!(
+            checker.motion_clearance(&w[0], &w[1]) >= x_lower - 1e-9,
+            "{file}"
+        );
     }
 }
 
@@ -36,7 +41,13 @@ fn rrt_connect_solves_s3_and_s4_and_every_printed_path_checks_out() {
         let scene = fixture(file);
         for shortcut in ["greedy", "taut"] {
             let args = [
-                "plan", &scene, "--planner", "rrt-connect", "--shortcut", shortcut, "--json",
+                "plan",
+                &scene,
+                "--planner",
+                "rrt-connect",
+                "--shortcut",
+                shortcut,
+                "--json",
             ];
             let v = json_of(&cdpr(&args));
             assert_eq!(v["status"], "exact_solution", "{file}");
@@ -74,9 +85,19 @@ fn a_scene_that_names_rrt_connect_plans_with_it_and_runs() {
     let plan = json_of(&cdpr(&["plan", &file, "--json"]));
     assert_eq!(plan["planner"], "rrt_connect");
     assert_eq!(plan["status"], "exact_solution");
-    recheck(&file, &points(&plan["path"]), plan["x_lower"].as_f64().unwrap());
+    recheck(
+        &file,
+        &points(&plan["path"]),
+        plan["x_lower"].as_f64().unwrap(),
+    );
     // The scene's algorithm is the command line's unless --planner says otherwise.
-    let apf = json_of(&cdpr(&["plan", &file, "--planner", "rrt-star-apf", "--json"]));
+    let apf = json_of(&cdpr(&[
+        "plan",
+        &file,
+        "--planner",
+        "rrt-star-apf",
+        "--json",
+    ]));
     assert_eq!(apf["planner"], "rrt_star_apf");
     // `cdpr run` walks the path the scene's planner plans, and `--planner` picks it too.
     let run = json_of(&cdpr(&["run", &file, "--json"]));

@@ -48,7 +48,10 @@ fn verify(name: &str, scene: &Scene, x_lower: f64, path: &Path) {
     assert_eq!(path.waypoints.first(), Some(&task.start), "{name}: start");
     assert_eq!(path.waypoints.last(), Some(&task.goal), "{name}: goal");
     let fresh = CdprChecker::from_scene(scene, x_lower).unwrap();
-    assert!(pieces_valid(path, &fresh), "{name}: a piece fails the motion check");
+    assert!(
+        pieces_valid(path, &fresh),
+        "{name}: a piece fails the motion check"
+    );
     let collider = Collider::from_scene(scene).unwrap();
     let ws = scene.workspace.unwrap();
     let orientation = task.euler_deg.map(f64::to_radians);
@@ -74,7 +77,10 @@ fn solved(scene: &Scene, cfg: &PlannerSettings) -> AnyPlanner<CdprChecker> {
     solved_with_status(scene, cfg).0
 }
 
-fn solved_with_status(scene: &Scene, cfg: &PlannerSettings) -> (AnyPlanner<CdprChecker>, PlannerStatus) {
+fn solved_with_status(
+    scene: &Scene,
+    cfg: &PlannerSettings,
+) -> (AnyPlanner<CdprChecker>, PlannerStatus) {
     let mut planner = planner_for(scene, cfg).unwrap();
     let status = planner.solve(&termination_for(cfg));
     (planner, status)
@@ -89,7 +95,11 @@ fn rrt_connect_solves_s3_s4_and_the_clutter_scenes_and_every_path_checks_out() {
             assert!(matches!(planner, AnyPlanner::RrtConnect(_)));
             assert_eq!(planner.name(), "rrt_connect");
             let stats = planner.stats();
-            assert_eq!(status, PlannerStatus::ExactSolution, "{name} seed {seed}: {stats:?}");
+            assert_eq!(
+                status,
+                PlannerStatus::ExactSolution,
+                "{name} seed {seed}: {stats:?}"
+            );
             let path = planner.solution().unwrap();
             verify(&format!("{name} seed {seed}"), &scene, cfg.x_lower(), &path);
             // The reported cost is the path's length, and both trees are counted.
@@ -113,8 +123,16 @@ fn the_same_seed_gives_the_same_path_and_another_seed_another() {
     let (a, b) = (solved(&scene, &cfg), solved(&scene, &cfg));
     assert_eq!(a.solution(), b.solution());
     assert_eq!(
-        (a.stats().iterations, a.stats().tree_size, a.checker().counts()),
-        (b.stats().iterations, b.stats().tree_size, b.checker().counts())
+        (
+            a.stats().iterations,
+            a.stats().tree_size,
+            a.checker().counts()
+        ),
+        (
+            b.stats().iterations,
+            b.stats().tree_size,
+            b.checker().counts()
+        )
     );
     let c = solved(&scene, &cfg.clone().with_seed(6));
     assert_ne!(a.solution(), c.solution());
