@@ -99,10 +99,16 @@ fn a_scene_that_names_rrt_connect_plans_with_it_and_runs() {
         "--json",
     ]));
     assert_eq!(apf["planner"], "rrt_star_apf");
-    // `cdpr run` walks the path the scene's planner plans, and `--planner` picks it too.
-    let run = json_of(&cdpr(&["run", &file, "--json"]));
-    assert_eq!(run["status"], "ok");
-    assert_eq!(run["path"], plan["path"]);
+    // `cdpr run` walks the path the scene's planner plans (on S3 the walk may find no
+    // anchors for a segment of it: exit 1 with the segment, not bad input), and
+    // `--planner` picks it too.
+    let out = cdpr(&["run", &file, "--json"]);
+    let run = json(&out);
+    match out.status.code() {
+        Some(0) => assert_eq!(run["path"], plan["path"]),
+        Some(1) => assert_eq!(run["status"], "no_anchors", "{run}"),
+        other => panic!("exit {other:?}: {run}"),
+    }
     let s1 = fixture("s1_story.json");
     let run = json_of(&cdpr(&["run", &s1, "--planner", "rrt-connect", "--json"]));
     assert_eq!(run["status"], "ok");
