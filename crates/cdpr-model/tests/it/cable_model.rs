@@ -28,8 +28,13 @@ fn bits(v: &Vector3<f64>) -> [u64; 3] {
 }
 
 fn robot(motion: MotionPattern, cables: Vec<Cable>) -> Robot {
-    Robot::new("random", motion, Platform::new(1.0, Vector3::zeros()), cables)
-        .with_gravity(Vector3::new(0.0, 0.0, -9.81))
+    Robot::new(
+        "random",
+        motion,
+        Platform::new(1.0, Vector3::zeros()),
+        cables,
+    )
+    .with_gravity(Vector3::new(0.0, 0.0, -9.81))
 }
 
 proptest! {
