@@ -335,7 +335,7 @@ impl Robot {
     /// # Example
     /// ```
     /// use cdpr_model::{Pose, Scene};
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S1_PAPER).unwrap();
     /// let (a, b) = (Pose::from_array([1.0, 0.75, 1.0, 0.0, 0.0, 0.0]), Pose::from_array([0.5, 0.5, 0.8, 0.0, 0.0, 0.0]));
     /// let mut j = scene.robot.wrench_matrix(&a).unwrap();
     /// scene.robot.fill_wrench_matrix(&b, &mut j).unwrap();
@@ -354,7 +354,7 @@ impl Robot {
     /// # Example
     /// ```
     /// use cdpr_model::{Pose, Scene};
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S1_PAPER).unwrap();
     /// let pose = Pose::from_array([1.0, 0.75, 1.0, 0.0, 0.0, 0.0]);
     /// let j = scene.robot.wrench_matrix(&pose).unwrap().to_dmatrix();
     /// scene.robot.for_each_wrench_column(&pose, |i, col| {

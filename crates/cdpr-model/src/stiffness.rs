@@ -269,7 +269,7 @@ impl Stiffness {
     /// ```
     /// use cdpr_model::{Pose, Scene, StiffnessMeasure};
     /// use nalgebra::DVector;
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S2_IPANEMA1).unwrap();
     /// let pose = Pose::from_array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0]);
     /// let mut k = scene.robot.stiffness(&pose, &DVector::from_element(8, 100.0)).unwrap();
     /// let spec = k.try_measure(StiffnessMeasure::Spectral).unwrap();

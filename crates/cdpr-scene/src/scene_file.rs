@@ -305,7 +305,7 @@ impl SceneFile {
     ///
     /// ```
     /// use cdpr_scene::SceneFile;
-    /// let file = SceneFile::from_json_str(include_str!("../../../fixtures/s1_story.json")).unwrap();
+    /// let file = SceneFile::from_json_str(cdpr_model::examples::S1_STORY).unwrap();
     /// let inputs = file.condition_inputs(5.0, None, None);
     /// assert_eq!(inputs.clearances, file.clearances());
     /// assert_eq!((inputs.stiffness_threshold, inputs.robot), (5.0, &file.scene.robot));
@@ -336,7 +336,7 @@ impl SceneFile {
     /// # Example
     /// ```
     /// use cdpr_scene::SceneFile;
-    /// let file = SceneFile::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
+    /// let file = SceneFile::from_json_str(cdpr_model::examples::S2_IPANEMA1).unwrap();
     /// let lacks = file.lacks();
     /// assert_eq!(lacks[0], ("wrench", None));
     /// assert_eq!(lacks[4].0, "plan");

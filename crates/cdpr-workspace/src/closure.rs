@@ -59,7 +59,7 @@ impl Condition for WrenchClosure<'_> {
     /// ```
     /// use cdpr_model::Scene;
     /// use cdpr_workspace::{Condition, WrenchClosure};
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S2_IPANEMA1).unwrap();
     /// let c = WrenchClosure::new(&scene.robot);
     /// let v = c.evaluate(&scene.default_pose().unwrap());
     /// assert_eq!(v.feasible, v.margin > 1e-12);

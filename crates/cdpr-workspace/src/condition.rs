@@ -52,7 +52,7 @@ pub trait Condition: Sync {
     /// use cdpr_model::{Scene, budget::Budget};
     /// use cdpr_workspace::{Condition, StaticFeasibility};
     /// use std::time::Duration;
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_story.json")).unwrap();
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S1_STORY).unwrap();
     /// let c = StaticFeasibility::new(&scene.robot, &scene.load);
     /// let pose = scene.default_pose().unwrap();
     /// let ample = Budget::new(Duration::from_secs(3600));
@@ -136,7 +136,7 @@ impl Condition for All<'_> {
     /// ```
     /// use cdpr_model::{Pose, Scene};
     /// use cdpr_workspace::{All, Condition, StaticFeasibility, WrenchClosure};
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_story.json")).unwrap();
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S1_STORY).unwrap();
     /// let s = StaticFeasibility::new(&scene.robot, &scene.load);
     /// let c = WrenchClosure::new(&scene.robot);
     /// let all = All { conditions: vec![&s, &c] };

@@ -76,7 +76,7 @@ impl<'a> ConditionSet<'a> {
     /// use cdpr_tension::Policy;
     /// use cdpr_workspace::{Condition, ConditionName, StaticFeasibility};
     /// use cdpr_workspace::condition_set::{ConditionInputs, ConditionSet};
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_story.json")).unwrap();
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S1_STORY).unwrap();
     /// let inputs = ConditionInputs {
     ///     robot: &scene.robot, load: &scene.load, tension_policy: Policy::MinNorm,
     ///     stiffness_threshold: 0.0, wrench_set: None, collider: None,

@@ -87,7 +87,7 @@ impl<'a> Interference<'a> {
     /// use cdpr_collide::{Clearances, Collider};
     /// use cdpr_model::{Pose, Scene};
     /// use cdpr_workspace::Interference;
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S1_PAPER).unwrap();
     /// let collider = Collider::from_scene(&scene).unwrap();
     /// let c = Clearances { platform: 0.01, cable: 0.02, cable_pair: 0.02 };
     /// let i = Interference::new(&scene.robot, &collider, c);
@@ -142,7 +142,7 @@ impl Condition for Interference<'_> {
     /// use cdpr_collide::{Clearances, Collider};
     /// use cdpr_model::{Pose, Scene};
     /// use cdpr_workspace::{Condition, Interference};
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_paper.json")).unwrap();
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S1_PAPER).unwrap();
     /// let collider = Collider::from_scene(&scene).unwrap();
     /// let c = Clearances { platform: 0.01, cable: 0.02, cable_pair: 0.02 };
     /// let i = Interference::new(&scene.robot, &collider, c);

@@ -164,7 +164,7 @@ impl PositionGrid {
     /// ```
     /// use cdpr_model::Scene;
     /// use cdpr_workspace::{PositionGrid, StaticFeasibility};
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_story.json")).unwrap();
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S1_STORY).unwrap();
     /// let ws = scene.workspace.unwrap();
     /// let grid = PositionGrid::new(ws.min, ws.max, [4, 4, 4], Default::default()).unwrap();
     /// let c = StaticFeasibility::new(&scene.robot, &scene.load);
@@ -195,7 +195,7 @@ impl PositionGrid {
     /// ```
     /// use cdpr_model::Scene;
     /// use cdpr_workspace::{Condition, PositionGrid, StaticFeasibility};
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_story.json")).unwrap();
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S1_STORY).unwrap();
     /// let ws = scene.workspace.unwrap();
     /// let grid = PositionGrid::new(ws.min, ws.max, [3, 3, 3], Default::default()).unwrap();
     /// let c = StaticFeasibility::new(&scene.robot, &scene.load);

@@ -182,7 +182,7 @@ impl Condition for TotalOrientation<'_> {
     /// use cdpr_model::{Pose, Scene};
     /// use cdpr_workspace::{Condition, StaticFeasibility, TotalOrientation};
     /// use nalgebra::Vector3;
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S2_IPANEMA1).unwrap();
     /// let s = StaticFeasibility::new(&scene.robot, &scene.load);
     /// let set = vec![Vector3::zeros(), Vector3::new(0.0, 0.0, 0.3)];
     /// let total = TotalOrientation::new(&s, set.clone());
@@ -209,7 +209,7 @@ impl Condition for TotalOrientation<'_> {
     /// use cdpr_workspace::{Condition, StaticFeasibility, TotalOrientation};
     /// use nalgebra::Vector3;
     /// use std::time::Duration;
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_story.json")).unwrap();
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S1_STORY).unwrap();
     /// let s = StaticFeasibility::new(&scene.robot, &scene.load);
     /// let pose = scene.default_pose().unwrap();
     /// // Far more orientations than a millisecond holds: given up part-way, where the

@@ -293,7 +293,7 @@ impl<'a> ReconfigurableWorkspace<'a> {
     /// use cdpr_model::{Pose, Scene};
     /// use cdpr_workspace::{Reconfigurability, ReconfigurableWorkspace};
     /// use nalgebra::Vector3;
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s5_rails.json")).unwrap();
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S5_RAILS).unwrap();
     /// let w = ReconfigurableWorkspace::new(&scene.robot, &scene.load);
     /// // Under the frame's corner region, beyond the initial anchors' rectangle.
     /// let out = w.outcome(&Pose::from_position(Vector3::new(0.3, 0.3, 1.0)));
@@ -448,7 +448,7 @@ impl<'a> ReconfigurableWorkspace<'a> {
     /// ```
     /// use cdpr_model::{Scene, budget::Budget};
     /// use cdpr_workspace::{PositionGrid, ReconfigurableWorkspace};
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s5_rails.json")).unwrap();
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S5_RAILS).unwrap();
     /// let ws = scene.workspace.unwrap();
     /// let grid = PositionGrid::new(ws.min, ws.max, [4, 3, 2], Default::default()).unwrap();
     /// let w = ReconfigurableWorkspace::new(&scene.robot, &scene.load);

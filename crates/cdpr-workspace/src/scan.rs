@@ -86,7 +86,7 @@ pub fn check_pose_count(field: &str, count: usize) -> Result<(), WorkspaceError>
 /// use cdpr_model::Scene;
 /// use cdpr_workspace::{Condition, StaticFeasibility, WrenchClosure};
 /// use cdpr_workspace::scan::{Scan, evaluate};
-/// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_story.json")).unwrap();
+/// let scene = Scene::from_json_str(cdpr_model::examples::S1_STORY).unwrap();
 /// let (s, c) = (StaticFeasibility::new(&scene.robot, &scene.load), WrenchClosure::new(&scene.robot));
 /// let poses = vec![scene.default_pose().unwrap(); 3];
 /// let out = evaluate(&poses, &[&s, &c], &Scan::default()).unwrap();
@@ -210,7 +210,7 @@ impl PositionGrid {
     /// use cdpr_model::Scene;
     /// use cdpr_workspace::{All, PositionGrid, StaticFeasibility, WrenchClosure};
     /// use cdpr_workspace::scan::Scan;
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_story.json")).unwrap();
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S1_STORY).unwrap();
     /// let ws = scene.workspace.unwrap();
     /// let grid = PositionGrid::new(ws.min, ws.max, [4, 3, 3], Default::default()).unwrap();
     /// let (s, c) = (StaticFeasibility::new(&scene.robot, &scene.load), WrenchClosure::new(&scene.robot));

@@ -128,7 +128,7 @@ impl Condition for StaticFeasibility<'_> {
     /// ```
     /// use cdpr_model::{Pose, Scene};
     /// use cdpr_workspace::{Condition, StaticFeasibility};
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_story.json")).unwrap();
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S1_STORY).unwrap();
     /// let c = StaticFeasibility::new(&scene.robot, &scene.load);
     /// let v = c.evaluate(&scene.default_pose().unwrap());
     /// assert!(v.feasible && v.margin > 0.0);
@@ -343,7 +343,7 @@ impl Condition for WrenchFeasibility<'_> {
     /// ```
     /// use cdpr_model::Scene;
     /// use cdpr_workspace::{Condition, StaticFeasibility, WrenchFeasibility, WrenchSet};
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_story.json")).unwrap();
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S1_STORY).unwrap();
     /// let pose = scene.default_pose().unwrap();
     /// let zero = WrenchSet::Vertices(vec![vec![0.0; 3]]);
     /// let wf = WrenchFeasibility::new(&scene.robot, &scene.load, &zero).unwrap();
@@ -363,7 +363,7 @@ impl Condition for WrenchFeasibility<'_> {
     /// use cdpr_model::{Scene, budget::Budget};
     /// use cdpr_workspace::{Condition, WrenchFeasibility, WrenchSet};
     /// use std::time::Duration;
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s1_story.json")).unwrap();
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S1_STORY).unwrap();
     /// let pose = scene.default_pose().unwrap();
     /// // Far more LPs than a millisecond holds: given up part-way, where the default (one
     /// // check before all the vertices) would have answered.

@@ -45,7 +45,7 @@ impl<'a> StiffnessCondition<'a> {
     /// use cdpr_model::{Scene, StiffnessMeasure};
     /// use cdpr_tension::{Method, Policy, TensionProblem};
     /// use cdpr_workspace::StiffnessCondition;
-    /// let scene = Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
+    /// let scene = Scene::from_json_str(cdpr_model::examples::S2_IPANEMA1).unwrap();
     /// let pose = scene.default_pose().unwrap();
     /// let c = StiffnessCondition::new(&scene.robot, &scene.load, Policy::MinNorm, 0.0);
     /// // The same as K's least eigenvalue at the QP's min-norm tensions.
@@ -76,7 +76,7 @@ impl Condition for StiffnessCondition<'_> {
     /// ```
     /// use cdpr_tension::Policy;
     /// use cdpr_workspace::{Condition, StiffnessCondition};
-    /// let scene = cdpr_model::Scene::from_json_str(include_str!("../../../fixtures/s2_ipanema1.json")).unwrap();
+    /// let scene = cdpr_model::Scene::from_json_str(cdpr_model::examples::S2_IPANEMA1).unwrap();
     /// let pose = scene.default_pose().unwrap();
     /// let loose = StiffnessCondition::new(&scene.robot, &scene.load, Policy::MinNorm, 0.0);
     /// let lambda = loose.min_eigenvalue(&pose).unwrap();

@@ -11,7 +11,7 @@ mod test_binaries;
 pub use citations::no_file_cites_the_private_reading;
 pub use layers::{layers_depend_only_downwards, layers_match_the_diagram};
 pub use schema::{scene_schema_is_current, write_scene_schema};
-pub use shipped::shipped_scenes_match_the_fixtures;
+pub use shipped::{no_doctest_reads_the_fixtures, shipped_scenes_match_the_fixtures};
 pub use test_binaries::integration_tests_are_one_binary;
 
 use std::fs;
@@ -50,6 +50,7 @@ pub fn check_all(root: &Path) -> Vec<String> {
     problems.extend(scene_schema_is_current(root));
     problems.extend(integration_tests_are_one_binary(root));
     problems.extend(readme_names_every_crate(root));
+    problems.extend(no_doctest_reads_the_fixtures(root));
     problems
 }
 

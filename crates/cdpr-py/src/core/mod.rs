@@ -175,7 +175,7 @@ pub struct RobotParts {
 /// # Example
 /// ```
 /// use cdpr_py::core;
-/// let scene = core::scene_from_json(include_str!("../../../../fixtures/s1_paper.json")).unwrap();
+/// let scene = core::scene_from_json(cdpr_model::examples::S1_PAPER).unwrap();
 /// let mut parts = core::robot_parts(&scene.scene.robot);
 /// let mut robot = scene.scene.robot.clone();
 /// robot.reach = None; // the parts hold no reach boxes

@@ -36,7 +36,7 @@ fn policy(text: Option<&str>) -> Result<Option<Policy>, BadInput> {
 /// # Example
 /// ```
 /// use cdpr_py::core;
-/// let scene = core::scene_from_json(include_str!("../../../../fixtures/s2_ipanema1.json")).unwrap();
+/// let scene = core::scene_from_json(cdpr_model::examples::S2_IPANEMA1).unwrap();
 /// let pose = core::default_pose(&scene).unwrap();
 /// let d = core::tension(&scene, &pose, None, None).unwrap();
 /// assert_eq!((d["status"].as_str(), d["redundancy"].as_u64()), (Some("ok"), Some(2)));
@@ -138,7 +138,7 @@ fn distribution_json(d: &Distribution, pose: &Pose) -> Value {
 /// # Example
 /// ```
 /// use cdpr_py::core;
-/// let scene = core::scene_from_json(include_str!("../../../../fixtures/s2_ipanema1.json")).unwrap();
+/// let scene = core::scene_from_json(cdpr_model::examples::S2_IPANEMA1).unwrap();
 /// let inside = core::default_pose(&scene).unwrap();
 /// let far = core::pose(&[0.1, 0.1, 5.0], "pose").unwrap(); // 5 m down: the cables cannot hold it
 /// let out = core::static_feasibility(&scene, &[inside, far], true).unwrap();
@@ -182,7 +182,7 @@ pub fn static_feasibility(
 /// # Example
 /// ```
 /// use cdpr_py::core;
-/// let scene = core::scene_from_json(include_str!("../../../../fixtures/s1_story.json")).unwrap();
+/// let scene = core::scene_from_json(cdpr_model::examples::S1_STORY).unwrap();
 /// let poses = [core::pose(&[1.0, 0.75, 1.0], "p").unwrap(), core::pose(&[1.0, 0.75, 1e-3], "p").unwrap()];
 /// let t = core::tensions(&scene, &poses, None, None).unwrap();
 /// assert_eq!(t[0].as_ref().map(Vec::len), Some(4));

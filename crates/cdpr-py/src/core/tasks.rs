@@ -18,7 +18,7 @@ use serde_json::{Value, json};
 /// # Example
 /// ```
 /// use cdpr_py::core;
-/// let scene = core::scene_from_json(include_str!("../../../../fixtures/s1_paper.json")).unwrap();
+/// let scene = core::scene_from_json(cdpr_model::examples::S1_PAPER).unwrap();
 /// // The 0.1 m box 0.2 m below the cylinder's bottom (z = 0.75): its top 0.2 m away.
 /// let d = core::clearances(&scene, &[core::pose(&[1.0, 0.75, 1.0], "p").unwrap()], false).unwrap();
 /// assert!((d[0][0] - 0.2).abs() < 1e-12);
@@ -165,7 +165,7 @@ pub fn plan(
 ///
 /// ```
 /// use cdpr_py::core;
-/// let scene = core::scene_from_json(include_str!("../../../../fixtures/s1_story.json")).unwrap();
+/// let scene = core::scene_from_json(cdpr_model::examples::S1_STORY).unwrap();
 /// let e = core::run(&scene, "look-ahead", 0, None, None).unwrap_err();
 /// assert!(matches!(e, core::Failure::BadInput(e) if e.path.as_deref() == Some("horizon")));
 /// ```

@@ -82,7 +82,7 @@ pub struct WorkspaceQuery {
 /// # Example
 /// ```
 /// use cdpr_py::core::{self, WorkspaceQuery};
-/// let scene = core::scene_from_json(include_str!("../../../../fixtures/s1_story.json")).unwrap();
+/// let scene = core::scene_from_json(cdpr_model::examples::S1_STORY).unwrap();
 /// let q = WorkspaceQuery { grid: Some([4, 3, 2]), ..Default::default() };
 /// let map = core::workspace(&scene, &q).unwrap();
 /// assert_eq!(map.poses.len(), 24);
