@@ -24,7 +24,7 @@
 //! per iteration), and nearest-node ties go to the smaller index ([`NearestIndex`]): the
 //! same seed gives the same trees and path, bit for bit.
 
-use crate::algorithm::{AlgorithmSettings, RrtConnectSettings};
+use crate::algorithm::{AlgorithmSettings, PlannerAlgorithm, RrtConnectSettings};
 use crate::nearest::NearestIndex;
 use crate::path::Path;
 use crate::planner::{Planner, PlannerStats, PlannerStatus};
@@ -349,7 +349,7 @@ impl<C: StateValidityChecker + MotionValidator> Planner for RrtConnect<C> {
     }
 
     fn name(&self) -> &'static str {
-        "rrt_connect"
+        PlannerAlgorithm::RrtConnect.name()
     }
 
     fn checker(&self) -> &C {
