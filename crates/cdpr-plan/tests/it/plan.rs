@@ -37,22 +37,30 @@ fn plan(
 
 /// The independent check: every millimetre along every segment.
 fn verify(scene: &Scene, cfg: &PlannerSettings, path: &Path) {
-    let collider = Collider::from_scene(scene).unwrap();
-    let ws = scene.workspace.unwrap();
-    let x_lower = cfg.x_lower();
     let task = scene.task.as_ref().unwrap();
-    let orientation = task.euler_deg.map(f64::to_radians);
     assert_eq!(
         path.waypoints.first(),
         Some(&task.start),
         "path starts at the start"
     );
+    let worst = every_millimetre("plan", scene, cfg.x_lower(), path);
+    assert!(worst.is_finite() || scene.obstacles.is_empty());
+}
+
+/// Every millimetre along every segment of `path` (labelled `name` in the messages): the
+/// point inside the workspace box and the platform box at the task's orientation at least
+/// `x_lower` from the obstacles, by the collider's static distance. The least distance seen.
+pub(crate) fn every_millimetre(name: &str, scene: &Scene, x_lower: f64, path: &Path) -> f64 {
+    let collider = Collider::from_scene(scene).unwrap();
+    let ws = scene.workspace.unwrap();
+    let task = scene.task.as_ref().unwrap();
+    let orientation = task.euler_deg.map(f64::to_radians);
     let mut worst = f64::INFINITY;
     for w in path.waypoints.windows(2) {
         let n = (((w[1] - w[0]).norm() / 1e-3).ceil() as usize).max(1);
         for i in 0..=n {
             let p = w[0] + (w[1] - w[0]) * (i as f64 / n as f64);
-            assert!(ws.contains(&p, 0.0), "{p:?} outside the workspace");
+            assert!(ws.contains(&p, 0.0), "{name}: {p:?} outside the workspace");
             let d = collider
                 .platform(&Pose::new(p, orientation))
                 .unwrap()
@@ -60,11 +68,11 @@ fn verify(scene: &Scene, cfg: &PlannerSettings, path: &Path) {
             worst = worst.min(d);
             assert!(
                 d >= x_lower - 1e-9,
-                "clearance {d} < x_lower {x_lower} at {p:?}"
+                "{name}: clearance {d} < x_lower {x_lower} at {p:?}"
             );
         }
     }
-    assert!(worst.is_finite() || scene.obstacles.is_empty());
+    worst
 }
 
 fn run(

@@ -6,9 +6,8 @@
 //! the same seed gives the same path; the keys it does not read change nothing; the taut
 //! pass and the class choice run on its paths.
 
-use cdpr_collide::Collider;
+use cdpr_model::Scene;
 use cdpr_model::scene::{parse_section, read_file};
-use cdpr_model::{Pose, Scene};
 use cdpr_plan::class_choice::{choose_class, pieces_valid};
 use cdpr_plan::success::{clutter_scenes, success_rate};
 use cdpr_plan::*;
@@ -52,25 +51,13 @@ fn verify(name: &str, scene: &Scene, x_lower: f64, path: &Path) {
         pieces_valid(path, &fresh),
         "{name}: a piece fails the motion check"
     );
-    let collider = Collider::from_scene(scene).unwrap();
-    let ws = scene.workspace.unwrap();
-    let orientation = task.euler_deg.map(f64::to_radians);
     for w in path.waypoints.windows(2) {
         assert!(
             fresh.motion_clearance(&w[0], &w[1]) >= x_lower - 1e-9,
             "{name}: swept clearance"
         );
-        let n = (((w[1] - w[0]).norm() / 1e-3).ceil() as usize).max(1);
-        for i in 0..=n {
-            let p = w[0] + (w[1] - w[0]) * (i as f64 / n as f64);
-            assert!(ws.contains(&p, 0.0), "{name}: {p:?} outside the workspace");
-            let d = collider
-                .platform(&Pose::new(p, orientation))
-                .unwrap()
-                .map_or(f64::INFINITY, |n| n.distance());
-            assert!(d >= x_lower - 1e-9, "{name}: clearance {d} at {p:?}");
-        }
     }
+    crate::plan::every_millimetre(name, scene, x_lower, path);
 }
 
 fn solved(scene: &Scene, cfg: &PlannerSettings) -> AnyPlanner<CdprChecker> {
